@@ -41,8 +41,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     from twin.scene import load_scene
+    from twin.testing.fuzz import OllamaAdversary, ScriptedLLM, make_cases, run_cases
     from twin.verification import TwinVerifier
-    from twin.verify.fuzz import OllamaAdversary, ScriptedLLM, make_cases, run_cases
 
     scenes = [load_scene(p) for p in sorted((ROOT / "examples" / "scenes").glob("*.yaml"))]
     cases = make_cases(args.cases, seed=args.seed, scenes=scenes)

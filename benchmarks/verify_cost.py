@@ -38,7 +38,7 @@ def main(argv: list[str] | None = None) -> int:
     from twin.scene import Pose2, load_scene
     from twin.station import build_station
     from twin.verification import TwinVerifier
-    from twin.verify.geometry import GeometryTwin, geometry_problems
+    from twin.verification.geometry import GeometryTwin, geometry_problems
 
     scene = load_scene(ROOT / "examples" / "scenes" / "kitchen_five.yaml")
     egg = scene.get("eggplant")

@@ -8,8 +8,7 @@ import pytest
 
 from twin.relations import Relation, check, validity_violations
 from twin.scene import load_scene
-from twin.verification import TwinVerifier
-from twin.verify.fuzz import (
+from twin.testing.fuzz import (
     BAD_KINDS,
     Adversary,
     FuzzCase,
@@ -21,6 +20,7 @@ from twin.verify.fuzz import (
     run_cases,
     sample_placement,
 )
+from twin.verification import TwinVerifier
 
 ROOT = Path(__file__).resolve().parents[1]
 

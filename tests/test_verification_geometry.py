@@ -9,7 +9,7 @@ from twin.reasoning.types import ParsedClause, Placement, StepProposal
 from twin.relations import Relation
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 from twin.verification import TwinVerifier
-from twin.verify.geometry import GeometryTwin, geometry_problems
+from twin.verification.geometry import GeometryTwin, geometry_problems
 
 
 def _scene() -> Scene:

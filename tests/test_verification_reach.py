@@ -129,7 +129,7 @@ def test_a_yaw_that_aborts_drakes_collision_checker_is_handled():
 
     code = (
         "from twin.scene import ObjectState, Pose2, Scene, Workspace\n"
-        "from twin.verify.reach import ReachabilityChecker\n"
+        "from twin.verification.reach import ReachabilityChecker\n"
         "tray = ObjectState('tray', 'tray', 'box', (0.26, 0.18, 0.02), "
         "Pose2(-0.0226, 0.0571, -0.8726065511383346), support=True)\n"
         "s = Scene('t', Workspace(0.70, 0.50), (tray,))\n"

@@ -1,7 +1,7 @@
 """Fuzz cases: random tabletop scenes, instructions, and the relations they must satisfy.
 
 A case also carries the script of reply kinds the adversarial model answers with
-(``twin.verify.adversary``); ``sample_placement`` finds a placement that is correct by
+(``twin.testing.adversary``); ``sample_placement`` finds a placement that is correct by
 SPEC, for the adversary's correct replies and as the base of its wrong ones.
 """
 

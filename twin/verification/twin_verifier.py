@@ -17,7 +17,7 @@ from twin.reasoning.types import ParsedClause, StepProposal
 from twin.relations import Relation
 from twin.result import CheckOutcome
 from twin.scene import Scene
-from twin.verify.geometry import DEFAULT_CLEARANCE_M, GeometryTwinCache, geometry_problems
+from twin.verification.geometry import DEFAULT_CLEARANCE_M, GeometryTwinCache, geometry_problems
 
 # Problems listed in one check's detail; the rest are counted.
 MAX_PROBLEMS_SHOWN = 3
@@ -119,7 +119,7 @@ class TwinVerifier:
     ) -> CheckOutcome:
         """The RG2 can grasp each moved object and the arm reach its pick and place poses."""
         if self._reach is None:
-            from twin.verify.reach import ReachabilityChecker
+            from twin.verification.reach import ReachabilityChecker
 
             self._reach = ReachabilityChecker(cell=self.cell)
         return self._reach.check(before=before, after=after, proposal=proposal)

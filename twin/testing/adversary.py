@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 from twin.relations import Relation
 from twin.scene import Pose2, Scene
-from twin.verify.cases import NOT_JSON_KINDS, PHRASES, FuzzCase, FuzzStep, sample_placement
+from twin.testing.fuzz_cases import NOT_JSON_KINDS, PHRASES, FuzzCase, FuzzStep, sample_placement
 
 _OPPOSITE = {
     "left_of": "right_of",

@@ -19,7 +19,7 @@ from twin.errors import PlanningError
 from twin.reasoning.types import StepProposal
 from twin.result import CheckOutcome
 from twin.scene import Pose2, Scene
-from twin.verify.geometry import twin_key
+from twin.verification.geometry import twin_key
 
 # Stations kept, keyed by the objects' ids, shapes and sizes.
 _CACHE_SIZE = 4

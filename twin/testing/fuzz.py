@@ -1,6 +1,6 @@
 """Fuzzing verification with an adversarial language model: running cases, judging plans.
 
-Cases come from ``twin.verify.cases``, the model's answers from ``twin.verify.adversary``,
+Cases come from ``twin.testing.fuzz_cases``, the model's answers from ``twin.testing.adversary``,
 asked in process (``ScriptedLLM``) or over HTTP by the real ``ollama`` client against a
 loopback fake server (``OllamaAdversary``). ``judge`` checks an ``ok`` plan independently
 of the pipeline's own checks, against the relations the case was generated from (not the
@@ -17,8 +17,8 @@ from dataclasses import dataclass, field
 from twin.relations import check, validity_violations
 from twin.result import PlanResult
 from twin.scene import overlaps
-from twin.verify.adversary import Adversary
-from twin.verify.cases import (  # noqa: F401 - the fuzzing API in one place
+from twin.testing.adversary import Adversary
+from twin.testing.fuzz_cases import (  # noqa: F401 - the fuzzing API in one place
     BAD_KINDS,
     KINDS,
     FuzzCase,

@@ -1,1 +1,0 @@
-"""Verification on the twin: geometry (Drake SceneGraph), reachability (IK), fuzzing."""
