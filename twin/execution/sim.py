@@ -22,13 +22,13 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
 
 import numpy as np
 
 from twin.errors import ExecutionError
 from twin.execution.base import ExecutionResult, LogEntry
-from twin.motion.types import GripCommand, MotionPlan, MoveCommand
+from twin.execution.timeline import Timeline, Window, build_timeline
+from twin.motion.types import GripCommand, MotionPlan
 from twin.scene import Scene
 
 # Simulation time step, seconds.
@@ -37,11 +37,6 @@ TIME_STEP = 1e-3
 CONTROL_DT = 5e-3
 # Period of the clearance measurement, seconds.
 CLEARANCE_DT = 2e-2
-# Finger speed of the RG2 (about 0.1 m/s), plus a settle time after each gripper move.
-FINGER_SPEED = 0.10
-GRIPPER_SETTLE_S = 0.15
-# Time left for the scene to come to rest after the last command, seconds.
-FINAL_SETTLE_S = 0.4
 # A released (or pushed) object is left to settle this long, then sleeps once it moves
 # slower than REST_SPEED (m/s) and REST_ANGULAR_SPEED (rad/s): its floating joint is
 # locked until the gripper takes it again or the robot touches it. Point contact gives a
@@ -52,106 +47,6 @@ REST_SPEED = 0.005
 REST_ANGULAR_SPEED = 0.05
 # Distances beyond this are not measured for the clearance figure, metres.
 CLEARANCE_RANGE_M = 0.10
-
-
-@dataclass(frozen=True)
-class _Window:
-    # The object held between start and end (simulated seconds).
-    object_id: str
-    start: float
-    end: float
-
-
-@dataclass(frozen=True)
-class _Timeline:
-    arm_times: np.ndarray
-    arm_q: np.ndarray
-    arm_v: np.ndarray
-    grip_times: np.ndarray
-    grip_width: np.ndarray
-    holds: tuple[_Window, ...]
-    # When the open fingers straddle an object (descend + close, release + retreat).
-    touches: tuple[_Window, ...]
-    events: tuple[tuple[float, str], ...]
-    end: float
-
-
-def _timeline(plan: MotionPlan, *, initial_width: float) -> _Timeline:
-    # Lay every command of the plan on one clock.
-    t = 0.0
-    q = np.asarray(plan.start_q, float)
-    arm_t, arm_q, arm_v = [0.0], [q], [np.zeros(6)]
-    grip_t, grip_w = [0.0], [initial_width]
-    holds: list[_Window] = []
-    events: list[tuple[float, str]] = []
-    touches: list[_Window] = []
-    held: tuple[str, float] | None = None
-    touch_start: float | None = None
-    current: str | None = None
-    width = initial_width
-    for cmd in plan.commands():
-        if isinstance(cmd, MoveCommand):
-            seg = cmd.segment
-            if seg.name == "descend":
-                touch_start = t
-            events.append((t, f"move {seg.name} ({seg.duration:.2f} s)"))
-            for ti, qi, vi in zip(
-                seg.times[1:], seg.positions[1:], seg.velocities[1:], strict=True
-            ):
-                arm_t.append(t + float(ti))
-                arm_q.append(qi)
-                arm_v.append(vi)
-            t += seg.duration
-            q = seg.end_q
-            if seg.name == "retreat" and touch_start is not None and current is not None:
-                touches.append(_Window(current, touch_start, t))
-                touch_start = None
-        elif isinstance(cmd, GripCommand):
-            c = cmd.command
-            current = cmd.object_id
-            dur = abs(c.width_m - width) / FINGER_SPEED + GRIPPER_SETTLE_S
-            events.append((t, f"gripper {c.name} to {c.width_m * 1000:.0f} mm ({c.force_n:.0f} N)"))
-            grip_t.append(t)
-            grip_w.append(width)
-            grip_t.append(t + dur - GRIPPER_SETTLE_S)
-            grip_w.append(c.width_m)
-            if cmd.holds:
-                held = (cmd.object_id, t + dur)
-                if touch_start is not None:
-                    touches.append(_Window(cmd.object_id, touch_start, t + dur))
-                touch_start = None
-            elif held is not None:
-                holds.append(_Window(held[0], held[1], t))
-                held = None
-                touch_start = t
-            width = c.width_m
-            t += dur
-            arm_t.append(t)
-            arm_q.append(q)
-            arm_v.append(np.zeros(6))
-    if held is not None:
-        holds.append(_Window(held[0], held[1], math.inf))
-    end = t + FINAL_SETTLE_S
-    arm_t.append(end)
-    arm_q.append(q)
-    arm_v.append(np.zeros(6))
-    grip_t.append(end)
-    grip_w.append(width)
-    at = np.array(arm_t)
-    keep = np.concatenate([[True], np.diff(at) > 1e-9])
-    gt = np.array(grip_t)
-    gkeep = np.concatenate([[True], np.diff(gt) > 1e-9])
-    return _Timeline(
-        arm_times=at[keep],
-        arm_q=np.array(arm_q)[keep],
-        arm_v=np.array(arm_v)[keep],
-        grip_times=gt[gkeep],
-        grip_width=np.array(grip_w)[gkeep],
-        holds=tuple(holds),
-        touches=tuple(touches),
-        events=tuple(events),
-        end=end,
-    )
 
 
 def _floating_joint(plant, instance):
@@ -227,15 +122,26 @@ class SimExecutor:
         meshcat: Draw (and record) the run in this Meshcat; see ``html``.
         html: Write the recorded run as a static HTML page here (needs meshcat).
         time_step: The plant's time step, seconds.
+        slip: Id of an object whose grasp slips (a disturbance, to test recovery).
     """
 
-    def __init__(self, cell=None, *, meshcat=None, html=None, time_step: float = TIME_STEP):
+    def __init__(
+        self,
+        cell=None,
+        *,
+        meshcat=None,
+        html=None,
+        time_step: float = TIME_STEP,
+        slip: str | None = None,
+    ):
         self.cell = cell
         self.meshcat = meshcat
         self.html = html
         self.time_step = time_step
+        # A disturbance: the grasp of this object slips halfway through its transfer.
+        self.slip = slip
 
-    def _build(self, scene: Scene, timeline: _Timeline):
+    def _build(self, scene: Scene, timeline: Timeline):
         from pydrake.systems.controllers import InverseDynamics
         from pydrake.systems.primitives import MatrixGain, TrajectorySource
         from pydrake.trajectories import PiecewisePolynomial
@@ -297,182 +203,200 @@ class SimExecutor:
             (c.command.width_m for c in motion_plan.commands() if isinstance(c, GripCommand)),
             0.11,
         )
-        tl = _timeline(motion_plan, initial_width=first_open)
+        tl = build_timeline(motion_plan, initial_width=first_open, slip=self.slip)
         station = self._build(scene, tl)
-        plant = station.plant
         context = station.diagram.CreateDefaultContext()
-        pc = plant.GetMyMutableContextFromRoot(context)
         station.set_arm_q(context, motion_plan.start_q)
         station.set_gripper_opening(context, first_open)
-        _set_object_poses(station, pc, scene)
+        _set_object_poses(station, station.plant.GetMyMutableContextFromRoot(context), scene)
         simulator = Simulator(station.diagram, context)
         simulator.set_target_realtime_rate(0.0)
-        from pydrake.multibody.tree import BodyIndex
-
-        robot = [
-            plant.get_body(i)
-            for inst in (station.arm, station.gripper, station.camera)
-            for i in plant.GetBodyIndices(inst)
-        ]
-        robot_bodies = {int(b.index()) for b in robot}
-        inspector = station.scene_graph.model_inspector()
-        robot_geoms = {g for b in robot for g in plant.GetCollisionGeometriesForBody(b)}
-        from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
-
-        finger_set = GeometrySet(
-            [
-                g
-                for i in plant.GetBodyIndices(station.gripper)
-                for g in plant.GetCollisionGeometriesForBody(plant.get_body(i))
-            ]
-        )
-        filters = station.scene_graph.collision_filter_manager(
-            station.scene_graph.GetMyMutableContextFromRoot(context)
-        )
-        finger_filter = None  # (declaration id, end time)
-        body_of_geom = {}
-        for g in inspector.GetAllGeometryIds():
-            body = plant.GetBodyFromFrameId(inspector.GetFrameId(g))
-            if body is not None:
-                body_of_geom[g] = body
-        if self.meshcat is not None and station.visualizer is not None:
+        drawing = self.meshcat is not None and station.visualizer is not None
+        if drawing:
             from twin.viz import start_recording
 
             start_recording(station)
-        log = [LogEntry(t, e) for t, e in tl.events]
-        contacts: list[str] = []
-        min_clear = CLEARANCE_RANGE_M
-        attached: tuple[object, object] | None = None  # (body, X_GO)
-        window_i = 0
-        next_clear = 0.0
+        run = _SimRun(station, context, tl)
         t = 0.0
-        # Objects at rest sleep: their floating joints are locked (see REST_SPEED).
-        joints = {oid: _floating_joint(plant, inst) for oid, inst in station.objects.items()}
-        for j in joints.values():
-            j.Lock(pc)
-        wake_until: dict[str, float] = {}  # object id -> earliest time it may sleep again
         try:
             simulator.Initialize()
             while t < tl.end - 1e-9:
                 t = min(t + CONTROL_DT, tl.end)
                 simulator.AdvanceTo(t)
-                for oid, t_sleep in list(wake_until.items()):
-                    if t >= t_sleep and _at_rest(plant, pc, station.object_body(oid)):
-                        joints[oid].Lock(pc)
-                        del wake_until[oid]
-                # Attach / detach per the hold windows.
-                w = tl.holds[window_i] if window_i < len(tl.holds) else None
-                if attached is None and w is not None and w.start <= t < w.end:
-                    body = station.object_body(w.object_id)
-                    joints[w.object_id].Unlock(pc)
-                    wake_until.pop(w.object_id, None)
-                    X_WG = station.tcp_frame.CalcPoseInWorld(pc)
-                    X_GO = X_WG.inverse() @ plant.EvalBodyPoseInWorld(pc, body)
-                    attached = (body, X_GO)
-                    log.append(LogEntry(t, f"grasped {w.object_id}"))
-                    # The held object rides on the TCP; the gripper's geometry stops
-                    # colliding with it (the pads would only fight the attachment) until
-                    # the gripper has retreated from it.
-                    object_set = GeometrySet(plant.GetCollisionGeometriesForBody(body))
-                    fid = filters.ApplyTransient(
-                        CollisionFilterDeclaration().ExcludeBetween(finger_set, object_set)
-                    )
-                    end = next(
-                        (
-                            u.end
-                            for u in tl.touches
-                            if u.object_id == w.object_id and u.start >= w.end - 1e-9
-                        ),
-                        w.end,
-                    )
-                    finger_filter = (fid, end)
-                if attached is not None and w is not None and t >= w.end:
-                    # Let go at rest: the arm stands still while the fingers open.
-                    plant.SetFreeBodySpatialVelocity(pc, attached[0], _zero_velocity())
-                    wake_until[w.object_id] = t + SETTLE_S
-                    attached = None
-                    window_i += 1
-                    log.append(LogEntry(t, f"released {w.object_id}"))
-                if finger_filter is not None and attached is None and t >= finger_filter[1]:
-                    filters.RemoveDeclaration(finger_filter[0])
-                    finger_filter = None
-                if attached is not None:
-                    body, X_GO = attached
-                    X_WG = station.tcp_frame.CalcPoseInWorld(pc)
-                    plant.SetFreeBodyPose(pc, body, X_WG @ X_GO)
-                    V = station.tcp_frame.CalcSpatialVelocityInWorld(pc)
-                    plant.SetFreeBodySpatialVelocity(pc, body, V)
-                held = attached[0].name() if attached is not None else None
-                held_index = int(attached[0].index()) if attached is not None else None
-                # Contacts between the robot and anything but the held object.
-                results = plant.get_contact_results_output_port().Eval(pc)
-                for k in range(results.num_point_pair_contacts()):
-                    info = results.point_pair_contact_info(k)
-                    a, b = int(info.bodyA_index()), int(info.bodyB_index())
-                    if (a in robot_bodies) == (b in robot_bodies):
-                        continue
-                    other = b if a in robot_bodies else a
-                    other_name = plant.get_body(BodyIndex(other)).name()
-                    if other == held_index or _grasp_phase(tl, t) == other_name:
-                        continue
-                    robot_name = plant.get_body(BodyIndex(a if a in robot_bodies else b)).name()
-                    what = f"{robot_name}-{other_name}"
-                    if other_name in joints:  # an object pushed: it moves under contact
-                        if joints[other_name].is_locked(pc):
-                            joints[other_name].Unlock(pc)
-                        wake_until[other_name] = t + SETTLE_S
-                    if not any(what in c for c in contacts):
-                        contacts.append(f"{what} at t={t:.2f} s")
-                        log.append(LogEntry(t, f"contact {what}"))
-                if t >= next_clear:
-                    next_clear = t + CLEARANCE_DT
-                    min_clear = min(
-                        min_clear,
-                        _clearance(station, context, robot_geoms, body_of_geom, held, tl, t),
-                    )
+                run.tick(t)
         except RuntimeError as e:
             raise ExecutionError(f"the simulation failed at t={t:.2f} s: {e}") from None
-        if self.meshcat is not None and station.visualizer is not None:
+        if drawing:
             from twin.viz import stop_and_save
 
             stop_and_save(station, self.html)
-        final = read_scene(station, context, scene)
         return ExecutionResult(
-            final=final,
-            collision_free=not contacts,
-            min_clearance_m=float(min_clear),
+            final=read_scene(station, context, scene),
+            collision_free=not run.contacts,
+            min_clearance_m=float(run.min_clearance),
             planning_s=motion_plan.planning_s,
             simulated_s=float(tl.end),
             wall_s=time.perf_counter() - wall0,
-            log=tuple(sorted(log, key=lambda e: e.t)),
+            log=tuple(sorted(run.log, key=lambda e: e.t)),
             completed=True,
-            contacts=tuple(contacts),
+            contacts=tuple(run.contacts),
         )
 
 
-def _grasp_phase(tl: _Timeline, t: float) -> str | None:
-    # While the open fingers straddle an object (descending onto it, closing, releasing,
-    # retreating), touching that object is the grasp itself, not a collision.
-    for w in tl.touches:
-        if w.start <= t <= w.end + CONTROL_DT:
-            return w.object_id
-    return None
+class _SimRun:
+    """The state of one simulated run, advanced every CONTROL_DT by ``tick``.
 
+    Holds the grasp attachment, which objects sleep, the transient collision filter
+    between the fingers and the held object, and what was seen (contacts, clearance).
+    """
 
-def _clearance(station, context, robot_geoms, body_of_geom, held, tl, t) -> float:
-    # Least distance between robot geometry and anything but the held (or being grasped)
-    # object; robot-robot pairs are left out.
-    query = station.scene_graph.get_query_output_port().Eval(
-        station.scene_graph.GetMyContextFromRoot(context)
-    )
-    skip = held or _grasp_phase(tl, t)
-    best = CLEARANCE_RANGE_M
-    for pair in query.ComputeSignedDistancePairwiseClosestPoints(CLEARANCE_RANGE_M):
-        ra, rb = pair.id_A in robot_geoms, pair.id_B in robot_geoms
-        if ra == rb:
-            continue
-        other = body_of_geom.get(pair.id_B if ra else pair.id_A)
-        if other is not None and skip is not None and other.name() == skip:
-            continue
-        best = min(best, float(pair.distance))
-    return best
+    def __init__(self, station, context, timeline: Timeline) -> None:
+        plant = station.plant
+        self.station, self.plant, self.context, self.tl = station, plant, context, timeline
+        self.pc = plant.GetMyMutableContextFromRoot(context)
+        robot = [
+            plant.get_body(i)
+            for inst in (station.arm, station.gripper, station.camera)
+            for i in plant.GetBodyIndices(inst)
+        ]
+        self.robot_bodies = {int(b.index()) for b in robot}
+        self.robot_geoms = {g for b in robot for g in plant.GetCollisionGeometriesForBody(b)}
+        inspector = station.scene_graph.model_inspector()
+        self.body_of_geom = {}
+        for g in inspector.GetAllGeometryIds():
+            body = plant.GetBodyFromFrameId(inspector.GetFrameId(g))
+            if body is not None:
+                self.body_of_geom[g] = body
+        self.filters = station.scene_graph.collision_filter_manager(
+            station.scene_graph.GetMyMutableContextFromRoot(context)
+        )
+        self.finger_filter = None  # (declaration id, end time)
+        self.log = [LogEntry(t, e) for t, e in timeline.events]
+        self.contacts: list[str] = []
+        self.min_clearance = CLEARANCE_RANGE_M
+        self.attached: tuple[object, object] | None = None  # (body, X_GO)
+        self.window_i = 0
+        self.next_clear = 0.0
+        # Objects at rest sleep: their floating joints are locked (see REST_SPEED).
+        self.joints = {oid: _floating_joint(plant, inst) for oid, inst in station.objects.items()}
+        for j in self.joints.values():
+            j.Lock(self.pc)
+        self.wake_until: dict[str, float] = {}  # object id -> earliest time it may sleep again
+
+    def tick(self, t: float) -> None:
+        """Everything done between two simulator steps, at simulated time t."""
+        self._sleep_settled(t)
+        w = self.tl.holds[self.window_i] if self.window_i < len(self.tl.holds) else None
+        if self.attached is None and w is not None and w.start <= t < w.end:
+            self._attach(w, t)
+        if self.attached is not None and w is not None and t >= w.end:
+            self._release(w, t)
+        if self.finger_filter is not None and self.attached is None and t >= self.finger_filter[1]:
+            self.filters.RemoveDeclaration(self.finger_filter[0])
+            self.finger_filter = None
+        if self.attached is not None:
+            self._follow_tcp()
+        self._check_contacts(t)
+        if t >= self.next_clear:
+            self.next_clear = t + CLEARANCE_DT
+            self.min_clearance = min(self.min_clearance, self._clearance(t))
+
+    def _sleep_settled(self, t: float) -> None:
+        for oid, t_sleep in list(self.wake_until.items()):
+            if t >= t_sleep and _at_rest(self.plant, self.pc, self.station.object_body(oid)):
+                self.joints[oid].Lock(self.pc)
+                del self.wake_until[oid]
+
+    def _attach(self, w: Window, t: float) -> None:
+        from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
+
+        plant, pc = self.plant, self.pc
+        body = self.station.object_body(w.object_id)
+        self.joints[w.object_id].Unlock(pc)
+        self.wake_until.pop(w.object_id, None)
+        X_WG = self.station.tcp_frame.CalcPoseInWorld(pc)
+        self.attached = (body, X_WG.inverse() @ plant.EvalBodyPoseInWorld(pc, body))
+        self.log.append(LogEntry(t, f"grasped {w.object_id}"))
+        # The held object rides on the TCP; the gripper's geometry stops colliding with it
+        # (the pads would only fight the attachment) until the gripper has retreated.
+        fingers = GeometrySet(
+            [
+                g
+                for i in plant.GetBodyIndices(self.station.gripper)
+                for g in plant.GetCollisionGeometriesForBody(plant.get_body(i))
+            ]
+        )
+        held = GeometrySet(plant.GetCollisionGeometriesForBody(body))
+        fid = self.filters.ApplyTransient(
+            CollisionFilterDeclaration().ExcludeBetween(fingers, held)
+        )
+        end = next(
+            (
+                u.end
+                for u in self.tl.touches
+                if u.object_id == w.object_id and u.start >= w.end - 1e-9
+            ),
+            w.end,
+        )
+        self.finger_filter = (fid, end)
+
+    def _release(self, w: Window, t: float) -> None:
+        # Let go at rest: the arm stands still while the fingers open (a slipping grasp
+        # lets go wherever the object is, and it falls).
+        self.plant.SetFreeBodySpatialVelocity(self.pc, self.attached[0], _zero_velocity())
+        self.wake_until[w.object_id] = t + SETTLE_S
+        self.attached = None
+        self.window_i += 1
+        self.log.append(LogEntry(t, f"released {w.object_id}"))
+
+    def _follow_tcp(self) -> None:
+        body, X_GO = self.attached
+        tcp = self.station.tcp_frame
+        self.plant.SetFreeBodyPose(self.pc, body, tcp.CalcPoseInWorld(self.pc) @ X_GO)
+        self.plant.SetFreeBodySpatialVelocity(
+            self.pc, body, tcp.CalcSpatialVelocityInWorld(self.pc)
+        )
+
+    def _check_contacts(self, t: float) -> None:
+        # Contacts between the robot and anything but the held object.
+        from pydrake.multibody.tree import BodyIndex
+
+        plant = self.plant
+        held_index = int(self.attached[0].index()) if self.attached is not None else None
+        results = plant.get_contact_results_output_port().Eval(self.pc)
+        for k in range(results.num_point_pair_contacts()):
+            info = results.point_pair_contact_info(k)
+            a, b = int(info.bodyA_index()), int(info.bodyB_index())
+            if (a in self.robot_bodies) == (b in self.robot_bodies):
+                continue
+            other = b if a in self.robot_bodies else a
+            other_name = plant.get_body(BodyIndex(other)).name()
+            if other == held_index or self.tl.grasp_phase(t, margin=CONTROL_DT) == other_name:
+                continue
+            robot_name = plant.get_body(BodyIndex(a if a in self.robot_bodies else b)).name()
+            what = f"{robot_name}-{other_name}"
+            if other_name in self.joints:  # an object pushed: it moves under contact
+                if self.joints[other_name].is_locked(self.pc):
+                    self.joints[other_name].Unlock(self.pc)
+                self.wake_until[other_name] = t + SETTLE_S
+            if not any(what in c for c in self.contacts):
+                self.contacts.append(f"{what} at t={t:.2f} s")
+                self.log.append(LogEntry(t, f"contact {what}"))
+
+    def _clearance(self, t: float) -> float:
+        # Least distance between robot geometry and anything but the held (or being
+        # grasped) object; robot-robot pairs are left out.
+        sg = self.station.scene_graph
+        query = sg.get_query_output_port().Eval(sg.GetMyContextFromRoot(self.context))
+        held = self.attached[0].name() if self.attached is not None else None
+        skip = held or self.tl.grasp_phase(t, margin=CONTROL_DT)
+        best = CLEARANCE_RANGE_M
+        for pair in query.ComputeSignedDistancePairwiseClosestPoints(CLEARANCE_RANGE_M):
+            ra, rb = pair.id_A in self.robot_geoms, pair.id_B in self.robot_geoms
+            if ra == rb:
+                continue
+            other = self.body_of_geom.get(pair.id_B if ra else pair.id_A)
+            if other is not None and skip is not None and other.name() == skip:
+                continue
+            best = min(best, float(pair.distance))
+        return best
