@@ -126,6 +126,7 @@ def test_state_entry_is_the_spec_plan_result_form(tmp_path):
         "shape": "ellipsoid",
         "size": [0.2, 0.07, 0.06],
         "pose": [-0.15, 0.05, 30.0],
+        "z": 0.0,
         "on": None,
     }
     assert [e["id"] for e in state] == ["eggplant", "plate"]
@@ -200,15 +201,45 @@ def test_duplicate_ids_are_refused(tmp_path):
         load_scene(write(tmp_path, data))
 
 
-def test_on_must_name_a_support(tmp_path):
+def test_on_must_name_a_support_or_stackable_object(tmp_path):
     data = yaml.safe_load(yaml.safe_dump(GOOD))
     data["objects"][1]["support"] = False
+    data["objects"][1]["stackable"] = False
     data["objects"][0]["on"] = "plate"
     data["objects"][0]["pose"] = [0.1, 0.0, 0]
-    with pytest.raises(SceneError, match="'plate' is not a support"):
+    with pytest.raises(SceneError, match="nothing can rest on 'plate'"):
         load_scene(write(tmp_path, data))
-    data["objects"][1]["support"] = True
+    # A cylinder is stackable unless marked otherwise (SPEC 3D).
+    del data["objects"][1]["stackable"]
     assert load_scene(write(tmp_path, data)).get("eggplant").on == "plate"
+    data["objects"][1]["support"] = True
+    eggplant = load_scene(write(tmp_path, data)).get("eggplant")
+    assert eggplant.on == "plate"
+    assert eggplant.z == pytest.approx(GOOD["objects"][1]["size"][2])
+
+
+def test_stack_z_is_checked_and_saved(tmp_path):
+    data = {
+        "objects": [
+            {"id": "a", "shape": "box", "size": [0.05, 0.05, 0.05], "pose": [0, 0, 0]},
+            {"id": "b", "shape": "box", "size": [0.04, 0.04, 0.04], "pose": [0, 0, 0], "on": "a"},
+            {"id": "c", "shape": "box", "size": [0.03, 0.03, 0.03], "pose": [0, 0, 0], "on": "b"},
+        ]
+    }
+    s = load_scene(write(tmp_path, data))
+    assert [s.get(i).z for i in "abc"] == pytest.approx([0.0, 0.05, 0.09])
+    assert s.to_state()[2]["z"] == pytest.approx(0.09)
+    again = load_scene(write(tmp_path, s.to_yaml(), "again.yaml"))
+    assert again.get("c").z == pytest.approx(0.09)
+    data["objects"][2]["z"] = 0.2
+    with pytest.raises(SceneError, match="object 'c'.*field 'z'.*not the top of 'b'"):
+        load_scene(write(tmp_path, data))
+    data["objects"][2]["z"] = 0.092
+    assert load_scene(write(tmp_path, data)).get("c").z == pytest.approx(0.092)
+    data["objects"][0]["shape"] = "ellipsoid"
+    data["objects"][2]["z"] = 0.09
+    with pytest.raises(SceneError, match="nothing can rest on 'a'"):
+        load_scene(write(tmp_path, data))
 
 
 def test_overlap_and_workspace_are_refused_unless_not_validating(tmp_path):

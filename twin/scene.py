@@ -27,6 +27,10 @@ _ID_RE = re.compile(r"^[a-z0-9_]+$")
 WORKSPACE_TOLERANCE = 0.005
 # SPEC: two footprints overlap when they share more than this fraction of the smaller one.
 OVERLAP_FRACTION = 0.02
+# SPEC 3D: an object's `z` matches the top of what it rests on within this, metres.
+Z_TOLERANCE = 0.005
+# Shapes with a flat top: stackable unless marked `stackable: false` (SPEC).
+FLAT_TOP_SHAPES = ("box", "cylinder")
 
 
 @dataclass(frozen=True)
@@ -78,6 +82,28 @@ class ObjectState:
     mass: float | None = None
     # A catalog model name, when one exists.
     model: str | None = None
+    # Height of the object's bottom above the table surface, metres (the top of what it
+    # rests on; 0 on the table).
+    z: float = 0.0
+    # Whether others may rest on it; None: the SPEC default (a support, or a box or an
+    # upright cylinder). Read it through ``is_stackable``.
+    stackable: bool | None = None
+    # A support with walls (bowl, box, mug): what goes in must fit inside its footprint.
+    container: bool = False
+
+    @property
+    def is_stackable(self) -> bool:
+        """SPEC: a support, or a box/cylinder not marked ``stackable: false``."""
+        if self.support:
+            return True
+        if self.stackable is not None:
+            return self.stackable
+        return self.shape in FLAT_TOP_SHAPES
+
+    @property
+    def top(self) -> float:
+        """Height of the object's top above the table, metres."""
+        return self.z + self.size[2]
 
     @property
     def length(self) -> float:
@@ -99,9 +125,15 @@ class ObjectState:
     def footprint_area(self) -> float:
         return self.size[0] * self.size[1]
 
-    def moved(self, pose: Pose2, *, on: str | None = None) -> ObjectState:
-        """This object at another pose (and support)."""
-        return replace(self, pose=pose, on=on)
+    def moved(self, pose: Pose2, *, on: str | None = None, z: float | None = None) -> ObjectState:
+        """This object at another pose (and support).
+
+        Without ``z`` it stands on the table when ``on`` is None; on something, ``Scene.replaced``
+        sets ``z`` to the top of what it rests on.
+        """
+        if z is None:
+            z = 0.0 if on is None else self.z
+        return replace(self, pose=pose, on=on, z=float(z))
 
     def estimated_mass(self) -> float:
         """Mass in kg: the given one, or a vegetable-like density of 600 kg/m^3."""
@@ -122,6 +154,7 @@ class ObjectState:
             "shape": self.shape,
             "size": [round(v, 4) for v in self.size],
             "pose": self.pose.to_list(),
+            "z": round(self.z, 4),
             "on": self.on,
         }
 
@@ -136,6 +169,12 @@ class ObjectState:
         }
         if self.support:
             d["support"] = True
+        if self.container:
+            d["container"] = True
+        if self.stackable is not None:
+            d["stackable"] = self.stackable
+        if self.z != 0.0:
+            d["z"] = round(self.z, 4)
         if self.on is not None:
             d["on"] = self.on
         if self.color is not None:
@@ -206,16 +245,44 @@ class Scene:
         unknown = set(new) - set(self.ids)
         if unknown:
             raise SceneError(f"cannot replace unknown objects: {', '.join(sorted(unknown))}")
-        return replace(self, objects=tuple(new.get(o.id, o) for o in self.objects))
+        return replace(self, objects=tuple(new.get(o.id, o) for o in self.objects)).settled()
 
     def base_height(self, obj: ObjectState) -> float:
-        """Height above the table of obj's bottom (the top of what it rests on)."""
-        height, seen, cur = 0.0, set(), obj
+        """Height above the table of obj's bottom: the top of the `on` chain below it, or its
+        own `z` when it rests on nothing."""
+        height, seen, cur = 0.0, {obj.id}, obj
         while cur.on is not None and cur.on not in seen and self.has(cur.on):
             seen.add(cur.on)
             cur = self.get(cur.on)
             height += cur.height
-        return height
+        return height + cur.z
+
+    def settled(self) -> Scene:
+        """This scene with every resting object's `z` at the top of its `on` chain."""
+        changed = []
+        for o in self.objects:
+            if o.on is None:
+                continue
+            z = self.base_height(o)
+            if abs(z - o.z) > 1e-9:
+                changed.append(replace(o, z=z))
+        if not changed:
+            return self
+        new = {o.id: o for o in changed}
+        return replace(self, objects=tuple(new.get(o.id, o) for o in self.objects))
+
+    def chain_below(self, obj: ObjectState) -> list[ObjectState]:
+        """What obj rests on, then what that rests on, down to the table (cycle-safe)."""
+        out, seen, cur = [], {obj.id}, obj
+        while cur.on is not None and cur.on not in seen and self.has(cur.on):
+            seen.add(cur.on)
+            cur = self.get(cur.on)
+            out.append(cur)
+        return out
+
+    def resting_on(self, obj_id: str) -> list[ObjectState]:
+        """The objects that rest directly on obj_id."""
+        return [o for o in self.objects if o.on == obj_id]
 
     def to_state(self) -> list[dict[str, Any]]:
         """The SPEC `state` list: every object."""
@@ -236,8 +303,12 @@ def overlaps(a: ObjectState, b: ObjectState) -> bool:
 
 
 def rests_on(scene: Scene, a: ObjectState, b: ObjectState) -> bool:
-    """Whether one of a, b rests on the other (directly)."""
-    return a.on == b.id or b.on == a.id
+    """Whether one of a, b rests on the other, directly or through a chain of `on`."""
+    if a.on == b.id or b.on == a.id:
+        return True
+    return any(o.id == b.id for o in scene.chain_below(a)) or any(
+        o.id == a.id for o in scene.chain_below(b)
+    )
 
 
 # --- parsing ---------------------------------------------------------------------------------
@@ -275,6 +346,7 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
             f"{_where(source, None, 'id')}: objects[{index}] needs an id of [a-z0-9_]+, got {oid!r}"
         )
     known = {"id", "label", "shape", "size", "pose", "support", "on", "color", "mass", "model"}
+    known |= {"z", "stackable", "container"}
     extra = set(d) - known
     if extra:
         raise SceneError(
@@ -313,6 +385,17 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
     model = d.get("model")
     if model is not None and not isinstance(model, str):
         raise SceneError(f"{_where(source, oid, 'model')}: must be a catalog name")
+    z = d.get("z", 0.0)
+    if isinstance(z, bool) or not isinstance(z, int | float) or not math.isfinite(z) or z < 0:
+        raise SceneError(f"{_where(source, oid, 'z')}: must be a height >= 0 in metres, got {z!r}")
+    stackable = d.get("stackable")
+    if stackable is not None and not isinstance(stackable, bool):
+        raise SceneError(f"{_where(source, oid, 'stackable')}: must be true or false")
+    container = d.get("container", False)
+    if not isinstance(container, bool):
+        raise SceneError(f"{_where(source, oid, 'container')}: must be true or false")
+    # A container is a support with walls.
+    support = support or container
     return ObjectState(
         id=oid,
         label=label.strip(),
@@ -324,6 +407,9 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
         color=color,
         mass=mass,
         model=model,
+        z=float(z),
+        stackable=stackable,
+        container=container,
     )
 
 
@@ -342,9 +428,18 @@ def validate_scene(scene: Scene, *, source: str = "scene") -> None:
         if o.on is not None:
             if o.on not in seen:
                 raise SceneError(f"{_where(source, o.id, 'on')}: names unknown object '{o.on}'")
-            if not scene.get(o.on).support:
+            below = scene.get(o.on)
+            if not below.is_stackable:
                 raise SceneError(
-                    f"{_where(source, o.id, 'on')}: '{o.on}' is not a support (set support: true)"
+                    f"{_where(source, o.id, 'on')}: nothing can rest on '{o.on}' (a "
+                    f"{below.shape} that is not stackable; set support: true or stackable: true)"
+                )
+            if any(b.id == o.id for b in scene.chain_below(o)) or o.on == o.id:
+                raise SceneError(f"{_where(source, o.id, 'on')}: the `on` chain loops back to it")
+            if abs(o.z - scene.base_height(o)) > Z_TOLERANCE:
+                raise SceneError(
+                    f"{_where(source, o.id, 'z')}: z {o.z:.3f} m is not the top of '{o.on}' "
+                    f"({scene.base_height(o):.3f} m); fix z or leave it out"
                 )
         if not scene.workspace.contains(o):
             raise SceneError(
@@ -379,6 +474,16 @@ def scene_from_dict(data: Any, *, source: str = "scene", validate: bool = True) 
         raise SceneError(f"{_where(source, None, 'objects')}: must be a list of objects")
     objects = tuple(object_from_dict(d, source=source, index=i) for i, d in enumerate(raw))
     scene = Scene(name=str(name), workspace=Workspace(sx, sy), objects=objects)
+    # An object that rests on another without a stated z sits at the top of the chain.
+    given_z = {d.get("id") for d in raw if isinstance(d, Mapping) and "z" in d}
+    scene = Scene(
+        name=scene.name,
+        workspace=scene.workspace,
+        objects=tuple(
+            o if o.id in given_z or o.on is None else replace(o, z=scene.base_height(o))
+            for o in scene.objects
+        ),
+    )
     if validate:
         validate_scene(scene, source=source)
     return scene
