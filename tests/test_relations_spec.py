@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import pytest
 
@@ -228,9 +229,12 @@ def test_on_needs_the_on_field():
     assert not result.ok and "does not rest on" in result.detail
 
 
-def test_on_needs_a_support():
+def test_on_needs_a_support_or_a_stackable_object():
     egg = box("egg", 0.0, 0.0, l=0.05, w=0.05, on="plate")
-    result = check(scene(egg, plate(support=False)), rel("on", "egg", "plate"))
+    flat = plate(support=False)
+    # SPEC 3D: a cylinder has a flat top, so it is stackable unless marked otherwise.
+    assert check(scene(egg, flat), rel("on", "egg", "plate")).ok
+    result = check(scene(egg, replace(flat, stackable=False)), rel("on", "egg", "plate"))
     assert not result.ok and "not a support" in result.detail
 
 

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from twin.geometry import point_in_polygon, polygon_gap
-from twin.scene import ObjectState, Scene, overlaps
+from twin.scene import Z_TOLERANCE, ObjectState, Scene, overlaps, rests_on
 
 # SPEC thresholds, metres and degrees.
 DIRECTION_TOLERANCE_DEG = 45.0
@@ -153,13 +153,7 @@ def _check_pair(name: str, a: ObjectState, b: ObjectState) -> tuple[bool, str]:
             return False, f"{a.id} is {g:.2f} m from {b.id} (at most {DIRECTIONAL_MAX_GAP:.2f})"
         return True, f"{a.id} {RELATION_WORDS[name]} {b.id} (gap {g:.3f} m, {angle:.0f} deg off)"
     if name == "on":
-        if not b.support:
-            return False, f"{b.id} is not a support: nothing can be put on or in it"
-        if not point_in_polygon(np.array([a.pose.x, a.pose.y]), b.footprint()):
-            return False, f"{a.id}'s centre {_where(a)} is not over {b.id} at {_where(b)}"
-        if a.on != b.id:
-            return False, f"{a.id} does not rest on {b.id}"
-        return True, f"{a.id} on {b.id}"
+        return _check_on(a, b)
     if name in ("beside", "near", "far_from"):
         g = gap(a, b)
         if name == "far_from":
@@ -175,6 +169,39 @@ def _check_pair(name: str, a: ObjectState, b: ObjectState) -> tuple[bool, str]:
         ok = g <= BESIDE_MAX_GAP
         return ok, f"{a.id} is {g:.2f} m from {b.id} (beside needs at most {BESIDE_MAX_GAP:.2f})"
     raise ValueError(name)
+
+
+def _check_on(a: ObjectState, b: ObjectState) -> tuple[bool, str]:
+    """SPEC 3D `on`: b carries things, a's centre over b, a rests on b at b's top, and for a
+    container a's whole footprint inside b's."""
+    if not b.is_stackable:
+        return False, (
+            f"{b.id} is not a support and has no flat top to stack on: nothing can be put on it"
+        )
+    if not point_in_polygon(np.array([a.pose.x, a.pose.y]), b.footprint()):
+        return False, f"{a.id}'s centre {_where(a)} is not over {b.id} at {_where(b)}"
+    if a.on != b.id:
+        return False, f"{a.id} does not rest on {b.id}"
+    if abs(a.z - b.top) > Z_TOLERANCE:
+        return False, (
+            f"{a.id}'s bottom is at {a.z:.3f} m, not on {b.id}'s top at {b.top:.3f} m "
+            f"(within {Z_TOLERANCE * 1000:.0f} mm)"
+        )
+    if b.container and not footprint_inside(a, b):
+        return False, f"{a.id} does not fit inside {b.id}'s rim: part of it is over the wall"
+    return True, f"{a.id} {'in' if b.container else 'on'} {b.id}"
+
+
+def footprint_inside(a: ObjectState, b: ObjectState, *, tolerance: float = 1e-6) -> bool:
+    """Whether a's whole footprint lies inside b's footprint rectangle."""
+    c, s = math.cos(-b.pose.yaw), math.sin(-b.pose.yaw)
+    d = a.footprint() - np.array([b.pose.x, b.pose.y])
+    lx = c * d[:, 0] - s * d[:, 1]
+    ly = s * d[:, 0] + c * d[:, 1]
+    return bool(
+        (np.abs(lx) <= b.length / 2 + tolerance).all()
+        and (np.abs(ly) <= b.width / 2 + tolerance).all()
+    )
 
 
 def _check_between(a: ObjectState, b: ObjectState, c: ObjectState) -> tuple[bool, str]:
@@ -287,10 +314,13 @@ def validity_violations(
             problems.append(f"{o.id} at {_where(o)} leaves the workspace")
         if o.on is not None and not state.has(o.on):
             problems.append(f"{o.id} rests on unknown object {o.on}")
+        elif o.on is not None and not state.get(o.on).is_stackable:
+            problems.append(f"{o.id} rests on {o.on}, which is not stackable")
     objs = state.objects
     for i, a in enumerate(objs):
         for b in objs[i + 1 :]:
-            if a.on == b.id or b.on == a.id:
+            # 3D: footprints may overlap only along an `on` chain (a stack, a plate's load).
+            if rests_on(state, a, b):
                 continue
             if overlaps(a, b):
                 problems.append(f"{a.id} at {_where(a)} overlaps {b.id} at {_where(b)}")

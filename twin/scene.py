@@ -218,6 +218,16 @@ class Scene:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "objects", tuple(self.objects))
+        # A resting object at z 0 has no stated height: it sits at the top of its chain.
+        if any(o.on is not None and o.z == 0.0 for o in self.objects):
+            object.__setattr__(
+                self,
+                "objects",
+                tuple(
+                    replace(o, z=self.base_height(o)) if o.on is not None and o.z == 0.0 else o
+                    for o in self.objects
+                ),
+            )
 
     @property
     def ids(self) -> list[str]:
