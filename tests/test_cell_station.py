@@ -8,14 +8,15 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from pydrake.geometry import Box, Cylinder, Ellipsoid
+from pydrake.geometry import Convex, Cylinder, Ellipsoid
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.primitives import ConstantVectorSource
 
 from twin.cell_check import penetrations
 from twin.errors import SceneError
+from twin.objects import ELLIPSE_SIDES, object_pose
 from twin.scene import Pose2, load_scene
-from twin.station import build_station, object_pose_3d
+from twin.station import build_station
 
 SCENES = sorted((Path(__file__).resolve().parent.parent / "examples" / "scenes").glob("*.yaml"))
 
@@ -64,20 +65,25 @@ def test_object_shapes_follow_the_scene(kitchen):
             assert (shape.a(), shape.b(), shape.c()) == pytest.approx(np.array(obj.size) / 2)
 
 
-def test_elliptic_cylinder_becomes_its_footprint_box(kitchen):
+def test_elliptic_cylinder_is_a_convex_prism_inside_its_footprint(kitchen):
     plate = kitchen.get("plate")
     oval = dataclasses.replace(plate, size=(0.24, 0.16, 0.02))
     station = build_station(kitchen.replaced(oval))
     (gid,) = station.plant.GetCollisionGeometriesForBody(station.object_body("plate"))
     shape = station.scene_graph.model_inspector().GetShape(gid)
-    assert isinstance(shape, Box)
-    assert (shape.width(), shape.depth(), shape.height()) == pytest.approx((0.24, 0.16, 0.02))
+    assert isinstance(shape, Convex)
+    hull = shape.GetConvexHull()
+    v = np.array([hull.vertex(i) for i in range(hull.num_vertices())])
+    assert len(v) == 2 * ELLIPSE_SIDES
+    assert v.max(axis=0) == pytest.approx([0.12, 0.08, 0.01], abs=1e-6)
+    # Its corners lie on the ellipse.
+    assert (v[:, 0] / 0.12) ** 2 + (v[:, 1] / 0.08) ** 2 == pytest.approx(1.0, abs=1e-5)
 
 
 def test_object_on_a_support_stands_on_its_top(kitchen):
     eggplant = kitchen.get("eggplant").moved(Pose2(0.0, 0.01, 0.3), on="plate")
     scene = kitchen.replaced(eggplant)
-    X = object_pose_3d(scene, eggplant)
+    X = object_pose(scene, eggplant)
     assert X.translation()[2] == pytest.approx(0.02 + 0.03)
 
 
@@ -150,9 +156,7 @@ def test_discrete_station_holds_the_arm_and_objects_rest(kitchen):
     assert station.arm_q(context) == pytest.approx(station.cell.home(), abs=2e-3)
     for obj in kitchen.objects:
         X = station.object_pose(context, obj.id)
-        assert X.translation() == pytest.approx(
-            object_pose_3d(kitchen, obj).translation(), abs=3e-3
-        )
+        assert X.translation() == pytest.approx(object_pose(kitchen, obj).translation(), abs=3e-3)
 
 
 def test_hold_position_holds_a_new_configuration(kitchen):
@@ -230,4 +234,4 @@ def test_rg2_grasps_and_lifts_an_object_in_simulation(kitchen):
     for obj in kitchen.objects:
         if obj.id != "potato":
             q = station.object_pose(context, obj.id).translation()
-            assert q == pytest.approx(object_pose_3d(kitchen, obj).translation(), abs=2e-3)
+            assert q == pytest.approx(object_pose(kitchen, obj).translation(), abs=2e-3)

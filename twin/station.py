@@ -1,9 +1,13 @@
 """The Drake station: the UR5e, RG2 and D435 on the table, and the scene's objects.
 
-``build_station(scene)`` gives a finished ``Station`` (diagram, plant, scene graph and the
-handles the other stages need). To add systems before the diagram is built (controllers,
-trajectory sources), use ``build_station_parts(...)``, add to ``parts.builder``, then
-``parts.finish()``; or pass ``extend=fn`` to ``build_station``.
+``build_station(scene, cell=...)`` gives the one ``Station`` value (diagram, plant, scene
+graph, the cell's model instances) that the other stages use, built from the scene and
+the cell configuration as in Drake's station-from-a-scenario. To add systems before the
+diagram is built (controllers, trajectory sources), pass ``extend=fn``: it gets the
+``StationParts`` (the builder and the station to be finished).
+
+``add_cell_models`` puts the same cell into any plant (motion's collision checker builds
+its own); every object goes in through ``twin.objects``, the one scene-object mapping.
 
 Frames: the Drake world frame is the table frame T. Every object is a free body whose
 body and model instance are named by the object id.
@@ -24,6 +28,7 @@ import numpy as np
 
 from twin.cell import MODELS_DIR, CellConfig, load_cell_config
 from twin.errors import SceneError
+from twin.objects import object_inertia, object_pose, object_shape, set_object_poses
 from twin.scene import ObjectState, Scene
 
 ARM_JOINTS = (
@@ -44,21 +49,23 @@ ARM_LINKS = (
     "wrist_2_link",
     "wrist_3_link",
 )
-# Position-control gains of the simulated joint actuators (discrete plants only); stiff
+
+
+@dataclass(frozen=True)
+class PdGains:
+    """Position-control gains of one model instance's simulated joint actuators."""
+
+    kp: float
+    kd: float
+
+
+# The simulated actuators' gains (discrete plants only), set once by the station: stiff
 # enough that gravity sags the arm by < 1 mrad without feed-forward (UR arms hold
 # position to ~0.03 mm).
-ARM_KP, ARM_KD = 40000.0, 800.0
-FINGER_KP, FINGER_KD = 2000.0, 40.0
+ARM_GAINS = PdGains(kp=40000.0, kd=800.0)
+FINGER_GAINS = PdGains(kp=2000.0, kd=40.0)
 # Hunt-Crossley dissipation of the objects' contacts (s/m).
 OBJECT_DISSIPATION = 3.0
-
-
-def object_pose_3d(scene: Scene, obj: ObjectState):
-    """X_TO: the object's centre, at its support's top plus half its height, turned by yaw."""
-    from pydrake.math import RigidTransform, RotationMatrix
-
-    z = scene.base_height(obj) + obj.height / 2.0
-    return RigidTransform(RotationMatrix.MakeZRotation(obj.pose.yaw), [obj.pose.x, obj.pose.y, z])
 
 
 @contextmanager
@@ -75,6 +82,15 @@ def _package_map_network_allowed():
     finally:
         if old is not None:
             os.environ["DRAKE_ALLOW_NETWORK"] = old
+
+
+def make_robot_diagram_builder(*, time_step: float = 0.0):
+    """A pydrake.planning RobotDiagramBuilder (whose own Parser needs the same offline
+    allowance as ``make_parser``)."""
+    from pydrake.planning import RobotDiagramBuilder
+
+    with _package_map_network_allowed():
+        return RobotDiagramBuilder(time_step=time_step)
 
 
 def make_parser(plant):
@@ -96,47 +112,21 @@ def _default_color(obj: ObjectState) -> tuple[float, float, float]:
     return colorsys.hsv_to_rgb(h, 0.55, 0.85)
 
 
-def _object_shape_and_inertia(obj: ObjectState, mass: float):
-    from pydrake.geometry import Box, Cylinder, Ellipsoid
-    from pydrake.multibody.tree import SpatialInertia
-
-    length, width, height = obj.size
-    if obj.shape == "box":
-        return Box(length, width, height), SpatialInertia.SolidBoxWithMass(
-            mass, length, width, height
-        )
-    if obj.shape == "cylinder":
-        if math.isclose(length, width, rel_tol=1e-6):
-            r = length / 2.0
-            return Cylinder(r, height), SpatialInertia.SolidCylinderWithMass(
-                mass, r, height, [0.0, 0.0, 1.0]
-            )
-        # An elliptic cylinder: Drake has none, so the twin uses the footprint box, which
-        # is also exactly the SPEC footprint (conservative for collisions).
-        return Box(length, width, height), SpatialInertia.SolidBoxWithMass(
-            mass, length, width, height
-        )
-    if obj.shape == "ellipsoid":
-        a, b, c = length / 2.0, width / 2.0, height / 2.0
-        return Ellipsoid(a, b, c), SpatialInertia.SolidEllipsoidWithMass(mass, a, b, c)
-    raise SceneError(f"object '{obj.id}': unknown shape {obj.shape!r}")
-
-
 def _add_object(plant, obj: ObjectState, *, friction: float):
     from pydrake.geometry import AddContactMaterial, ProximityProperties
     from pydrake.math import RigidTransform
     from pydrake.multibody.plant import CoulombFriction
 
     instance = plant.AddModelInstance(obj.id)
-    shape, inertia = _object_shape_and_inertia(obj, obj.estimated_mass())
-    body = plant.AddRigidBody(obj.id, instance, inertia)
+    shape = object_shape(obj)
+    body = plant.AddRigidBody(obj.id, instance, object_inertia(obj))
     rgb = obj.color if obj.color is not None else _default_color(obj)
     plant.RegisterVisualGeometry(
         body, RigidTransform(), shape, f"{obj.id}_visual", np.array([*rgb, 1.0])
     )
     props = ProximityProperties()
-    # Point contact, rigid (the issue's choice): hydroelastic objects rest more faithfully
-    # but simulate ~25x slower here.
+    # Point contact, rigid: hydroelastic objects rest more faithfully but simulate ~25x
+    # slower here.
     AddContactMaterial(
         dissipation=OBJECT_DISSIPATION,
         friction=CoulombFriction(friction, friction),
@@ -224,35 +214,44 @@ def make_camera_models(cell: CellConfig, *, renderer: str = "vtk"):
     )
 
 
+@dataclass(frozen=True)
+class CellModels:
+    """The model instances of the cell's parts in one plant (``add_cell_models``)."""
+
+    # The table (its frame "table" welded at the world origin: W = T).
+    table: Any
+    # The UR5e.
+    arm: Any
+    # The RG2.
+    gripper: Any
+    # The D435.
+    camera: Any
+    # Object id -> model instance of its free body (body and instance named by the id).
+    objects: dict[str, Any]
+
+    @property
+    def robot(self) -> tuple[Any, Any, Any]:
+        """The instances that move with the arm: UR5e, RG2, D435."""
+        return (self.arm, self.gripper, self.camera)
+
+
 @dataclass(frozen=True, eq=False)
 class Station:
-    """The built twin: diagram, plant, scene graph and the handles of the cell's parts.
+    """The built twin: diagram, plant, scene graph and the cell's model instances.
 
-    Frozen: the context holds all state (Drake systems themselves stay mutable).
+    Frozen (and hashable by identity): the context holds all state; Drake systems
+    themselves stay mutable.
     """
 
-    # The whole diagram (plant, scene graph, and camera/visualizer/controllers if any).
+    # The whole diagram (plant, scene graph, and camera/visualizer/controllers if any);
+    # None only inside ``StationParts``, before the diagram is built.
     diagram: Any
     # The MultibodyPlant (continuous when time_step == 0, discrete otherwise).
     plant: Any
     # The SceneGraph.
     scene_graph: Any
-    # Model instance of the UR5e.
-    arm: Any
-    # Model instance of the RG2.
-    gripper: Any
-    # Model instance of the D435.
-    camera: Any
-    # Model instance of the table.
-    table: Any
-    # Object id -> model instance of its free body (named by the id).
-    objects: dict[str, Any]
-    # RG2 TCP between the fingertip pads: +z approach (out of the gripper), +y closing axis.
-    tcp_frame: Any
-    # The UR5e flange frame tool0.
-    tool0_frame: Any
-    # The D435 colour optical frame: +z forward, +x right, +y down.
-    camera_frame: Any
+    # The model instances of the table, arm, gripper, camera and objects.
+    models: CellModels
     # The cell configuration it was built from.
     cell: CellConfig
     # The scene it was built from (object set and initial poses).
@@ -265,6 +264,48 @@ class Station:
     meshcat: Any = None
     # Diagram input ports exported for controllers (name -> port); filled at finish.
     exported_inputs: dict[str, Any] = field(default_factory=dict)
+
+    # --- handles --------------------------------------------------------------------------
+
+    @property
+    def arm(self):
+        """Model instance of the UR5e."""
+        return self.models.arm
+
+    @property
+    def gripper(self):
+        """Model instance of the RG2."""
+        return self.models.gripper
+
+    @property
+    def camera(self):
+        """Model instance of the D435."""
+        return self.models.camera
+
+    @property
+    def table(self):
+        """Model instance of the table."""
+        return self.models.table
+
+    @property
+    def objects(self) -> dict[str, Any]:
+        """Object id -> model instance of its free body (named by the id)."""
+        return self.models.objects
+
+    @property
+    def tcp_frame(self):
+        """RG2 TCP between the fingertip pads: +z approach (out of the gripper), +y closing."""
+        return self.plant.GetFrameByName("rg2_tcp", self.gripper)
+
+    @property
+    def tool0_frame(self):
+        """The UR5e flange frame tool0."""
+        return self.plant.GetFrameByName("tool0", self.arm)
+
+    @property
+    def camera_frame(self):
+        """The D435 colour optical frame: +z forward, +x right, +y down."""
+        return self.plant.GetFrameByName("color_optical", self.camera)
 
     # --- contexts -------------------------------------------------------------------------
 
@@ -282,11 +323,9 @@ class Station:
         """Fix the exported desired-state inputs to the arm's and gripper's current q."""
         plant_context = self.plant.GetMyContextFromRoot(context)
         for name, port in self.exported_inputs.items():
-            if name == "arm_desired_state":
-                q = self.plant.GetPositions(plant_context, self.arm)
-                port.FixValue(context, np.concatenate([q, np.zeros_like(q)]))
-            elif name == "gripper_desired_state":
-                q = self.plant.GetPositions(plant_context, self.gripper)
+            instance = {"arm_desired_state": self.arm, "gripper_desired_state": self.gripper}
+            if name in instance:
+                q = self.plant.GetPositions(plant_context, instance[name])
                 port.FixValue(context, np.concatenate([q, np.zeros_like(q)]))
 
     def plant_context(self, context):
@@ -324,8 +363,20 @@ class Station:
         return float(np.sum(self.plant.GetPositions(self.plant_context(context), self.gripper)))
 
     def set_object_poses(self, context, scene: Scene) -> None:
-        """Put every object at its pose in scene (how perception updates the twin)."""
-        update_object_poses(self, context, scene)
+        """Put every object at its pose in scene, at rest (how perception updates the twin).
+
+        Raises:
+            SceneError: scene and twin do not hold the same objects (rebuild the station).
+        """
+        missing = [i for i in self.objects if not scene.has(i)]
+        extra = [i for i in scene.ids if i not in self.objects]
+        if missing or extra:
+            raise SceneError(
+                "the scene's objects differ from the twin's "
+                f"(missing: {', '.join(missing) or 'none'}; new: {', '.join(extra) or 'none'}); "
+                "rebuild the station from the new scene"
+            )
+        set_object_poses(self.plant, self.plant_context(context), self.objects, scene)
 
     def object_body(self, object_id: str):
         """The free body of an object."""
@@ -354,59 +405,31 @@ class Station:
         return self.camera_frame.CalcPoseInWorld(self.plant_context(context))
 
 
-def update_object_poses(station: Station, context, scene: Scene) -> None:
-    """Set each object's free-body pose from scene (zero velocity).
-
-    Raises:
-        SceneError: scene and twin do not hold the same objects (rebuild the station).
-    """
-    missing = [i for i in station.objects if not scene.has(i)]
-    extra = [i for i in scene.ids if i not in station.objects]
-    if missing or extra:
-        raise SceneError(
-            "the scene's objects differ from the twin's "
-            f"(missing: {', '.join(missing) or 'none'}; new: {', '.join(extra) or 'none'}); "
-            "rebuild the station from the new scene"
-        )
-    pc = station.plant_context(context)
-    for obj in scene.objects:
-        body = station.object_body(obj.id)
-        station.plant.SetFreeBodyPose(pc, body, object_pose_3d(scene, obj))
-        station.plant.SetFreeBodySpatialVelocity(context=pc, body=body, V_JpJc=_zero_velocity())
-
-
-def _zero_velocity():
-    from pydrake.multibody.math import SpatialVelocity
-
-    return SpatialVelocity(np.zeros(3), np.zeros(3))
-
-
-@dataclass
+@dataclass(frozen=True)
 class StationParts:
-    """A station before its diagram is built: add systems to ``builder``, then finish()."""
+    """A station before its diagram is built: add systems to ``builder`` (connect them to
+    ``plant``'s ports); ``build_station`` then exports the free ports and builds it.
+
+    Every other attribute (plant, arm, gripper, models, cell, ...) is the station's.
+    """
 
     builder: Any
-    plant: Any
-    scene_graph: Any
-    arm: Any
-    gripper: Any
-    camera: Any
-    table: Any
-    objects: dict[str, Any]
-    cell: CellConfig
-    scene: Scene
-    rgbd_sensor: Any = None
-    visualizer: Any = None
-    meshcat: Any = None
+    # The station to be finished (its diagram is None).
+    station: Station
+
+    def __getattr__(self, name: str):
+        return getattr(self.station, name)
 
     def finish(self) -> Station:
         """Export the free ports and build the diagram."""
-        b, plant = self.builder, self.plant
+        from dataclasses import replace
+
+        b, plant, st = self.builder, self.station.plant, self.station
         exported: list[str] = []
         if plant.time_step() > 0:
             for name, instance in (
-                ("arm_desired_state", self.arm),
-                ("gripper_desired_state", self.gripper),
+                ("arm_desired_state", st.arm),
+                ("gripper_desired_state", st.gripper),
             ):
                 port = plant.get_desired_state_input_port(instance)
                 if not b.IsConnectedOrExported(port):
@@ -415,39 +438,21 @@ class StationParts:
             if not b.IsConnectedOrExported(plant.get_actuation_input_port()):
                 b.ExportInput(plant.get_actuation_input_port(), "actuation")
         b.ExportOutput(plant.get_state_output_port(), "plant_state")
-        b.ExportOutput(plant.get_state_output_port(self.arm), "arm_state")
-        b.ExportOutput(plant.get_state_output_port(self.gripper), "gripper_state")
-        b.ExportOutput(self.scene_graph.get_query_output_port(), "query_object")
+        b.ExportOutput(plant.get_state_output_port(st.arm), "arm_state")
+        b.ExportOutput(plant.get_state_output_port(st.gripper), "gripper_state")
+        b.ExportOutput(st.scene_graph.get_query_output_port(), "query_object")
         b.ExportOutput(plant.get_contact_results_output_port(), "contact_results")
-        if self.rgbd_sensor is not None:
-            b.ExportOutput(self.rgbd_sensor.color_image_output_port(), "rgb_image")
-            b.ExportOutput(self.rgbd_sensor.depth_image_32F_output_port(), "depth_image")
-            b.ExportOutput(self.rgbd_sensor.label_image_output_port(), "label_image")
+        if st.rgbd_sensor is not None:
+            b.ExportOutput(st.rgbd_sensor.color_image_output_port(), "rgb_image")
+            b.ExportOutput(st.rgbd_sensor.depth_image_32F_output_port(), "depth_image")
+            b.ExportOutput(st.rgbd_sensor.label_image_output_port(), "label_image")
         diagram = b.Build()
         diagram.set_name("twin_station")
         inputs = {name: diagram.GetInputPort(name) for name in exported}
-        return Station(
-            diagram=diagram,
-            plant=plant,
-            scene_graph=self.scene_graph,
-            arm=self.arm,
-            gripper=self.gripper,
-            camera=self.camera,
-            table=self.table,
-            objects=dict(self.objects),
-            tcp_frame=plant.GetFrameByName("rg2_tcp", self.gripper),
-            tool0_frame=plant.GetFrameByName("tool0", self.arm),
-            camera_frame=plant.GetFrameByName("color_optical", self.camera),
-            cell=self.cell,
-            scene=self.scene,
-            rgbd_sensor=self.rgbd_sensor,
-            visualizer=self.visualizer,
-            meshcat=self.meshcat,
-            exported_inputs=inputs,
-        )
+        return replace(st, diagram=diagram, exported_inputs=inputs)
 
 
-def filter_self_collisions(plant, scene_graph, arm, gripper, camera) -> None:
+def filter_self_collisions(plant, scene_graph, models: CellModels) -> None:
     """Exclude collisions the real arm cannot have (call after plant.Finalize()).
 
     The wrist (wrist_1 .. wrist_3), the RG2 (housing and fingers) and the D435 sit too
@@ -462,36 +467,22 @@ def filter_self_collisions(plant, scene_graph, arm, gripper, camera) -> None:
             ids.extend(plant.GetCollisionGeometriesForBody(body))
         return GeometrySet(ids)
 
+    arm = models.arm
     wrist = [plant.GetBodyByName(n, arm) for n in ("wrist_1_link", "wrist_2_link", "wrist_3_link")]
-    wrist += [plant.get_body(i) for i in plant.GetBodyIndices(gripper)]
-    wrist += [plant.get_body(i) for i in plant.GetBodyIndices(camera)]
+    wrist += [plant.get_body(i) for i in plant.GetBodyIndices(models.gripper)]
+    wrist += [plant.get_body(i) for i in plant.GetBodyIndices(models.camera)]
     base = [plant.GetBodyByName(n, arm) for n in ("base_link", "shoulder_link")]
     manager = scene_graph.collision_filter_manager()
     manager.Apply(CollisionFilterDeclaration().ExcludeWithin(geometries(wrist)))
     manager.Apply(CollisionFilterDeclaration().ExcludeWithin(geometries(base)))
 
 
-# The name the motion engineer's collision-checker model imports.
-_filter_self_collisions = filter_self_collisions
-
-
-@dataclass
-class CellModels:
-    """Model instances that add_cell_models put into a plant."""
-
-    table: Any
-    arm: Any
-    gripper: Any
-    camera: Any
-    # Object id -> model instance.
-    objects: dict[str, Any]
-
-
 def add_cell_models(plant, scene: Scene, *, cell: CellConfig) -> CellModels:
     """Add the table, UR5e, RG2, D435 and scene objects to an unfinalized plant, welded.
 
-    For plants that build_station does not make (e.g. a RobotDiagramBuilder's for
-    SceneGraphCollisionChecker). Call filter_self_collisions after Finalize().
+    The objects' default poses are their X_TO in scene. For plants that build_station
+    does not make (e.g. a RobotDiagramBuilder's for SceneGraphCollisionChecker), call
+    filter_self_collisions after Finalize().
     """
     from pydrake.math import RigidTransform, RollPitchYaw
 
@@ -515,22 +506,73 @@ def add_cell_models(plant, scene: Scene, *, cell: CellConfig) -> CellModels:
     for obj in scene.objects:
         instance, body = _add_object(plant, obj, friction=cell.friction)
         objects[obj.id] = instance
-        plant.SetDefaultFloatingBaseBodyPose(body, object_pose_3d(scene, obj))
+        plant.SetDefaultFloatingBaseBodyPose(body, object_pose(scene, obj))
     return CellModels(table=table, arm=arm, gripper=gripper, camera=cam, objects=objects)
 
 
-def build_station_parts(
+def set_actuator_gains(plant, models: CellModels) -> None:
+    """The arm's and fingers' PD gains (ARM_GAINS, FINGER_GAINS); before Finalize."""
+    from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
+
+    gains = {models.arm: ARM_GAINS, models.gripper: FINGER_GAINS}
+    # (GetJointActuatorIndices(instance) is empty before Finalize: go through all.)
+    for i in range(plant.num_actuators()):
+        actuator = plant.get_mutable_joint_actuator(JointActuatorIndex(i))
+        g = gains.get(actuator.model_instance())
+        if g is not None:
+            actuator.set_controller_gains(PdControllerGains(p=g.kp, d=g.kd))
+
+
+def _add_camera(builder, plant, scene_graph, cell: CellConfig, camera_instance):
+    from pydrake.geometry import MakeRenderEngineVtk
+    from pydrake.systems.sensors import RgbdSensor
+
+    if not scene_graph.HasRenderer("vtk"):
+        scene_graph.AddRenderer("vtk", MakeRenderEngineVtk(_render_params()))
+    color, depth = make_camera_models(cell)
+    body = plant.GetBodyByName("d435", camera_instance)
+    X_BC = plant.GetFrameByName("color_optical", camera_instance).GetFixedPoseInBodyFrame()
+    sensor = builder.AddSystem(
+        RgbdSensor(
+            parent_id=plant.GetBodyFrameIdOrThrow(body.index()),
+            X_PB=X_BC,
+            color_camera=color,
+            depth_camera=depth,
+        )
+    )
+    sensor.set_name("d435_sensor")
+    builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
+    return sensor
+
+
+def _add_visualizers(builder, scene_graph, meshcat):
+    from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role
+
+    visualizer = MeshcatVisualizer.AddToBuilder(
+        builder, scene_graph, meshcat, MeshcatVisualizerParams(role=Role.kIllustration)
+    )
+    MeshcatVisualizer.AddToBuilder(
+        builder,
+        scene_graph,
+        meshcat,
+        MeshcatVisualizerParams(role=Role.kProximity, prefix="proximity", visible_by_default=False),
+    )
+    return visualizer
+
+
+def build_station(
     scene: Scene,
     *,
     cell: CellConfig | None = None,
     time_step: float = 0.0,
     camera: bool = False,
     meshcat=None,
-) -> StationParts:
-    """The station's builder with every part added and the plant finalized.
+    extend: Callable[[StationParts], None] | None = None,
+) -> Station:
+    """The twin of the cell with scene's objects.
 
     Args:
-        scene: The objects to add as free bodies.
+        scene: The objects to add as free bodies, at their poses.
         cell: The cell configuration (default models/cell.yaml).
         time_step: 0 for a continuous plant (geometry and kinematics); > 0 for a discrete
             plant to simulate, whose arm and finger actuators are position controlled
@@ -539,18 +581,12 @@ def build_station_parts(
         camera: Add the D435 as an RgbdSensor (render engine "vtk") with outputs
             "rgb_image", "depth_image", "label_image".
         meshcat: Draw the station in this Meshcat.
+        extend: Called with the StationParts before the diagram is built, to add and
+            connect systems (e.g. a controller driving plant.get_desired_state_input_port).
     """
-    from pydrake.geometry import (
-        MakeRenderEngineVtk,
-        MeshcatVisualizer,
-        MeshcatVisualizerParams,
-        Role,
-        SceneGraphConfig,
-    )
+    from pydrake.geometry import SceneGraphConfig
     from pydrake.multibody.plant import AddMultibodyPlant, MultibodyPlantConfig
-    from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
     from pydrake.systems.framework import DiagramBuilder
-    from pydrake.systems.sensors import RgbdSensor
 
     cell = cell if cell is not None else load_cell_config()
     builder = DiagramBuilder()
@@ -564,98 +600,30 @@ def build_station_parts(
     plant, scene_graph = AddMultibodyPlant(plant_config, sg_config, builder)
 
     models = add_cell_models(plant, scene, cell=cell)
-    table, arm, gripper, cam, objects = (
-        models.table,
-        models.arm,
-        models.gripper,
-        models.camera,
-        models.objects,
-    )
-
     if time_step > 0:
-        # (GetJointActuatorIndices(instance) is empty before Finalize: go through all.)
-        gains = {arm: PdControllerGains(p=ARM_KP, d=ARM_KD)}
-        gains[gripper] = PdControllerGains(p=FINGER_KP, d=FINGER_KD)
-        for i in range(plant.num_actuators()):
-            actuator = plant.get_mutable_joint_actuator(JointActuatorIndex(i))
-            if actuator.model_instance() in gains:
-                actuator.set_controller_gains(gains[actuator.model_instance()])
-        left, right = (plant.GetJointByName(n, gripper) for n in FINGER_JOINTS)
+        set_actuator_gains(plant, models)
+        left, right = (plant.GetJointByName(n, models.gripper) for n in FINGER_JOINTS)
         plant.AddCouplerConstraint(joint0=left, joint1=right, gear_ratio=1.0, offset=0.0)
-
     plant.Finalize()
-    plant.SetDefaultPositions(arm, np.array(cell.home_q))
+    plant.SetDefaultPositions(models.arm, np.array(cell.home_q))
     half = cell.gripper.max_opening_m / 2.0
-    plant.SetDefaultPositions(gripper, np.array([half, half]))
-    filter_self_collisions(plant, scene_graph, arm, gripper, cam)
+    plant.SetDefaultPositions(models.gripper, np.array([half, half]))
+    filter_self_collisions(plant, scene_graph, models)
 
-    sensor = None
-    if camera:
-        if not scene_graph.HasRenderer("vtk"):
-            scene_graph.AddRenderer("vtk", MakeRenderEngineVtk(_render_params()))
-        color, depth = make_camera_models(cell)
-        body = plant.GetBodyByName("d435", cam)
-        X_BC = plant.GetFrameByName("color_optical", cam).GetFixedPoseInBodyFrame()
-        sensor = builder.AddSystem(
-            RgbdSensor(
-                parent_id=plant.GetBodyFrameIdOrThrow(body.index()),
-                X_PB=X_BC,
-                color_camera=color,
-                depth_camera=depth,
-            )
-        )
-        sensor.set_name("d435_sensor")
-        builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
-
-    visualizer = None
-    if meshcat is not None:
-        visualizer = MeshcatVisualizer.AddToBuilder(
-            builder, scene_graph, meshcat, MeshcatVisualizerParams(role=Role.kIllustration)
-        )
-        MeshcatVisualizer.AddToBuilder(
-            builder,
-            scene_graph,
-            meshcat,
-            MeshcatVisualizerParams(
-                role=Role.kProximity, prefix="proximity", visible_by_default=False
-            ),
-        )
-
-    return StationParts(
-        builder=builder,
+    station = Station(
+        diagram=None,
         plant=plant,
         scene_graph=scene_graph,
-        arm=arm,
-        gripper=gripper,
-        camera=cam,
-        table=table,
-        objects=objects,
+        models=models,
         cell=cell,
         scene=scene,
-        rgbd_sensor=sensor,
-        visualizer=visualizer,
+        rgbd_sensor=_add_camera(builder, plant, scene_graph, cell, models.camera)
+        if camera
+        else None,
+        visualizer=_add_visualizers(builder, scene_graph, meshcat) if meshcat is not None else None,
         meshcat=meshcat,
     )
-
-
-def build_station(
-    scene: Scene,
-    *,
-    cell: CellConfig | None = None,
-    time_step: float = 0.0,
-    camera: bool = False,
-    meshcat=None,
-    extend: Callable[[StationParts], None] | None = None,
-) -> Station:
-    """Build the twin's diagram for scene (see build_station_parts for the arguments).
-
-    Args:
-        extend: Called with the StationParts before the diagram is built, to add and
-            connect systems (e.g. a controller driving plant.get_desired_state_input_port).
-    """
-    parts = build_station_parts(
-        scene, cell=cell, time_step=time_step, camera=camera, meshcat=meshcat
-    )
+    parts = StationParts(builder=builder, station=station)
     if extend is not None:
         extend(parts)
     return parts.finish()

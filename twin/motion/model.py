@@ -16,6 +16,7 @@ import math
 import numpy as np
 from pydrake.math import RigidTransform
 
+from twin.objects import object_pose, object_shape, set_object_poses
 from twin.scene import ObjectState, Scene
 
 # Robot-environment padding of every check, metres (the arm keeps this far from things).
@@ -28,19 +29,9 @@ _CARRIED_GROUP = "carried"
 
 
 def _build_robot_diagram(scene: Scene, cell):
-    from pydrake.planning import RobotDiagramBuilder
+    from twin.station import add_cell_models, filter_self_collisions, make_robot_diagram_builder
 
-    from twin.station import (
-        _package_map_network_allowed,
-        add_cell_models,
-        filter_self_collisions,
-        object_pose_3d,
-    )
-
-    # RobotDiagramBuilder makes a Parser, whose default package map needs the same
-    # offline allowance as the station's own parser.
-    with _package_map_network_allowed():
-        rdb = RobotDiagramBuilder(time_step=0.0)
+    rdb = make_robot_diagram_builder(time_step=0.0)
     plant, scene_graph = rdb.plant(), rdb.scene_graph()
     models = add_cell_models(plant, scene, cell=cell)
     for obj in scene.objects:
@@ -49,11 +40,11 @@ def _build_robot_diagram(scene: Scene, cell):
         # which happens for some yaws; configure() sets the real poses before any check.
         body = plant.GetBodyByName(obj.id, models.objects[obj.id])
         plant.SetDefaultFloatingBaseBodyPose(
-            body, RigidTransform(object_pose_3d(scene, obj).translation())
+            body, RigidTransform(object_pose(scene, obj).translation())
         )
     plant.Finalize()
-    filter_self_collisions(plant, scene_graph, models.arm, models.gripper, models.camera)
-    return rdb.Build(), models.table, models.arm, models.gripper, models.camera, models.objects
+    filter_self_collisions(plant, scene_graph, models)
+    return rdb.Build(), models
 
 
 class CollisionModel:
@@ -69,11 +60,9 @@ class CollisionModel:
 
         self.cell = station.cell
         self.padding_m = padding_m
-        diagram, self.table, arm, gripper, cam, objects = _build_robot_diagram(
-            station.scene, self.cell
-        )
-        self.plant = diagram.plant()
-        self.arm, self.gripper, self.objects = arm, gripper, objects
+        diagram, models = _build_robot_diagram(station.scene, self.cell)
+        arm, gripper, cam = models.robot
+        self.table, self.arm, self.gripper, self.objects = models.table, arm, gripper, models.objects
         self.checker = SceneGraphCollisionChecker(
             model=diagram,
             robot_model_instances=[arm, gripper, cam],
@@ -129,17 +118,11 @@ class CollisionModel:
                 object touches at one end of the move (lift, lower); the RG2 housing, which
                 holds the carried shape, is not checked against it. The fingers still are.
         """
-        from twin.station import _object_shape_and_inertia, object_pose_3d
-
         q = self._q
-        for obj in scene.objects:
-            body = self.plant.GetBodyByName(obj.id, self.objects[obj.id])
-            X = (
-                _PARKED
-                if carry is not None and carry[0].id == obj.id
-                else object_pose_3d(scene, obj)
-            )
-            self.plant.SetFreeBodyPose(self._fk_context, body, X)
+        set_object_poses(self.plant, self._fk_context, self.objects, scene)
+        if carry is not None:
+            body = self.plant.GetBodyByName(carry[0].id, self.objects[carry[0].id])
+            self.plant.SetFreeBodyPose(self._fk_context, body, _PARKED)
         q_objects = self.plant.GetPositions(self._fk_context)
         others = np.setdiff1d(
             np.arange(len(q)), np.concatenate([self.arm_indices, self.gripper_indices])
@@ -170,7 +153,7 @@ class CollisionModel:
         ) else self.checker.RemoveAllAddedCollisionShapes(_CARRIED_GROUP)
         if carry is not None:
             obj, X_GO = carry
-            shape, _ = _object_shape_and_inertia(obj, 1.0)
+            shape = object_shape(obj)
             X_HG = self.plant.CalcRelativeTransform(
                 self._fk_context, self._housing.body_frame(), self._tcp
             )

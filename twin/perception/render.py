@@ -15,8 +15,9 @@ from typing import Any
 import numpy as np
 
 from twin.errors import ConfigError
+from twin.objects import object_pose, object_shape
 from twin.perception.camera import Intrinsics, pose_to_matrix
-from twin.scene import ObjectState, Scene
+from twin.scene import Scene
 
 # Default colours of what the scene file leaves unpainted (r, g, b, a).
 _TABLE_RGBA = (0.55, 0.45, 0.35, 1.0)
@@ -76,44 +77,6 @@ def preload_triton() -> None:
         pass
 
 
-def _geometry(obj: ObjectState) -> Any:
-    from pydrake.geometry import Box, Cylinder, Ellipsoid, Mesh
-
-    length, width, height = obj.size
-    if obj.shape == "box":
-        return Box(length, width, height)
-    if obj.shape == "ellipsoid":
-        return Ellipsoid(length / 2, width / 2, height / 2)
-    if abs(length - width) < 1e-6:
-        return Cylinder(length / 2, height)
-    # An elliptic cylinder: Drake has no primitive for it, so write a small mesh.
-    return Mesh(str(_elliptic_cylinder_obj(length, width, height)))
-
-
-def _elliptic_cylinder_obj(length: float, width: float, height: float, n: int = 48) -> Path:
-    import tempfile
-
-    folder = Path(tempfile.gettempdir()) / "twin_meshes"
-    folder.mkdir(exist_ok=True)
-    path = folder / f"ecyl_{length:.4f}_{width:.4f}_{height:.4f}.obj"
-    if path.exists():
-        return path
-    t = np.linspace(0, 2 * np.pi, n, endpoint=False)
-    ring = np.stack([length / 2 * np.cos(t), width / 2 * np.sin(t)], -1)
-    lines = [f"v {x:.6f} {y:.6f} {-height / 2:.6f}" for x, y in ring]
-    lines += [f"v {x:.6f} {y:.6f} {height / 2:.6f}" for x, y in ring]
-    lines += [f"v 0 0 {-height / 2:.6f}", f"v 0 0 {height / 2:.6f}"]
-    bottom, top = 2 * n + 1, 2 * n + 2
-    for i in range(n):
-        j = (i + 1) % n
-        a, b, c, d = i + 1, j + 1, n + j + 1, n + i + 1
-        lines += [f"f {a} {b} {c}", f"f {a} {c} {d}", f"f {bottom} {b} {a}", f"f {top} {d} {c}"]
-    tmp = path.with_suffix(f".{os.getpid()}.tmp")
-    tmp.write_text("\n".join(lines) + "\n")
-    os.replace(tmp, path)
-    return path
-
-
 def render_scene(
     scene: Scene,
     *,
@@ -143,7 +106,7 @@ def render_scene(
         Rgba,
         SceneGraph,
     )
-    from pydrake.math import RigidTransform, RotationMatrix
+    from pydrake.math import RigidTransform
     from pydrake.systems.framework import DiagramBuilder
     from pydrake.systems.sensors import RgbdSensor
 
@@ -170,12 +133,9 @@ def render_scene(
     add("table", (tx, ty, tz), RigidTransform([0.0, 0.0, -tz / 2]), _TABLE_RGBA, TABLE_LABEL)
     label_ids: dict[int, str] = {}
     for k, obj in enumerate(scene.objects):
-        z = scene.base_height(obj) + obj.height / 2
-        X_TO = RigidTransform(
-            RotationMatrix.MakeZRotation(obj.pose.yaw), [obj.pose.x, obj.pose.y, z]
-        )
         rgba = (*obj.color, 1.0) if obj.color is not None else _OBJECT_RGBA
-        add(obj.id, _geometry(obj), X_TO, rgba, k + 1)
+        # The same solid and X_TO as the station and the verifier (twin.objects).
+        add(obj.id, object_shape(obj), object_pose(scene, obj), rgba, k + 1)
         label_ids[k + 1] = obj.id
 
     from twin.station import render_camera_models

@@ -1,6 +1,7 @@
 """The geometry check: a proposed state on a Drake SceneGraph of the tabletop.
 
-A geometry-only twin (a SceneGraph with one frame per object, the table and four
+A geometry-only twin (a SceneGraph with one frame per object, each the solid of
+``twin.objects`` that motion planning and simulation use too, the table and four
 walls just outside the workspace; no arm, no MultibodyPlant) is built once per set of
 objects and reused: a new proposal only sets the frames' poses, and
 ``ComputeSignedDistancePairwiseClosestPoints`` gives every distance the checks need.
@@ -16,6 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from twin.geometry import point_in_polygon
+from twin.objects import object_pose, object_shape
 from twin.scene import WORKSPACE_TOLERANCE, ObjectState, Scene
 
 # Two objects that do not rest on one another must be at least this far apart.
@@ -32,8 +34,6 @@ QUERY_DISTANCE_M = 0.05
 # Thickness of the table top and of the walls that mark the workspace edges.
 _SLAB_M = 0.05
 _WALL_HEIGHT_M = 1.0
-# Sides of the polygon that models a cylinder whose footprint is not a circle.
-_ELLIPSE_SIDES = 32
 # Geometry twins kept, keyed by the objects' ids, shapes and sizes.
 _CACHE_SIZE = 8
 
@@ -44,42 +44,6 @@ _WALL_WORDS = {
     "front": "front (-y)",
     "back": "back (+y, robot side)",
 }
-
-
-def pose_3d(scene: Scene, obj: ObjectState):
-    """X_TO: the object's centre at its base height plus half its height, turned by yaw."""
-    from pydrake.math import RigidTransform, RotationMatrix
-
-    z = scene.base_height(obj) + obj.height / 2
-    return RigidTransform(RotationMatrix.MakeZRotation(obj.pose.yaw), [obj.pose.x, obj.pose.y, z])
-
-
-def _elliptic_prism(a: float, b: float, h: float):
-    from pydrake.common import MemoryFile
-    from pydrake.geometry import Convex, InMemoryMesh, MeshSource
-
-    lines = []
-    for i in range(_ELLIPSE_SIDES):
-        t = 2 * math.pi * i / _ELLIPSE_SIDES
-        for z in (-h / 2, h / 2):
-            lines.append(f"v {a * math.cos(t):.6f} {b * math.sin(t):.6f} {z:.6f}")
-    lines.append("f 1 3 2")  # the hull is computed from the vertices; one face makes it an OBJ
-    mesh = InMemoryMesh(mesh_file=MemoryFile("\n".join(lines) + "\n", ".obj", "prism"))
-    return Convex(MeshSource(mesh))
-
-
-def shape_of(obj: ObjectState):
-    """The Drake shape of an object, in its own frame (centre at the origin)."""
-    from pydrake.geometry import Box, Cylinder, Ellipsoid
-
-    length, width, height = obj.size
-    if obj.shape == "box":
-        return Box(length, width, height)
-    if obj.shape == "ellipsoid":
-        return Ellipsoid(length / 2, width / 2, height / 2)
-    if abs(length - width) <= 1e-3 * max(length, width):
-        return Cylinder((length + width) / 4, height)
-    return _elliptic_prism(length / 2, width / 2, height)
 
 
 @dataclass(frozen=True)
@@ -113,7 +77,7 @@ class GeometryTwin:
         for obj in scene.objects:
             frame = sg.RegisterFrame(src, GeometryFrame(obj.id))
             gid = sg.RegisterGeometry(
-                src, frame, GeometryInstance(RigidTransform(), shape_of(obj), obj.id)
+                src, frame, GeometryInstance(RigidTransform(), object_shape(obj), obj.id)
             )
             sg.AssignRole(src, gid, ProximityProperties())
             self._frames[obj.id] = frame
@@ -146,7 +110,7 @@ class GeometryTwin:
             raise ValueError("this geometry twin was built for another set of objects")
         poses = FramePoseVector()
         for obj in scene.objects:
-            poses.set_value(self._frames[obj.id], pose_3d(scene, obj))
+            poses.set_value(self._frames[obj.id], object_pose(scene, obj))
         self._scene_graph.get_source_pose_port(self._source).FixValue(self._context, poses)
         query = self._scene_graph.get_query_output_port().Eval(self._context)
         out = []
