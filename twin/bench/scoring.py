@@ -136,6 +136,13 @@ def score_plan(task: Task, result: PlanResult, *, final_state: Scene | None = No
             replaces the last step's planned state, and must be valid relative to the task's
             scene with every moved object concerned.
     """
+    if getattr(task, "expect_refusal", False):
+        # The correct result is a refusal with a reason; an ok plan is a wrong execution.
+        if result.status == "refused" and result.reason:
+            return TaskScore("satisfied", (), None)
+        if result.status == "ok":
+            return TaskScore("wrong", (), "the task must be refused, but the plan is ok")
+        return TaskScore(result.status, (), result.reason or result.status)
     if result.status != "ok":
         return TaskScore(result.status, (), result.reason or result.status)
     states = [s.state for s in result.steps]

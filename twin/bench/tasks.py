@@ -54,6 +54,8 @@ class Task:
     expect: tuple[Expectation, ...]
     # Free words describing the task (phrasing kind, ...).
     tags: tuple[str, ...] = ()
+    # The correct result is a refusal (SPEC: ``expect: []`` with ``expect_refusal: true``).
+    expect_refusal: bool = False
 
 
 def _relation(item: Any, *, where: str, scene: Scene) -> Relation:
@@ -132,7 +134,12 @@ def task_from_dict(data: Any, *, path: Path) -> Task:
     if not isinstance(category, str):
         raise ConfigError(f"{path}: field 'category' must be a word ({', '.join(CATEGORIES)})")
     expect = data["expect"]
-    if not isinstance(expect, list) or not expect:
+    expect_refusal = data.get("expect_refusal", False)
+    if not isinstance(expect_refusal, bool):
+        raise ConfigError(f"{path}: field 'expect_refusal' must be true or false")
+    if expect_refusal and expect != []:
+        raise ConfigError(f"{path}: a task with 'expect_refusal: true' has 'expect: []'")
+    if not isinstance(expect, list) or (not expect and not expect_refusal):
         raise ConfigError(f"{path}: field 'expect' must be a list with one entry per step")
     tags = data.get("tags", [])
     if not isinstance(tags, list) or not all(isinstance(t, str) for t in tags):
@@ -148,6 +155,7 @@ def task_from_dict(data: Any, *, path: Path) -> Task:
             _expectation(e, where=f"{path}: expect[{i}]", scene=scene) for i, e in enumerate(expect)
         ),
         tags=tuple(tags),
+        expect_refusal=expect_refusal,
     )
 
 
