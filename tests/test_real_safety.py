@@ -67,11 +67,11 @@ def test_joint_limits_are_checked_on_every_configuration(checker):
 
 
 def test_objects_in_the_way_count_and_the_handled_one_does_not(checker):
-    from twin.station import object_pose_3d
+    from twin.objects import object_pose
 
     scene = checker.station.scene
     eggplant = scene.get("eggplant")
-    X = object_pose_3d(scene, eggplant)
+    X = object_pose(scene, eggplant)
     # Find a configuration whose TCP sits on the eggplant: IK-free, scan the shoulder lift.
     st, ctx = checker.station, checker.context
     best = None

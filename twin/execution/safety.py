@@ -167,14 +167,14 @@ class TrajectoryChecker:
 
     def set_scene(self, scene) -> None:
         """Put the objects where they are before the next pick (geometry only: poses)."""
-        from twin.station import object_pose_3d
+        from twin.objects import object_pose
 
         plant = self.station.plant
         pc = self.station.plant_context(self.context)
         for obj in scene.objects:
             if obj.id in self.station.objects:
                 body = plant.GetBodyByName(obj.id, self.station.objects[obj.id])
-                plant.SetFreeBodyPose(pc, body, object_pose_3d(scene, obj))
+                plant.SetFreeBodyPose(pc, body, object_pose(scene, obj))
 
     def clearance(self, q: np.ndarray, *, ignore: frozenset[str] = frozenset()) -> float:
         """Least signed distance between robot and scene at ``q`` (objects in ``ignore`` skipped)."""

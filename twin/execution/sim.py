@@ -72,11 +72,11 @@ def _zero_velocity():
 
 
 def _set_object_poses(station, plant_context, scene: Scene) -> None:
-    from twin.station import object_pose_3d
+    from twin.objects import object_pose
 
     for obj in scene.objects:
         body = station.object_body(obj.id)
-        station.plant.SetFreeBodyPose(plant_context, body, object_pose_3d(scene, obj))
+        station.plant.SetFreeBodyPose(plant_context, body, object_pose(scene, obj))
         station.plant.SetFreeBodySpatialVelocity(plant_context, body, _zero_velocity())
 
 
@@ -155,21 +155,8 @@ class SimExecutor:
         grip_traj = PiecewisePolynomial.FirstOrderHold(timeline.grip_times, half)
 
         def extend(parts) -> None:
-            from pydrake.multibody.tree import PdControllerGains
-
-            from twin.station import ARM_KD, ARM_KP, FINGER_KD, FINGER_KP
-
+            # The station sets the actuators' PD gains; this adds what drives them.
             b, plant = parts.builder, parts.plant
-            # The station's PD gains, set on the mutable actuators (pydrake's
-            # get_joint_actuator is const, so gains set through it are lost).
-            for instance, kp, kd in (
-                (parts.arm, ARM_KP, ARM_KD),
-                (parts.gripper, FINGER_KP, FINGER_KD),
-            ):
-                for i in plant.GetJointActuatorIndices(instance):
-                    plant.get_mutable_joint_actuator(i).set_controller_gains(
-                        PdControllerGains(p=kp, d=kd)
-                    )
             arm_src = b.AddSystem(TrajectorySource(arm_traj, output_derivative_order=1))
             arm_src.set_name("arm_trajectory")
             b.Connect(arm_src.get_output_port(), plant.get_desired_state_input_port(parts.arm))
