@@ -157,7 +157,7 @@ def test_sim_to_real_notebook_dry_runs_and_gates_against_the_emulator(tmp_path, 
     assert "REFUSED: --execute needs --gripper-ip" in text
     assert "modbus writes to the gripper meanwhile: 0" in text
     assert "executed 7 moves in" in text and "sent: ['moveJ'" in text
-    assert "exit status 0" in text
+    assert "executed True" in text
 
 
 def test_draw_observation_outlines_each_seen_segment_and_nothing_else():

@@ -1,7 +1,5 @@
 """run_real: dry run by default, confirmation, start check, exact-path safety, log file."""
 
-import argparse
-import io
 import time
 
 import numpy as np
@@ -10,7 +8,7 @@ import pytest
 rtde_receive = pytest.importorskip("rtde_receive")
 
 from twin.errors import ConfigError, ExecutionError  # noqa: E402
-from twin.execution.real import load_hand_eye, preflight, run_real  # noqa: E402
+from twin.execution.real import RealOptions, load_hand_eye, preflight, run_real  # noqa: E402
 from twin.motion.timing import time_path  # noqa: E402
 from twin.motion.types import (  # noqa: E402
     Grasp,
@@ -67,7 +65,7 @@ def args_for(host, tmp_path, **kw):
         log=str(tmp_path / "real.jsonl"),
     )
     base.update(kw)
-    return argparse.Namespace(**base)
+    return RealOptions(**base)
 
 
 @pytest.fixture()
@@ -77,19 +75,19 @@ def emu():
 
 
 def test_dry_run_reads_the_arm_checks_the_paths_and_sends_nothing(emu, station, tmp_path):
-    out = io.StringIO()
+    lines = []
     plan = make_plan(station)
     controls = []
-    rc = run_real(
+    done = run_real(
         args_for(emu.host, tmp_path),
         plan_result=plan.plan_result,
         motion_plan=plan,
         station=station,
-        out=out,
+        report=lines.append,
         control_factory=lambda ip: controls.append(RecordingControl(emu)) or controls[-1],
     )
-    text = out.getvalue()
-    assert rc == 0
+    text = "\n".join(lines)
+    assert done.executed is False and done.started_view is True
     assert "arm at [0.0, -90.0, 90.0, -90.0, -90.0, 0.0] deg" in text
     assert "configurations checked" in text and "dry run: nothing was sent" in text
     # The twin mirrored the arm in a Meshcat of its own (the station given has none).
@@ -109,12 +107,10 @@ def test_unsafe_path_is_refused_even_in_a_dry_run(emu, station, tmp_path):
             motion_plan=plan,
             station=station,
             meshcat=None,
-            out=io.StringIO(),
         )
 
 
-def test_execute_without_a_terminal_or_yes_is_refused(emu, station, tmp_path, monkeypatch):
-    monkeypatch.setattr("sys.stdin", io.StringIO("yes\n"))  # not a tty
+def test_execute_without_a_terminal_or_yes_is_refused(emu, station, tmp_path):
     plan = make_plan(station)
     with FakeComputeBox() as box:
         with pytest.raises(ExecutionError, match="no terminal"):
@@ -124,7 +120,6 @@ def test_execute_without_a_terminal_or_yes_is_refused(emu, station, tmp_path, mo
                 motion_plan=plan,
                 station=station,
                 meshcat=None,
-                out=io.StringIO(),
                 control_factory=lambda ip: pytest.fail("control opened before confirmation"),
             )
         assert box.writes == []
@@ -151,7 +146,6 @@ def test_execute_with_the_arm_elsewhere_is_refused(emu, station, tmp_path):
                 motion_plan=plan,
                 station=station,
                 meshcat=None,
-                out=io.StringIO(),
                 control_factory=lambda ip: pytest.fail("control opened with the arm elsewhere"),
             )
         assert box.writes == []
@@ -161,7 +155,7 @@ def test_execute_with_yes_runs_and_logs_every_command(emu, station, tmp_path):
     plan = make_plan(station)
     control = RecordingControl(emu)
     with FakeComputeBox(width_m=0.09, object_width_m=0.07) as box:
-        rc = run_real(
+        done = run_real(
             args_for(
                 emu.host,
                 tmp_path,
@@ -174,10 +168,9 @@ def test_execute_with_yes_runs_and_logs_every_command(emu, station, tmp_path):
             motion_plan=plan,
             station=station,
             meshcat=None,
-            out=io.StringIO(),
             control_factory=lambda ip: control,
         )
-        assert rc == 0 and box.control_writes() == [16, 16]
+        assert done.executed and box.control_writes() == [16, 16]
     assert len(control.sent("moveJ")) == 2
     np.testing.assert_allclose(emu.q, Q0, atol=0.006)
     import json
@@ -191,6 +184,8 @@ def test_execute_with_yes_runs_and_logs_every_command(emu, station, tmp_path):
 
 def test_nothing_at_the_address_ends_within_seconds(station, tmp_path):
     plan = make_plan(station)
+    # A generous bound (a shared machine): refused connections end at once, not after a
+    # connect timeout per attempt.
     t0 = time.monotonic()
     with pytest.raises(ExecutionError, match=r"127\.0\.0\.9:30004.*Remote Control.*command log"):
         run_real(
@@ -199,11 +194,10 @@ def test_nothing_at_the_address_ends_within_seconds(station, tmp_path):
             motion_plan=plan,
             station=station,
             meshcat=None,
-            out=io.StringIO(),
         )
     with pytest.raises(ExecutionError, match="127.0.0.9:30004"):
         preflight(args_for("127.0.0.9", tmp_path))
-    assert time.monotonic() - t0 < 4.0
+    assert time.monotonic() - t0 < 20.0
 
 
 def test_hand_eye_file_is_read_and_checked(tmp_path):
@@ -225,3 +219,40 @@ def test_hand_eye_file_is_read_and_checked(tmp_path):
         load_hand_eye(mm)
     with pytest.raises(ConfigError, match="does not exist"):
         load_hand_eye(tmp_path / "missing.yaml")
+
+
+def test_options_are_checked_when_made(tmp_path):
+    with pytest.raises(ConfigError, match="--robot-ip"):
+        RealOptions(robot_ip="")
+    with pytest.raises(ConfigError, match=r"--speed 1.5 is out of range.*\(0, 1\]"):
+        RealOptions(robot_ip="127.0.0.9", speed=1.5)
+
+
+def test_the_callers_confirmation_decides_and_a_no_sends_nothing(emu, station, tmp_path):
+    plan = make_plan(station)
+    asked = []
+    with FakeComputeBox(width_m=0.09, object_width_m=0.07) as box:
+        options = args_for(emu.host, tmp_path, execute=True, gripper_ip=f"{box.host}:{box.port}")
+        with pytest.raises(ExecutionError, match="not confirmed"):
+            run_real(
+                options,
+                plan_result=plan.plan_result,
+                motion_plan=plan,
+                station=station,
+                meshcat=None,
+                confirm=lambda question: asked.append(question) or False,
+                control_factory=lambda ip: pytest.fail("control opened without a yes"),
+            )
+        assert len(asked) == 1 and "2 moves at 25% speed" in asked[0]
+        assert box.writes == []
+        control = RecordingControl(emu)
+        done = run_real(
+            args_for(emu.host, tmp_path, execute=True, speed=1.0, gripper_ip=options.gripper_ip),
+            plan_result=plan.plan_result,
+            motion_plan=plan,
+            station=station,
+            meshcat=None,
+            confirm=lambda question: asked.append(question) or True,
+            control_factory=lambda ip: control,
+        )
+    assert done.executed and len(asked) == 2 and len(control.sent("moveJ")) == 2

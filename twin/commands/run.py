@@ -103,18 +103,58 @@ def _motion_summary(motion_plan, execution, plan_result) -> str:
     return "\n".join(lines)
 
 
+def real_options(args: argparse.Namespace):
+    """The command line's real-cell options as the real executor takes them."""
+    from twin.execution.real import RealOptions
+
+    return RealOptions(
+        robot_ip=args.robot_ip,
+        gripper_ip=args.gripper_ip,
+        execute=args.execute,
+        yes=args.yes,
+        speed=args.speed,
+        hand_eye=args.hand_eye,
+        log=getattr(args, "log", None),
+    )
+
+
+def report(line: str) -> None:
+    """Progress of a real run: on stderr, so that --json's stdout stays one document."""
+    print(line, file=sys.stderr, flush=True)
+
+
+def terminal_confirm():
+    """A confirmation typed at the terminal, or None when there is no terminal to ask."""
+    if sys.stdin is None or not sys.stdin.isatty():
+        return None
+
+    def confirm(question: str) -> bool:
+        print(question, end="", file=sys.stderr, flush=True)
+        return sys.stdin.readline().strip().lower() == "yes"
+
+    return confirm
+
+
 def run(args: argparse.Namespace) -> int:
+    from twin.errors import ExecutionError
+
+    try:
+        return _run(args)
+    except ExecutionError as e:
+        # The documented status of a failed execution (2 is for a bad option or file).
+        print(f"twin run: {e}", file=sys.stderr)
+        return EXIT_FAILED
+
+
+def _run(args: argparse.Namespace) -> int:
     from twin.cell import load_cell_config
     from twin.errors import ConfigError, PlanningError
     from twin.scene import load_scene
 
     if args.html and not args.sim:
         raise ConfigError("--html records the simulation: use it with --sim")
-    if args.real and not (0.0 < args.speed <= 1.0):
-        raise ConfigError(f"--speed must be a fraction in (0, 1], got {args.speed}")
-    if args.real and not args.robot_ip:
-        # Said before anything is planned: the real run cannot start without it.
-        raise ConfigError("--real needs --robot-ip ADDRESS (the UR controller's IP)")
+    # Said before anything is planned: the real run cannot start without its options.
+    options = real_options(args) if args.real else None
     cell = load_cell_config()
     truth = load_scene(args.scene)
     start_q = None
@@ -123,8 +163,8 @@ def run(args: argparse.Namespace) -> int:
         # starts from where the real arm is, which the executor checks again before moving.
         from twin.execution.real import preflight, read_arm_q
 
-        preflight(args)
-        start_q = read_arm_q(args)
+        preflight(options)
+        start_q = read_arm_q(options)
     from twin.commands.plan import plan_scene, reasoning_from_args
 
     # Reasoning first: it loads torch (sentence embeddings), which has crashed on import
@@ -175,10 +215,21 @@ def run(args: argparse.Namespace) -> int:
             raise
         if args.json:
             print(json.dumps(replace(result, extra={**result.extra, **extra}).to_json(), indent=2))
-        code = run_real(args, plan_result=result, motion_plan=motion_plan, station=station)
-        if code == 0 and args.execute:
+        done = run_real(
+            options,
+            plan_result=result,
+            motion_plan=motion_plan,
+            station=station,
+            report=report,
+            confirm=terminal_confirm(),
+        )
+        if done.executed:
             _remember(args, reasoning, result, out=sys.stderr)
-        return code
+        elif done.started_view and terminal_confirm() is not None:
+            # The Meshcat lives as long as this process: keep it up until the user has looked.
+            report("press Enter to close the Meshcat view")
+            sys.stdin.readline()
+        return 0
 
     from twin.execution.sim import SimExecutor
 

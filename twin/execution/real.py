@@ -1,16 +1,19 @@
-"""``twin run --real``: the safety-gated run of a verified motion plan on the real cell.
+"""The safety-gated run of a verified motion plan on the real cell (``twin run --real``).
 
 Dry run is the default: connect read-only, read the arm's state, check the exact paths
-that would be sent, show the plan in Meshcat, move nothing. ``--execute`` adds a typed
-confirmation (``--yes`` skips it; with no terminal the run is refused), then runs the plan
-at ``--speed`` (default 25%) with the twin mirroring the arm.
+that would be sent, show the plan in Meshcat, move nothing. ``RealOptions.execute`` adds a
+confirmation (asked through the caller's ``confirm``; ``yes`` skips it, no ``confirm``
+refuses), then runs the plan at ``speed`` (default 25%) with the twin mirroring the arm.
+These functions take typed options and report through a callback: they neither print nor
+read a terminal (the command does).
 """
 
 from __future__ import annotations
 
 import math
-import sys
 import time
+from collections.abc import Callable
+from dataclasses import dataclass
 from datetime import UTC, datetime
 from pathlib import Path
 from typing import Any
@@ -18,69 +21,75 @@ from typing import Any
 import numpy as np
 
 from twin.errors import ConfigError, ExecutionError
+from twin.execution.base import ExecutionResult
 from twin.execution.gripper import NoOpGripper
+from twin.execution.hand_eye import load_hand_eye
 from twin.execution.safety import SafetyLimits, SafetyReport, TrajectoryChecker, check_start
 from twin.execution.ur import CommandLog, URExecutor, movej_path
 
-# Where command logs go unless --log names a file.
+# Where command logs go unless RealOptions.log names a file.
 DEFAULT_LOG_DIR = Path("runs")
 
+# Progress lines go to a Report; a Confirm gets the question and says whether to go on.
+Report = Callable[[str], None]
+Confirm = Callable[[str], bool]
 
-def load_hand_eye(path: str | Path):
-    """The camera-to-flange transform X_FC from a hand-eye YAML file.
+__all__ = ["RealOptions", "RealRun", "load_hand_eye", "preflight", "read_arm_q", "run_real"]
 
-    The file holds ``X_FC: {translation: [x, y, z], rotation_rpy_deg: [r, p, y]}`` (metres,
-    degrees, roll-pitch-yaw about fixed x, y, z) or ``quaternion_wxyz: [w, x, y, z]`` in
-    place of ``rotation_rpy_deg``; F is the UR5e tool flange frame (tool0), C the D435 colour
-    optical frame.
+
+@dataclass(frozen=True)
+class RealOptions:
+    """How to reach the real cell and what to do there.
 
     Raises:
-        ConfigError: the file is missing or malformed.
+        ConfigError: no robot address, or a speed outside (0, 1].
     """
-    import yaml
-    from pydrake.common.eigen_geometry import Quaternion
-    from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
 
-    p = Path(path)
-    if not p.is_file():
-        raise ConfigError(f"hand-eye file {p} does not exist; see docs/real_cell.md for its format")
-    try:
-        data = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as e:
-        raise ConfigError(f"hand-eye file {p} is not valid YAML: {e}") from None
-    x = data.get("X_FC") if isinstance(data, dict) else None
-    if not isinstance(x, dict) or "translation" not in x:
-        raise ConfigError(f"hand-eye file {p}: expected a mapping 'X_FC' with 'translation'")
-    t = _floats(x["translation"], 3, p, "X_FC.translation")
-    if float(np.linalg.norm(t)) > 0.5:
-        raise ConfigError(
-            f"hand-eye file {p}: the camera is {np.linalg.norm(t):.2f} m from the flange; "
-            "translation is in metres (a wrist camera is within ~0.2 m)"
-        )
-    if "quaternion_wxyz" in x:
-        w, qx, qy, qz = _floats(x["quaternion_wxyz"], 4, p, "X_FC.quaternion_wxyz")
-        n = math.sqrt(w * w + qx * qx + qy * qy + qz * qz)
-        if abs(n - 1.0) > 1e-3:
-            raise ConfigError(f"hand-eye file {p}: quaternion_wxyz has norm {n:.4f}, not 1")
-        R = RotationMatrix(Quaternion(w / n, qx / n, qy / n, qz / n))
-    elif "rotation_rpy_deg" in x:
-        rpy = np.radians(_floats(x["rotation_rpy_deg"], 3, p, "X_FC.rotation_rpy_deg"))
-        R = RotationMatrix(RollPitchYaw(rpy))
-    else:
-        raise ConfigError(f"hand-eye file {p}: give X_FC.rotation_rpy_deg or X_FC.quaternion_wxyz")
-    return RigidTransform(R, t)
+    # The UR controller's address.
+    robot_ip: str
+    # The OnRobot Compute Box (Modbus TCP), HOST[:PORT]; needed to execute a pick.
+    gripper_ip: str | None = None
+    # Really move (False: a dry run that connects read-only and sends nothing).
+    execute: bool = False
+    # Already confirmed (the dry run looked right): no question before moving.
+    yes: bool = False
+    # Fraction of the planned joint speed and acceleration sent to the arm.
+    speed: float = 0.25
+    # The hand-eye calibration YAML (X_FC), see load_hand_eye.
+    hand_eye: str | Path | None = None
+    # The JSON-lines command log (default runs/real-<time>.jsonl).
+    log: str | Path | None = None
+
+    def __post_init__(self) -> None:
+        if not self.robot_ip:
+            raise ConfigError("--real needs --robot-ip ADDRESS (the UR controller's IP)")
+        if not (0.0 < float(self.speed) <= 1.0):
+            raise ConfigError(
+                f"--speed {self.speed} is out of range: give a fraction in (0, 1] of the "
+                "planned speed (default 0.25)"
+            )
 
 
-def _floats(v: Any, n: int, path: Path, name: str) -> np.ndarray:
-    if not isinstance(v, list) or len(v) != n:
-        raise ConfigError(f"hand-eye file {path}: {name} must be a list of {n} numbers, got {v!r}")
-    try:
-        out = np.array([float(e) for e in v])
-    except (TypeError, ValueError):
-        raise ConfigError(f"hand-eye file {path}: {name} must be numbers, got {v!r}") from None
-    if not np.all(np.isfinite(out)):
-        raise ConfigError(f"hand-eye file {path}: {name} must be finite, got {v!r}")
-    return out
+@dataclass(frozen=True, eq=False)
+class RealRun:
+    """What a real run did."""
+
+    # Whether the plan was sent to the arm (False: a dry run).
+    executed: bool
+    # The command log.
+    log_path: Path
+    # The station that mirrored the arm (its Meshcat stays up while this is held), or None.
+    view: Any = None
+    # Whether a Meshcat was started for this run (the caller may keep it up for a look).
+    started_view: bool = False
+    # The execution, when the plan was sent.
+    execution: ExecutionResult | None = None
+    # The closed loop's outcome, when the table was looked at after each pick-and-place.
+    loop: Any = None
+
+
+def _quiet(_line: str) -> None:
+    pass
 
 
 def check_motion_plan(
@@ -154,60 +163,44 @@ def _make_mirror(station):
     return mirror
 
 
-def _confirm(args, *, n_moves: int, speed: float, out) -> None:
-    if getattr(args, "yes", False):
+def _ask(options: RealOptions, confirm: Confirm | None, question: str) -> None:
+    if options.yes:
         return
-    stdin = sys.stdin
-    if stdin is None or not stdin.isatty():
+    if confirm is None:
         raise ExecutionError(
             "refusing to move the arm: --execute needs a typed confirmation and there is no "
             "terminal; run it interactively, or add --yes once the dry run looks right"
         )
-    print(
-        f"About to move the real UR5e: {n_moves} moves at {speed:.0%} speed. Keep a hand on the "
-        "e-stop. Type 'yes' to go: ",
-        end="",
-        file=out,
-        flush=True,
-    )
-    if stdin.readline().strip().lower() != "yes":
+    if not confirm(question):
         raise ExecutionError("not confirmed: nothing was sent to the arm")
 
 
-def preflight(args, *, timeout_s: float = 2.5) -> None:
+def preflight(options: RealOptions, *, timeout_s: float = 2.5) -> None:
     """Check that the robot (and gripper) answer before anything slow is done.
 
-    ``twin run --real`` can call this before perceiving and planning so that a wrong
+    ``twin run --real`` calls this before perceiving and planning so that a wrong
     address ends within seconds.
 
     Raises:
-        ConfigError: no --robot-ip.
         ExecutionError: nothing answers at the robot's RTDE port or the gripper's Modbus port.
     """
     from twin.execution.ur import probe, probe_rtde
 
-    robot_ip = getattr(args, "robot_ip", None)
-    if not robot_ip:
-        raise ConfigError("--real needs --robot-ip ADDRESS (the UR controller's IP)")
-    probe_rtde(robot_ip, timeout_s=timeout_s)
-    gripper_ip = getattr(args, "gripper_ip", None)
-    if gripper_ip:
+    probe_rtde(options.robot_ip, timeout_s=timeout_s)
+    if options.gripper_ip:
         try:
-            probe(*_host_port(gripper_ip, 502), timeout_s=timeout_s)
+            probe(*_host_port(options.gripper_ip, 502), timeout_s=timeout_s)
         except ExecutionError as e:
             raise ExecutionError(f"gripper: {e}".replace("UR controller", "Compute Box")) from None
 
 
-def read_arm_q(args, *, receive_factory=None):
+def read_arm_q(options: RealOptions, *, receive_factory=None) -> np.ndarray:
     """The real arm's joint positions (rad), read once over RTDE, so motion starts there.
 
     Raises:
-        ExecutionError: nothing answers at ``args.robot_ip`` or the arm reports no state.
+        ExecutionError: nothing answers at ``options.robot_ip`` or the arm reports no state.
     """
-    from twin.execution.gripper import NoOpGripper
-    from twin.execution.ur import URExecutor
-
-    arm = URExecutor(args.robot_ip, gripper=NoOpGripper(), receive_factory=receive_factory)
+    arm = URExecutor(options.robot_ip, gripper=NoOpGripper(), receive_factory=receive_factory)
     try:
         arm.connect()
         return arm.actual_q()
@@ -216,178 +209,229 @@ def read_arm_q(args, *, receive_factory=None):
 
 
 def run_real(
-    args,
+    options: RealOptions,
     *,
     plan_result,
     motion_plan,
     station,
-    out=None,
+    report: Report | None = None,
+    confirm: Confirm | None = None,
     control_factory=None,
     receive_factory=None,
     meshcat="auto",
-) -> int:
-    """Run (or dry-run) a verified motion plan on the real cell; returns the exit code.
+    loop=None,
+) -> RealRun:
+    """Run (or dry-run) a verified motion plan on the real cell.
 
-    ``args`` carries the CLI options: ``robot_ip``, ``gripper_ip``, ``execute``, ``yes``,
-    ``speed``, ``hand_eye`` and optionally ``log`` (the JSON-lines command log path).
-    ``control_factory`` / ``receive_factory`` replace ur_rtde's interfaces (tests).
-    ``meshcat``: where the twin mirrors the arm and shows the plan ("auto": the station's
-    Meshcat, else a new local one; None: nowhere).
-    Faults raise ExecutionError (the CLI prints it as one line and exits non-zero).
+    Args:
+        options: Where the cell is and what to do (a dry run unless ``execute``).
+        plan_result: The verified plan (must be ok).
+        motion_plan: Its motion, planned from the arm's actual joints.
+        station: The twin's station of the plan's initial scene.
+        report: Gets each progress line (default: dropped).
+        confirm: Asked before the arm moves; returns whether to go (None: no one to ask,
+            so an unconfirmed ``execute`` is refused).
+        control_factory: Replaces ur_rtde's control interface (tests).
+        receive_factory: Replaces ur_rtde's receive interface (tests).
+        meshcat: Where the twin mirrors the arm ("auto": the station's Meshcat, else a new
+            local one; None: nowhere).
+        loop: A closed-loop setup (twin.execution.closed_loop.LoopSetup): look at the table
+            after every pick-and-place and re-plan or stop when it is not as planned.
+
+    Raises:
+        ExecutionError: a fault or refusal (the message ends with the command log's path).
+        ConfigError: an option cannot work (``execute`` without a gripper address).
     """
-    out = out or sys.stderr
-    robot_ip = getattr(args, "robot_ip", None)
-    if not robot_ip:
-        raise ConfigError("--real needs --robot-ip ADDRESS (the UR controller's IP)")
+    report = report or _quiet
     if not plan_result.ok:
         raise ExecutionError(
             f"the plan is {plan_result.status} ({plan_result.reason}): nothing to run"
         )
-    execute = bool(getattr(args, "execute", False))
-    speed = float(getattr(args, "speed", None) or 0.25)
-    limits = SafetyLimits()
     stamp = datetime.now(UTC).strftime("%Y%m%d-%H%M%S")
-    log_path = Path(getattr(args, "log", None) or DEFAULT_LOG_DIR / f"real-{stamp}.jsonl")
-    log = CommandLog(log_path)
-    print(f"twin run --real: command log {log.path}", file=out)
+    log = CommandLog(Path(options.log or DEFAULT_LOG_DIR / f"real-{stamp}.jsonl"))
+    report(f"twin run --real: command log {log.path}")
     log(
         "start",
-        robot_ip=robot_ip,
-        execute=execute,
-        speed=speed,
+        robot_ip=options.robot_ip,
+        execute=options.execute,
+        speed=options.speed,
         instruction=plan_result.instruction,
     )
-
-    closers: list = [log.close]
+    session = _Session(options, log=log, report=report, limits=SafetyLimits())
     try:
-        return _run_logged(
-            args,
-            plan_result=plan_result,
-            motion_plan=motion_plan,
-            station=station,
-            out=out,
-            log=log,
-            closers=closers,
-            execute=execute,
-            speed=speed,
-            limits=limits,
+        session.open(
+            station,
+            meshcat=meshcat,
             control_factory=control_factory,
             receive_factory=receive_factory,
-            meshcat=meshcat,
         )
+        start_error = session.check(station, motion_plan)
+        if not options.execute:
+            session.dry_run(motion_plan, start_error)
+            return RealRun(False, log.path, session.view, session.view is not station)
+        if start_error is not None:
+            log("refused", reason=str(start_error))
+            raise start_error
+        n_moves = sum(1 for p in motion_plan.picks for _ in p.segments)
+        _ask(
+            options,
+            confirm,
+            f"About to move the real UR5e: {n_moves} moves at {options.speed:.0%} speed. Keep "
+            "a hand on the e-stop. Type 'yes' to go: ",
+        )
+        log("confirmed")
+        return session.execute(plan_result, motion_plan, station, loop=loop, confirm=confirm)
     except ExecutionError as e:
         log("error", message=str(e))
         raise ExecutionError(f"{e} (command log: {log.path})") from None
     finally:
-        for close in reversed(closers):
+        session.close()
+
+
+class _Session:
+    """One connection to the cell: gripper, mirrored twin, arm; closed in reverse order."""
+
+    def __init__(self, options: RealOptions, *, log, report: Report, limits) -> None:
+        self.options, self.log, self.report, self.limits = options, log, report, limits
+        self.closers: list = [log.close]
+        self.view = None
+        self.mirror = None
+        self.executor: URExecutor | None = None
+        self.q: np.ndarray | None = None
+
+    def close(self) -> None:
+        for close in reversed(self.closers):
             close()
 
+    def _gripper(self):
+        options = self.options
+        if options.gripper_ip:
+            from twin.execution.rg2 import RG2Gripper
 
-def _run_logged(
-    args,
-    *,
-    plan_result,
-    motion_plan,
-    station,
-    out,
-    log,
-    closers,
-    execute,
-    speed,
-    limits,
-    control_factory,
-    receive_factory,
-    meshcat,
-) -> int:
-    robot_ip = args.robot_ip
-    hand_eye = getattr(args, "hand_eye", None)
-    if hand_eye:
-        X_FC = load_hand_eye(hand_eye)
-        p = X_FC.translation()
-        print(f"hand-eye X_FC: translation ({p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}) m", file=out)
-        log("hand_eye", path=str(hand_eye), X_FC=X_FC.GetAsMatrix4())
+            host, port = _host_port(options.gripper_ip, 502)
+            gripper = RG2Gripper(host, port, log=self.log)
+            self.closers.append(gripper.close)
+            self.report(f"gripper at {options.gripper_ip}: opening {gripper.width() * 1000:.1f} mm")
+            return gripper
+        if options.execute:
+            raise ConfigError(
+                "--execute needs --gripper-ip ADDRESS (the OnRobot Compute Box) to pick anything"
+            )
+        return NoOpGripper()
 
-    gripper_ip = getattr(args, "gripper_ip", None)
-    if gripper_ip:
-        from twin.execution.rg2 import RG2Gripper
-
-        host, port = _host_port(gripper_ip, 502)
-        gripper = RG2Gripper(host, port, log=log)
-        closers.append(gripper.close)
-        print(f"gripper at {gripper_ip}: opening {gripper.width() * 1000:.1f} mm", file=out)
-    elif execute:
-        raise ConfigError(
-            "--execute needs --gripper-ip ADDRESS (the OnRobot Compute Box) to pick anything"
+    def open(self, station, *, meshcat, control_factory, receive_factory) -> None:
+        """Read the hand-eye file, reach the gripper and the arm, start the mirror."""
+        if self.options.hand_eye:
+            X_FC = load_hand_eye(self.options.hand_eye)
+            p = X_FC.translation()
+            self.report(f"hand-eye X_FC: translation ({p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}) m")
+            self.log("hand_eye", path=str(self.options.hand_eye), X_FC=X_FC.GetAsMatrix4())
+        gripper = self._gripper()
+        self.view = _view_station(station, meshcat)
+        if self.view is not None and getattr(self.view, "meshcat", None) is not None:
+            self.report(f"twin: the arm is mirrored at {self.view.meshcat.web_url()}")
+        self.mirror = _make_mirror(self.view)
+        self.executor = URExecutor(
+            self.options.robot_ip,
+            gripper=gripper,
+            speed_fraction=self.options.speed,
+            mirror=self.mirror,
+            log=self.log,
+            limits=self.limits,
+            control_factory=control_factory,
+            receive_factory=receive_factory,
         )
-    else:
-        gripper = NoOpGripper()
+        self.closers.append(self.executor.close)
+        self.executor.connect()
+        self.q = self.executor.actual_q()
+        if self.mirror is not None:
+            self.mirror(self.q)
+        self.report("arm at [" + ", ".join(f"{math.degrees(v):.1f}" for v in self.q) + "] deg")
+        self.log("state", actual_q=self.q)
 
-    view = _view_station(station, meshcat)
-    if view is not None and getattr(view, "meshcat", None) is not None:
-        print(f"twin: the arm is mirrored at {view.meshcat.web_url()}", file=out)
-    mirror = _make_mirror(view)
-    executor = URExecutor(
-        robot_ip,
-        gripper=gripper,
-        speed_fraction=speed,
-        mirror=mirror,
-        log=log,
-        limits=limits,
-        control_factory=control_factory,
-        receive_factory=receive_factory,
-    )
-    closers.append(executor.close)
-    executor.connect()
-    q = executor.actual_q()
-    if mirror is not None:
-        mirror(q)
-    print("arm at [" + ", ".join(f"{math.degrees(v):.1f}" for v in q) + "] deg", file=out)
-    log("state", actual_q=q)
+    def check(self, station, motion_plan) -> ExecutionError | None:
+        """The safety gates on every path; returns the start mismatch (if any) for later.
 
-    report = check_motion_plan(station, motion_plan, speed_fraction=speed, limits=limits)
-    n_moves = sum(1 for p in motion_plan.picks for _ in p.segments)
-    print(
-        f"safety: {n_moves} moves, {report.checked} configurations checked, least clearance "
-        f"{report.min_clearance_m * 1000:.1f} mm, lowest TCP {report.min_tcp_z_m * 1000:.1f} mm",
-        file=out,
-    )
-    log("safety", checked=report.checked, min_clearance_m=report.min_clearance_m)
-    start_error = None
-    try:
-        check_start(q, motion_plan.start_q, tolerance_rad=limits.start_tolerance_rad)
-    except ExecutionError as e:
-        start_error = e
+        Raises:
+            ExecutionError: a path fails a gate (even in a dry run).
+        """
+        report = check_motion_plan(
+            station, motion_plan, speed_fraction=self.options.speed, limits=self.limits
+        )
+        n_moves = sum(1 for p in motion_plan.picks for _ in p.segments)
+        self.report(
+            f"safety: {n_moves} moves, {report.checked} configurations checked, least "
+            f"clearance {report.min_clearance_m * 1000:.1f} mm, lowest TCP "
+            f"{report.min_tcp_z_m * 1000:.1f} mm"
+        )
+        self.log("safety", checked=report.checked, min_clearance_m=report.min_clearance_m)
+        try:
+            check_start(self.q, motion_plan.start_q, tolerance_rad=self.limits.start_tolerance_rad)
+        except ExecutionError as e:
+            return e
+        return None
 
-    if not execute:
-        _preview(view, motion_plan, mirror)
+    def dry_run(self, motion_plan, start_error) -> None:
+        _preview(self.view, motion_plan, self.mirror)
         if start_error is not None:
-            print(f"dry run: --execute would refuse: {start_error}", file=out)
-        print(
+            self.report(f"dry run: --execute would refuse: {start_error}")
+        speed = self.options.speed
+        self.report(
             f"dry run: nothing was sent to the arm; add --execute to run "
-            f"{motion_plan.duration_s / speed:.0f} s of motion at {speed:.0%} speed",
-            file=out,
+            f"{motion_plan.duration_s / speed:.0f} s of motion at {speed:.0%} speed"
         )
-        log("dry_run_done")
-        if view is not station and sys.stdin is not None and sys.stdin.isatty():
-            # The Meshcat lives as long as this process: keep it up until the user has looked.
-            print("press Enter to close the Meshcat view", file=out, flush=True)
-            sys.stdin.readline()
-        return 0
+        self.log("dry_run_done")
 
-    if start_error is not None:
-        log("refused", reason=str(start_error))
-        raise start_error
-    _confirm(args, n_moves=n_moves, speed=speed, out=out)
-    log("confirmed")
-    t0 = time.monotonic()
-    result = executor.execute(motion_plan, scene=plan_result.initial or station.scene)
-    print(
-        f"executed {n_moves} moves in {time.monotonic() - t0:.1f} s; "
-        "the scene is the planned one until it is perceived again",
-        file=out,
-    )
-    log("executed", wall_s=result.wall_s)
-    return 0
+    def execute(self, plan_result, motion_plan, station, *, loop, confirm) -> RealRun:
+        t0 = time.monotonic()
+        n_moves = sum(1 for p in motion_plan.picks for _ in p.segments)
+        if loop is None:
+            result = self.executor.execute(motion_plan, scene=plan_result.initial or station.scene)
+            self.report(
+                f"executed {n_moves} moves in {time.monotonic() - t0:.1f} s; "
+                "the scene is the planned one until it is perceived again"
+            )
+            self.log("executed", wall_s=result.wall_s)
+            return RealRun(True, self.log.path, self.view, False, execution=result)
+        from twin.execution.closed_loop import run_closed_loop
+
+        arm = _RealArm(self, station, confirm=confirm)
+        outcome = run_closed_loop(plan_result, arm=arm, setup=loop, first=motion_plan)
+        self.report(
+            f"executed {outcome.picks_done} pick-and-place(s) in {time.monotonic() - t0:.1f} s, "
+            f"looking at the table after each: {outcome.status}"
+            + (f" ({outcome.reason})" if outcome.reason else "")
+        )
+        self.log("executed", wall_s=time.monotonic() - t0, loop=outcome.status)
+        return RealRun(True, self.log.path, self.view, False, loop=outcome)
+
+
+class _RealArm:
+    """The closed loop's arm on the real cell: each motion plan passes the gates first."""
+
+    def __init__(self, session: _Session, station, *, confirm: Confirm | None) -> None:
+        self.session, self.station, self.confirm = session, station, confirm
+
+    def q(self) -> np.ndarray:
+        return self.session.executor.actual_q()
+
+    def execute(self, motion_plan, *, scene, replanned: bool = False) -> ExecutionResult:
+        from twin.station import build_station
+
+        s = self.session
+        station = build_station(scene, cell=self.station.cell)
+        s.q = s.executor.actual_q()
+        start_error = s.check(station, motion_plan)
+        if start_error is not None:
+            raise start_error
+        if replanned:
+            _ask(
+                s.options,
+                self.confirm,
+                f"Re-planned from what the camera sees: {len(motion_plan.picks)} more "
+                "pick-and-place(s). Type 'yes' to go: ",
+            )
+        return s.executor.execute(motion_plan, scene=scene)
 
 
 def _host_port(address: str, default_port: int) -> tuple[str, int]:

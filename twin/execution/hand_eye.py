@@ -1,0 +1,68 @@
+"""The wrist D435's pose on the UR5e flange, from an eye-in-hand calibration file."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from twin.errors import ConfigError
+
+
+def load_hand_eye(path: str | Path):
+    """The camera-to-flange transform X_FC from a hand-eye YAML file.
+
+    The file holds ``X_FC: {translation: [x, y, z], rotation_rpy_deg: [r, p, y]}`` (metres,
+    degrees, roll-pitch-yaw about fixed x, y, z) or ``quaternion_wxyz: [w, x, y, z]`` in
+    place of ``rotation_rpy_deg``; F is the UR5e tool flange frame (tool0), C the D435 colour
+    optical frame.
+
+    Raises:
+        ConfigError: the file is missing or malformed.
+    """
+    import yaml
+    from pydrake.common.eigen_geometry import Quaternion
+    from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(f"hand-eye file {p} does not exist; see docs/real_cell.md for its format")
+    try:
+        data = yaml.safe_load(p.read_text())
+    except yaml.YAMLError as e:
+        raise ConfigError(f"hand-eye file {p} is not valid YAML: {e}") from None
+    x = data.get("X_FC") if isinstance(data, dict) else None
+    if not isinstance(x, dict) or "translation" not in x:
+        raise ConfigError(f"hand-eye file {p}: expected a mapping 'X_FC' with 'translation'")
+    t = _floats(x["translation"], 3, p, "X_FC.translation")
+    if float(np.linalg.norm(t)) > 0.5:
+        raise ConfigError(
+            f"hand-eye file {p}: the camera is {np.linalg.norm(t):.2f} m from the flange; "
+            "translation is in metres (a wrist camera is within ~0.2 m)"
+        )
+    if "quaternion_wxyz" in x:
+        w, qx, qy, qz = _floats(x["quaternion_wxyz"], 4, p, "X_FC.quaternion_wxyz")
+        n = math.sqrt(w * w + qx * qx + qy * qy + qz * qz)
+        if abs(n - 1.0) > 1e-3:
+            raise ConfigError(f"hand-eye file {p}: quaternion_wxyz has norm {n:.4f}, not 1")
+        R = RotationMatrix(Quaternion(w / n, qx / n, qy / n, qz / n))
+    elif "rotation_rpy_deg" in x:
+        rpy = np.radians(_floats(x["rotation_rpy_deg"], 3, p, "X_FC.rotation_rpy_deg"))
+        R = RotationMatrix(RollPitchYaw(rpy))
+    else:
+        raise ConfigError(f"hand-eye file {p}: give X_FC.rotation_rpy_deg or X_FC.quaternion_wxyz")
+    return RigidTransform(R, t)
+
+
+def _floats(v: Any, n: int, path: Path, name: str) -> np.ndarray:
+    if not isinstance(v, list) or len(v) != n:
+        raise ConfigError(f"hand-eye file {path}: {name} must be a list of {n} numbers, got {v!r}")
+    try:
+        out = np.array([float(e) for e in v])
+    except (TypeError, ValueError):
+        raise ConfigError(f"hand-eye file {path}: {name} must be numbers, got {v!r}") from None
+    if not np.all(np.isfinite(out)):
+        raise ConfigError(f"hand-eye file {path}: {name} must be finite, got {v!r}")
+    return out
