@@ -48,6 +48,7 @@ ARITY = {
     "far_from": 2,
     "between": 3,
     "together": None,
+    "off": 2,
 }
 RELATION_WORDS = {
     "left_of": "to the left of",
@@ -60,6 +61,7 @@ RELATION_WORDS = {
     "far_from": "far from",
     "between": "between",
     "together": "together with",
+    "off": "off",
 }
 
 
@@ -154,6 +156,13 @@ def _check_pair(name: str, a: ObjectState, b: ObjectState) -> tuple[bool, str]:
         return True, f"{a.id} {RELATION_WORDS[name]} {b.id} (gap {g:.3f} m, {angle:.0f} deg off)"
     if name == "on":
         return _check_on(a, b)
+    if name == "off":
+        # "take a off b": a no longer rests on b, nor stands over its footprint.
+        if a.on == b.id:
+            return False, f"{a.id} still rests on {b.id}"
+        if overlaps(a, b):
+            return False, f"{a.id} at {_where(a)} is still over {b.id}"
+        return True, f"{a.id} off {b.id}"
     if name in ("beside", "near", "far_from"):
         g = gap(a, b)
         if name == "far_from":
