@@ -1,0 +1,10 @@
+id: breakfast-cutlery-near-plate-3
+category: multiple
+tags: [breakfast-cutlery-near-plate]
+scene: ../scenes/breakfast.yaml
+instruction: move all the cutlery near the plate
+expect:
+- all:
+  - [near, fork, plate]
+  - [near, knife, plate]
+  - [near, spoon, plate]

@@ -1,0 +1,9 @@
+id: desk-pen-near-stapler-marker-behind-tape-1
+category: multiple
+tags: [desk-pen-near-stapler-marker-behind-tape]
+scene: ../scenes/desk.yaml
+instruction: put the pen near the stapler and the marker behind the tape
+expect:
+- all:
+  - [near, pen, stapler]
+  - [behind, marker, tape]

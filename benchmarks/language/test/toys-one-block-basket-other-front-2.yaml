@@ -1,0 +1,11 @@
+id: toys-one-block-basket-other-front-2
+category: multiple
+tags: [toys-one-block-basket-other-front]
+scene: ../scenes/toys.yaml
+instruction: put one of the blocks in the basket and the other in front of the basket
+expect:
+- any:
+  - - ['on', block_1, basket]
+    - [in_front_of, block_2, basket]
+  - - ['on', block_2, basket]
+    - [in_front_of, block_1, basket]
