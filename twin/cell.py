@@ -46,12 +46,17 @@ class TableConfig:
     height: float = 0.75
 
 
+# The RG2's stroke: the largest opening between its fingertip pads, metres (OnRobot RG2
+# datasheet: 0-110 mm).
+RG2_STROKE_M = 0.110
+
+
 @dataclass(frozen=True)
 class GripperConfig:
     """The OnRobot RG2 on the flange."""
 
     # Largest opening between the fingertip pads, metres (the RG2's stroke).
-    max_opening_m: float = 0.110
+    max_opening_m: float = RG2_STROKE_M
     # Smallest opening, metres.
     min_opening_m: float = 0.0
     # Default grip force, newtons (RG2: 3..40 N).

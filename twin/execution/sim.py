@@ -25,6 +25,7 @@ import time
 
 import numpy as np
 
+from twin.cell import RG2_STROKE_M
 from twin.errors import ExecutionError
 from twin.execution.base import ExecutionResult, LogEntry
 from twin.execution.timeline import Timeline, Window, build_timeline
@@ -188,7 +189,7 @@ class SimExecutor:
         wall0 = time.perf_counter()
         first_open = next(
             (c.command.width_m for c in motion_plan.commands() if isinstance(c, GripCommand)),
-            0.11,
+            RG2_STROKE_M,
         )
         tl = build_timeline(motion_plan, initial_width=first_open, slip=self.slip)
         station = self._build(scene, tl)

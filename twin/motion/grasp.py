@@ -13,12 +13,11 @@ import math
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
+from twin.cell import RG2_STROKE_M
 from twin.errors import PlanningError
 from twin.motion.types import Grasp
 from twin.scene import ObjectState, Scene
 
-# RG2 finger stroke (fully open), metres.
-RG2_STROKE_M = 0.110
 # The fingers must open at least this much wider than the object to pass around it.
 MIN_APPROACH_CLEARANCE_M = 0.006
 # Opening beyond the object's width used for the approach, when the stroke allows.
