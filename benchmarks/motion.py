@@ -29,6 +29,7 @@ sys.path.insert(0, str(ROOT))
 os.environ.setdefault("DRAKE_ALLOW_NETWORK", "none")
 
 from twin.errors import PlanningError  # noqa: E402
+from twin.geometry import wrap_angle  # noqa: E402
 from twin.motion.grasp import choose_grasp  # noqa: E402
 from twin.relations import validity_violations  # noqa: E402
 from twin.scene import Pose2, Scene, load_scene  # noqa: E402
@@ -88,7 +89,7 @@ def random_placement(scene: Scene, rng: np.random.Generator, *, tries: int = 200
 
 
 def yaw_error_deg(a: float, b: float) -> float:
-    return abs(math.degrees(math.atan2(math.sin(a - b), math.cos(a - b))))
+    return abs(math.degrees(wrap_angle(a - b)))
 
 
 def main(argv=None) -> int:

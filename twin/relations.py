@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from twin.geometry import point_in_polygon, polygon_gap
+from twin.geometry import point_in_polygon, polygon_gap, wrap_angle
 from twin.scene import Z_TOLERANCE, ObjectState, Scene, overlaps, rests_on
 
 # SPEC thresholds, metres and degrees.
@@ -340,14 +340,7 @@ def validity_violations(
                 continue
             before = initial.get(o.id)
             moved = math.hypot(o.pose.x - before.pose.x, o.pose.y - before.pose.y)
-            turned = abs(
-                math.degrees(
-                    math.atan2(
-                        math.sin(o.pose.yaw - before.pose.yaw),
-                        math.cos(o.pose.yaw - before.pose.yaw),
-                    )
-                )
-            )
+            turned = abs(math.degrees(wrap_angle(o.pose.yaw - before.pose.yaw)))
             if moved > KEEP_POSITION_TOL or turned > KEEP_YAW_TOL_DEG:
                 problems.append(f"{o.id} moved but the instruction does not concern it")
     return problems

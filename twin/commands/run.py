@@ -73,7 +73,9 @@ def _perceive(scene, cell) -> tuple[object, bool, list[str]]:
 
 def _pose_error(final, goal_scene, object_id: str) -> tuple[float, float]:
     a, b = final.get(object_id).pose, goal_scene.get(object_id).pose
-    d_yaw = math.degrees(math.atan2(math.sin(a.yaw - b.yaw), math.cos(a.yaw - b.yaw)))
+    from twin.geometry import wrap_angle
+
+    d_yaw = math.degrees(wrap_angle(a.yaw - b.yaw))
     return math.hypot(a.x - b.x, a.y - b.y), abs(d_yaw)
 
 
