@@ -53,7 +53,12 @@ def test_object_shapes_follow_the_scene(kitchen):
     station = build_station(kitchen)
     inspector = station.scene_graph.model_inspector()
     for obj in kitchen.objects:
-        (gid,) = station.plant.GetCollisionGeometriesForBody(station.object_body(obj.id))
+        # The solid itself; the small rest spheres under a flat bottom are extra.
+        (gid,) = [
+            g
+            for g in station.plant.GetCollisionGeometriesForBody(station.object_body(obj.id))
+            if inspector.GetName(g).endswith("_collision")
+        ]
         shape = inspector.GetShape(gid)
         props = inspector.GetProximityProperties(gid)
         assert props.GetProperty("material", "coulomb_friction").static_friction() == 0.8
@@ -69,8 +74,13 @@ def test_elliptic_cylinder_is_a_convex_prism_inside_its_footprint(kitchen):
     plate = kitchen.get("plate")
     oval = dataclasses.replace(plate, size=(0.24, 0.16, 0.02))
     station = build_station(kitchen.replaced(oval))
-    (gid,) = station.plant.GetCollisionGeometriesForBody(station.object_body("plate"))
-    shape = station.scene_graph.model_inspector().GetShape(gid)
+    inspector = station.scene_graph.model_inspector()
+    (gid,) = [
+        g
+        for g in station.plant.GetCollisionGeometriesForBody(station.object_body("plate"))
+        if inspector.GetName(g).endswith("_collision")
+    ]
+    shape = inspector.GetShape(gid)
     assert isinstance(shape, Convex)
     hull = shape.GetConvexHull()
     v = np.array([hull.vertex(i) for i in range(hull.num_vertices())])

@@ -26,6 +26,39 @@ ROUND_TOLERANCE = 1e-3
 ELLIPSE_SIDES = 32
 
 
+# Flat-bottomed solids (boxes, cylinders) also touch what is under them through small
+# spheres at the corners (rim) of their bottom face: point contact between two flat faces
+# gives one contact point, so a block on a block rocks and sinks (centimetres in a second);
+# four to eight points make it rest within a fraction of a millimetre.
+REST_SPHERE_RADIUS = 0.0015
+# How far the spheres reach below the bottom face: 20 um short of it, so that an object
+# placed at its z touches without penetrating, and under load rests on the spheres.
+REST_SPHERE_DROP = -2e-5
+# Spheres around a cylinder's bottom rim.
+REST_RIM_POINTS = 8
+
+
+def rest_points(obj: ObjectState) -> list[tuple[float, float, float]]:
+    """p_OS of the rest spheres of a flat-bottomed object (none for an ellipsoid)."""
+    length, width, height = obj.size
+    r = REST_SPHERE_RADIUS
+    z = -height / 2.0 + r - REST_SPHERE_DROP
+    if obj.shape == "box":
+        hx, hy = length / 2.0 - r, width / 2.0 - r
+        return [(sx * hx, sy * hy, z) for sx in (1.0, -1.0) for sy in (1.0, -1.0)]
+    if obj.shape == "cylinder":
+        a, b = length / 2.0 - r, width / 2.0 - r
+        return [
+            (
+                a * math.cos(2 * math.pi * k / REST_RIM_POINTS),
+                b * math.sin(2 * math.pi * k / REST_RIM_POINTS),
+                z,
+            )
+            for k in range(REST_RIM_POINTS)
+        ]
+    return []
+
+
 def bottom_height(scene: Scene, obj: ObjectState) -> float:
     """Height above the table of obj's bottom: the top of the support it rests on (through
     the whole `on` chain), or its own `z` when it rests on nothing."""

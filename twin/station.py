@@ -28,7 +28,14 @@ import numpy as np
 
 from twin.cell import MODELS_DIR, CellConfig, load_cell_config
 from twin.errors import SceneError
-from twin.objects import object_inertia, object_pose, object_shape, set_object_poses
+from twin.objects import (
+    REST_SPHERE_RADIUS,
+    object_inertia,
+    object_pose,
+    object_shape,
+    rest_points,
+    set_object_poses,
+)
 from twin.scene import ObjectState, Scene
 
 ARM_JOINTS = (
@@ -113,7 +120,7 @@ def _default_color(obj: ObjectState) -> tuple[float, float, float]:
 
 
 def _add_object(plant, obj: ObjectState, *, friction: float):
-    from pydrake.geometry import AddContactMaterial, ProximityProperties
+    from pydrake.geometry import AddContactMaterial, ProximityProperties, Sphere
     from pydrake.math import RigidTransform
     from pydrake.multibody.plant import CoulombFriction
 
@@ -133,6 +140,11 @@ def _add_object(plant, obj: ObjectState, *, friction: float):
         properties=props,
     )
     plant.RegisterCollisionGeometry(body, RigidTransform(), shape, f"{obj.id}_collision", props)
+    # Stacks rest on these points, not on one point of a face (see objects.rest_points).
+    for k, p_OS in enumerate(rest_points(obj)):
+        plant.RegisterCollisionGeometry(
+            body, RigidTransform(p_OS), Sphere(REST_SPHERE_RADIUS), f"{obj.id}_rest{k}", props
+        )
     return instance, body
 
 
