@@ -42,11 +42,11 @@ def main(argv: list[str] | None = None) -> int:
 
     from twin.scene import load_scene
     from twin.testing.fuzz import OllamaAdversary, ScriptedLLM, make_cases, run_cases
-    from twin.verification import TwinVerifier
+    from twin.verification import make_verifier
 
     scenes = [load_scene(p) for p in sorted((ROOT / "examples" / "scenes").glob("*.yaml"))]
     cases = make_cases(args.cases, seed=args.seed, scenes=scenes)
-    verifier = TwinVerifier(reachability=not args.no_reachability)
+    verifier = make_verifier("twin", reachability=not args.no_reachability)
     t0 = time.perf_counter()
     if args.backend == "ollama":
         with OllamaAdversary() as server:

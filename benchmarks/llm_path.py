@@ -39,17 +39,13 @@ def main(argv: list[str] | None = None) -> int:
 
     from twin.bench.scoring import score_plan
     from twin.bench.tasks import load_tasks
-    from twin.pipeline import RelationVerifier, plan_instruction
+    from twin.pipeline import plan_instruction
     from twin.reasoning.setup import build_reasoning
     from twin.testing.llm_servers import FakeOllama
     from twin.testing.prompt_oracle import PromptOracle, request_schema
+    from twin.verification import make_verifier
 
-    if args.verifier == "twin":
-        from twin.verification import TwinVerifier
-
-        verifier = TwinVerifier()
-    else:
-        verifier = RelationVerifier()
+    verifier = make_verifier(args.verifier)
     tasks = load_tasks([args.tasks])
     modes = ("embedding", "llm-batched", "llm")
     rows: dict[str, dict[str, object]] = {t.id: {} for t in tasks}

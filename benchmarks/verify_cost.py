@@ -37,7 +37,7 @@ def main(argv: list[str] | None = None) -> int:
     from twin.relations import Relation
     from twin.scene import Pose2, load_scene
     from twin.station import build_station
-    from twin.verification import TwinVerifier
+    from twin.verification import make_verifier
     from twin.verification.geometry import GeometryTwin, geometry_problems
 
     scene = load_scene(ROOT / "examples" / "scenes" / "kitchen_five.yaml")
@@ -68,14 +68,14 @@ def main(argv: list[str] | None = None) -> int:
         problems, _ = geometry_problems(moved, moved=["eggplant"], twin=twin)
         geometry.append(time.perf_counter() - t)
         assert not problems, problems
-    v = TwinVerifier(reachability=False)
+    v = make_verifier("twin", reachability=False)
     for _ in range(n + 1):
         t = time.perf_counter()
         checks = v.verify(before=scene, after=after, proposal=proposal, parsed=parsed)
         verify_geo.append(time.perf_counter() - t)
         assert all(c.ok for c in checks), checks
     verify_geo = verify_geo[1:]  # the first built the twin
-    r = TwinVerifier()
+    r = make_verifier("twin")
     t = time.perf_counter()
     r.verify(before=scene, after=after, proposal=proposal, parsed=parsed)
     first_reach = time.perf_counter() - t

@@ -19,13 +19,14 @@ from twin.llm.prompts import (
     placement_prompt,
     similarity_prompt,
 )
-from twin.pipeline import RelationVerifier, plan_instruction
+from twin.pipeline import plan_instruction
 from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.llm_planner import LLMPlanner, with_involved_objects
 from twin.reasoning.types import ParsedClause, Refusal, StepProposal, StepRequest
 from twin.relations import Relation, holds
 from twin.scene import ObjectState, Pose2, load_scene
 from twin.testing.llm_servers import FakeAnthropic, FakeOllama
+from twin.verification import make_verifier
 
 SCENES = Path(__file__).resolve().parents[1] / "examples" / "scenes"
 
@@ -237,7 +238,7 @@ def test_pipeline_ok_with_a_correct_reply_through_anthropic_tool_use(scene):
             "put the eggplant on the plate",
             planner=LLMPlanner(llm),
             parse=parse_instruction,
-            verifier=RelationVerifier(),
+            verifier=make_verifier("relations"),
         )
     assert result.status == "ok", result.reason
     assert result.method == "anthropic:claude-test" and result.llm_calls == 1

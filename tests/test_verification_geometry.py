@@ -56,7 +56,7 @@ def test_a_correct_placement_passes_every_check(verifier):
         [Placement("eggplant", Pose2(0.05, 0.02, 0.5), on="plate")],
         [Relation("on", ("eggplant", "plate"))],
     )
-    assert set(checks) == {"instruction", "validity", "geometry"}
+    assert set(checks) == {"sanity", "instruction", "validity", "geometry"}
     assert all(c.ok for c in checks.values()), checks
 
 

@@ -6,7 +6,7 @@ import math
 import pytest
 
 from twin.explain import format_checks
-from twin.pipeline import plan_instruction, sanity_check
+from twin.pipeline import plan_instruction
 from twin.reasoning.types import (
     ParsedClause,
     ParsedInstruction,
@@ -17,6 +17,7 @@ from twin.reasoning.types import (
 from twin.relations import Relation
 from twin.scene import load_scene
 from twin.verification import TwinVerifier
+from twin.verification.sanity import sanity_check
 
 SCENE = "examples/scenes/eggplant_and_plate.yaml"
 

@@ -45,7 +45,7 @@ def test_a_pick_and_place_in_the_workspace_is_reachable(verifier):
         Placement("eggplant", Pose2(0.05, 0.02, 0.5), on="plate"),
         Relation("on", ("eggplant", "plate")),
     )
-    assert list(checks) == ["instruction", "validity", "geometry", "reachability"]
+    assert list(checks) == ["sanity", "instruction", "validity", "geometry", "reachability"]
     r = checks["reachability"]
     assert r.ok, r.detail
     assert "70 mm" in r.detail and "IK solved" in r.detail

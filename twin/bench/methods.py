@@ -7,28 +7,19 @@ experience (``twin.reasoning.setup.build_reasoning``), with any LLM backend.
 
 from __future__ import annotations
 
-import importlib
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from twin.errors import ConfigError
-from twin.pipeline import RelationVerifier, Retriever, Verifier
-from twin.reasoning.types import ParsedClause, StepPlanner, StepProposal
-from twin.result import CheckOutcome
-from twin.scene import Scene
+from twin.pipeline import Retriever
+from twin.reasoning.instruction import parse_instruction
+from twin.reasoning.types import StepPlanner
+from twin.verification import Verifier, make_verifier
 
 METHODS = ("random", "geometric", "no-reference", "reference")
 BASELINES = ("random", "geometric")
+# The --verifier names of the planner methods (auto: the twin's, the older name).
 VERIFIERS = ("auto", "relations", "twin")
-
-
-class AcceptFirstVerifier:
-    """``--no-verify``: every proposal passes, so the first one is the plan (scored raw)."""
-
-    def verify(
-        self, *, before: Scene, after: Scene, proposal: StepProposal, parsed: ParsedClause
-    ) -> tuple[CheckOutcome, ...]:
-        return (CheckOutcome("unverified", True, "verification off: first proposal accepted"),)
 
 
 @dataclass(frozen=True)
@@ -43,7 +34,7 @@ class Method:
     parse: Callable
     # Finds the reference experience (None: no reference).
     retriever: Retriever | None
-    # Checks each proposal (AcceptFirstVerifier when unverified).
+    # Checks each proposal (the sanity check only when unverified).
     verifier: Verifier
     # Whether the verifier is a real one.
     verified: bool
@@ -51,32 +42,6 @@ class Method:
     backend: str
     # What the verifier is ("twin", "relations", "none").
     verifier_name: str
-
-
-def make_verifier(kind: str) -> tuple[Verifier, str]:
-    """The verifier for ``--verifier``: twin (Drake), relations, or auto (twin when present)."""
-    if kind not in VERIFIERS:
-        raise ConfigError(f"unknown verifier '{kind}'; use one of {', '.join(VERIFIERS)}")
-    if kind == "relations":
-        return RelationVerifier(), "relations"
-    try:
-        module = importlib.import_module("twin.verification")
-    except ModuleNotFoundError as e:
-        if e.name != "twin.verification" or kind == "twin":
-            raise ConfigError(
-                f"--verifier twin needs twin.verification ({e}); use --verifier relations"
-            ) from None
-        return RelationVerifier(), "relations"
-    return module.TwinVerifier(), "twin"
-
-
-def default_parse() -> Callable:
-    """The offline instruction parser (engineer "reasoning")."""
-    try:
-        from twin.reasoning.instruction import parse_instruction
-    except ImportError as e:
-        raise ConfigError(f"the baselines need twin.reasoning.instruction ({e})") from None
-    return parse_instruction
 
 
 def parse_methods(text: str) -> tuple[str, ...]:
@@ -119,27 +84,28 @@ def build_methods(
     """
     from twin.baselines import GeometricPlanner, RandomPlanner
 
-    real_verifier: tuple[Verifier, str] | None = None
+    if verifier not in VERIFIERS:
+        raise ConfigError(f"unknown verifier '{verifier}'; use one of {', '.join(VERIFIERS)}")
+    verifier_name = "twin" if verifier == "auto" else verifier
+    real_verifier: Verifier | None = None
 
     def verifier_for(name: str) -> tuple[Verifier, str, bool]:
         nonlocal real_verifier
         if no_verify or (name in BASELINES and not verify_baselines):
-            return AcceptFirstVerifier(), "none", False
+            return make_verifier("none"), "none", False
         if real_verifier is None:
-            real_verifier = make_verifier(verifier)
-        return real_verifier[0], real_verifier[1], True
+            real_verifier = make_verifier(verifier_name)
+        return real_verifier, verifier_name, True
 
     out = []
     for name in parse_methods(",".join(names)):
         v, vname, verified = verifier_for(name)
         if name in BASELINES:
             planner = RandomPlanner(seed=seed) if name == "random" else GeometricPlanner()
-            out.append(Method(name, planner, default_parse(), None, v, verified, "-", vname))
+            out.append(Method(name, planner, parse_instruction, None, v, verified, "-", vname))
             continue
-        try:
-            from twin.reasoning.setup import build_reasoning
-        except ImportError as e:
-            raise ConfigError(f"method '{name}' needs twin.reasoning.setup ({e})") from None
+        from twin.reasoning.setup import build_reasoning
+
         reasoning = build_reasoning(
             llm,
             record=record,

@@ -56,11 +56,11 @@ def _list(store) -> int:
 def _after_plan(scene, instruction: str, after_path: str):
     """A one-step ok PlanResult from a demonstrated after-scene, checked like a plan."""
     from twin.errors import ConfigError
-    from twin.pipeline import RelationVerifier
     from twin.reasoning.instruction import parse_instruction
     from twin.reasoning.types import Placement, StepProposal
     from twin.result import Move, PlanResult, StepResult
     from twin.scene import load_scene
+    from twin.verification import RelationVerifier
 
     after = load_scene(after_path)
     if sorted(after.ids) != sorted(scene.ids):
@@ -126,10 +126,10 @@ def run(args: argparse.Namespace) -> int:
     if args.after is not None:
         result = _after_plan(scene, args.instruction, args.after)
     else:
-        from twin.commands.plan import make_verifier
         from twin.pipeline import plan_instruction
         from twin.reasoning.instruction import parse_instruction
         from twin.reasoning.offline import OfflinePlanner
+        from twin.verification import make_verifier
 
         result = plan_instruction(
             scene,

@@ -61,7 +61,7 @@ def add_reasoning_arguments(parser: argparse.ArgumentParser) -> None:
         "--experiences",
         default=None,
         metavar="DIR",
-        help="experience folder (default experiences/)",
+        help="one experience folder instead of the shipped and learned ones (see twin experiences)",
     )
     parser.add_argument(
         "--verifier",
@@ -70,21 +70,6 @@ def add_reasoning_arguments(parser: argparse.ArgumentParser) -> None:
         help="twin: Drake geometry and reachability (default); relations: SPEC footprints only",
     )
     parser.add_argument("--max-rounds", type=int, default=3, help="proposals per step (default 3)")
-
-
-def make_verifier(name: str = "twin"):
-    """The verifier `twin plan` uses: the Drake twin's, else the SPEC relation checks."""
-    from twin.pipeline import RelationVerifier
-
-    if name == "relations":
-        return RelationVerifier()
-    try:
-        from twin.verification import TwinVerifier
-    except ImportError as e:
-        if e.name != "twin.verification":
-            raise
-        return RelationVerifier()
-    return TwinVerifier()
 
 
 def reasoning_from_args(args: argparse.Namespace):
@@ -110,6 +95,7 @@ def reasoning_from_args(args: argparse.Namespace):
 def plan_scene(args: argparse.Namespace, scene, reasoning):
     """Plan and verify ``args.instruction`` on a scene: the PlanResult."""
     from twin.pipeline import plan_instruction
+    from twin.verification import make_verifier
 
     return plan_instruction(
         scene,
@@ -154,16 +140,7 @@ def run(args: argparse.Namespace) -> int:
     elif not args.explain:
         print(summary(result))
     if args.explain:
-        try:
-            from twin.explain import format_checks
-        except ImportError:
-            format_checks = None
-        if format_checks is not None:
-            print(format_checks(result), file=sys.stderr if args.json else sys.stdout)
-        else:
-            out = sys.stderr if args.json else sys.stdout
-            for i, step in enumerate(result.steps, 1):
-                print(f"step {i}: {step.instruction}", file=out)
-                for c in step.checks:
-                    print(f"  [{'pass' if c.ok else 'FAIL'}] {c.name}: {c.detail}", file=out)
+        from twin.explain import format_checks
+
+        print(format_checks(result), file=sys.stderr if args.json else sys.stdout)
     return EXIT_FOR_STATUS[result.status]

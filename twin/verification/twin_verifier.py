@@ -1,10 +1,12 @@
 """Every proposed step checked on the twin before anything moves.
 
-``TwinVerifier`` implements the pipeline's ``Verifier``: the clause's relations and
-SPEC validity (pure footprint geometry, ``twin.relations``), the physical geometry of
-the proposed state on a Drake SceneGraph (interpenetration, clearance, table,
-workspace, supports), and reachability (RG2 stroke and IK of the pick and place poses).
-Each check's detail is worded so that a planner, an LLM included, can repair its reply.
+``TwinVerifier`` runs four verifiers in order: the sanity of the reply
+(``SanityVerifier``), the clause's relations and SPEC validity (``RelationVerifier``,
+pure footprint geometry), the physical geometry of the proposed state on a Drake
+SceneGraph (``GeometryVerifier``: interpenetration, clearance, table, workspace,
+supports), and reachability (``ReachabilityVerifier``: RG2 stroke and IK of the pick and
+place poses). Each check's detail is worded so that a planner, an LLM included, can
+repair its reply.
 """
 
 from __future__ import annotations
@@ -12,12 +14,14 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 
-from twin.pipeline import relation_checks
 from twin.reasoning.types import ParsedClause, StepProposal
 from twin.relations import Relation
 from twin.result import CheckOutcome
 from twin.scene import Scene
+from twin.verification.base import passed
 from twin.verification.geometry import DEFAULT_CLEARANCE_M, GeometryTwinCache, geometry_problems
+from twin.verification.relations import RelationVerifier
+from twin.verification.sanity import SanityVerifier
 
 # Problems listed in one check's detail; the rest are counted.
 MAX_PROBLEMS_SHOWN = 3
@@ -35,8 +39,68 @@ def _summary(problems: Sequence[str]) -> str:
     return shown + (f" (and {more} more)" if more > 0 else "")
 
 
+class GeometryVerifier:
+    """The proposed state on the Drake geometry twin (one twin per set of objects).
+
+    Args:
+        clearance_m: Least distance between objects that do not rest on one another.
+    """
+
+    def __init__(self, *, clearance_m: float = DEFAULT_CLEARANCE_M):
+        self.clearance_m = clearance_m
+        self.twins = GeometryTwinCache()
+
+    def verify(
+        self, *, before: Scene, after: Scene, proposal: StepProposal, parsed: ParsedClause
+    ) -> tuple[CheckOutcome, ...]:
+        return (self.check(after, proposal),)
+
+    def check(self, after: Scene, proposal: StepProposal, hint: str = "") -> CheckOutcome:
+        """The geometry outcome; ``hint`` is added to a failure's detail."""
+        # Moved-aside bystanders are judged like the clause's own objects.
+        moved = [p.id for p in proposal.executed]
+        problems, least = geometry_problems(
+            after, moved=moved, twin=self.twins.get(after), clearance_m=self.clearance_m
+        )
+        if problems:
+            return CheckOutcome("geometry", False, _summary(problems) + hint)
+        clear = "more than 5 cm" if least is None else f"{least * 1000:.0f} mm"
+        return CheckOutcome(
+            "geometry",
+            True,
+            f"no interpenetration, clearance {clear}, on the table and supports, "
+            "inside the workspace",
+        )
+
+
+class ReachabilityVerifier:
+    """The RG2 can grasp each moved object and the arm reach its pick and place poses.
+
+    Args:
+        cell: The cell configuration (None: ``models/cell.yaml``).
+    """
+
+    def __init__(self, cell=None):
+        from twin.verification.reach import ReachabilityChecker
+
+        self.checker = ReachabilityChecker(cell=cell)
+
+    @property
+    def builds(self) -> int:
+        """Stations built so far (a new one only for a new set of objects)."""
+        return self.checker.builds
+
+    def verify(
+        self, *, before: Scene, after: Scene, proposal: StepProposal, parsed: ParsedClause
+    ) -> tuple[CheckOutcome, ...]:
+        return (self.checker.check(before=before, after=after, proposal=proposal),)
+
+
 class TwinVerifier:
-    """The default verifier of `twin plan` and `twin run`: relations, geometry, reach.
+    """The default verifier of `twin plan` and `twin run`: sanity, relations, geometry, reach.
+
+    A reply that fails the sanity check is not checked further; reachability (the
+    costliest) is checked only when everything else passed.
 
     Args:
         cell: The cell configuration (None: ``models/cell.yaml``); used for reachability.
@@ -44,14 +108,20 @@ class TwinVerifier:
         clearance_m: Least distance between objects that do not rest on one another.
     """
 
+    # The sanity check is this verifier's first (see ``with_sanity``).
+    checks_sanity = True
+
     def __init__(
         self, cell=None, *, reachability: bool = True, clearance_m: float = DEFAULT_CLEARANCE_M
     ):
         self.cell = cell
         self.reachability = reachability
         self.clearance_m = clearance_m
-        self._twins = GeometryTwinCache()
-        self._reach = None
+        self._sanity = SanityVerifier()
+        self._relations = RelationVerifier()
+        self._geometry = GeometryVerifier(clearance_m=clearance_m)
+        # Built on first use: it loads the arm's models.
+        self._reach: ReachabilityVerifier | None = None
         # Seconds spent in each check over the verifier's life (for benchmarks).
         self.seconds: dict[str, float] = {}
         # Proposals verified.
@@ -60,7 +130,7 @@ class TwinVerifier:
     @property
     def geometry_builds(self) -> int:
         """Geometry twins built so far (a new one only for a new set of objects)."""
-        return self._twins.builds
+        return self._geometry.twins.builds
 
     def _timed(self, name: str, fn):
         t0 = time.perf_counter()
@@ -73,53 +143,33 @@ class TwinVerifier:
         self, *, before: Scene, after: Scene, proposal: StepProposal, parsed: ParsedClause
     ) -> tuple[CheckOutcome, ...]:
         """All checks of one proposed step; the step is accepted only when all pass."""
+        kw = {"before": before, "after": after, "proposal": proposal, "parsed": parsed}
+        sanity = self._timed("sanity", lambda: self._sanity.verify(**kw))
+        if not passed(sanity):
+            return sanity
         self.calls += 1
-        relations = parsed.relations or proposal.relations
-        hint = _hint(relations)
-        out = list(
-            self._timed(
-                "relations",
-                lambda: relation_checks(
-                    before=before, after=after, proposal=proposal, parsed=parsed
-                ),
-            )
-        )
-        out = [
-            c if c.ok or c.name != "validity" else CheckOutcome(c.name, False, c.detail + hint)
-            for c in out
-        ]
+        hint = _hint(parsed.relations or proposal.relations)
+        out = list(sanity)
+        for c in self._timed("relations", lambda: self._relations.verify(**kw)):
+            if not c.ok and c.name == "validity":
+                c = CheckOutcome(c.name, False, c.detail + hint)
+            out.append(c)
         out.append(self._timed("geometry", lambda: self.check_geometry(after, proposal, hint)))
-        if self.reachability:
-            if all(c.ok for c in out):
-                out.append(
-                    self._timed(
-                        "reachability", lambda: self.check_reachability(before, after, proposal)
-                    )
-                )
+        if self.reachability and passed(out):
+            out.extend(self._timed("reachability", lambda: self._reachability().verify(**kw)))
         return tuple(out)
 
     def check_geometry(self, after: Scene, proposal: StepProposal, hint: str = "") -> CheckOutcome:
         """The proposed state on the Drake geometry twin."""
-        moved = [p.id for p in proposal.placements]
-        problems, least = geometry_problems(
-            after, moved=moved, twin=self._twins.get(after), clearance_m=self.clearance_m
-        )
-        if problems:
-            return CheckOutcome("geometry", False, _summary(problems) + hint)
-        clear = "more than 5 cm" if least is None else f"{least * 1000:.0f} mm"
-        return CheckOutcome(
-            "geometry",
-            True,
-            f"no interpenetration, clearance {clear}, on the table and supports, "
-            "inside the workspace",
-        )
+        return self._geometry.check(after, proposal, hint)
 
     def check_reachability(
         self, before: Scene, after: Scene, proposal: StepProposal
     ) -> CheckOutcome:
         """The RG2 can grasp each moved object and the arm reach its pick and place poses."""
-        if self._reach is None:
-            from twin.verification.reach import ReachabilityChecker
+        return self._reachability().checker.check(before=before, after=after, proposal=proposal)
 
-            self._reach = ReachabilityChecker(cell=self.cell)
-        return self._reach.check(before=before, after=after, proposal=proposal)
+    def _reachability(self) -> ReachabilityVerifier:
+        if self._reach is None:
+            self._reach = ReachabilityVerifier(cell=self.cell)
+        return self._reach
