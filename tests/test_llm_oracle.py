@@ -42,10 +42,9 @@ class SameRelationRetriever:
 
 
 @pytest.fixture(scope="module")
-def store():
-    s = load_experiences()
-    if not s.experiences:
-        pytest.skip("no experiences in the repository")
+def store(shipped_experiences):
+    s = load_experiences(shipped_experiences)
+    assert s.experiences
     return s
 
 

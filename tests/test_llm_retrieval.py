@@ -118,10 +118,9 @@ def _scene():
     )
 
 
-def test_works_on_the_repository_experience_store():
-    store = load_experiences()
-    if not store.experiences:
-        pytest.skip("no experiences in the repository")
+def test_works_on_the_shipped_experience_store(shipped_experiences):
+    store = load_experiences(shipped_experiences)
+    assert store.experiences
     with FakeOllama(reply=batched) as srv:
         r = LLMScoreRetriever(store, OllamaLLM("m", host=srv.url, max_retries=0), batched=True)
         query = store.experiences[0].instruction

@@ -1,15 +1,15 @@
 """`twin plan` and `twin experiences` end to end through twin.cli.main."""
 
 import json
-import shutil
 from pathlib import Path
 
 import pytest
 
 from twin.cli import main
-from twin.reasoning.memory import default_experiences_dir, load_experiences
+from twin.reasoning.memory import load_experiences
 from twin.relations import Relation, check, validity_violations
 from twin.scene import Pose2, load_scene, save_scene
+from twin.testing.memory import copy_shipped_experiences
 
 ROOT = Path(__file__).resolve().parents[1]
 SCENES = ROOT / "examples" / "scenes"
@@ -101,9 +101,7 @@ def test_plan_bad_inputs_are_one_line_errors(capsys, tmp_path):
 
 
 def _copy_store(tmp_path):
-    folder = tmp_path / "exp"
-    shutil.copytree(default_experiences_dir(), folder, ignore=shutil.ignore_patterns(".*"))
-    return folder
+    return copy_shipped_experiences(tmp_path / "exp")
 
 
 def test_experiences_list_show_search(capsys, tmp_path):
@@ -155,6 +153,39 @@ def test_experiences_add_from_an_after_scene(capsys, tmp_path):
     argv[-3] = "put the eggplant to the left of the plate"
     assert main(argv) == 2
     assert "does not carry out" in capsys.readouterr().err
+
+
+def test_experiences_list_tells_shipped_from_learned_and_forget_removes_learned(
+    capsys, tmp_path, monkeypatch
+):
+    monkeypatch.setenv("TWIN_HOME", str(tmp_path / "home"))
+    argv = ["experiences", "add", "--scene", str(SCENES / "eggplant_and_plate.yaml"),
+            "--instruction", "put the eggplant behind the plate"]  # fmt: skip
+    assert main(argv) == 0
+    (learned,) = (tmp_path / "home" / "experiences").glob("*.yaml")
+    capsys.readouterr()
+    assert main(["experiences", "list"]) == 0
+    rows = {line.split()[0]: line.split()[1] for line in capsys.readouterr().out.splitlines()}
+    assert rows["apple_in_bowl"] == "shipped" and rows[learned.stem] == "learned"
+    assert main(["experiences", "forget", "apple_in_bowl"]) == 2
+    err = capsys.readouterr().err
+    assert "shipped" in err and "read-only" in err and len(err.strip().splitlines()) == 1
+    assert main(["experiences", "forget", learned.stem]) == 0
+    assert f"forgot {learned.stem}" in capsys.readouterr().out and not learned.exists()
+    assert main(["experiences", "forget", learned.stem]) == 2
+    assert f"no experience '{learned.stem}'" in capsys.readouterr().err
+
+
+def test_a_mistyped_experience_folder_is_named(capsys, tmp_path):
+    typo = tmp_path / "experinces"
+    argv = ["plan", "--scene", str(SCENES / "eggplant_and_plate.yaml"),
+            "--instruction", "put the eggplant behind the plate", "--experiences", str(typo)]  # fmt: skip
+    assert main(argv) == 2
+    err = capsys.readouterr().err
+    assert f"experience folder {typo} does not exist" in err and "Traceback" not in err
+    assert main(["experiences", "--experiences", str(typo), "list"]) == 2
+    assert "does not exist" in capsys.readouterr().err
+    assert not typo.exists()
 
 
 def test_build_reasoning_forms(tmp_path):

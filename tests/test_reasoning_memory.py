@@ -1,29 +1,32 @@
 """Experience memory: YAML round trip, malformed files skipped, dedup, atomic save."""
 
 import os
-import shutil
 from dataclasses import replace
 from pathlib import Path
 
 import pytest
 
+from twin.errors import ConfigError
 from twin.pipeline import plan_instruction
 from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.memory import (
     ExperienceStore,
-    default_experiences_dir,
+    learned_experiences_dir,
     load_experiences,
+    open_memory,
     record_success,
+    shipped_experiences_dir,
 )
 from twin.reasoning.offline import OfflinePlanner
 from twin.relations import check
 from twin.scene import Pose2, Scene, Workspace, load_scene
+from twin.testing.memory import copy_shipped_experiences, tracked_experience_files
 
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def test_shipped_experiences_load_and_their_relations_hold():
-    store = load_experiences()
+def test_shipped_experiences_load_and_their_relations_hold(shipped_experiences):
+    store = load_experiences(shipped_experiences)
     assert store.errors == []
     assert len(store) >= 10
     assert {e.relation.name for e in store} >= {
@@ -41,9 +44,7 @@ def test_shipped_experiences_load_and_their_relations_hold():
 
 
 def _copy_store(tmp_path) -> Path:
-    folder = tmp_path / "exp"
-    shutil.copytree(default_experiences_dir(), folder, ignore=shutil.ignore_patterns(".*"))
-    return folder
+    return copy_shipped_experiences(tmp_path / "exp")
 
 
 def test_malformed_files_are_named_and_skipped(tmp_path):
@@ -139,3 +140,70 @@ def test_record_success_keeps_a_plural_instruction(tmp_path):
     added = record_success(store, result)
     assert [e.instruction for e in added] == ["put the potatoes on the plate"] * 2
     assert len({e.id for e in added}) == 2 and all(len(e.id) <= 48 for e in added)
+
+
+def _result(name="eggplant_and_plate.yaml", text="put the eggplant behind the plate"):
+    scene = load_scene(ROOT / "examples" / "scenes" / name)
+    result = plan_instruction(scene, text, planner=OfflinePlanner(), parse=parse_instruction)
+    assert result.ok, result.reason
+    return result
+
+
+def test_learned_experiences_live_in_twin_home_and_the_shipped_stay_read_only(
+    tmp_path, monkeypatch
+):
+    monkeypatch.setenv("TWIN_HOME", str(tmp_path / "home"))
+    assert learned_experiences_dir() == tmp_path / "home" / "experiences"
+    shipped = {p.name: p.read_text() for p in tracked_experience_files()}
+    store = load_experiences()
+    assert store.shipped_directory == shipped_experiences_dir()
+    assert store.directory == tmp_path / "home" / "experiences"
+    assert {store.origin(e) for e in store} == {"shipped"}
+    (added,) = record_success(store, _result())
+    # The learned one is written to the user's folder, never to the shipped one.
+    assert store.path_of(added) == tmp_path / "home" / "experiences" / f"{added.id}.yaml"
+    assert store.path_of(added).exists()
+    assert {p.name: p.read_text() for p in tracked_experience_files()} == shipped
+    again = load_experiences()
+    assert again.origin(again.get(added.id)) == "learned"
+    assert len(again) == len(store) and again.shipped_ids == store.shipped_ids
+    # The benchmarks' memory: the shipped ones only.
+    assert added.id not in {e.id for e in load_experiences(learned=False)}
+    # Naming the shipped folder is the same memory, and its files are never written.
+    assert len(load_experiences(shipped_experiences_dir())) == len(again)
+    with pytest.raises(ConfigError, match="read-only"):
+        ExperienceStore(directory=shipped_experiences_dir()).save(added)
+
+
+def test_forget_removes_a_learned_experience_and_refuses_a_shipped_one(tmp_path, monkeypatch):
+    monkeypatch.setenv("TWIN_HOME", str(tmp_path / "home"))
+    store = load_experiences()
+    (added,) = record_success(store, _result())
+    path = store.path_of(added)
+    with pytest.raises(ConfigError, match="shipped experience .* read-only"):
+        store.forget("apple_in_bowl")
+    assert (shipped_experiences_dir() / "apple_in_bowl.yaml").exists()
+    assert store.forget(added.id) == path and not path.exists()
+    assert added.id not in {e.id for e in store}
+    assert added.id not in {e.id for e in load_experiences()}
+    with pytest.raises(ConfigError, match="no experience 'nope'"):
+        store.forget("nope")
+
+
+def test_a_learned_file_left_in_the_shipped_folder_is_named_not_shipped(tmp_path, monkeypatch):
+    import twin.reasoning.experience_store as experience_store
+
+    shipped = copy_shipped_experiences(tmp_path / "shipped")
+    (shipped / "robot_put_x_on_y_abcdef.yaml").write_text(
+        (shipped / "apple_in_bowl.yaml").read_text().replace("apple_in_bowl", "robot_x")
+    )
+    monkeypatch.setattr(experience_store, "shipped_experiences_dir", lambda: shipped)
+    store = load_experiences()
+    assert "robot_x" not in {e.id for e in store}
+    assert any(e.startswith("robot_put_x_on_y_abcdef.yaml: a learned") for e in store.errors)
+
+
+def test_a_named_folder_must_exist(tmp_path):
+    with pytest.raises(ConfigError, match="does not exist"):
+        open_memory(tmp_path / "typo")
+    assert len(open_memory(copy_shipped_experiences(tmp_path / "exp"))) >= 10

@@ -5,6 +5,8 @@ not only by the pipeline's verifier.
 """
 
 import math
+import os
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -16,10 +18,14 @@ from twin.reasoning.offline import OfflinePlanner
 from twin.reasoning.types import ParsedClause, Refusal, StepRequest
 from twin.relations import check, gap, validity_violations
 from twin.scene import ObjectState, Pose2, Scene, Workspace, load_scene
+from twin.testing.memory import copy_shipped_experiences
 
 SCENES = Path(__file__).resolve().parents[1] / "examples" / "scenes"
-STORE = load_experiences()
-BY_RELATION = {e.relation.name: e for e in STORE}
+# A copy of the shipped experiences git tracks, inside the session's TWIN_HOME (conftest).
+STORE = load_experiences(
+    copy_shipped_experiences(Path(tempfile.mkdtemp(dir=os.environ["TWIN_HOME"])))
+)
+BY_RELATION = {e.relation.name: e for e in STORE if e.source == "human"}
 
 
 class RelationRetriever:

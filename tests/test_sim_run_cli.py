@@ -2,7 +2,6 @@
 
 import json
 import re
-import shutil
 
 import pytest
 
@@ -26,9 +25,8 @@ def _executed_scene(out, initial_file=SCENE):
 
 
 @pytest.mark.slow  # perception, embedding retrieval, verification, motion and sim: ~30 s
-def test_run_sim_json_moves_the_eggplant_right_of_the_plate(capsys, tmp_path):
-    memory = tmp_path / "experiences"
-    shutil.copytree("experiences", memory, ignore=shutil.ignore_patterns(".*", "robot_*"))
+def test_run_sim_json_moves_the_eggplant_right_of_the_plate(capsys, experiences_copy):
+    memory = experiences_copy
     rc = main(
         [
             "run",

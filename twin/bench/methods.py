@@ -65,7 +65,7 @@ def build_methods(
     no_verify: bool = False,
     verify_baselines: bool = False,
     record: bool = False,
-    experiences_dir: str = "experiences",
+    experiences_dir: str | None = None,
     retrieval: str = "embedding",
 ) -> list[Method]:
     """Build the named methods.
@@ -79,7 +79,8 @@ def build_methods(
         verify_baselines: Verify the baselines too (by default they are scored raw, as in
             the paper).
         record: Record LLM replies into the cassette (see make_llm).
-        experiences_dir: The experience memory of the reference method.
+        experiences_dir: The experience memory of the reference method (None: the shipped
+            experiences only, so that figures do not depend on what this machine learned).
         retrieval: "embedding" or "llm" retrieval of the reference experience.
     """
     from twin.baselines import GeometricPlanner, RandomPlanner
@@ -112,6 +113,7 @@ def build_methods(
             reference=name == "reference",
             experiences_dir=experiences_dir,
             retrieval=retrieval,
+            learned=False,
         )
         if reasoning.retriever is not None and type(reasoning.retriever).__name__ == (
             "EmbeddingRetriever"

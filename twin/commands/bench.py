@@ -47,7 +47,13 @@ def register(subparsers) -> None:
     p.add_argument("--verify-baselines", action="store_true", help="verify the baselines as well")
     p.add_argument("--max-rounds", type=int, default=None, help="proposal rounds per clause")
     p.add_argument("--record", action="store_true", help="record LLM replies into the cassette")
-    p.add_argument("--experiences", default="experiences", help="experience memory folder")
+    p.add_argument(
+        "--experiences",
+        default=None,
+        metavar="DIR",
+        help="experience folder of the reference method (default: the shipped experiences "
+        "only, so that results do not depend on what this machine learned)",
+    )
     p.add_argument("--retrieval", choices=("embedding", "llm", "llm-batched"), default="embedding")
     p.add_argument("--no-pictures", action="store_true", help="skip the per-task pictures")
     p.add_argument(
@@ -81,7 +87,7 @@ def command_line(args: argparse.Namespace) -> str:
         parts += ["--verifier", args.verifier]
     if args.max_rounds is not None:
         parts += ["--max-rounds", str(args.max_rounds)]
-    if args.experiences != "experiences":
+    if args.experiences is not None:
         parts += ["--experiences", args.experiences]
     if args.retrieval != "embedding":
         parts += ["--retrieval", args.retrieval]

@@ -1,4 +1,4 @@
-"""`twin experiences`: browse, search and add to the experience memory."""
+"""`twin experiences`: browse, search, add to and forget from the experience memory."""
 
 from __future__ import annotations
 
@@ -9,22 +9,27 @@ import sys
 def register(subparsers) -> None:
     parser = subparsers.add_parser(
         "experiences",
-        help="list, show, search or add past experiences",
+        help="list, show, search, add or forget past experiences",
         description=(
-            "The experience memory: one YAML file per past success in experiences/ (or "
-            "--experiences DIR). 'add' plans the instruction with the offline planner (or "
-            "takes the arrangement of --after), verifies it and records it unless the "
-            "same experience is already stored."
+            "The experience memory: one YAML file per past success. The shipped ones "
+            "(experiences/ of the project) are read-only; the learned ones live in "
+            "$TWIN_HOME/experiences, else the platform's data folder (e.g. "
+            "~/.local/share/twin/experiences); --experiences DIR replaces both. 'add' plans "
+            "the instruction with the offline planner (or takes the arrangement of --after), "
+            "verifies it and records it as a learned experience unless the same one is "
+            "already stored; 'forget' removes a learned one."
         ),
     )
     parser.add_argument(
         "--experiences",
         default=None,
         metavar="DIR",
-        help="experience folder (default experiences/)",
+        help="one experience folder instead of the shipped and learned ones",
     )
     sub = parser.add_subparsers(dest="action", metavar="ACTION", required=True)
-    sub.add_parser("list", help="one line per experience")
+    sub.add_parser("list", help="one line per experience: id, shipped or learned, relation, text")
+    forget = sub.add_parser("forget", help="remove a learned experience (shipped ones stay)")
+    forget.add_argument("id", nargs="+", help="experience id(s), as `list` prints them")
     show = sub.add_parser("show", help="one experience's YAML")
     show.add_argument("id")
     search = sub.add_parser("search", help="the experiences nearest to a text, with scores")
@@ -47,9 +52,20 @@ def register(subparsers) -> None:
 
 def _list(store) -> int:
     if not store.experiences:
-        print(f"no experiences in {store.directory}")
+        print(f"no experiences in {store.where()}")
     for e in store.experiences:
-        print(f"{e.id:40s} {e.source:5s} {e.relation.name:11s} {e.instruction}")
+        print(
+            f"{e.id:40s} {store.origin(e):7s} {e.source:5s} {e.relation.name:11s} {e.instruction}"
+        )
+    if store.shipped_directory is not None:
+        print(f"shipped: {store.shipped_directory} (read-only); learned: {store.directory}")
+    return 0
+
+
+def _forget(store, ids: list[str]) -> int:
+    for experience_id in dict.fromkeys(ids):
+        path = store.forget(experience_id)
+        print(f"forgot {experience_id} ({path} removed)")
     return 0
 
 
@@ -97,13 +113,16 @@ def run(args: argparse.Namespace) -> int:
     import yaml
 
     from twin.errors import ConfigError
-    from twin.reasoning.memory import EmbeddingRetriever, load_experiences, record_success
+    from twin.reasoning.experience_store import open_memory, record_success
+    from twin.reasoning.retrieval import EmbeddingRetriever
 
-    store = load_experiences(args.experiences)
+    store = open_memory(args.experiences)
     for line in store.errors:
         print(f"twin experiences: warning: skipped {line}", file=sys.stderr)
     if args.action == "list":
         return _list(store)
+    if args.action == "forget":
+        return _forget(store, args.id)
     if args.action == "show":
         print(
             yaml.safe_dump(store.get(args.id).to_yaml(), sort_keys=False, default_flow_style=None),
@@ -115,7 +134,7 @@ def run(args: argparse.Namespace) -> int:
             raise ConfigError("-k must be at least 1")
         hits = EmbeddingRetriever(store).top_k(args.text, args.k)
         if not hits:
-            print(f"no experiences in {store.directory}")
+            print(f"no experiences in {store.where()}")
         for exp, score in hits:
             print(f"{score:6.3f}  {exp.id:40s} {exp.instruction}")
         return 0

@@ -5,11 +5,10 @@ from __future__ import annotations
 import os
 from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path
 
 from twin.errors import ConfigError
+from twin.reasoning.experience_store import ExperienceStore, open_memory
 from twin.reasoning.instruction import parse_instruction
-from twin.reasoning.memory import EmbeddingRetriever, ExperienceStore, load_experiences
 from twin.reasoning.offline import OfflinePlanner
 from twin.reasoning.types import ParsedInstruction, StepPlanner
 from twin.scene import Scene
@@ -48,6 +47,7 @@ def build_reasoning(
     reference: bool = True,
     experiences_dir: str | os.PathLike | None = None,
     retrieval: str = "embedding",
+    learned: bool = True,
 ) -> Reasoning:
     """The planner, retriever and parser of a method.
 
@@ -56,9 +56,11 @@ def build_reasoning(
             ``twin.llm.factory.make_llm`` ("anthropic:MODEL", "ollama:MODEL", "cassette:FILE").
         record: Let a cassette record the live backend's answers.
         reference: Retrieve a past experience as the template (False: the no-reference ablation).
-        experiences_dir: The experience folder (None: the repo's ``experiences/``).
+        experiences_dir: One experience folder that replaces the memory (None: the shipped
+            ``experiences/`` and the ones learned on this machine); it must exist.
         retrieval: "embedding" (sentence embeddings), "llm" (one LLM score per experience) or
             "llm-batched" (one LLM request for all).
+        learned: With the default memory, also search the learned experiences.
 
     Raises:
         ConfigError: an unknown spec or retrieval, or LLM retrieval without an LLM.
@@ -66,7 +68,7 @@ def build_reasoning(
     if retrieval not in RETRIEVALS:
         raise ConfigError(f"unknown retrieval {retrieval!r}; use one of {', '.join(RETRIEVALS)}")
     spec = (llm or "offline").strip()
-    store = load_experiences(Path(experiences_dir) if experiences_dir is not None else None)
+    store = open_memory(experiences_dir, learned=learned)
     if spec == "offline":
         if reference and retrieval != "embedding":
             raise ConfigError(
@@ -75,7 +77,11 @@ def build_reasoning(
             )
         if record:
             raise ConfigError("--record needs a cassette LLM (--llm cassette:FILE=anthropic:MODEL)")
-        retriever = EmbeddingRetriever(store) if reference else None
+        retriever = None
+        if reference:
+            from twin.reasoning.retrieval import EmbeddingRetriever
+
+            retriever = EmbeddingRetriever(store)
         return Reasoning(
             planner=OfflinePlanner(),
             retriever=retriever,
@@ -105,6 +111,8 @@ def build_reasoning(
     retriever = None
     if reference:
         if retrieval == "embedding":
+            from twin.reasoning.retrieval import EmbeddingRetriever
+
             retriever = EmbeddingRetriever(store)
         else:
             from twin.reasoning.llm_retrieval import LLMScoreRetriever
