@@ -11,6 +11,13 @@ Views: "overview" (a camera straight above the table seeing the whole workspace)
 the workspace), and "overview+noise" (Gaussian depth noise, 1.5 mm sigma).
 
     .venv/bin/python benchmarks/perception.py --random 20 --seed 0
+
+`--layout dense` draws crowded layouts instead (perception_scenes.py: pairs 0.5-2 cm apart,
+things on a plate or tray, small blocks stacked on larger ones), from a dev or a test split
+of seeds; the examples are left out. Found counts objects the view can see (for "look",
+the robot and the camera's field of view hide some).
+
+    .venv/bin/python benchmarks/perception.py --layout dense --split test --random 100
 """
 
 from __future__ import annotations
@@ -113,11 +120,23 @@ def _yaw_err(a: float, b: float) -> float:
     return min(d, 180.0 - d)
 
 
-def evaluate(truth, observed, stats: dict) -> None:
+def visible_ids(images, ignore, *, min_px: int = 150) -> set[str]:
+    """Ids of the objects with at least min_px pixels in view (not hidden by the robot)."""
+    label = images.label if ignore is None else np.where(ignore, -1, images.label)
+    values, counts = np.unique(label, return_counts=True)
+    return {
+        images.label_ids[int(v)]
+        for v, c in zip(values, counts, strict=True)
+        if int(v) in images.label_ids and c >= min_px
+    }
+
+
+def evaluate(truth, observed, stats: dict, visible: set[str] | None = None) -> None:
     """Match observed objects to the truth and accumulate errors into stats."""
     from scipy.optimize import linear_sum_assignment
 
-    t, o = list(truth.objects), list(observed.objects)
+    t = [a for a in truth.objects if visible is None or a.id in visible]
+    o = list(observed.objects)
     cost = np.full((len(t), len(o)), 1e6)
     for i, a in enumerate(t):
         for j, b in enumerate(o):
@@ -140,6 +159,7 @@ def evaluate(truth, observed, stats: dict) -> None:
         la, wa = max(a.size[:2]), min(a.size[:2])
         lb, wb = max(b.size[:2]), min(b.size[:2])
         stats["size_mm"].append(1000 * max(abs(la - lb), abs(wa - wb), abs(a.size[2] - b.size[2])))
+        stats["z_mm"].append(1000 * abs(truth.base_height(a) - observed.base_height(b)))
         stats["shape_ok"] += int(a.shape == b.shape)
         # Support: the observed one must be the truth's (matched by position).
         if a.on is not None or b.on is not None:
@@ -152,6 +172,16 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--random", type=int, default=20, help="random layouts (2 to 6 objects)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument(
+        "--layout",
+        choices=("sparse", "dense"),
+        default="sparse",
+        help="sparse: the examples plus layouts 1 cm apart; dense: perception_scenes.py",
+    )
+    parser.add_argument(
+        "--split", choices=("dev", "test"), default="dev", help="dense: which seeds"
+    )
+    parser.add_argument("--views", default="overview,overview+noise,look")
     args = parser.parse_args(argv)
 
     from twin.cell import load_cell_config
@@ -166,10 +196,15 @@ def main(argv: list[str] | None = None) -> int:
     intr = intrinsics_from_cell(cell)
     X_over = overview_camera_pose(intr)
     rng = np.random.default_rng(args.seed)
-    scenes = [load_scene(p) for p in sorted((ROOT / "examples" / "scenes").glob("*.yaml"))]
-    scenes += [random_scene(rng, int(rng.integers(2, 7)), k) for k in range(args.random)]
+    if args.layout == "dense":
+        from perception_scenes import SPLIT_SEEDS, dense_scene
+
+        scenes = [dense_scene(SPLIT_SEEDS[args.split], k) for k in range(args.random)]
+    else:
+        scenes = [load_scene(p) for p in sorted((ROOT / "examples" / "scenes").glob("*.yaml"))]
+        scenes += [random_scene(rng, int(rng.integers(2, 7)), k) for k in range(args.random)]
     segmenter = DepthSegmenter()
-    views = ("overview", "overview+noise", "look")
+    views = tuple(v.strip() for v in args.views.split(",") if v.strip())
     table = {
         v: {
             "objects": 0,
@@ -182,6 +217,7 @@ def main(argv: list[str] | None = None) -> int:
             "centroid_mm": [],
             "yaw_deg": [],
             "size_mm": [],
+            "z_mm": [],
             "ms": [],
             "cpu_ms": [],
         }
@@ -224,7 +260,8 @@ def main(argv: list[str] | None = None) -> int:
                 workspace=scene.workspace,
                 ignore=ignore,
             )
-            evaluate(scene, obs.scene, table[view])
+            visible = visible_ids(images, ignore) if args.layout == "dense" else None
+            evaluate(scene, obs.scene, table[view], visible)
             belief = perturbed(scene, rng)
             tracked = observe_images(
                 images.rgb,
@@ -249,10 +286,12 @@ def main(argv: list[str] | None = None) -> int:
             )
 
     n_obj = sum(len(s.objects) for s in scenes)
-    print(
-        f"perception benchmark: {len(scenes)} scenes ({n_obj} objects; 3 examples + "
-        f"{args.random} random, seed {args.seed}), depth segmenter"
+    where = (
+        f"{args.random} dense, {args.split} split"
+        if args.layout == "dense"
+        else f"3 examples + {args.random} random, seed {args.seed}"
     )
+    print(f"perception benchmark: {len(scenes)} scenes ({n_obj} objects; {where}), depth segmenter")
     head = (
         f"{'view':15s} {'found':>7s} {'phantom':>7s} {'centroid mm':>16s} {'yaw deg*':>14s} "
         f"{'size mm':>14s} {'shape':>5s} {'on':>5s} {'ids kept':>8s} {'ms/frame':>14s} {'cpu ms':>6s}"
@@ -280,6 +319,16 @@ def main(argv: list[str] | None = None) -> int:
     print(
         "ms/frame: wall-clock median of DepthSegmenter.segment on 640x480; cpu ms: process CPU time"
     )
+    print("targets: found >= 99%, 0 phantoms, size within 10 mm for >= 99% of the found")
+    for view in views:
+        s = table[view]
+        size = np.array(s["size_mm"]) if s["size_mm"] else np.array([np.nan])
+        z = np.array(s["z_mm"]) if s["z_mm"] else np.array([np.nan])
+        print(
+            f"  {view:15s} found {s['found'] / max(s['objects'], 1):6.1%} of {s['objects']} "
+            f"in view, {s['phantoms']} phantoms, size within 10 mm {np.mean(size <= 10):6.1%}, "
+            f"base height within 10 mm {np.mean(z <= 10):6.1%}, on right {s['on_ok']}/{s['stacked']}"
+        )
     return 0
 
 

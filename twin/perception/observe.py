@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-from twin.geometry import point_in_polygon, rectangle, wrap_angle
+from twin.geometry import wrap_angle
 from twin.perception.camera import (
     Intrinsics,
     intrinsics_from_cell,
@@ -33,6 +33,7 @@ from twin.perception.measure import (
 )
 from twin.perception.render import RenderedImages
 from twin.perception.segment import DepthSegmenter
+from twin.perception.support import Rest, find_rests, join_supports, with_hidden_parts
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 
 # A footprint this much longer than wide has a measurable yaw.
@@ -113,8 +114,11 @@ def _extents(points_xy: np.ndarray, yaw: float) -> tuple[float, float, float, fl
     )
 
 
-def _occluded_by(segments: Sequence[Segment], assignments: Sequence[Assignment]) -> dict[int, str]:
-    # Segment index -> id of a taller segment right next to it (it may hide a part).
+def _occluded_by(
+    segments: Sequence[Segment], assignments: Sequence[Assignment], rests: Sequence[Rest]
+) -> dict[int, str]:
+    # Segment index -> id of a taller segment right next to it (it may hide a part); what
+    # rests on a segment hides a part that its footprint already includes.
     import cv2
 
     out: dict[int, str] = {}
@@ -130,7 +134,7 @@ def _occluded_by(segments: Sequence[Segment], assignments: Sequence[Assignment])
         ring = cv2.dilate(sub.astype(np.uint8), kernel).astype(bool) & ~sub
         for b in assignments:
             t = segments[b.segment]
-            if b.segment == a.segment or t.footprint is None:
+            if b.segment == a.segment or t.footprint is None or rests[b.segment].on == a.segment:
                 continue
             if t.footprint.top > s.footprint.top + 0.01 and (t.mask[y0:y1, x0:x1] & ring).any():
                 out[a.segment] = b.id
@@ -227,6 +231,61 @@ def observe_images(
     t0 = time.perf_counter()
     segmenter = segmenter if segmenter is not None else DepthSegmenter()
     labeller = labeller if labeller is not None else TwinLabeller()
+    depth = _checked_depth(rgb, depth, intrinsics, ignore)
+    workspace = workspace or (prior.workspace if prior is not None else Workspace())
+    X_TC = pose_to_matrix(X_TC)
+    warnings = _coverage_warnings(intrinsics, X_TC, workspace)
+    seg = segmenter.segment(rgb, depth, intrinsics=intrinsics, X_TC=X_TC)
+    warnings += seg.warnings
+    segments = _on_tabletop(seg.segments, workspace, warnings)
+    if seg.heights is not None and segments:
+        segments, rests = join_supports(
+            segments, depth=depth, points=seg.points, heights=seg.heights
+        )
+        segments = with_hidden_parts(segments, rests, points=seg.points, heights=seg.heights)
+    labelling: Labelling = labeller.label(segments, rgb=rgb, prior=prior, candidates=candidates)
+    warnings += labelling.warnings
+    segments, assignments, lost = _split_merged_regions(segments, labelling, prior, seg, depth)
+    rests = (
+        find_rests(segments, seg.heights)
+        if seg.heights is not None
+        else [Rest(None, 0.0)] * len(segments)
+    )
+    occluded = _occluded_by(segments, assignments, rests)
+    objects, observed = _objects(
+        segments,
+        assignments,
+        prior,
+        rgb,
+        seg.points,
+        warnings,
+        partial=_partial_views(segments, ignore),
+        occluded=occluded,
+        rests=rests,
+    )
+    missing = list(labelling.missing) + lost
+    if keep_missing and prior is not None:
+        for oid in missing:
+            objects.append(prior.get(oid))
+            observed.append(ObservedObject(oid, None, True, None, False))
+    scene, order = _ordered_scene(objects, prior, workspace, name)
+    return Observation(
+        scene=scene,
+        segments=tuple(segments),
+        objects=tuple(observed[k] for k in order),
+        missing=tuple(missing),
+        warnings=tuple(dict.fromkeys(warnings)),
+        intrinsics=intrinsics,
+        X_TC=X_TC,
+        segment_seconds=seg.seconds,
+        seconds=time.perf_counter() - t0,
+    )
+
+
+def _checked_depth(
+    rgb: np.ndarray | None, depth: np.ndarray, intrinsics: Intrinsics, ignore: np.ndarray | None
+) -> np.ndarray:
+    # The depth image, sizes checked, with the ignored pixels (the robot) set to no reading.
     if depth is None:
         raise PerceptionError("observing needs a depth image aligned to the colour image")
     check_image_size(depth, intrinsics, "depth")
@@ -235,21 +294,27 @@ def observe_images(
         depth = np.where(ignore, 0.0, depth).astype(np.float32)
     if rgb is not None:
         check_image_size(rgb, intrinsics, "colour")
-    workspace = workspace or (prior.workspace if prior is not None else Workspace())
-    X_TC = pose_to_matrix(X_TC)
-    warnings: list[str] = []
+    return depth
+
+
+def _coverage_warnings(intrinsics: Intrinsics, X_TC: np.ndarray, workspace: Workspace) -> list[str]:
     coverage = workspace_coverage(
         intrinsics, X_TC, size_x=workspace.size_x, size_y=workspace.size_y
     )
     if coverage < 0.98:
-        warnings.append(
+        return [
             f"the camera sees {coverage:.0%} of the workspace; objects outside its view are not observed"
-        )
-    seg = segmenter.segment(rgb, depth, intrinsics=intrinsics, X_TC=X_TC)
-    warnings += seg.warnings
+        ]
+    return []
+
+
+def _on_tabletop(
+    found: Sequence[Segment], workspace: Workspace, warnings: list[str]
+) -> list[Segment]:
+    # The segments with a measured footprint over the tabletop; the rest are reported.
     segments: list[Segment] = []
     hx, hy = workspace.size_x / 2 + OUTSIDE_MARGIN_M, workspace.size_y / 2 + OUTSIDE_MARGIN_M
-    for s in seg.segments:
+    for s in found:
         fp = s.footprint
         if fp is None:
             warnings.append(
@@ -261,10 +326,19 @@ def observe_images(
             )
         else:
             segments.append(s)
-    labelling: Labelling = labeller.label(segments, rgb=rgb, prior=prior, candidates=candidates)
-    warnings += labelling.warnings
+    return segments
+
+
+def _split_merged_regions(
+    segments: list[Segment],
+    labelling: Labelling,
+    prior: Scene | None,
+    seg: Segmentation,
+    depth: np.ndarray,
+) -> tuple[list[Segment], list[Assignment], list[str]]:
+    # Split regions that hold several touching known objects; the ids no part went to.
+    segments = list(segments)
     assignments = list(labelling.assignments)
-    # Split regions that hold several touching known objects.
     for index, ids in labelling.merged:
         parts = _split_merged(segments[index], ids, prior, seg, depth)
         base = assignments[index]
@@ -282,9 +356,12 @@ def observe_images(
                 assignments.append(Assignment(len(segments) - 1, oid, o.label, True, base.score))
     assigned_ids = {a.id for a in assignments}
     lost = [oid for _, ids in labelling.merged for oid in ids if oid not in assigned_ids]
-    partial: dict[int, str] = {
-        i: "cut by the image border" for i, s in enumerate(segments) if s.touches_border
-    }
+    return segments, assignments, lost
+
+
+def _partial_views(segments: Sequence[Segment], ignore: np.ndarray | None) -> dict[int, str]:
+    # Segment index -> why its view is partial (the image border, the robot's body).
+    partial = {i: "cut by the image border" for i, s in enumerate(segments) if s.touches_border}
     if ignore is not None and ignore.any():
         import cv2
 
@@ -292,15 +369,12 @@ def observe_images(
         for i, s in enumerate(segments):
             if (s.mask & hidden).any():
                 partial[i] = "partly hidden by the robot"
-    occluded = _occluded_by(segments, assignments)
-    objects, observed = _objects(
-        segments, assignments, prior, rgb, seg.points, warnings, partial=partial, occluded=occluded
-    )
-    missing = list(labelling.missing) + lost
-    if keep_missing and prior is not None:
-        for oid in missing:
-            objects.append(prior.get(oid))
-            observed.append(ObservedObject(oid, None, True, None, False))
+    return partial
+
+
+def _ordered_scene(
+    objects: list[ObjectState], prior: Scene | None, workspace: Workspace, name: str | None
+) -> tuple[Scene, list[int]]:
     # Known objects first, in the twin's order; new ones after.
     order = {o.id: k for k, o in enumerate(prior.objects)} if prior is not None else {}
     ranked = sorted(range(len(objects)), key=lambda k: order.get(objects[k].id, len(order) + k))
@@ -309,17 +383,7 @@ def observe_images(
         workspace=workspace,
         objects=tuple(objects[k] for k in ranked),
     )
-    return Observation(
-        scene=scene,
-        segments=tuple(segments),
-        objects=tuple(observed[k] for k in ranked),
-        missing=tuple(missing),
-        warnings=tuple(dict.fromkeys(warnings)),
-        intrinsics=intrinsics,
-        X_TC=X_TC,
-        segment_seconds=seg.seconds,
-        seconds=time.perf_counter() - t0,
-    )
+    return scene, ranked
 
 
 def _objects(
@@ -332,25 +396,18 @@ def _objects(
     *,
     partial: dict[int, str],
     occluded: dict[int, str],
+    rests: Sequence[Rest],
 ) -> tuple[list[ObjectState], list[ObservedObject]]:
     ids = [a.id for a in assignments]
+    by_segment = {a.segment: a.id for a in assignments}
     objects, observed = [], []
     for a in assignments:
         s = segments[a.segment]
         fp = s.footprint
         p = prior.get(a.id) if (a.known and prior is not None) else None
-        # What it rests on: another region containing its centre whose top is its base.
-        on, base = None, 0.0
-        if fp.base > 0:
-            for b in assignments:
-                g = segments[b.segment].footprint
-                if b.id == a.id or g.top > fp.base + 0.015 or g.top < fp.base - 0.015:
-                    continue
-                if point_in_polygon(
-                    np.array([fp.x, fp.y]), rectangle(g.x, g.y, g.length, g.width, g.yaw)
-                ):
-                    on, base = b.id, g.top
-                    break
+        rest = rests[a.segment]
+        on = by_segment[rest.on] if rest.on is not None else None
+        base = rest.base
         height = max(fp.top - base, 0.005)
         shape_est = estimate_shape(fp.fill, fp.flat)
         prior_yaw = p.pose.yaw if p is not None else fp.yaw

@@ -62,7 +62,8 @@ class DepthSegmenter:
         *,
         min_height_m: float = 0.008,
         max_height_m: float = 0.45,
-        edge_jump_m: float = 0.012,
+        edge_jump_m: float = 0.010,
+        edge_reach_px: int = 3,
         min_area_px: int = 120,
         open_px: int = 3,
     ) -> None:
@@ -71,14 +72,18 @@ class DepthSegmenter:
         Args:
             min_height_m: A pixel this far above the table belongs to an object.
             max_height_m: Above this it is not a tabletop object (the gripper, an arm).
-            edge_jump_m: A height step between neighbours this large separates two objects
-                (an object resting on a plate, one object occluding another).
+            edge_jump_m: A pixel with a point this much higher within edge_reach_px lies at
+                the foot of a step between two objects (an object on a plate or on another
+                object, one object seen in front of a taller one).
+            edge_reach_px: How far (pixels) that higher point may be: a wall seen at a slant
+                rises over several pixels, not in one.
             min_area_px: Regions smaller than this are noise.
             open_px: Size of the morphological opening that removes speckle.
         """
         self.min_height_m = min_height_m
         self.max_height_m = max_height_m
         self.edge_jump_m = edge_jump_m
+        self.edge_reach_px = edge_reach_px
         self.min_area_px = min_area_px
         self.open_px = open_px
 
@@ -92,25 +97,14 @@ class DepthSegmenter:
         if rgb is not None:
             check_image_size(rgb, intrinsics, "colour")
         points, plane, heights = _table_measurements(depth, intrinsics, X_TC)
-        h = np.nan_to_num(heights, nan=-1.0)
+        h = np.nan_to_num(heights, nan=-1.0).astype(np.float32)
         fg = (h > self.min_height_m) & (h < self.max_height_m)
-        # Cut the lower side of every large height step between two foreground pixels, so
-        # that an object on a plate, or in front of a taller one, is its own region.
-        cut = np.zeros_like(fg)
-        for axis, shift in ((0, 1), (0, -1), (1, 1), (1, -1)):
-            nh = np.roll(h, shift, axis=axis)
-            nfg = np.roll(fg, shift, axis=axis)
-            cut |= fg & nfg & (nh - h > self.edge_jump_m)
-        fg_cut = (fg & ~cut).astype(np.uint8)
-        if self.open_px > 1:
-            kernel = np.ones((self.open_px, self.open_px), np.uint8)
-            fg_cut = cv2.morphologyEx(fg_cut, cv2.MORPH_OPEN, kernel)
-        n, labels, stats, _ = cv2.connectedComponentsWithStats(fg_cut, connectivity=4)
+        labels = self._regions(h, fg)
         segments = []
-        for k in range(1, n):
-            if stats[k, cv2.CC_STAT_AREA] < self.min_area_px:
-                continue
+        for k in range(1, int(labels.max()) + 1):
             mask = labels == k
+            if int(mask.sum()) < self.min_area_px:
+                continue
             segments.append(make_segment(mask, depth=depth, points=points, heights=heights))
         warnings = [] if segments else ["empty table: nothing stands above the table plane"]
         return Segmentation(
@@ -121,6 +115,59 @@ class DepthSegmenter:
             warnings=tuple(warnings),
             seconds=time.perf_counter() - t0,
         )
+
+    def _regions(self, h: np.ndarray, fg: np.ndarray) -> np.ndarray:
+        # Cut the foot of every height step (pixels with a much higher point close by), so
+        # that an object on a plate, on another object, or in front of a taller one is its
+        # own region; then give the cut pixels back to the region they continue smoothly.
+        r = max(int(self.edge_reach_px), 1)
+        hf = np.where(fg, h, -1.0).astype(np.float32)
+        high = cv2.dilate(hf, np.ones((2 * r + 1, 2 * r + 1), np.uint8))
+        core = (fg & ~(high - h > self.edge_jump_m)).astype(np.uint8)
+        if self.open_px > 1:
+            kernel = np.ones((self.open_px, self.open_px), np.uint8)
+            core = cv2.morphologyEx(core, cv2.MORPH_OPEN, kernel)
+        n, labels, stats, _ = cv2.connectedComponentsWithStats(core, connectivity=4)
+        small = np.nonzero(stats[:, cv2.CC_STAT_AREA] < self.min_area_px)[0]
+        labels[np.isin(labels, small[small > 0])] = 0
+        return grow_labels(labels, h, fg, max_step_m=self.edge_jump_m, passes=4 * r + 4)
+
+
+def _shifted(a: np.ndarray, dv: int, du: int, fill: float) -> np.ndarray:
+    # a moved by (dv, du) pixels, the uncovered border filled (no wrap-around).
+    out = np.full_like(a, fill)
+    H, W = a.shape
+    out[max(dv, 0) : H + min(dv, 0), max(du, 0) : W + min(du, 0)] = a[
+        max(-dv, 0) : H + min(-dv, 0), max(-du, 0) : W + min(-du, 0)
+    ]
+    return out
+
+
+def grow_labels(
+    labels: np.ndarray, h: np.ndarray, fg: np.ndarray, *, max_step_m: float, passes: int
+) -> np.ndarray:
+    """Grow labelled regions into unlabelled foreground pixels across smooth height steps.
+
+    Each pass gives an unlabelled foreground pixel the label of the 4-neighbour whose height
+    is closest to its own, when that step is below max_step_m.
+    """
+    labels = labels.astype(np.int32, copy=True)
+    for _ in range(passes):
+        todo = fg & (labels == 0)
+        if not todo.any():
+            break
+        best = np.full(h.shape, np.inf, np.float32)
+        new = np.zeros_like(labels)
+        for dv, du in ((0, 1), (0, -1), (1, 0), (-1, 0)):
+            nl = _shifted(labels, dv, du, 0)
+            step = np.abs(_shifted(h, dv, du, np.inf) - h)
+            take = todo & (nl > 0) & (step < max_step_m) & (step < best)
+            best[take] = step[take]
+            new[take] = nl[take]
+        if not new.any():
+            break
+        labels = np.where(new > 0, new, labels)
+    return labels
 
 
 def missing_checkpoint_message(checkpoint: str | os.PathLike | None, model_type: str) -> str:
