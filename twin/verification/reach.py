@@ -13,12 +13,11 @@ from __future__ import annotations
 
 import logging
 from collections import OrderedDict
-from dataclasses import replace
 
 from twin.errors import PlanningError
 from twin.reasoning.types import StepProposal
 from twin.result import CheckOutcome
-from twin.scene import Pose2, Scene
+from twin.scene import Scene
 from twin.verification.geometry import twin_key
 
 # Stations kept, keyed by the objects' ids, shapes and sizes.
@@ -60,20 +59,12 @@ class ReachabilityChecker:
         key = id(station)
         model = self._models.get(key)
         if model is None or model[0] is not station:
-            # The model's plant takes the scene's poses as its default positions, and Drake's
-            # collision checker aborts the process when an interpolated default quaternion
-            # is not bit-identical to it (it happens for some yaws, e.g. -0.8726065511 rad).
-            # configure() sets the real poses before every check, so build it unturned.
-            scene = station.scene
-            unturned = scene.replaced(
-                *(o.moved(Pose2(o.pose.x, o.pose.y, 0.0), on=o.on) for o in scene.objects)
-            )
             # The checker logs an INFO line about its contexts; keep `twin plan` quiet.
             log = logging.getLogger("drake")
             level = log.level
             log.setLevel(max(level, logging.WARNING))
             try:
-                model = (station, CollisionModel(replace(station, scene=unturned)))
+                model = (station, CollisionModel(station))
             finally:
                 log.setLevel(level)
             self._models[key] = model
