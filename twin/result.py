@@ -41,6 +41,26 @@ class Move:
 
 
 @dataclass(frozen=True)
+class MovedAside:
+    """A bystander moved out of the way before the step's own moves (SPEC "Making room")."""
+
+    id: str
+    # Where it goes, in T.
+    to: Pose2
+    # Why it had to move, in words.
+    why: str
+    # The support it ends on, or None.
+    on: str | None = None
+
+    def to_json(self) -> dict[str, Any]:
+        return {"id": self.id, "to": self.to.to_list(), "why": self.why, "on": self.on}
+
+    def as_move(self) -> Move:
+        """The pick-and-place it is."""
+        return Move(self.id, self.to, self.on)
+
+
+@dataclass(frozen=True)
 class Rejection:
     """A proposal round that failed verification (and so went back to the planner)."""
 
@@ -79,11 +99,19 @@ class StepResult:
     reference: str | None = None
     # Earlier rounds of this step that failed verification, oldest first.
     repairs: tuple[Rejection, ...] = ()
+    # Bystanders moved aside before ``moves``, in order, to make room for them.
+    moved_aside: tuple[MovedAside, ...] = ()
+
+    @property
+    def executed_moves(self) -> tuple[Move, ...]:
+        """Every pick-and-place of the step in execution order: moved-aside ones first."""
+        return (*(a.as_move() for a in self.moved_aside), *self.moves)
 
     def to_json(self) -> dict[str, Any]:
         return {
             "instruction": self.instruction,
             "moves": [m.to_json() for m in self.moves],
+            "moved_aside": [a.to_json() for a in self.moved_aside],
             "state": self.state.to_state(),
             "relations": [r.to_list() for r in self.relations],
             "checks": [c.to_json() for c in self.checks],

@@ -1,22 +1,34 @@
 """Free-pose search on the tabletop: where an object can go without breaking SPEC validity.
 
-The offline planner computes an ideal pose for a relation (copied from an experience, or the
-relation's canonical one) and asks ``search`` for the nearest pose that is free (inside the
-workspace, overlapping nothing it does not rest on) and passes the caller's test (the
-relation still holds). Candidates are the ideal poses first, then a grid over the
-workspace ordered by distance from the first ideal; the object's yaw is kept unless a
-turned one is the only way to fit.
+The offline planner computes ideal poses for a relation (copied from an experience, or the
+relation's canonical one) and asks ``search`` for the best pose that is free (inside the
+workspace, clear of what it does not rest on) and passes the caller's test (the relation
+holds). Candidates are the ideal poses, the object's own pose and a grid over the
+workspace in a few yaws; every one gets a cost, computed for all of them at once on the
+footprint rectangles (the same rectangles the SPEC and the verifier's clearance judge):
+
+- the distance from the ideal pose and the motion from where the object stands;
+- clearance under ``PREFERRED_CLEARANCE`` to the nearest neighbour, and room for the
+  RG2's open fingers on both sides of the closing axis (``finger_rects``);
+- naturalness: turning it, a yaw not aligned with the reference, hugging a workspace edge,
+  a footprint that hangs over the rim of its support;
+- the relation only without its safety margins (``prefer``).
+
+The cheapest candidate that ``accept`` takes wins (branch and bound on the vectorised
+costs, so a 15-object table costs a few milliseconds). ``rank`` also lets some objects be
+in the way, each counted as a blocker: the making-room step uses it to find the fewest
+bystanders to move aside.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from twin.geometry import polygon_gap
+from twin.geometry import polygon_gap, rectangle
 from twin.scene import ObjectState, Pose2, Scene, overlaps
 
 # Grid pitch of the candidate search, metres.
@@ -27,6 +39,49 @@ PREFERRED_CLEARANCE = 0.015
 MIN_CLEARANCE = 0.006
 # A candidate this close to a rejected pose of the same object is not proposed again.
 EXCLUDE_RADIUS = 0.03
+# Exact accept() tests per search at most (the costs bound the search long before).
+MAX_TESTS = 3000
+
+# The RG2's fingers as footprints: each pad is 12 mm thick along the closing axis and
+# 20 mm wide across it; open, they stand 5 mm off the object (motion's narrowest opening).
+FINGER_THICKNESS = 0.012
+FINGER_WIDTH = 0.020
+FINGER_OFFSET = 0.005
+# Margin around the pads when judging whether a neighbour is in their way.
+FINGER_MARGIN = 0.003
+# The stroke the grasp must fit (RG2 110 mm less the 6 mm approach clearance).
+GRASP_MAX_WIDTH = 0.110 - 0.006
+
+
+@dataclass(frozen=True)
+class Ranking:
+    """Weights of the placement cost, in metres of motion per unit."""
+
+    # Per metre from the ideal pose.
+    ideal: float = 1.0
+    # Per metre from the object's current pose (least motion).
+    motion: float = 0.3
+    # Per metre of clearance short of PREFERRED_CLEARANCE.
+    clearance: float = 4.0
+    # When a neighbour stands where the open fingers go at the goal.
+    fingers: float = 0.3
+    # Per metre closer than WALL_MARGIN to a workspace edge.
+    wall: float = 1.5
+    # Per quarter turn of yaw from the current one.
+    turn: float = 0.03
+    # Per 45 deg of misalignment with the reference's axes.
+    align: float = 0.01
+    # When the relation holds only without its safety margins.
+    margin: float = 0.05
+    # On a support, when the footprint is not wholly on it.
+    overhang: float = 0.15
+    # Per bystander in the way (``rank`` with movable objects).
+    blocker: float = 1.0
+
+
+# How far from a workspace edge a spot stops being "against the wall", metres.
+WALL_MARGIN = 0.03
+DEFAULT_RANKING = Ranking()
 
 
 def half_extent(obj: ObjectState, unit: Sequence[float], *, yaw: float | None = None) -> float:
@@ -66,6 +121,117 @@ def pose_at_gap(
         else:
             hi = mid
     return Pose2(cx + u[0] * hi, cy + u[1] * hi, yaw)
+
+
+# --- the gripper's fingers ------------------------------------------------------------------
+
+
+def closing_along_y(obj: ObjectState) -> bool:
+    """Whether the RG2 closes along the object's own y (across its width), as motion grasps."""
+    if obj.length >= obj.width:
+        return obj.width <= GRASP_MAX_WIDTH or obj.length > GRASP_MAX_WIDTH
+    return obj.length > GRASP_MAX_WIDTH
+
+
+def graspable(obj: ObjectState) -> bool:
+    """Whether the object fits the RG2's stroke along one of its axes."""
+    return min(obj.length, obj.width) <= GRASP_MAX_WIDTH
+
+
+def finger_rects(obj: ObjectState, pose: Pose2 | None = None, *, margin: float = 0.0):
+    """The two finger pads' footprints (2x4x2) around the object open for the grasp."""
+    pose = pose or obj.pose
+    along_y = closing_along_y(obj)
+    half = (obj.width if along_y else obj.length) / 2
+    d = half + FINGER_OFFSET + FINGER_THICKNESS / 2
+    axis = pose.yaw + (math.pi / 2 if along_y else 0.0)
+    ux, uy = math.cos(axis), math.sin(axis)
+    size_along, size_across = FINGER_THICKNESS + 2 * margin, FINGER_WIDTH + 2 * margin
+    return np.stack(
+        [
+            rectangle(pose.x + s * d * ux, pose.y + s * d * uy, size_along, size_across, axis)
+            for s in (1.0, -1.0)
+        ]
+    )
+
+
+def wholly_on(obj: ObjectState, support: ObjectState) -> bool:
+    """Whether obj's whole footprint lies on the support's top (its disc, for a cylinder)."""
+    corners = obj.footprint() - [support.pose.x, support.pose.y]
+    c, s = math.cos(-support.pose.yaw), math.sin(-support.pose.yaw)
+    local = corners @ np.array([[c, s], [-s, c]])
+    a, b = support.length / 2, support.width / 2
+    if support.shape == "box":
+        return bool(
+            (np.abs(local[:, 0]) <= a + 1e-9).all() and (np.abs(local[:, 1]) <= b + 1e-9).all()
+        )
+    return bool((((local[:, 0] / a) ** 2 + (local[:, 1] / b) ** 2) <= 1.0 + 1e-9).all())
+
+
+def fits_on(obj: ObjectState, support: ObjectState) -> bool:
+    """Whether obj's footprint fits wholly on the support in one of the searched yaws."""
+    return any(
+        wholly_on(obj.moved(Pose2(support.pose.x, support.pose.y, yaw), on=support.id), support)
+        for yaw in yaw_options(obj.pose.yaw)
+    )
+
+
+# --- vectorised footprint geometry -----------------------------------------------------------
+
+
+def _rects(cx: np.ndarray, cy: np.ndarray, length: float, width: float, yaw: float):
+    """Corners (N x 4 x 2) of N equal rectangles at centres (cx, cy)."""
+    base = rectangle(0.0, 0.0, length, width, yaw)
+    return base[None, :, :] + np.stack([cx, cy], axis=1)[:, None, :]
+
+
+def _point_segments(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distances (... x S) from points p (... x 2) to segments a-b (S x 2)."""
+    ab = b - a
+    t = np.einsum("...sk,sk->...s", p[..., None, :] - a, ab) / np.maximum((ab * ab).sum(1), 1e-18)
+    t = np.clip(t, 0.0, 1.0)
+    closest = a + t[..., None] * ab
+    return np.linalg.norm(p[..., None, :] - closest, axis=-1)
+
+
+def rect_gaps(cands: np.ndarray, poly: np.ndarray) -> np.ndarray:
+    """Shortest distance (N,) from each of N convex quads (N x 4 x 2, all with the same
+    edge directions) to one convex polygon (M x 2); 0 where they touch or overlap."""
+    n = len(cands)
+    if n == 0:
+        return np.zeros(0)
+    sep = np.zeros(n, bool)
+    edges = [cands[0, 1] - cands[0, 0], cands[0, 2] - cands[0, 1]]
+    edges += [poly[(i + 1) % len(poly)] - poly[i] for i in range(len(poly))]
+    for e in edges:
+        normal = np.array([-e[1], e[0]])
+        pa = cands @ normal
+        pb = poly @ normal
+        sep |= (pa.max(1) < pb.min() - 1e-12) | (pb.max() < pa.min(1) - 1e-12)
+    seg_a, seg_b = poly, np.roll(poly, -1, axis=0)
+    d1 = _point_segments(cands, seg_a, seg_b).min(axis=(1, 2))
+    ca, cb = cands, np.roll(cands, -1, axis=1)
+    # Polygon vertices to each candidate's edges.
+    ab = cb - ca
+    p = poly[None, :, None, :]
+    t = ((p - ca[:, None]) * ab[:, None]).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-18)[:, None]
+    t = np.clip(t, 0.0, 1.0)
+    closest = ca[:, None] + t[..., None] * ab[:, None]
+    d2 = np.linalg.norm(p - closest, axis=-1).min(axis=(1, 2))
+    return np.where(sep, np.minimum(d1, d2), 0.0)
+
+
+def _in_convex(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
+    """Which points (... x 2) lie inside a convex counter-clockwise polygon."""
+    inside = np.ones(points.shape[:-1], bool)
+    for i in range(len(poly)):
+        a, b = poly[i], poly[(i + 1) % len(poly)]
+        cross = (b[0] - a[0]) * (points[..., 1] - a[1]) - (b[1] - a[1]) * (points[..., 0] - a[0])
+        inside &= cross >= -1e-9
+    return inside
+
+
+# --- the free-space test of one pose (kept for callers that test a single pose) -------------
 
 
 @dataclass(frozen=True)
@@ -115,14 +281,6 @@ class FreeSpace:
         return True
 
 
-def _grid(scene: Scene) -> np.ndarray:
-    hx, hy = scene.workspace.size_x / 2, scene.workspace.size_y / 2
-    xs = np.arange(-hx, hx + 1e-9, GRID_STEP)
-    ys = np.arange(-hy, hy + 1e-9, GRID_STEP)
-    gx, gy = np.meshgrid(xs, ys)
-    return np.stack([gx.ravel(), gy.ravel()], axis=1)
-
-
 def yaw_options(yaw: float) -> list[float]:
     """Yaws to try, in order: the kept one, a quarter turn, the table axes, the diagonals."""
     out: list[float] = []
@@ -132,6 +290,245 @@ def yaw_options(yaw: float) -> list[float]:
         if all(abs(math.sin(a - b)) > 1e-6 for b in out):
             out.append(a)
     return out
+
+
+def _turn(a: float, b: float) -> float:
+    """Smallest angle between two footprint yaws (a footprint repeats every half turn)."""
+    d = abs(math.atan2(math.sin(a - b), math.cos(a - b)))
+    return min(d, math.pi - d)
+
+
+# --- the ranked search ------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Candidate:
+    """A ranked free pose of the moving object."""
+
+    # The object at the pose (with its support).
+    obj: ObjectState
+    # Its cost (metres of motion equivalent; lower is better).
+    cost: float
+    # Movable objects in the way of its footprint or of the open fingers there.
+    blockers: tuple[str, ...] = ()
+    # Least clearance to a neighbour, metres (inf when none is near).
+    clearance: float = math.inf
+
+
+@dataclass
+class _Batch:
+    """Candidate centres of one yaw with their vectorised costs."""
+
+    yaw: float
+    x: np.ndarray
+    y: np.ndarray
+    cost: np.ndarray
+    clear: np.ndarray
+    blockers: list[tuple[str, ...]] = field(default_factory=list)
+
+
+def _obstacles(
+    scene: Scene, moving: ObjectState, on: str | None, extra: Sequence[ObjectState]
+) -> list[tuple[str, np.ndarray, float, np.ndarray]]:
+    """(id, footprint, bounding radius, centre) of everything the moving object must clear."""
+    below = {on} if on else set()
+    if on and scene.has(on):
+        below |= {o.id for o in scene.chain_below(scene.get(on))}
+    riders = {o.id for o in scene.objects if o.on == moving.id}
+    out = []
+    for o in [*scene.objects, *extra]:
+        if o.id == moving.id or o.id in below or o.id in riders:
+            continue
+        out.append(
+            (o.id, o.footprint(), math.hypot(o.length, o.width) / 2, np.array([o.pose.x, o.pose.y]))
+        )
+    return out
+
+
+def rank(
+    scene: Scene,
+    moving_id: str,
+    *,
+    ideals: Sequence[Pose2],
+    accept: Callable[[ObjectState], bool],
+    prefer: Callable[[ObjectState], bool] | None = None,
+    on: str | None = None,
+    excluded: Iterable[Pose2] = (),
+    region: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None,
+    max_distance: float | None = None,
+    min_clearance: float = MIN_CLEARANCE,
+    ranking: Ranking = DEFAULT_RANKING,
+    movable: Iterable[str] = (),
+    extra_obstacles: Sequence[ObjectState] = (),
+    keep_out: Sequence[np.ndarray] = (),
+    align_yaw: float | None = None,
+    limit: int = 1,
+) -> list[Candidate]:
+    """The cheapest free poses of an object that ``accept`` takes, best first.
+
+    Args:
+        scene: The scene; every object but ``moving_id`` stays where it is.
+        moving_id: The object to place.
+        ideals: Poses the relation wants, best first; the cost counts the distance from the
+            first. They are candidates themselves, as is the object's current pose.
+        accept: The caller's test of the object at a candidate pose (e.g. a relation holds).
+        prefer: A stricter test (e.g. the relation with a margin); failing it costs
+            ``ranking.margin``.
+        on: The support it is put on (None: the table).
+        excluded: Poses rejected before; candidates within EXCLUDE_RADIUS are skipped.
+        region: A vectorised filter of candidate centres: arrays x, y -> bool array; it
+            must keep every centre where ``accept`` could hold (a necessary condition).
+        max_distance: Grid candidates farther than this from the first ideal are not tried.
+        min_clearance: The least gap kept to objects it does not rest on.
+        ranking: The cost's weights.
+        movable: Ids that may be in the way; each one in the way costs ``ranking.blocker``
+            and is listed in the candidate's ``blockers``.
+        extra_obstacles: More footprints to keep clear of (e.g. where another object will
+            stand); their ids may repeat scene ids.
+        keep_out: Polygons (k x 2) the footprint must not touch (e.g. the fingers' sweep of
+            another pick).
+        align_yaw: A yaw whose axes are natural (the reference's); None: the table's.
+        limit: How many candidates to return.
+
+    Returns:
+        Up to ``limit`` candidates, cheapest first (empty when nothing fits).
+    """
+    if not ideals:
+        return []
+    obj = scene.get(moving_id)
+    first = ideals[0]
+    movable = set(movable) - {moving_id}
+    hx, hy = scene.workspace.size_x / 2, scene.workspace.size_y / 2
+    obstacles = _obstacles(scene, obj, on, extra_obstacles)
+    support_fp = scene.get(on).footprint() if on and scene.has(on) else None
+    excluded = np.array([(p.x, p.y) for p in excluded], float).reshape(-1, 2)
+    align = first.yaw if align_yaw is None else align_yaw
+    xs = np.arange(-hx, hx + 1e-9, GRID_STEP)
+    ys = np.arange(-hy, hy + 1e-9, GRID_STEP)
+    gx, gy = (a.ravel() for a in np.meshgrid(xs, ys))
+    batches: list[_Batch] = []
+    yaws = yaw_options(first.yaw)
+    specials = [(p.x, p.y, p.yaw) for p in ideals] + [(obj.pose.x, obj.pose.y, obj.pose.yaw)]
+    for yaw in yaws:
+        sx = np.array([p[0] for p in specials if abs(math.sin(p[2] - yaw)) < 1e-6], float)
+        sy = np.array([p[1] for p in specials if abs(math.sin(p[2] - yaw)) < 1e-6], float)
+        x, y = np.concatenate([sx, gx]), np.concatenate([sy, gy])
+        grid_part = np.arange(len(x)) >= len(sx)
+        c, s = abs(math.cos(yaw)), abs(math.sin(yaw))
+        ex = c * obj.length / 2 + s * obj.width / 2
+        ey = s * obj.length / 2 + c * obj.width / 2
+        keep = (np.abs(x) + ex <= hx) & (np.abs(y) + ey <= hy)
+        d_first = np.hypot(x - first.x, y - first.y)
+        if max_distance is not None:
+            keep &= ~grid_part | (d_first <= max_distance)
+        if region is not None:
+            keep &= region(x, y)
+        if len(excluded):
+            d_ex = np.hypot(x[:, None] - excluded[:, 0], y[:, None] - excluded[:, 1])
+            keep &= (d_ex >= EXCLUDE_RADIUS).all(axis=1)
+        x, y, d_first = x[keep], y[keep], d_first[keep]
+        if len(x) == 0:
+            continue
+        rects = _rects(x, y, obj.length, obj.width, yaw)
+        fingers = [
+            _rects(
+                x + sgn * d * math.cos(axis),
+                y + sgn * d * math.sin(axis),
+                FINGER_THICKNESS + 2 * FINGER_MARGIN,
+                FINGER_WIDTH + 2 * FINGER_MARGIN,
+                axis,
+            )
+            for axis, d in [_finger_axis(obj, yaw)]
+            for sgn in (1.0, -1.0)
+        ]
+        ok = np.ones(len(x), bool)
+        clear = np.full(len(x), np.inf)
+        finger_hit = np.zeros(len(x), bool)
+        blocked_by: list[list[str]] = [[] for _ in range(len(x))]
+        r_obj = math.hypot(obj.length, obj.width) / 2
+        reach = r_obj + FINGER_OFFSET + FINGER_THICKNESS + FINGER_WIDTH + PREFERRED_CLEARANCE
+        for oid, fp, radius, centre in obstacles:
+            near = np.hypot(x - centre[0], y - centre[1]) <= radius + reach
+            if not near.any():
+                continue
+            idx = np.nonzero(near)[0]
+            g = rect_gaps(rects[idx], fp)
+            hit_f = np.zeros(len(idx), bool)
+            for f in fingers:
+                hit_f |= rect_gaps(f[idx], fp) <= 0.0
+            if oid in movable:
+                in_way = (g < min_clearance) | hit_f
+                for j in idx[in_way]:
+                    blocked_by[j].append(oid)
+                g = np.where(in_way, np.inf, g)
+                hit_f = np.zeros(len(idx), bool)
+            else:
+                ok[idx] &= g >= min_clearance
+            clear[idx] = np.minimum(clear[idx], g)
+            finger_hit[idx] |= hit_f
+        for poly in keep_out:
+            ok &= rect_gaps(rects, poly) >= min_clearance
+        edge = np.minimum(hx - (np.abs(x) + ex), hy - (np.abs(y) + ey))
+        cost = ranking.ideal * d_first
+        cost = cost + ranking.motion * np.hypot(x - obj.pose.x, y - obj.pose.y)
+        cost = cost + ranking.clearance * np.clip(PREFERRED_CLEARANCE - clear, 0.0, None)
+        cost = cost + ranking.fingers * finger_hit
+        cost = cost + ranking.wall * np.clip(WALL_MARGIN - edge, 0.0, None)
+        cost = cost + ranking.turn * _turn(yaw, obj.pose.yaw) / (math.pi / 2)
+        misalign = min(_turn(yaw, align), _turn(yaw, align + math.pi / 2))
+        cost = cost + ranking.align * misalign / (math.pi / 4)
+        n_block = np.array([len(b) for b in blocked_by])
+        cost = cost + ranking.blocker * n_block
+        if support_fp is not None:
+            whole = _in_convex(rects, support_fp).all(axis=1)
+            cost = cost + ranking.overhang * ~whole
+        sel = np.nonzero(ok)[0]
+        batches.append(
+            _Batch(
+                yaw,
+                x[sel],
+                y[sel],
+                cost[sel],
+                clear[sel],
+                [tuple(blocked_by[i]) for i in sel],
+            )
+        )
+    if not batches:
+        return []
+    cost = np.concatenate([b.cost for b in batches])
+    which = np.concatenate([np.full(len(b.cost), i) for i, b in enumerate(batches)])
+    local = np.concatenate([np.arange(len(b.cost)) for b in batches])
+    order = np.argsort(cost, kind="stable")
+    found: list[Candidate] = []
+    seen: set[tuple[int, int, int]] = set()
+    tests = 0
+    for k in order:
+        base = float(cost[k])
+        if len(found) >= limit and base >= found[limit - 1].cost:
+            break
+        if tests >= MAX_TESTS:
+            break
+        b = batches[int(which[k])]
+        i = int(local[k])
+        cell = (round(float(b.x[i]) / 1e-4), round(float(b.y[i]) / 1e-4), int(which[k]))
+        if cell in seen:
+            continue
+        seen.add(cell)
+        cand = obj.moved(Pose2(float(b.x[i]), float(b.y[i]), b.yaw), on=on)
+        tests += 1
+        if not accept(cand):
+            continue
+        total = base + (0.0 if prefer is None or prefer(cand) else ranking.margin)
+        found.append(Candidate(cand, total, b.blockers[i], float(b.clear[i])))
+        found.sort(key=lambda c: c.cost)
+    return found[:limit]
+
+
+def _finger_axis(obj: ObjectState, yaw: float) -> tuple[float, float]:
+    """The closing axis's angle in T at this yaw and the pads' centre distance from the object."""
+    along_y = closing_along_y(obj)
+    half = (obj.width if along_y else obj.length) / 2
+    return yaw + (math.pi / 2 if along_y else 0.0), half + FINGER_OFFSET + FINGER_THICKNESS / 2
 
 
 def search(
@@ -146,82 +543,26 @@ def search(
     region: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None,
     max_distance: float | None = None,
     min_clearance: float = MIN_CLEARANCE,
+    ranking: Ranking = DEFAULT_RANKING,
+    extra_obstacles: Sequence[ObjectState] = (),
+    keep_out: Sequence[np.ndarray] = (),
+    align_yaw: float | None = None,
 ) -> ObjectState | None:
-    """The first free pose of an object that ``accept`` takes, nearest the ideals first.
-
-    Args:
-        scene: The scene; every object but ``moving_id`` stays where it is.
-        moving_id: The object to place.
-        ideals: Poses to try first, in order; the grid is ordered by distance from the first.
-        accept: The caller's test of the object at a candidate pose (e.g. a relation holds).
-        prefer: A stricter test (e.g. the relation with a margin); a candidate that passes it
-            and keeps PREFERRED_CLEARANCE from other objects wins over a nearer one that
-            does not, unless that one is more than EXCLUDE_RADIUS nearer.
-        on: The support it is put on (None: the table).
-        excluded: Poses rejected before; candidates within EXCLUDE_RADIUS are skipped.
-        region: A vectorised filter of candidate centres: arrays x, y -> bool array; it
-            must keep every centre where ``accept`` could hold (a necessary condition).
-        max_distance: Grid candidates farther than this from the first ideal are not tried.
-        min_clearance: The least gap kept to objects it does not rest on.
-
-    Returns:
-        The object at the chosen pose (with ``on`` set), or None when nothing fits.
-    """
-    space = FreeSpace(scene, moving_id)
-    obj = space.moving
-    excluded = [(p.x, p.y) for p in excluded]
-
-    def allowed(x: float, y: float) -> bool:
-        if any(math.hypot(x - ex, y - ey) < EXCLUDE_RADIUS for ex, ey in excluded):
-            return False
-        return region is None or bool(region(np.array([x]), np.array([y]))[0])
-
-    def preferred(cand: ObjectState) -> bool:
-        margin = max(PREFERRED_CLEARANCE, min_clearance)
-        return space.free(cand, margin=margin) and (prefer is None or prefer(cand))
-
-    if not ideals:
-        return None
-    fallback: ObjectState | None = None
-    for p in ideals:
-        if not allowed(p.x, p.y):
-            continue
-        cand = obj.moved(p, on=on)
-        if space.free(cand, margin=min_clearance) and accept(cand):
-            if preferred(cand):
-                return cand
-            fallback = fallback or cand
-    if fallback is not None:
-        return fallback
-    grid = _grid(scene)
-    first = ideals[0]
-    dist = np.hypot(grid[:, 0] - first.x, grid[:, 1] - first.y)
-    order = np.argsort(dist, kind="stable")
-    if max_distance is not None:
-        order = order[dist[order] <= max_distance]
-    best: tuple[float, ObjectState] | None = None
-    for yaw in yaw_options(first.yaw):
-        c, s = abs(math.cos(yaw)), abs(math.sin(yaw))
-        ex = c * obj.length / 2 + s * obj.width / 2
-        ey = s * obj.length / 2 + c * obj.width / 2
-        fits = (np.abs(grid[order, 0]) + ex <= space.half_x) & (
-            np.abs(grid[order, 1]) + ey <= space.half_y
-        )
-        if region is not None:
-            fits &= region(grid[order, 0], grid[order, 1])
-        for i in order[fits]:
-            x, y = float(grid[i, 0]), float(grid[i, 1])
-            if best is not None and dist[i] > best[0] + EXCLUDE_RADIUS:
-                break  # not worth a longer move only for the margins
-            if not allowed(x, y):
-                continue
-            cand = obj.moved(Pose2(x, y, yaw), on=on)
-            if not space.free(cand, margin=min_clearance) or not accept(cand):
-                continue
-            if preferred(cand):
-                return cand
-            if best is None:
-                best = (float(dist[i]), cand)
-        if best is not None:
-            return best[1]
-    return None
+    """The best free pose of an object that ``accept`` takes (see ``rank``), or None."""
+    found = rank(
+        scene,
+        moving_id,
+        ideals=ideals,
+        accept=accept,
+        prefer=prefer,
+        on=on,
+        excluded=excluded,
+        region=region,
+        max_distance=max_distance,
+        min_clearance=min_clearance,
+        ranking=ranking,
+        extra_obstacles=extra_obstacles,
+        keep_out=keep_out,
+        align_yaw=align_yaw,
+    )
+    return found[0].obj if found else None

@@ -16,11 +16,13 @@ proposed again. When nothing fits, it refuses with the reason.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
 
 from twin.reasoning import freespace
+from twin.reasoning.make_room_step import RoomMaker
 from twin.reasoning.types import Placement, Refusal, StepProposal, StepRequest
 from twin.relations import (
     BESIDE_MAX_GAP,
@@ -70,6 +72,11 @@ TOGETHER_CANONICAL_GAP = 0.02
 BETWEEN_FRACTION_BOUNDS = (0.3, 0.7)
 BETWEEN_OFFSET_BOUND = 0.05
 _AXIS_ANGLE = {name: math.atan2(v[1], v[0]) for name, v in DIRECTIONS.items()}
+# Cost weights per relation: where the relation names no side (near, beside, far), the
+# least motion counts most, so a relation that already holds after a small move (or at
+# the object's pose) is kept there.
+_VAGUE = freespace.Ranking(ideal=0.2, motion=1.0)
+RANKINGS = {"near": _VAGUE, "beside": _VAGUE, "far_from": _VAGUE}
 
 
 def _wrap(a: float) -> float:
@@ -282,7 +289,8 @@ class OfflinePlanner:
             # The open fingers hit a neighbour: close them along the other axis next time.
             fingers = sum("finger" in f for f in request.feedback[:round_no])
             turn = math.pi / 2 if fingers % 2 else 0.0
-            result = self._propose_once(request, excluded, clearance, turn)
+            wide = clearance > freespace.MIN_CLEARANCE
+            result = self._propose_once(request, excluded, clearance, turn, allow_room=not wide)
             if isinstance(result, Refusal) and round_no > 0:
                 # Too tight for the wider margins: any other free pose is still worth a try.
                 result = self._propose_once(request, excluded, freespace.MIN_CLEARANCE)
@@ -298,11 +306,16 @@ class OfflinePlanner:
         excluded: dict[str, list[Pose2]],
         clearance: float,
         turn: float = 0.0,
+        *,
+        allow_room: bool = True,
     ) -> StepProposal | Refusal:
         parsed = request.parsed
         scene = request.scene
         reference = request.reference
         working = scene
+        # Making room only at the least clearance: wider margins are a preference, never a
+        # reason to move a bystander.
+        room = RoomMaker(request) if allow_room else None
         placed: dict[str, ObjectState] = {}
         notes = []
         for relation in parsed.relations:
@@ -320,7 +333,12 @@ class OfflinePlanner:
                 continue
             target_id = relation.args[0]
             others = [r for r in parsed.relations if r.args[0] == target_id]
-            obj = self._place(
+            if room is not None:
+                made = room.clear_pick(working, target_id)
+                if isinstance(made, Refusal):
+                    return made
+                working = made
+            kw, fallback = self._search_kwargs(
                 working,
                 relation,
                 others,
@@ -329,6 +347,20 @@ class OfflinePlanner:
                 clearance,
                 turn,
             )
+            found = freespace.rank(working, target_id, **kw)
+            obj = found[0].obj if found else None
+            no_room = None
+            if obj is None and room is not None:
+                made = room.clear_goal(working, target_id, kw, str(relation))
+                if isinstance(made, Refusal):
+                    no_room = made
+                else:
+                    working, obj = made
+            if obj is None and fallback is not None:
+                found = freespace.rank(working, target_id, **{**kw, "accept": fallback})
+                obj = found[0].obj if found else None
+            if obj is None and no_room is not None:
+                return no_room
             if obj is None:
                 return Refusal(
                     f"no free place on the table where {relation} holds "
@@ -342,7 +374,9 @@ class OfflinePlanner:
                 return Refusal(
                     f"{relation} cannot hold together with the clause's other placements"
                 )
-        problems = validity_violations(scene, working, concerned=parsed.moved)
+        aside = room.moves if room is not None else ()
+        concerned = (*parsed.moved, *(a.id for a in aside))
+        problems = validity_violations(scene, working, concerned=concerned)
         if problems:
             return Refusal(f"no valid arrangement: {problems[0]}")
         used = reference if any("experience" in n for n in notes) else None
@@ -352,11 +386,12 @@ class OfflinePlanner:
             relations=parsed.relations,
             reference=getattr(used, "id", None),
             notes="; ".join(notes),
+            moved_aside=tuple(aside),
         )
 
     # --- one object, one relation -----------------------------------------------------------
 
-    def _place(
+    def _search_kwargs(
         self,
         scene: Scene,
         relation: Relation,
@@ -365,7 +400,10 @@ class OfflinePlanner:
         excluded: list[Pose2],
         clearance: float,
         turn: float = 0.0,
-    ) -> ObjectState | None:
+    ) -> tuple[dict, Callable | None]:
+        """``freespace.rank`` keyword arguments of one object's relation (its ideal poses,
+        the relation test, the region where it can hold, the cost's weights), and a
+        looser test to fall back on (None: none)."""
         name = relation.name
         target = scene.get(relation.args[0])
         if turn:
@@ -384,6 +422,7 @@ class OfflinePlanner:
             return all(_with_margin(trial, r) for r in all_relations)
 
         on = refs[0].id if name == "on" else None
+        fallback = None
         region = None
         ideals: list[Pose2] = []
         max_distance = None
@@ -407,6 +446,15 @@ class OfflinePlanner:
                 return _in_convex(x, y, sup_fp)
 
             max_distance = math.hypot(support.length, support.width) / 2
+            if freespace.fits_on(target, support):
+                # Whole footprint on the support when it fits (no potato over the rim);
+                # only where no such pose exists, even after making room, may it overhang.
+                loose = accept
+
+                def accept(cand: ObjectState) -> bool:
+                    return freespace.wholly_on(cand, support) and loose(cand)
+
+                fallback = loose
         elif name == "between":
             b, c_ = refs
             pb = np.array([b.pose.x, b.pose.y])
@@ -438,9 +486,7 @@ class OfflinePlanner:
                 ideals = ideals[:1]
         if region is None:
             region = _necessary_region(name, target, refs)
-        return freespace.search(
-            scene,
-            target.id,
+        return dict(
             ideals=ideals,
             accept=accept,
             prefer=prefer,
@@ -449,7 +495,9 @@ class OfflinePlanner:
             region=region,
             max_distance=max_distance,
             min_clearance=clearance,
-        )
+            ranking=RANKINGS.get(name, freespace.DEFAULT_RANKING),
+            align_yaw=refs[0].pose.yaw if refs else None,
+        ), fallback
 
     # --- together ---------------------------------------------------------------------------
 

@@ -23,6 +23,14 @@ class Placement:
 
 
 @dataclass(frozen=True)
+class AsideMove(Placement):
+    """A bystander moved out of the way before the step's own moves (SPEC "Making room")."""
+
+    # Why it had to move, in words (what it was in the way of).
+    why: str = ""
+
+
+@dataclass(frozen=True)
 class ParsedClause:
     """One clause of an instruction ("..., then ...") as the offline parser read it."""
 
@@ -58,6 +66,18 @@ class StepProposal:
     reference: str | None = None
     # Free text from the planner (an LLM's reasoning, the template used).
     notes: str = ""
+    # Bystanders moved aside first, in order, to make room for the placements.
+    moved_aside: tuple[AsideMove, ...] = ()
+
+    @property
+    def executed(self) -> tuple[Placement, ...]:
+        """Every pick-and-place of the step in execution order: moved-aside ones first."""
+        return (*self.moved_aside, *self.placements)
+
+    @property
+    def aside_ids(self) -> tuple[str, ...]:
+        """Ids of the bystanders moved aside."""
+        return tuple(a.id for a in self.moved_aside)
 
 
 @dataclass(frozen=True)
@@ -83,6 +103,8 @@ class StepRequest:
     reference: object | None = None
     # Reasons earlier rounds failed verification, oldest first.
     feedback: Sequence[str] = field(default_factory=tuple)
+    # Whether bystanders may be moved aside to make room (False: refuse, naming them).
+    make_room: bool = True
 
 
 class StepPlanner(Protocol):

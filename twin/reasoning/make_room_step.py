@@ -1,0 +1,95 @@
+"""Making room within one planned step: which bystanders move aside, or why none can.
+
+``RoomMaker`` is the offline planner's helper for one proposal: before an object is
+picked it clears the fingers' way (the footprint model of ``make_room.finger_blockers``,
+plus any neighbour the verifier reported hit by the fingers), and when no goal pose is
+free it clears the cheapest goal with the fewest bystanders. With making room off
+(``StepRequest.make_room`` False) it refuses instead, naming the object in the way.
+"""
+
+from __future__ import annotations
+
+import re
+
+from twin.reasoning import make_room
+from twin.reasoning.types import AsideMove, Refusal, StepRequest
+from twin.relations import resolve
+from twin.scene import ObjectState, Scene
+
+# The reachability check's words when the open fingers hit a neighbour at a pick.
+_PICK_HIT = re.compile(r"would hit ([a-z0-9_]+) when picking ([a-z0-9_]+)")
+NO_ROOM_HINT = "making room is off (--no-make-room): move it aside first, or allow making room"
+
+
+def feedback_blockers(feedback) -> dict[str, set[str]]:
+    """Per object, the neighbours the verifier found in the fingers' way at its pick."""
+    out: dict[str, set[str]] = {}
+    for text in feedback:
+        for hit, target in _PICK_HIT.findall(text):
+            if hit != "something":
+                out.setdefault(target, set()).add(hit)
+    return out
+
+
+class RoomMaker:
+    """The bystanders one proposal moves aside, in order (see ``make_room``)."""
+
+    def __init__(self, request: StepRequest) -> None:
+        scene = request.scene
+        parsed = request.parsed
+        self.allowed = request.make_room
+        # The instruction's objects and references never move aside.
+        self.fixed = set(parsed.moved)
+        for r in parsed.relations:
+            for a in r.args:
+                self.fixed |= {o.id for o in resolve(scene, a)}
+        # Where the clause's objects stand now: a moved-aside object keeps clear of them
+        # (the aside moves happen before any of the clause's own moves).
+        self.protect: list[ObjectState] = [scene.get(m) for m in parsed.moved if scene.has(m)]
+        self.forced = feedback_blockers(request.feedback)
+        self.moves: list[AsideMove] = []
+
+    def _moved(self) -> set[str]:
+        return {m.id for m in self.moves}
+
+    def clear_pick(self, scene: Scene, target_id: str) -> Scene | Refusal:
+        """The scene with the fingers' way to ``target_id`` cleared (or a Refusal)."""
+        target = scene.get(target_id)
+        blockers = list(make_room.finger_blockers(scene, target))
+        blockers += sorted(self.forced.get(target_id, set()) - set(blockers))
+        blockers = [b for b in blockers if scene.has(b) and b not in self._moved()]
+        if not blockers:
+            return scene
+        if not self.allowed:
+            return Refusal(
+                f"{target_id} is boxed in: {', '.join(blockers)} "
+                f"{'stands' if len(blockers) == 1 else 'stand'} where the RG2's fingers go "
+                f"down beside it; {NO_ROOM_HINT}"
+            )
+        room = make_room.clear_pick(
+            scene, target_id, blockers, fixed=self.fixed, protect=self.protect
+        )
+        if isinstance(room, make_room.NoRoom):
+            return Refusal(room.reason)
+        self.moves += room.moves
+        return room.scene
+
+    def clear_goal(
+        self, scene: Scene, target_id: str, search: dict, what: str
+    ) -> tuple[Scene, ObjectState] | Refusal:
+        """The scene with room made for ``target_id``'s goal, and the goal (or a Refusal)."""
+        fixed = self.fixed | self._moved()
+        room = make_room.room_for_goal(
+            scene, target_id, search=search, fixed=fixed, what=what, protect=self.protect
+        )
+        if isinstance(room, make_room.NoRoom):
+            return Refusal(room.reason)
+        made, goal = room
+        if made.moves and not self.allowed:
+            ids = [m.id for m in made.moves]
+            return Refusal(
+                f"no free place where {what} holds: {', '.join(ids)} "
+                f"{'is' if len(ids) == 1 else 'are'} in the way; {NO_ROOM_HINT}"
+            )
+        self.moves += made.moves
+        return made.scene, goal
