@@ -265,7 +265,8 @@ def plan_motion(
     look = np.asarray(station.cell.look_q, float)
     q = look if start_q is None else np.asarray(start_q, float)
     scene = plan_result.initial
-    moves = [(i, m) for i, s in enumerate(plan_result.steps) for m in s.moves]
+    # A step's moved-aside bystanders are picked and placed first (SPEC "Making room").
+    moves = [(i, m) for i, s in enumerate(plan_result.steps) for m in s.executed_moves]
     picks, clearances, stats = [], [], []
     for n, (step_index, m) in enumerate(moves):
         obj = scene.get(m.id)
