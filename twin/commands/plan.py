@@ -70,6 +70,11 @@ def add_reasoning_arguments(parser: argparse.ArgumentParser) -> None:
         help="twin: Drake geometry and reachability (default); relations: SPEC footprints only",
     )
     parser.add_argument("--max-rounds", type=int, default=3, help="proposals per step (default 3)")
+    parser.add_argument(
+        "--no-make-room",
+        action="store_true",
+        help="never move a bystander aside to make room: refuse, naming what is in the way",
+    )
 
 
 def reasoning_from_args(args: argparse.Namespace):
@@ -105,6 +110,7 @@ def plan_scene(args: argparse.Namespace, scene, reasoning):
         retriever=reasoning.retriever,
         verifier=make_verifier(args.verifier),
         max_rounds=args.max_rounds,
+        make_room=not getattr(args, "no_make_room", False),
     )
 
 
@@ -123,6 +129,11 @@ def summary(result) -> str:
     for i, step in enumerate(result.steps, 1):
         ref = f" (like experience {step.reference})" if step.reference else ""
         lines.append(f"  step {i}: {step.instruction}{ref}")
+        for a in getattr(step, "moved_aside", ()):
+            x, y, yaw = a.to.to_list()
+            lines.append(
+                f"    first move {a.id} aside to x={x:.3f} y={y:.3f} yaw={yaw:.0f} deg: {a.why}"
+            )
         for m in step.moves:
             x, y, yaw = m.to.to_list()
             on = f" on {m.on}" if m.on else ""
