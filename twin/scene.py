@@ -344,6 +344,43 @@ def _numbers(value: Any, n: int, where: str, what: str) -> list[float]:
     return out
 
 
+# What a tabletop object can measure, in metres: beyond these a size is in the wrong unit
+# (millimetres read as metres) or not an object the cell can handle.
+MIN_OBJECT_SIZE_M = 0.002
+MAX_OBJECT_FOOTPRINT_M = 1.0
+MAX_OBJECT_HEIGHT_M = 1.0
+# A yaw beyond this many degrees is garbage, not an angle to normalise.
+MAX_YAW_DEG = 3600.0
+
+
+def _check_size(size: list[float], where: str) -> None:
+    length, width, height = size
+    if min(size) < MIN_OBJECT_SIZE_M:
+        raise SceneError(
+            f"{where}: {min(size):g} m is smaller than {MIN_OBJECT_SIZE_M * 1000:g} mm; "
+            f"sizes are in metres [length, width, height], got {size}"
+        )
+    if max(length, width) > MAX_OBJECT_FOOTPRINT_M:
+        raise SceneError(
+            f"{where}: {max(length, width):g} m across is larger than a tabletop object "
+            f"(at most {MAX_OBJECT_FOOTPRINT_M:g} m); sizes are in metres, got {size}"
+        )
+    if height > MAX_OBJECT_HEIGHT_M:
+        raise SceneError(
+            f"{where}: {height:g} m tall is taller than the cell can handle (at most "
+            f"{MAX_OBJECT_HEIGHT_M:g} m); sizes are in metres [length, width, height], got {size}"
+        )
+
+
+def _normalised_yaw_deg(yaw_deg: float, where: str) -> float:
+    """The yaw in (-180, 180] degrees; SceneError for an absurd one."""
+    if abs(yaw_deg) > MAX_YAW_DEG:
+        raise SceneError(
+            f"{where}: yaw {yaw_deg:.6g} deg is not an angle (use degrees, e.g. -180..180)"
+        )
+    return -((180.0 - yaw_deg) % 360.0 - 180.0)
+
+
 def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> ObjectState:
     """An ObjectState from a SPEC scene-file entry; SceneError naming the field otherwise."""
     if not isinstance(d, Mapping):
@@ -351,6 +388,11 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
     # YAML 1.1 (PyYAML) reads a bare `on:` key as the boolean True.
     d = {("on" if k is True else k): v for k, v in d.items()}
     oid = d.get("id")
+    if oid is not None and not isinstance(oid, str):
+        raise SceneError(
+            f"{_where(source, None, 'id')}: objects[{index}] id must be a string of [a-z0-9_]+, "
+            f'got {oid!r} (a {type(oid).__name__}); quote it: id: "{oid}"'
+        )
     if not isinstance(oid, str) or not _ID_RE.match(oid):
         raise SceneError(
             f"{_where(source, None, 'id')}: objects[{index}] needs an id of [a-z0-9_]+, got {oid!r}"
@@ -374,7 +416,9 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
     size = _numbers(d.get("size"), 3, _where(source, oid, "size"), "[length, width, height]")
     if any(s <= 0 for s in size):
         raise SceneError(f"{_where(source, oid, 'size')}: sizes must be positive, got {size}")
+    _check_size(size, _where(source, oid, "size"))
     pose = _numbers(d.get("pose"), 3, _where(source, oid, "pose"), "[x, y, yaw_deg]")
+    pose[2] = _normalised_yaw_deg(pose[2], _where(source, oid, "pose"))
     support = d.get("support", False)
     if not isinstance(support, bool):
         raise SceneError(f"{_where(source, oid, 'support')}: must be true or false")
@@ -451,6 +495,13 @@ def validate_scene(scene: Scene, *, source: str = "scene") -> None:
                     f"{_where(source, o.id, 'z')}: z {o.z:.3f} m is not the top of '{o.on}' "
                     f"({scene.base_height(o):.3f} m); fix z or leave it out"
                 )
+        ws = scene.workspace
+        l, w = o.size[0], o.size[1]
+        if not ((l <= ws.size_x and w <= ws.size_y) or (w <= ws.size_x and l <= ws.size_y)):
+            raise SceneError(
+                f"{_where(source, o.id, 'size')}: {l:g} x {w:g} m does not fit the "
+                f"{ws.size_x:.2f} x {ws.size_y:.2f} m workspace; sizes are in metres"
+            )
         if not scene.workspace.contains(o):
             raise SceneError(
                 f"{_where(source, o.id, 'pose')}: footprint at ({o.pose.x:.3f}, {o.pose.y:.3f}) "
@@ -504,9 +555,11 @@ def read_yaml(path: str | os.PathLike, *, what: str, error: type[Exception] = Sc
     read or parsed."""
     path = Path(path)
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
     except OSError as e:
         raise error(f"{path}: cannot read {what} ({e.strerror or e})") from None
+    except UnicodeDecodeError:
+        raise error(f"{path}: not a text file; a {what} is YAML text (UTF-8)") from None
     try:
         return yaml.safe_load(text)
     except yaml.YAMLError as e:
