@@ -80,7 +80,8 @@ class ReachabilityChecker:
         station = self.station_for(before)
         current = before
         widths = []
-        for p in proposal.placements:
+        # Moved-aside bystanders are picked and placed first, in order.
+        for p in proposal.executed:
             obj = current.get(p.id)
             try:
                 keyframes = keyframes_for(station, current, obj, p.pose, on=p.on)
