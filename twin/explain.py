@@ -61,6 +61,8 @@ def format_checks(plan_result: PlanResult) -> str:
         if step.reference:
             lines.append(f"    reference experience: {step.reference}")
         lines.extend(_rejected_rounds(rj.to_json() for rj in step.repairs))
+        for a in getattr(step, "moved_aside", ()):
+            lines.append(f"    moved aside first: {_move(a.as_move())}: {a.why}")
         lines.append(f"    round {step.rounds} accepted: {', '.join(map(_move, step.moves))}")
         lines.extend(_checks(step.checks))
     rejected = r.extra.get("rejected")
