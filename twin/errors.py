@@ -26,3 +26,7 @@ class PlanningError(TwinError):
 
 class ExecutionError(TwinError):
     """An executor (simulated or real) stopped on a fault."""
+
+
+class CameraError(TwinError):
+    """The camera could not deliver images (not attached, busy, frames dropped)."""
