@@ -389,9 +389,10 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
     d = {("on" if k is True else k): v for k, v in d.items()}
     oid = d.get("id")
     if oid is not None and not isinstance(oid, str):
+        kind = "number" if isinstance(oid, int | float) else type(oid).__name__
         raise SceneError(
             f"{_where(source, None, 'id')}: objects[{index}] id must be a string of [a-z0-9_]+, "
-            f'got {oid!r} (a {type(oid).__name__}); quote it: id: "{oid}"'
+            f'got {oid!r}, which YAML reads as a {kind}; quote it: id: "{oid}"'
         )
     if not isinstance(oid, str) or not _ID_RE.match(oid):
         raise SceneError(
