@@ -2,20 +2,49 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from twin.errors import ConfigError
 from twin.llm.base import LLM
 
+# The backends a spec can name, and the live ones a cassette can record from.
+BACKENDS = ("anthropic", "ollama", "cassette")
+LIVE_BACKENDS = ("anthropic", "ollama")
 VALID_FORMS = (
     "anthropic:MODEL (needs ANTHROPIC_API_KEY)",
     "ollama:MODEL (needs `ollama serve`; OLLAMA_HOST)",
     "cassette:FILE (replay recorded replies)",
     "cassette:FILE=anthropic:MODEL or cassette:FILE=ollama:MODEL (with record=True / --record: "
     "answer misses live and append them)",
+    "offline (no language model: the template planner; `--llm` only)",
 )
 
 
 def _bad(spec: str, why: str) -> ConfigError:
     return ConfigError(f"bad LLM spec {spec!r}: {why}; valid forms: " + "; ".join(VALID_FORMS))
+
+
+@dataclass(frozen=True)
+class LLMSpec:
+    """A parsed ``KIND:ARGUMENT`` spec."""
+
+    # One of BACKENDS.
+    kind: str
+    # The model (anthropic, ollama) or ``FILE[=LIVE]`` (cassette), stripped.
+    argument: str
+
+
+def parse_llm_spec(spec: str) -> LLMSpec:
+    """The kind and argument of an LLM spec; ConfigError (listing the valid forms) if malformed."""
+    if not isinstance(spec, str) or ":" not in spec:
+        raise _bad(str(spec), "expected KIND:ARGUMENT")
+    kind, _, rest = spec.partition(":")
+    kind = kind.strip().lower()
+    if not rest.strip():
+        raise _bad(spec, f"'{kind}:' needs a model or file after the colon")
+    if kind not in BACKENDS:
+        raise _bad(spec, f"unknown backend '{kind}'")
+    return LLMSpec(kind, rest.strip())
 
 
 def make_llm(spec: str, *, record: bool = False) -> LLM:
@@ -31,37 +60,29 @@ def make_llm(spec: str, *, record: bool = False) -> LLM:
         ConfigError: the spec is malformed, or record is asked without a live backend.
         LLMError: the backend cannot be set up (e.g. ANTHROPIC_API_KEY unset).
     """
-    if not isinstance(spec, str) or ":" not in spec:
-        raise _bad(str(spec), "expected KIND:ARGUMENT")
-    kind, _, rest = spec.partition(":")
-    kind = kind.strip().lower()
-    if not rest.strip():
-        raise _bad(spec, f"'{kind}:' needs a model or file after the colon")
+    parsed = parse_llm_spec(spec)
+    kind, rest = parsed.kind, parsed.argument
     if kind == "anthropic":
         if record:
             raise _bad(spec, "record needs a cassette to record into")
         from twin.llm.anthropic_llm import AnthropicLLM
 
-        return AnthropicLLM(rest.strip())
+        return AnthropicLLM(rest)
     if kind == "ollama":
         if record:
             raise _bad(spec, "record needs a cassette to record into")
         from twin.llm.ollama_llm import OllamaLLM
 
-        return OllamaLLM(rest.strip())
-    if kind == "cassette":
-        from twin.llm.cassette import CassetteLLM
+        return OllamaLLM(rest)
+    from twin.llm.cassette import CassetteLLM
 
-        path, eq, live_spec = rest.partition("=")
-        path, live_spec = path.strip(), live_spec.strip()
-        if not path:
-            raise _bad(spec, "the cassette needs a file")
-        if eq and live_spec.partition(":")[0].strip().lower() not in ("anthropic", "ollama"):
-            raise _bad(
-                spec, f"the live backend {live_spec!r} must be anthropic:MODEL or ollama:MODEL"
-            )
-        if record and not live_spec:
-            raise _bad(spec, "recording needs a live backend: cassette:FILE=anthropic:MODEL")
-        live = make_llm(live_spec) if (record and live_spec) else None
-        return CassetteLLM(path, live=live, live_hint=live_spec or None, name=spec)
-    raise _bad(spec, f"unknown backend '{kind}'")
+    path, eq, live_spec = rest.partition("=")
+    path, live_spec = path.strip(), live_spec.strip()
+    if not path:
+        raise _bad(spec, "the cassette needs a file")
+    if eq and live_spec.partition(":")[0].strip().lower() not in LIVE_BACKENDS:
+        raise _bad(spec, f"the live backend {live_spec!r} must be anthropic:MODEL or ollama:MODEL")
+    if record and not live_spec:
+        raise _bad(spec, "recording needs a live backend: cassette:FILE=anthropic:MODEL")
+    live = make_llm(live_spec) if (record and live_spec) else None
+    return CassetteLLM(path, live=live, live_hint=live_spec or None, name=spec)

@@ -14,14 +14,6 @@ from twin.reasoning.types import ParsedInstruction, StepPlanner
 from twin.scene import Scene
 
 RETRIEVALS = ("embedding", "llm", "llm-batched")
-VALID_LLM_FORMS = (
-    "offline",
-    "anthropic:MODEL",
-    "ollama:MODEL",
-    "cassette:FILE",
-    "cassette:FILE=anthropic:MODEL",
-    "cassette:FILE=ollama:MODEL",
-)
 
 
 @dataclass(frozen=True)
@@ -89,25 +81,12 @@ def build_reasoning(
             llm=None,
             store=store,
         )
-    kind = spec.partition(":")[0].strip().lower()
-    if kind not in ("anthropic", "ollama", "cassette") or not spec.partition(":")[2].strip():
-        raise ConfigError(f"unknown LLM spec {spec!r}; valid forms: {', '.join(VALID_LLM_FORMS)}")
-    try:
-        from twin.llm.factory import make_llm
-        from twin.reasoning.llm_planner import LLMPlanner
-    except ImportError as e:
-        raise ConfigError(
-            f"the LLM backends are not part of this build ({e}); use --llm offline"
-        ) from None
-    model = make_llm(spec, record=record)
-    planner = LLMPlanner(model)
-    parse = parse_instruction
-    try:
-        from twin.reasoning.llm_planner import with_involved_objects
+    from twin.llm.factory import make_llm
+    from twin.reasoning.llm_planner import LLMPlanner, with_involved_objects
 
-        parse = with_involved_objects(parse_instruction, planner)
-    except ImportError:
-        pass
+    model = make_llm(spec, record=record)  # ConfigError listing the valid forms if malformed
+    planner = LLMPlanner(model)
+    parse = with_involved_objects(parse_instruction, planner)
     retriever = None
     if reference:
         if retrieval == "embedding":
