@@ -7,7 +7,7 @@ export HF_HUB_OFFLINE := 1
 export TRANSFORMERS_OFFLINE := 1
 export MPLBACKEND := Agg
 
-.PHONY: install demo test lint format bench clean
+.PHONY: install demo test lint format bench notebook clean
 
 # The venv is rebuilt when the project's dependencies change.
 $(BIN)/twin: pyproject.toml
@@ -18,6 +18,11 @@ $(BIN)/twin: pyproject.toml
 	@touch $(BIN)/twin
 
 install: $(BIN)/twin
+
+# JupyterLab comes with the optional `notebook` extra, installed on the first `make notebook`.
+$(BIN)/jupyter-lab: $(BIN)/twin
+	$(BIN)/python -m pip install -q -e ".[test,notebook]"
+	@touch $(BIN)/jupyter-lab
 
 demo: install
 	$(BIN)/twin run --sim --scene examples/scenes/eggplant_and_plate.yaml \
@@ -33,6 +38,9 @@ format: install
 
 test: install lint
 	$(BIN)/python -m pytest
+
+notebook: $(BIN)/jupyter-lab
+	$(BIN)/jupyter lab --notebook-dir=notebooks
 
 bench: install
 	$(BIN)/twin bench benchmarks/paper --out bench_out --methods random,geometric,no-reference,reference
