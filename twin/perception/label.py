@@ -17,7 +17,6 @@ from pathlib import Path
 from typing import Any, Protocol
 
 import numpy as np
-from scipy.optimize import linear_sum_assignment
 
 from twin.geometry import point_in_polygon, rectangle
 from twin.perception.measure import PerceptionError, Segment
@@ -100,6 +99,9 @@ def _centre_costs(
 def _assign(cost: np.ndarray) -> list[tuple[int, int]]:
     if cost.size == 0:
         return []
+    # Imported here: scipy.optimize costs about 0.7 s of every command's start-up.
+    from scipy.optimize import linear_sum_assignment
+
     rows, cols = linear_sum_assignment(cost)
     return [(int(r), int(c)) for r, c in zip(rows, cols, strict=True) if cost[r, c] < _FORBIDDEN]
 
