@@ -328,6 +328,13 @@ def not_in_the_way(before: Scene, proposal: StepProposal) -> list[str]:
                     needed = True
             if a.id in finger_blockers(before, obj) or a.id in _goal_fingers(before, obj, p):
                 needed = True
+        # A stack: what rests on an object to pick, or on the top another goes on (a
+        # stackable object, not a plate), comes off first.
+        below = {o.id for o in before.chain_below(b)}
+        for obj, p in placed:
+            top_taken = p.on in below and before.has(p.on) and not before.get(p.on).support
+            if obj.id in below or top_taken:
+                needed = True
         if not needed:
             out.append(
                 f"{a.id} is moved aside but it is in no one's way (neither at the goal of "

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from twin.reasoning import freespace
+from twin.reasoning import freespace, stacking
 from twin.reasoning.make_room_step import RoomMaker
 from twin.reasoning.types import Placement, Refusal, StepProposal, StepRequest
 from twin.relations import (
@@ -270,6 +270,10 @@ class OfflinePlanner:
         for oid in parsed.moved:
             if not request.scene.has(oid):
                 return Refusal(f"there is no object '{oid}' on the table")
+        if stacking.handles(request):
+            # Stacks, containers, taking off, or a loaded object to move: ordered there.
+            return stacking.StackPlanner(fallback=self.propose).propose(request)
+        for oid in parsed.moved:
             carried = [
                 o.id for o in request.scene.objects if o.on == oid and o.id not in parsed.moved
             ]

@@ -162,8 +162,11 @@ def _support_problems(after: Scene, obj: ObjectState, pair: dict) -> list[str]:
     if not after.has(obj.on):
         return [f"{obj.id} is put on unknown object '{obj.on}'"]
     sup = after.get(obj.on)
-    if not sup.support:
-        return [f"{obj.id} is put on {sup.id}, which is not a support (a plate, bowl, tray or box)"]
+    if not sup.is_stackable:
+        return [
+            f"{obj.id} is put on {sup.id}, which is neither a support (a plate, bowl, tray) "
+            "nor a flat-topped object to stack on"
+        ]
     centre = np.array([obj.pose.x, obj.pose.y])
     fp = sup.footprint()
     if not point_in_polygon(centre, fp):

@@ -1,11 +1,12 @@
 """Every proposed step checked on the twin before anything moves.
 
-``TwinVerifier`` runs four verifiers in order: the sanity of the reply
+``TwinVerifier`` runs five verifiers in order: the sanity of the reply
 (``SanityVerifier``), the clause's relations and SPEC validity (``RelationVerifier``,
 pure footprint geometry), the physical geometry of the proposed state on a Drake
 SceneGraph (``GeometryVerifier``: interpenetration, clearance, table, workspace,
-supports), and reachability (``ReachabilityVerifier``: RG2 stroke and IK of the pick and
-place poses). Each check's detail is worded so that a planner, an LLM included, can
+supports), the stability of the stacks it builds (``StabilityVerifier``: rules, then a
+Drake settle), and reachability (``ReachabilityVerifier``: RG2 stroke and IK of the pick
+and place poses). Each check's detail is worded so that a planner, an LLM included, can
 repair its reply.
 """
 
@@ -22,6 +23,7 @@ from twin.verification.base import passed
 from twin.verification.geometry import DEFAULT_CLEARANCE_M, GeometryTwinCache, geometry_problems
 from twin.verification.relations import RelationVerifier
 from twin.verification.sanity import SanityVerifier
+from twin.verification.stability import StabilityVerifier
 
 # Problems listed in one check's detail; the rest are counted.
 MAX_PROBLEMS_SHOWN = 3
@@ -120,6 +122,7 @@ class TwinVerifier:
         self._sanity = SanityVerifier()
         self._relations = RelationVerifier()
         self._geometry = GeometryVerifier(clearance_m=clearance_m)
+        self._stability = StabilityVerifier()
         # Built on first use: it loads the arm's models.
         self._reach: ReachabilityVerifier | None = None
         # Seconds spent in each check over the verifier's life (for benchmarks).
@@ -155,6 +158,9 @@ class TwinVerifier:
                 c = CheckOutcome(c.name, False, c.detail + hint)
             out.append(c)
         out.append(self._timed("geometry", lambda: self.check_geometry(after, proposal, hint)))
+        if passed(out):
+            # Stacks the step builds must stand (rules, then a Drake settle): before reach.
+            out.extend(self._timed("stability", lambda: self._stability.verify(**kw)))
         if self.reachability and passed(out):
             out.extend(self._timed("reachability", lambda: self._reachability().verify(**kw)))
         return tuple(out)
