@@ -41,6 +41,19 @@ def register(subparsers) -> None:
         action="store_true",
         help="do not record a verified, executed success in the experience memory",
     )
+    parser.add_argument(
+        "--no-look",
+        action="store_true",
+        help="open loop: do not look at the table after each pick-and-place",
+    )
+    parser.add_argument(
+        "--disturb",
+        action="append",
+        metavar="SPEC",
+        help="with --sim: make the simulated table disagree with the plan, once: "
+        "nudge:ID:DX:DY (metres, after the first pick-and-place), slip:ID (the grasp slips), "
+        "remove:ID (taken away after the first pick-and-place) or random:SEED; repeatable",
+    )
     real = parser.add_argument_group("real cell (with --real)")
     real.add_argument("--robot-ip", metavar="IP", help="the UR controller's address")
     real.add_argument("--gripper-ip", metavar="IP", help="the RG2's compute box (Modbus TCP)")
@@ -79,20 +92,24 @@ def _pose_error(final, goal_scene, object_id: str) -> tuple[float, float]:
     return math.hypot(a.x - b.x, a.y - b.y), abs(d_yaw)
 
 
-def _motion_summary(motion_plan, execution, plan_result) -> str:
+def _motion_summary(motion_plan, execution, plan_result, *, loop=None) -> str:
     lines = [
         f"motion: {len(motion_plan.picks)} pick-and-place(s), {motion_plan.duration_s:.1f} s of "
         f"arm motion, planned in {motion_plan.planning_s:.2f} s, least clearance "
         f"{motion_plan.min_clearance_m * 1000:.0f} mm"
     ]
-    goal = plan_result.final_state
-    for pick in motion_plan.picks:
-        obj = execution.final.get(pick.object_id)
-        err, yaw_err = _pose_error(execution.final, goal, pick.object_id)
+    goal = loop.planned if loop is not None else plan_result.final_state
+    seen = "seen" if loop is not None else "now"
+    for object_id in dict.fromkeys(m.id for s in plan_result.steps for m in s.moves):
+        if not execution.final.has(object_id) or not goal.has(object_id):
+            lines.append(f"  {object_id} is not on the table")
+            continue
+        obj = execution.final.get(object_id)
+        err, yaw_err = _pose_error(execution.final, goal, object_id)
         x, y, yaw = obj.pose.to_list()
         on = f" on {obj.on}" if obj.on else ""
         lines.append(
-            f"  {pick.object_id} now at x={x:.3f} y={y:.3f} yaw={yaw:.0f} deg{on} "
+            f"  {object_id} {seen} at x={x:.3f} y={y:.3f} yaw={yaw:.0f} deg{on} "
             f"({err * 1000:.1f} mm, {yaw_err:.1f} deg from the plan)"
         )
     contact = (
@@ -155,6 +172,8 @@ def _run(args: argparse.Namespace) -> int:
 
     if args.html and not args.sim:
         raise ConfigError("--html records the simulation: use it with --sim")
+    if args.disturb and not args.sim:
+        raise ConfigError("--disturb disturbs the simulated table: use it with --sim")
     # Said before anything is planned: the real run cannot start without its options.
     options = real_options(args) if args.real else None
     cell = load_cell_config()
@@ -233,19 +252,93 @@ def _run(args: argparse.Namespace) -> int:
             sys.stdin.readline()
         return 0
 
-    from twin.execution.sim import SimExecutor
-
     meshcat = None
     if args.html:
         from twin.viz import start_meshcat
 
         meshcat = start_meshcat()
-    execution = SimExecutor(cell, meshcat=meshcat, html=args.html).execute(motion_plan, scene=truth)
-    extra["executed"] = execution.to_json()
-    if execution.completed and execution.collision_free:
-        extra["remembered"] = _remember(args, reasoning, result)
+    return _run_sim(args, cell, truth, result, motion_plan, reasoning, extra, meshcat=meshcat)
+
+
+def plan_motion_on(cell):
+    """The loop's motion planner: a station of the scene as seen, then plan_motion."""
+    from twin.motion.planner import plan_motion
+    from twin.station import build_station
+
+    def plan(scene, plan_result, *, start_q):
+        return plan_motion(build_station(scene, cell=cell), plan_result, start_q=start_q)
+
+    return plan
+
+
+def _disturbances(args, scene, result) -> list:
+    from twin.execution.disturb import check_disturbance, parse_disturbance, random_disturbance
+
+    picked = [m.id for s in result.steps for m in getattr(s, "executed_moves", s.moves)]
+    out = []
+    for spec in args.disturb or []:
+        d = parse_disturbance(spec)
+        if isinstance(d, int):
+            d = random_disturbance(d, scene, picked)
+        check_disturbance(d, scene, picked)
+        out.append(d)
+    return out
+
+
+def _run_sim(args, cell, truth, result, motion_plan, reasoning, extra, *, meshcat) -> int:
+    from twin.execution.sim_cell import SimCell
+
+    world = SimCell(
+        truth, cell=cell, disturbances=_disturbances(args, truth, result), meshcat=meshcat
+    )
+    if args.no_look or not extra["perceived"]:
+        # Open loop: the whole plan at once, nobody looks (the executed state is the plant's).
+        execution = world.execute(motion_plan, scene=result.initial)
+        extra["executed"] = execution.to_json()
+        extra["disturbances"] = [d.to_json() for d in world.applied]
+        from twin.execution.closed_loop import final_relations, relations_hold
+
+        # Nobody looked: the plant's own final state decides what is remembered.
+        holds = relations_hold(execution.final, final_relations(result))
+        if execution.completed and execution.collision_free and holds:
+            extra["remembered"] = _remember(args, reasoning, result)
+        if meshcat is not None:
+            from twin.viz import save_static_html
+
+            save_static_html(meshcat, args.html)
+        result = replace(result, extra={**result.extra, **extra})
+        return _finish(args, result, motion_plan, execution)
+
+    from twin.commands.plan import plan_scene
+    from twin.execution.closed_loop import LoopSetup, run_closed_loop
+
+    setup = LoopSetup(
+        camera=world,
+        replan=lambda scene: plan_scene(args, scene, reasoning),
+        plan_motion=plan_motion_on(cell),
+        on_look=_drawer(meshcat),
+    )
+    loop = run_closed_loop(result, arm=world, setup=setup, first=motion_plan)
+    execution = loop.execution()
+    extra["executed"] = {**execution.to_json(), **loop.to_json()}
+    extra["disturbances"] = [d.to_json() for d in world.applied]
+    if loop.status == "done" and loop.satisfied and execution.collision_free:
+        # Only a table seen to satisfy the instruction is remembered.
+        extra["remembered"] = _remember(args, reasoning, loop.plan_result)
+    if meshcat is not None:
+        from twin.viz import save_static_html
+
+        save_static_html(meshcat, args.html)
     result = replace(result, extra={**result.extra, **extra})
-    return _finish(args, result, motion_plan, execution)
+    return _finish(args, result, motion_plan, execution, loop=loop)
+
+
+def _drawer(meshcat):
+    if meshcat is None:
+        return None
+    from twin.execution.loop_view import meshcat_drawer
+
+    return meshcat_drawer(meshcat)
 
 
 def _remember(args, reasoning, result, *, out=None) -> list[str]:
@@ -261,7 +354,25 @@ def _remember(args, reasoning, result, *, out=None) -> list[str]:
     return added
 
 
-def _finish(args, result, motion_plan, execution) -> int:
+def _loop_summary(loop) -> str:
+    lines = []
+    for i, look in enumerate(loop.looks, 1):
+        if not look.deviations:
+            what = "as planned (within tolerance)"
+        else:
+            what = "; ".join(d.describe() for d in look.deviations)
+        lines.append(f"look {i} (after moving {look.object_id}, {look.seconds:.2f} s): {what}")
+        if look.action == "replan":
+            lines.append("  re-planned the remaining steps from what is seen")
+    seen = "satisfies" if loop.satisfied else "does NOT satisfy"
+    lines.append(
+        f"closed loop: {loop.status}, {loop.replans} re-plan(s); the table as seen {seen} "
+        "the instruction"
+    )
+    return "\n".join(lines)
+
+
+def _finish(args, result, motion_plan, execution, *, loop=None) -> int:
     if args.json:
         print(json.dumps(result.to_json(), indent=2))
     else:
@@ -273,7 +384,9 @@ def _finish(args, result, motion_plan, execution) -> int:
             print(f"perception: {note}")
         print(summary(result))
         if execution is not None:
-            print(_motion_summary(motion_plan, execution, result))
+            print(_motion_summary(motion_plan, execution, result, loop=loop))
+            if loop is not None:
+                print(_loop_summary(loop))
             if args.html:
                 print(f"html: {args.html}")
             for exp_id in result.extra.get("remembered", []):
@@ -281,6 +394,9 @@ def _finish(args, result, motion_plan, execution) -> int:
     if not result.ok:
         print(f"twin run: {result.status}: {result.reason}", file=sys.stderr)
         return EXIT_FOR_STATUS.get(result.status, EXIT_FAILED)
+    if loop is not None and loop.status != "done":
+        print(f"twin run: stopped: {loop.reason}", file=sys.stderr)
+        return EXIT_FAILED
     if execution is not None and not (execution.completed and execution.collision_free):
         print(
             "twin run: the simulated run touched the scene: " + "; ".join(execution.contacts),
