@@ -64,9 +64,12 @@ def test_too_wide_both_ways_is_refused_with_the_sizes():
 def test_grasp_height_near_the_top_not_below_half():
     assert grasp_height(_obj((0.1, 0.1, 0.20))) == pytest.approx(0.17)
     assert grasp_height(_obj((0.1, 0.06, 0.06))) == pytest.approx(0.03)
-    # A flat object: the TCP stays high enough for the fingertips to clear the table.
-    assert grasp_height(_obj((0.1, 0.06, 0.015))) == pytest.approx(0.015)
-    assert grasp_height(_obj((0.1, 0.06, 0.03))) >= 0.02
+    # A flat object: the fingertips (15 mm beyond the TCP) 5 mm above the table ...
+    assert grasp_height(_obj((0.1, 0.06, 0.015))) == pytest.approx(0.020)
+    assert grasp_height(_obj((0.1, 0.06, 0.03))) == pytest.approx(0.020)
+    # ... lower for a thinner one, down to 3 mm, so that the pads still grip 2 mm.
+    assert grasp_height(_obj((0.1, 0.06, 0.006))) == pytest.approx(0.019)
+    assert grasp_height(_obj((0.1, 0.06, 0.005))) == pytest.approx(0.018)
 
 
 def test_flip_turns_the_grasp_about_the_approach_axis():

@@ -97,8 +97,10 @@ def test_keyframe_against_a_neighbour_is_caught_with_the_collision_model():
     egg = scene.get("eggplant")
     goal = Pose2(0.20, -0.10, 0.0)
     assert len(keyframes_for(station, scene, egg, goal, on=None)) == 8
-    with pytest.raises(PlanningError, match=r"pre-place|place.*collides"):
+    with pytest.raises(PlanningError, match=r"placing it at \(0.200, -0.100\).*hit 'pillar'") as e:
         keyframes_for(station, scene, egg, goal, on=None, collisions=CollisionModel(station))
+    # The refusal carries Drake's collision pair, at the place.
+    assert (e.value.failure.phase, e.value.failure.obstacle) == ("place", "pillar")
     # With room to spare the same check passes.
     far = Pose2(0.25, 0.15, 0.0)
     assert (

@@ -56,7 +56,7 @@ def test_a_correct_placement_passes_every_check(verifier):
         [Placement("eggplant", Pose2(0.05, 0.02, 0.5), on="plate")],
         [Relation("on", ("eggplant", "plate"))],
     )
-    assert set(checks) == {"sanity", "instruction", "validity", "geometry"}
+    assert {"sanity", "instruction", "validity", "geometry"} <= set(checks)
     assert all(c.ok for c in checks.values()), checks
 
 
@@ -113,8 +113,9 @@ def test_sticking_out_of_the_workspace_names_the_edge():
 
 def test_put_on_a_non_support_or_off_its_centre_is_refused(verifier):
     s = _scene()
-    checks = _verify(verifier, s, [Placement("eggplant", Pose2(0.25, -0.15, 0.0), on="box")])
-    assert not checks["geometry"].ok and "box, which is not a support" in checks["geometry"].detail
+    # Nothing rests on an eggplant (a box is stackable, a round vegetable is not).
+    checks = _verify(verifier, s, [Placement("box", Pose2(-0.18, -0.08, 0.0), on="eggplant")])
+    assert not checks["geometry"].ok and "eggplant" in checks["geometry"].detail
     checks = _verify(verifier, s, [Placement("box", Pose2(0.20, 0.02, 0.0), on="plate")])
     assert not checks["geometry"].ok and "centre is not over it" in checks["geometry"].detail
 

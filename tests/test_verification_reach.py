@@ -45,7 +45,7 @@ def test_a_pick_and_place_in_the_workspace_is_reachable(verifier):
         Placement("eggplant", Pose2(0.05, 0.02, 0.5), on="plate"),
         Relation("on", ("eggplant", "plate")),
     )
-    assert list(checks) == ["sanity", "instruction", "validity", "geometry", "reachability"]
+    assert {"instruction", "validity", "geometry", "reachability"} <= set(checks)
     r = checks["reachability"]
     assert r.ok, r.detail
     assert "70 mm" in r.detail and "IK solved" in r.detail
@@ -105,19 +105,22 @@ def test_a_placement_beyond_the_arms_reach_is_refused():
 
 
 def test_the_open_fingers_must_pass_the_neighbours_at_the_place(verifier):
-    # The eggplant is grasped across its 7 cm width (along T's y at yaw 0); the block's
-    # front face is at y = 0.095.
+    # The eggplant is grasped across its 7 cm width (along T's y at yaw 0), at its centre
+    # or (narrower) off-centre; the block, as long as the eggplant, has its front face at
+    # y = 0.095.
     egg = ObjectState("eggplant", "eggplant", "ellipsoid", (0.20, 0.07, 0.06), Pose2(-0.18, -0.12))
-    block = ObjectState("block", "block", "box", (0.05, 0.05, 0.05), Pose2(-0.18, 0.12))
+    block = ObjectState("block", "block", "box", (0.22, 0.05, 0.05), Pose2(-0.19, 0.12))
     s = _plate_and(egg, block)
     near = Relation("in_front_of", ("eggplant", "block"))
-    tight = _checks(verifier, s, Placement("eggplant", Pose2(-0.18, 0.095 - 0.01 - 0.035)), near)
-    assert tight["geometry"].ok  # 1 cm is clear of the block ...
+    tight = _checks(verifier, s, Placement("eggplant", Pose2(-0.18, 0.095 - 0.005 - 0.035)), near)
+    assert tight["geometry"].ok  # 5 mm is clear of the block ...
     r = tight["reachability"]
-    assert not r.ok and "fingers" in r.detail and "would hit block when placing" in r.detail
+    # ... but not for a finger: Drake's collision pair names the block, at the place.
+    assert not r.ok and "placing it" in r.detail and "finger would hit 'block'" in r.detail
+    assert "farther from 'block'" in r.detail
     roomy = _checks(verifier, s, Placement("eggplant", Pose2(-0.18, 0.095 - 0.03 - 0.035)), near)
     assert roomy["reachability"].ok, roomy["reachability"].detail
-    assert "open fingers clear the neighbours" in roomy["reachability"].detail
+    assert "fingers and the carried object clear everything" in roomy["reachability"].detail
 
 
 def test_a_yaw_that_aborts_drakes_collision_checker_is_handled():

@@ -1,34 +1,58 @@
-"""Top-down grasps from an object's minimum bounding box, as in the paper.
+"""Top-down grasp candidates of the RG2 from an object's bounding box.
 
-The RG2 closes across the box's shorter horizontal edge (perpendicular to the longest
-edge), centred on the centroid. When that width does not fit the 110 mm stroke but the
-length does, the fingers close along the length instead; when neither fits the object
-cannot be picked and planning says so.
+The fingers close along either horizontal axis of the object where its extent fits the
+110 mm stroke (the shorter edge first, as in the paper), centred on the centroid or
+off-centre along the other axis for long objects, each also turned 180 deg about the
+approach axis (the other wrist configuration). The TCP stands near the top of tall
+objects; for flat ones it is as low as the fingertips allow: a few millimetres above
+the surface the object rests on, which is an obstacle for them. ``fit_problem`` says why
+no candidate can hold an object at all (too thin, too wide), before any planning.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
-from twin.cell import RG2_STROKE_M
 from twin.errors import PlanningError
 from twin.motion.types import Grasp
-from twin.scene import ObjectState, Scene
+from twin.scene import ObjectState
 
+# RG2 finger stroke (fully open), metres.
+RG2_STROKE_M = 0.110
 # The fingers must open at least this much wider than the object to pass around it.
 MIN_APPROACH_CLEARANCE_M = 0.006
 # Opening beyond the object's width used for the approach, when the stroke allows.
 APPROACH_CLEARANCE_M = 0.03
-# Grasp this far below the top of tall objects...
+# Grasp this far below the top of tall objects (but not below half height).
 TOP_OFFSET_M = 0.03
-# ...but the TCP (between the fingertips) stays this high above the surface it rests on,
-# so that the fingertips (15 mm below it) clear the table.
-MIN_TCP_HEIGHT_M = 0.02
+# The fingertips reach this far beyond the TCP along the approach axis (the RG2 model's
+# tcp frame is 15 mm back from the tips).
+FINGERTIP_DEPTH_M = 0.015
+# The fingertips stay this far above the surface the object rests on when the object
+# is tall enough ...
+PREFERRED_FINGERTIP_CLEARANCE_M = 0.005
+# ... and at least this far for a flat one: more than the collision model's 2 mm
+# padding, so that the table or support is a checked obstacle for them.
+FINGERTIP_CLEARANCE_M = 0.003
+# The pads must cover at least this much of the object's side to hold it.
+MIN_PAD_CONTACT_M = 0.002
+# Width of a finger pad across the closing axis, metres (the RG2 model's 20 mm).
+PAD_WIDTH_M = 0.020
+# Objects at least this long across the pads also get off-centre grasps, at this
+# fraction of their length either side of the centroid.
+MIN_OFFSET_LENGTH_M = 0.06
+OFFSET_FRACTION = 0.25
 # Default grip force, newtons (the RG2 gives up to 40 N).
 GRIP_FORCE_N = 20.0
+
+# The TCP height above the object's bottom for which the fingertips just clear its support.
+MIN_TCP_HEIGHT_M = FINGERTIP_DEPTH_M + FINGERTIP_CLEARANCE_M
+# The thinnest object the pads can hold.
+MIN_GRASP_HEIGHT_M = FINGERTIP_CLEARANCE_M + MIN_PAD_CONTACT_M
 
 
 def R_top_down(closing_angle: float) -> RotationMatrix:
@@ -45,44 +69,58 @@ def R_top_down(closing_angle: float) -> RotationMatrix:
 
 
 def grasp_height(obj: ObjectState) -> float:
-    """Height of the TCP above the object's bottom: near the top, not below half height."""
+    """Height of the TCP above the object's bottom: near the top of a tall object (not
+    below half height), the fingertips 5 mm above the surface it rests on; for a flat one
+    lower, down to FINGERTIP_CLEARANCE_M, so that the pads still grip its side."""
     h = obj.height
-    z = max(h - TOP_OFFSET_M, h / 2)
-    return min(max(z, MIN_TCP_HEIGHT_M), h)
+    z = max(h - TOP_OFFSET_M, h / 2.0, FINGERTIP_DEPTH_M + PREFERRED_FINGERTIP_CLEARANCE_M)
+    # The pads still cover MIN_PAD_CONTACT_M of the side.
+    z = min(z, h + FINGERTIP_DEPTH_M - MIN_PAD_CONTACT_M)
+    return max(z, MIN_TCP_HEIGHT_M)
 
 
 def _fits(width: float) -> bool:
     return width + MIN_APPROACH_CLEARANCE_M <= RG2_STROKE_M
 
 
-def choose_grasp(obj: ObjectState, scene: Scene | None = None) -> Grasp:
-    """The grasp of an object from its bounding box.
-
-    Args:
-        obj: The object to pick.
-        scene: Its scene (unused by the box rule; kept for grasps that look at neighbours).
-
-    Returns:
-        A top-down Grasp, closing across the width (or along the length when only that fits).
-
-    Raises:
-        PlanningError: the object is wider than the RG2 stroke both ways.
-    """
-    del scene
+def _axes(obj: ObjectState) -> list[tuple[str, float, float]]:
+    # (closing axis of O, extent across the pads, extent along the pads), shorter first.
     length, width = obj.size[0], obj.size[1]
-    # The fingers close across the shorter horizontal edge: along the object's y when
-    # length >= width, else along its x.
-    candidates = [("y", width), ("x", length)] if length >= width else [("x", length), ("y", width)]
-    fitting = [(axis, across) for axis, across in candidates if _fits(across)]
-    if not fitting:
-        raise PlanningError(
+    both = [("y", width, length), ("x", length, width)]
+    return sorted(both, key=lambda a: a[1])
+
+
+def fit_problem(obj: ObjectState) -> str | None:
+    """Why no grasp of the RG2 can hold obj (None when one can): too thin or too wide.
+
+    No goal changes this: a planner need not propose moving such an object.
+    """
+    length, width, height = obj.size
+    if height < MIN_GRASP_HEIGHT_M - 1e-9:
+        return (
+            f"cannot grasp '{obj.id}': it is {height * 1000:.0f} mm thin and the RG2's "
+            f"fingertips must stay {FINGERTIP_CLEARANCE_M * 1000:.0f} mm above what it lies "
+            f"on and grip at least {MIN_PAD_CONTACT_M * 1000:.0f} mm of its side (it needs "
+            f"{MIN_GRASP_HEIGHT_M * 1000:.0f} mm); slide it by hand or choose another object"
+        )
+    if not any(_fits(across) for _, across, _ in _axes(obj)):
+        return (
             f"cannot grasp '{obj.id}': it is {length * 1000:.0f} x {width * 1000:.0f} mm and the "
             f"RG2 opens only {RG2_STROKE_M * 1000:.0f} mm; move a smaller object instead"
         )
-    axis, across = fitting[0]
-    # Closing axis in the object frame: O's y (angle pi/2 from O's x) or O's x (angle 0).
+    return None
+
+
+def _rounded(obj: ObjectState) -> bool:
+    return obj.shape in ("cylinder", "ellipsoid")
+
+
+def _grasp(obj: ObjectState, axis: str, across: float, offset: float) -> Grasp:
+    # Closing axis in the object frame: O's y (angle pi/2 from O's x) or O's x (angle 0);
+    # the offset runs along the other horizontal axis.
     angle_O = math.pi / 2 if axis == "y" else 0.0
     p_OG = np.array([0.0, 0.0, grasp_height(obj) - obj.height / 2])
+    p_OG[0 if axis == "y" else 1] = offset
     return Grasp(
         object_id=obj.id,
         X_OG=RigidTransform(R_top_down(angle_O), p_OG),
@@ -90,17 +128,65 @@ def choose_grasp(obj: ObjectState, scene: Scene | None = None) -> Grasp:
         open_width_m=min(RG2_STROKE_M, across + APPROACH_CLEARANCE_M),
         axis=axis,
         force_n=GRIP_FORCE_N,
+        offset_m=offset,
     )
+
+
+def grasp_candidates(obj: ObjectState) -> list[Grasp]:
+    """Every top-down grasp worth trying, in order of preference (no scene needed).
+
+    Both closing axes where they fit the stroke (the shorter extent first), centred and,
+    for long objects, off-centre along the other axis; each with its 180-deg flip.
+
+    Raises:
+        PlanningError: ``fit_problem`` (too thin, too wide both ways).
+    """
+    problem = fit_problem(obj)
+    if problem is not None:
+        raise PlanningError(problem)
+    out: list[Grasp] = []
+    for axis, across, along in _axes(obj):
+        if not _fits(across):
+            continue
+        offsets = [0.0]
+        if along >= MIN_OFFSET_LENGTH_M:
+            d = OFFSET_FRACTION * along
+            offsets += [d, -d]
+        for offset in offsets:
+            width = across
+            if _rounded(obj) and offset:
+                # A round section is narrower off the centre (its chord).
+                width = across * math.sqrt(max(0.0, 1.0 - (2.0 * offset / along) ** 2))
+            g = _grasp(obj, axis, width, offset)
+            out += [g, flipped(g)]
+    return out
+
+
+def choose_grasp(obj: ObjectState, scene=None) -> Grasp:
+    """The preferred grasp of an object (the first candidate), ignoring its neighbours.
+
+    Motion planning and verification choose among all ``grasp_candidates`` with the
+    scene; this is their first choice.
+
+    Raises:
+        PlanningError: the object is too thin, or wider than the RG2 stroke both ways.
+    """
+    del scene
+    return grasp_candidates(obj)[0]
 
 
 def flipped(grasp: Grasp) -> Grasp:
     """The same grasp turned 180 deg about the approach axis (the RG2 is symmetric)."""
     X_GG2 = RigidTransform(RotationMatrix.MakeZRotation(math.pi), np.zeros(3))
-    return Grasp(
-        object_id=grasp.object_id,
-        X_OG=grasp.X_OG @ X_GG2,
-        closing_width_m=grasp.closing_width_m,
-        open_width_m=grasp.open_width_m,
-        axis=grasp.axis,
-        force_n=grasp.force_n,
-    )
+    return replace(grasp, X_OG=grasp.X_OG @ X_GG2, flipped=not grasp.flipped)
+
+
+def describe(grasp: Grasp) -> str:
+    """A grasp in words: "across its width (70 mm), 20 mm off centre, flipped"."""
+    side = "width" if grasp.axis == "y" else "length"
+    words = [f"across its {side} ({grasp.closing_width_m * 1000:.0f} mm)"]
+    if abs(grasp.offset_m) > 1e-9:
+        words.append(f"{grasp.offset_m * 1000:+.0f} mm off centre")
+    if grasp.flipped:
+        words.append("flipped")
+    return ", ".join(words)

@@ -1,7 +1,7 @@
 """Inverse kinematics of the RG2's TCP, and the keyframes of a pick-and-place.
 
 ``solve_tcp_pose`` is Drake's ``InverseKinematics`` on the station's plant: TCP position
-(0.5 mm) and orientation (0.5 deg), joint limits, every other position of the plant (the
+(0.2 mm) and orientation (0.5 deg), joint limits, every other position of the plant (the
 gripper, the objects' free bodies) held at its value in the context, and a cost on the
 distance from the seed so that the arm stays in the seed's branch (elbow up, wrist away
 from the table). It takes a few milliseconds with SNOPT. Verification uses
@@ -18,9 +18,9 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.solvers import Solve
 
-from twin.errors import PlanningError
-from twin.motion.grasp import choose_grasp, flipped
+from twin.motion.grasp import grasp_candidates
 from twin.motion.types import Grasp, Keyframe
+from twin.objects import object_pose
 from twin.scene import ObjectState, Pose2, Scene
 
 # TCP tolerances of a solved keyframe.
@@ -50,8 +50,8 @@ class _IkState:
         )
 
 
-# Per-station IK state (plant context, arm position indices), dropped with the station.
-# Keyed by id: a Station is a mutable dataclass, hence unhashable.
+# Per-station IK state (plant context, arm position indices), dropped with the station;
+# keyed by identity (a Station compares and hashes by identity).
 _cache: dict[int, tuple[weakref.ref, _IkState]] = {}
 
 
@@ -147,14 +147,6 @@ def infer_support(scene: Scene, obj: ObjectState, goal: Pose2) -> str | None:
     return None
 
 
-def object_pose(scene: Scene, obj: ObjectState) -> RigidTransform:
-    """X_TO: the object's centre, at its base height + half its height, turned by yaw."""
-    from pydrake.math import RotationMatrix
-
-    z = scene.base_height(obj) + obj.height / 2
-    return RigidTransform(RotationMatrix.MakeZRotation(obj.pose.yaw), [obj.pose.x, obj.pose.y, z])
-
-
 def _raised(X: RigidTransform, dz: float) -> RigidTransform:
     return RigidTransform(X.rotation(), X.translation() + [0.0, 0.0, dz])
 
@@ -227,107 +219,52 @@ def keyframes_for(
         on: The support it is put on (None: the table); by default the support under
             goal_pose's centre.
         q_start: The arm configuration before the move (default: the cell's look pose).
-        grasp: The grasp (default: ``choose_grasp``; the 180-deg flip is tried too).
+        grasp: Only this grasp (default: the best of ``grasp_candidates``, see
+            ``twin.motion.choice``).
         context: A station context (see ``solve_tcp_pose``).
         collisions: A ``twin.motion.model.CollisionModel`` of the scene's twin: when
-            given, each keyframe must also be collision-free as the plan will use it
-            (fingers at their narrowest opening around the object at the grasp and
-            release, the object carried at the lift, pre-place and place).
+            given, each keyframe and the straight moves between them must also be
+            collision-free as the plan will use them.
 
     Returns:
         Eight keyframes; "look" is q_start with its TCP pose.
 
     Raises:
-        PlanningError: the grasp does not fit the RG2, or a keyframe is out of reach or
-            (with ``collisions``) in collision; the message names it.
+        PlanningError: no grasp fits the RG2, or every candidate has a keyframe out of
+            reach or (with ``collisions``) in collision (a ``GraspRefusal`` naming it).
     """
+    from twin.motion.choice import grasp_options
+
     if isinstance(obj, str):
         obj = scene.get(obj)
     if on is _INFER:
         on = infer_support(scene, obj, goal_pose)
     q_look = np.asarray(station.cell.look_q if q_start is None else q_start, float)
     look = Keyframe(name="look", X_TG=tcp_pose(station, q_look, context=context), q=q_look)
-    base = grasp or choose_grasp(obj, scene)
-    candidates = [base] if grasp is not None else [base, flipped(base)]
-    best: list[Keyframe] | None = None
-    best_cost = math.inf
-    failed_at, collided = "pre_grasp", None
-    for g in candidates:
-        poses, _ = keyframe_poses(scene, obj, goal_pose, grasp=g, on=on)
-        chain = _solve_chain(station, poses, q_look, context)
-        if isinstance(chain, str):
-            failed_at = chain
-            continue
-        if collisions is not None:
-            hit = _colliding_keyframe(collisions, scene, obj, goal_pose, chain, g, on)
-            if hit is not None:
-                collided = hit
-                continue
-        qs = [q_look] + [k.q for k in chain]
-        cost = sum(float(np.sum(np.abs(b - a))) for a, b in zip(qs[:-1], qs[1:], strict=True))
-        if cost < best_cost:
-            best, best_cost = chain, cost
-    if best is None and collided is not None:
-        where = goal_pose if collided in ("pre_place", "place", "release", "retreat") else obj.pose
-        raise PlanningError(
-            f"the {collided.replace('_', '-')} pose of '{obj.id}' at ({where.x:.3f}, "
-            f"{where.y:.3f}) collides: the gripper (or '{obj.id}' in it) would hit a "
-            "neighbour or the table; choose a placement with more room"
-        )
-    if best is None:
-        where = goal_pose if failed_at in ("pre_place", "place", "release", "retreat") else obj.pose
-        raise PlanningError(
-            f"cannot reach the {failed_at.replace('_', '-')} pose of '{obj.id}' at "
-            f"({where.x:.3f}, {where.y:.3f}): out of the arm's reach or joint limits; "
-            "choose a placement nearer the robot"
-        )
-    return [look, *best]
-
-
-# The fingers open at least this much wider than the object at the grasp and release.
-MIN_FINGER_GAP_M = 0.01
-
-
-def _colliding_keyframe(model, scene, obj, goal_pose, chain, grasp, on) -> str | None:
-    # The first keyframe in collision, each checked the way the planner will use it.
-    after = scene.replaced(obj.moved(goal_pose, on=on))
-    narrow = min(grasp.closing_width_m + MIN_FINGER_GAP_M, grasp.open_width_m)
-    carry = (obj, grasp.X_OG.inverse())
-    k = {kf.name: kf for kf in chain}
-    checks = (
-        ("pre_grasp", dict(scene=scene, opening=narrow)),
-        ("grasp", dict(scene=scene, opening=narrow, ignore=obj.id)),
-        ("lift", dict(scene=scene, opening=grasp.closing_width_m, carry=carry)),
-        ("pre_place", dict(scene=scene, opening=grasp.closing_width_m, carry=carry)),
-        (
-            "place",
-            dict(
-                scene=scene,
-                opening=grasp.closing_width_m,
-                carry=carry,
-                resting_on=on or "table",
-            ),
-        ),
-        ("retreat", dict(scene=after, opening=narrow, ignore=obj.id)),
-    )
-    for name, kw in checks:
-        scene_kw = kw.pop("scene")
-        model.configure(scene_kw, **kw)
-        if not model.is_free(k[name].q):
-            return name
-    return None
+    best = grasp_options(
+        station,
+        scene,
+        obj,
+        goal_pose,
+        on=on,
+        q_start=q_look,
+        collisions=collisions,
+        context=context,
+        grasps=None if grasp is None else [grasp],
+    )[0]
+    return [look, *best.keyframes]
 
 
 def grasp_of(keyframes: list[Keyframe], scene: Scene, obj: ObjectState) -> Grasp:
-    """The grasp the keyframes use (recovered from the grasp keyframe's pose)."""
-    base = choose_grasp(obj, scene)
+    """The grasp the keyframes use: the candidate whose TCP pose in O matches the grasp
+    keyframe's."""
     X_TO = object_pose(scene, obj)
     X_OG = X_TO.inverse() @ next(k for k in keyframes if k.name == "grasp").X_TG
-    return Grasp(
-        object_id=base.object_id,
-        X_OG=X_OG,
-        closing_width_m=base.closing_width_m,
-        open_width_m=base.open_width_m,
-        axis=base.axis,
-        force_n=base.force_n,
-    )
+
+    def mismatch(g: Grasp) -> float:
+        R = (g.X_OG.rotation().inverse() @ X_OG.rotation()).matrix()
+        return float(np.linalg.norm(g.X_OG.translation() - X_OG.translation())) + float(
+            np.linalg.norm(R - np.eye(3))
+        )
+
+    return min(grasp_candidates(obj), key=mismatch)

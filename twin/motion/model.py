@@ -12,6 +12,7 @@ table and the other objects) while its own body is parked far below the table.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 
 import numpy as np
 from pydrake.math import RigidTransform
@@ -62,7 +63,12 @@ class CollisionModel:
         self.padding_m = padding_m
         diagram, models = _build_robot_diagram(station.scene, self.cell)
         arm, gripper, cam = models.robot
-        self.table, self.arm, self.gripper, self.objects = models.table, arm, gripper, models.objects
+        self.table, self.arm, self.gripper, self.objects = (
+            models.table,
+            arm,
+            gripper,
+            models.objects,
+        )
         self.checker = SceneGraphCollisionChecker(
             model=diagram,
             robot_model_instances=[arm, gripper, cam],
@@ -87,6 +93,8 @@ class CollisionModel:
         ]
         self._ignored: list = []
         self._housing_ignored: list = []
+        self._carried: ObjectState | None = None
+        self._carry_X_GO: RigidTransform | None = None
         self.acceleration = float(min(self.cell.acceleration_limits))
         lower = self.plant.GetPositionLowerLimits()[self.arm_indices]
         upper = self.plant.GetPositionUpperLimits()[self.arm_indices]
@@ -148,16 +156,22 @@ class CollisionModel:
             for body in bodies:
                 self.checker.SetCollisionFilteredBetween(self._housing, body, True)
                 self._housing_ignored.append(body)
-        self.checker.RemoveAllAddedCollisionShapesFromGroup(_CARRIED_GROUP) if hasattr(
-            self.checker, "RemoveAllAddedCollisionShapesFromGroup"
-        ) else self.checker.RemoveAllAddedCollisionShapes(_CARRIED_GROUP)
+        self._remove_carried()
         if carry is not None:
-            obj, X_GO = carry
-            shape = object_shape(obj)
-            X_HG = self.plant.CalcRelativeTransform(
-                self._fk_context, self._housing.body_frame(), self._tcp
-            )
-            self.checker.AddCollisionShapeToBody(_CARRIED_GROUP, self._housing, shape, X_HG @ X_GO)
+            self._add_carried(*carry)
+
+    def _remove_carried(self) -> None:
+        self.checker.RemoveAllAddedCollisionShapes(_CARRIED_GROUP)
+        self._carried, self._carry_X_GO = None, None
+
+    def _add_carried(self, obj: ObjectState, X_GO: RigidTransform) -> None:
+        X_HG = self.plant.CalcRelativeTransform(
+            self._fk_context, self._housing.body_frame(), self._tcp
+        )
+        self.checker.AddCollisionShapeToBody(
+            _CARRIED_GROUP, self._housing, object_shape(obj), X_HG @ X_GO
+        )
+        self._carried, self._carry_X_GO = obj, X_GO
 
     def full_q(self, q_arm: np.ndarray) -> np.ndarray:
         q = self._q.copy()
@@ -192,3 +206,80 @@ class CollisionModel:
             for q in interpolate(np.asarray(a), np.asarray(b), step=step):
                 best = min(best, self.clearance(q))
         return best
+
+    # --- what collides --------------------------------------------------------------------
+
+    def part_name(self, body) -> str:
+        """A body's name in words the user knows: an object id, "table", "arm:<link>",
+        "gripper:<link>" or "camera"."""
+        instance = body.model_instance()
+        if instance == self.table:
+            return "table"
+        if instance == self.arm:
+            return f"arm:{body.name()}"
+        if instance == self.gripper:
+            return f"gripper:{body.name()}"
+        for oid, inst in self.objects.items():
+            if inst == instance:
+                return oid
+        return "camera"
+
+    def contacts(self, q_arm: np.ndarray) -> list[Contact]:
+        """What is in collision at q_arm as configured (padding included), closest first.
+
+        From Drake's own clearance query, so it names exactly what ``is_free`` saw. While
+        carrying, a contact of the housing is told apart from one of the carried object by
+        checking again without the carried shape.
+        """
+        from pydrake.planning import RobotCollisionType
+
+        full = self.full_q(q_arm)
+        c = self.checker.CalcRobotClearance(full, INFLUENCE_DISTANCE_M)
+        found: list[Contact] = []
+        for r, o, kind, d in zip(
+            c.robot_indices(), c.other_indices(), c.collision_types(), c.distances(), strict=True
+        ):
+            if d > 0.0:
+                continue
+            robot, other = self.plant.get_body(r), self.plant.get_body(o)
+            part = self.part_name(robot)
+            if self._carried is not None and robot.index() == self._housing.index():
+                if not self._housing_alone_hits(full, other):
+                    part = f"carried:{self._carried.id}"
+            found.append(
+                Contact(
+                    robot_part=part,
+                    obstacle=self.part_name(other),
+                    distance_m=float(d),
+                    self_collision=kind == RobotCollisionType.kSelfCollision,
+                )
+            )
+        found.sort(key=lambda x: x.distance_m)
+        return found
+
+    def _housing_alone_hits(self, full_q: np.ndarray, other) -> bool:
+        # The housing's own geometry (no carried shape) against `other`.
+        obj, X_GO = self._carried, self._carry_X_GO
+        self._remove_carried()
+        try:
+            c = self.checker.CalcRobotClearance(full_q, INFLUENCE_DISTANCE_M)
+            return any(
+                r == self._housing.index() and o == other.index() and d <= 0.0
+                for r, o, d in zip(c.robot_indices(), c.other_indices(), c.distances(), strict=True)
+            )
+        finally:
+            self._add_carried(obj, X_GO)
+
+
+@dataclass(frozen=True)
+class Contact:
+    """One collision the checker found: which part of the robot hits what."""
+
+    # "arm:<link>", "gripper:<link>", "camera", or "carried:<id>" (the object held).
+    robot_part: str
+    # An object id, "table", or a robot part (a self-collision).
+    obstacle: str
+    # Signed distance less the padding, metres (<= 0).
+    distance_m: float
+    # Whether the robot hits itself (obstacle is then a robot part).
+    self_collision: bool = False

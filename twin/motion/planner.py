@@ -15,8 +15,8 @@ import time
 import numpy as np
 
 from twin.errors import PlanningError
-from twin.motion.grasp import flipped
-from twin.motion.ik import MIN_FINGER_GAP_M, grasp_of, keyframes_for, object_pose
+from twin.motion.choice import MIN_FINGER_GAP_M, grasp_options
+from twin.motion.ik import tcp_pose
 from twin.motion.model import CollisionModel
 from twin.motion.paths import interpolate, plan_path
 from twin.motion.timing import DEFAULT_VELOCITY_FRACTION, time_path
@@ -29,6 +29,7 @@ from twin.motion.types import (
     PickPlace,
     TrajectorySegment,
 )
+from twin.objects import object_pose
 from twin.result import PlanResult
 from twin.scene import ObjectState, Pose2, Scene
 
@@ -110,43 +111,31 @@ def plan_pick_place(
 ) -> tuple[PickPlace, float, dict]:
     """One pick-and-place, planned and checked; returns it, its min clearance and timings.
 
-    The grasp whose keyframes need the least joint motion is tried first; when one of its
-    moves is blocked, the same grasp turned 180 deg about the approach axis (the other
-    wrist configuration) is tried before giving up.
+    The grasps are chosen among the candidates (``twin.motion.choice.grasp_options``:
+    reachable, collision-free keyframes, best first); when a move of the best one is
+    blocked, the next is tried before giving up.
 
     Raises:
         PlanningError: no grasp, an unreachable keyframe, or a blocked move (named).
     """
     timer = _Timer()
     t0 = time.perf_counter()
-    keyframes = keyframes_for(station, scene, obj, goal, on=on, q_start=q_start, collisions=model)
+    options = grasp_options(station, scene, obj, goal, on=on, q_start=q_start, collisions=model)
     timer.add("ik", t0)
-    grasp = grasp_of(keyframes, scene, obj)
+    look = Keyframe(name="look", X_TG=tcp_pose(station, q_start), q=np.asarray(q_start, float))
     kw = dict(
         on=on, q_start=q_start, step=step, return_to=return_to, velocity_fraction=velocity_fraction
     )
-    try:
-        return _plan_with(station, model, scene, obj, goal, keyframes, grasp, timer, **kw)
-    except PlanningError as first:
+    first: PlanningError | None = None
+    for option in options:
+        keyframes = [look, *option.keyframes]
         try:
-            t0 = time.perf_counter()
-            other = keyframes_for(
-                station,
-                scene,
-                obj,
-                goal,
-                on=on,
-                q_start=q_start,
-                grasp=flipped(grasp),
-                collisions=model,
+            return _plan_with(
+                station, model, scene, obj, goal, keyframes, option.grasp, timer, **kw
             )
-            timer.add("ik", t0)
-        except PlanningError:
-            raise first from None
-        try:
-            return _plan_with(station, model, scene, obj, goal, other, flipped(grasp), timer, **kw)
-        except PlanningError:
-            raise first from None
+        except PlanningError as e:
+            first = first or e
+    raise first
 
 
 def _plan_with(

@@ -44,6 +44,10 @@ class Grasp:
     axis: str
     # Grip force, newtons.
     force_n: float = 20.0
+    # Offset of the TCP from the centroid along the object's other horizontal axis, metres.
+    offset_m: float = 0.0
+    # Whether it is turned 180 deg about the approach axis from its unflipped form.
+    flipped: bool = False
 
 
 @dataclass(frozen=True)

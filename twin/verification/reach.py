@@ -1,18 +1,20 @@
-"""The reachability check: the RG2 can hold each moved object and the UR5e reach it.
+"""The reachability check: the RG2 can hold each moved object and the UR5e move it.
 
-For every placement of a step, in order, ``twin.motion.ik.keyframes_for`` chooses the
-grasp (``choose_grasp``: the object must fit the RG2's 110 mm stroke along one of its
-axes) and solves IK for pre-grasp, grasp, lift, pre-place, place and retreat. Then the
-open fingers must pass the neighbours on the way down to the grasp and to the place
-(motion's ``CollisionModel``, at the narrowest opening motion would use): an object set
-1 cm from another along the closing axis is valid on the table, but the RG2 cannot put
-it there. The station and the collision model are built once per set of objects.
+For every placement of a step, in order, ``twin.motion.choice.grasp_options`` tries the
+RG2's grasp candidates (both closing axes where they fit the 110 mm stroke, off-centre,
+flipped) exactly as motion planning will: IK of pre-grasp, grasp, lift, pre-place,
+place and retreat, and motion's ``CollisionModel`` on each keyframe and on the straight
+moves between them (the open fingers on the way down, the carried object, the arm). A
+refusal names what Drake found in collision and whether at the pick or the place. The
+station and the collision model are built once per set of objects.
 """
 
 from __future__ import annotations
 
 import logging
 from collections import OrderedDict
+
+import numpy as np
 
 from twin.errors import PlanningError
 from twin.reasoning.types import StepProposal
@@ -74,28 +76,33 @@ class ReachabilityChecker:
 
     def check(self, *, before: Scene, after: Scene, proposal: StepProposal) -> CheckOutcome:
         """Whether every placement of the step can be picked and placed by the arm."""
-        from twin.motion.ik import grasp_of, keyframes_for
+        from twin.motion.choice import grasp_options
+        from twin.motion.grasp import describe
 
         del after  # each pick is solved from the scene as it is when that pick starts
         station = self.station_for(before)
+        model = self.model_for(station) if self.finger_clearance else None
         current = before
         widths = []
-        # Moved-aside bystanders are picked and placed first, in order.
-        for p in proposal.executed:
+        for p in proposal.placements:
             obj = current.get(p.id)
             try:
-                keyframes = keyframes_for(station, current, obj, p.pose, on=p.on)
+                best = grasp_options(
+                    station,
+                    current,
+                    obj,
+                    p.pose,
+                    on=p.on,
+                    q_start=np.asarray(station.cell.look_q, float),
+                    collisions=model,
+                )[0]
             except PlanningError as e:
                 return CheckOutcome("reachability", False, str(e))
-            grasp = grasp_of(keyframes, current, obj)
-            placed = current.replaced(obj.moved(p.pose, on=p.on))
-            if self.finger_clearance:
-                blocked = self._fingers_blocked(station, current, placed, obj, grasp, keyframes)
-                if blocked:
-                    return CheckOutcome("reachability", False, blocked)
-            widths.append(f"{obj.id} grasped {grasp.closing_width_m * 1000:.0f} mm wide")
-            current = placed
-        fingers = ", the open fingers clear the neighbours" if self.finger_clearance else ""
+            widths.append(f"{obj.id} grasped {describe(best.grasp)}")
+            current = current.replaced(obj.moved(p.pose, on=p.on))
+        fingers = (
+            ", the fingers and the carried object clear everything" if self.finger_clearance else ""
+        )
         return CheckOutcome(
             "reachability",
             True,
@@ -103,34 +110,15 @@ class ReachabilityChecker:
             f"and retreat{fingers}",
         )
 
-    def _fingers_blocked(self, station, before, placed, obj, grasp, keyframes) -> str | None:
-        from twin.motion.paths import interpolate
-        from twin.motion.planner import MIN_FINGER_GAP_M
 
-        model = self.model_for(station)
-        k = {kf.name: kf for kf in keyframes}
-        width = min(grasp.closing_width_m + MIN_FINGER_GAP_M, grasp.open_width_m)
-        for scene, (above, at), doing, where in (
-            (before, ("pre_grasp", "grasp"), "picking", obj.pose),
-            (placed, ("pre_place", "place"), "placing", placed.get(obj.id).pose),
-        ):
-            model.configure(scene, opening=width, ignore=obj.id)
-            if all(model.is_free(q) for q in interpolate(k[above].q, k[at].q)):
-                continue
-            near = _nearest(scene, scene.get(obj.id))
-            return (
-                f"the RG2's fingers, open {width * 1000:.0f} mm across {obj.id}, would hit "
-                f"{near or 'something'} when {doing} {obj.id} at ({where.x:.2f}, {where.y:.2f}); "
-                f"leave about 2 cm free on both sides of {obj.id} along its "
-                f"{'width' if grasp.axis == 'y' else 'length'}"
-            )
-        return None
+def refusal_before_proposing(scene: Scene, ids) -> str | None:
+    """Why one of these objects cannot be picked by any grasp (too thin, too wide), so
+    that no planning round is spent on it; None when each may be."""
+    from twin.motion.grasp import fit_problem
 
-
-def _nearest(scene: Scene, obj) -> str | None:
-    from twin.relations import gap
-
-    others = [o for o in scene.objects if o.id not in (obj.id, obj.on) and o.on != obj.id]
-    if not others:
-        return obj.on
-    return min(others, key=lambda o: gap(obj, o)).id
+    for oid in ids:
+        if scene.has(oid):
+            problem = fit_problem(scene.get(oid))
+            if problem is not None:
+                return problem
+    return None

@@ -1,0 +1,320 @@
+"""Choosing the grasp of one pick-and-place among the RG2's candidates.
+
+Every candidate of ``grasp_candidates`` is ranked by how far its finger pads stay from
+the neighbours at the pick and at the place (footprints, cheap), then tried in that
+order: IK of the keyframes, then Drake's collision checker on each keyframe and on the
+straight moves between them (descend, lift, lower, retreat) the way the planner will run
+them. The first collision-free candidates are scored by clearance and joint travel and
+the best is taken; pick and place use the same grasp. When none passes, the refusal
+names what Drake found in collision (the table, the support, a neighbour, an arm link,
+the camera), at the pick or at the place, and what would help.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from twin.errors import PlanningError
+from twin.geometry import polygon_gap, rectangle
+from twin.motion.grasp import PAD_WIDTH_M, describe, fit_problem, grasp_candidates
+from twin.motion.types import Grasp, Keyframe
+from twin.objects import object_pose
+from twin.scene import ObjectState, Pose2, Scene
+
+# The fingers open at least this much wider than the object at the grasp and release.
+MIN_FINGER_GAP_M = 0.01
+# Finger thickness along the closing axis (the RG2 model's 12 mm pads).
+_PAD_THICKNESS_M = 0.012
+# Pad clearances beyond this count the same when ranking, metres.
+CLEARANCE_CAP_M = 0.02
+# Collision-free candidates compared before the best is taken (a grasp and its flip).
+OPTIONS_COMPARED = 2
+_PICK = ("pre_grasp", "grasp", "lift")
+_ORDER = ("pre_grasp", "grasp", "lift", "pre_place", "place", "release", "retreat")
+
+
+@dataclass(frozen=True)
+class GraspOption:
+    """A grasp whose keyframes are reachable and collision-free."""
+
+    grasp: Grasp
+    # pre_grasp ... retreat (without "look").
+    keyframes: tuple[Keyframe, ...]
+    # Joint travel from the start through every keyframe, radians.
+    travel_rad: float
+    # Least footprint distance of the open finger pads to a neighbour, pick or place.
+    pad_clearance_m: float
+
+
+@dataclass(frozen=True, eq=False)
+class GraspFailure:
+    """Why one grasp candidate (or the object itself) cannot be used."""
+
+    object_id: str
+    # "fit" (no candidate can hold it), "reach" (IK) or "collision".
+    reason: str
+    # "pick" or "place" (None for "fit").
+    phase: str | None
+    # The keyframe (or the move's end keyframe) that failed.
+    keyframe: str | None
+    # What is hit: an object id, "table", "arm:<link>", "gripper:<link>" or "camera".
+    obstacle: str | None
+    # What of the robot hits it: "gripper:<link>", "arm:<link>", "camera", "carried:<id>".
+    robot_part: str | None
+    # The message a user (or a planner) can act on.
+    message: str
+    grasp: Grasp | None = None
+    # Arm configuration in collision, finger opening, and whether the object was carried.
+    q: np.ndarray | None = None
+    opening_m: float | None = None
+    carried: bool = False
+
+    @property
+    def progress(self) -> int:
+        # How far the candidate got: a failure at the place is nearer success.
+        if self.keyframe is None:
+            return -1
+        return 2 * _ORDER.index(self.keyframe) + (1 if self.reason == "collision" else 0)
+
+
+class GraspRefusal(PlanningError):
+    """No grasp candidate can do the pick-and-place; ``failure`` says why (the nearest
+    miss), ``failures`` holds every candidate's."""
+
+    def __init__(self, failure: GraspFailure, failures: tuple[GraspFailure, ...] = ()):
+        super().__init__(failure.message)
+        self.failure = failure
+        self.failures = failures or (failure,)
+
+
+def _pads(X_TG, opening: float) -> list[np.ndarray]:
+    p = X_TG.translation()
+    R = X_TG.rotation().matrix()
+    x, y = R[:2, 0], R[:2, 1]
+    yaw = math.atan2(x[1], x[0])
+    d = opening / 2.0 + _PAD_THICKNESS_M / 2.0
+    return [
+        rectangle(p[0] + s * d * y[0], p[1] + s * d * y[1], PAD_WIDTH_M, _PAD_THICKNESS_M, yaw)
+        for s in (1.0, -1.0)
+    ]
+
+
+def _pad_gap(scene: Scene, obj: ObjectState, X_TO, grasp: Grasp, support: str | None) -> float:
+    opening = min(grasp.closing_width_m + MIN_FINGER_GAP_M, grasp.open_width_m)
+    pads = _pads(X_TO @ grasp.X_OG, opening)
+    tips = scene.base_height(obj)
+    best = math.inf
+    for o in scene.objects:
+        if o.id in (obj.id, support) or o.on == obj.id:
+            continue
+        if scene.base_height(o) + o.height < tips:
+            continue  # lower than the fingertips reach
+        best = min(best, *(polygon_gap(pad, o.footprint()) for pad in pads))
+    return best
+
+
+def _words(name: str, obj: ObjectState, support: str | None) -> str:
+    if name == "table":
+        return "the table"
+    if name == "camera":
+        return "the wrist camera"
+    if name.startswith("arm:"):
+        return f"the arm's {name[4:]}"
+    if name.startswith("gripper:"):
+        link = name.split(":", 1)[1]
+        return {"rg2_left_finger": "a finger", "rg2_right_finger": "a finger"}.get(
+            link, "the RG2's housing"
+        )
+    if name.startswith("carried:"):
+        return f"'{obj.id}' in its fingers"
+    if name == support:
+        return f"'{name}' (the support it {'rests' if support == obj.on else 'goes'} on)"
+    return f"'{name}'"
+
+
+def _help(phase: str, obstacle: str, obj: ObjectState, grasp: Grasp, support: str | None) -> str:
+    side = "width" if grasp.axis == "y" else "length"
+    if obstacle.startswith(("arm:", "camera", "gripper:")) or obstacle == "table":
+        if phase == "pick":
+            return f"no placement changes this pick; move what crowds '{obj.id}' first"
+        return "choose a placement nearer the robot or with more room around it"
+    if phase == "pick":
+        if obstacle == support:
+            return f"'{obj.id}' sits too low on '{obstacle}' for the fingers"
+        return (
+            f"no placement of '{obj.id}' changes this; move '{obstacle}' about 2 cm farther "
+            f"from '{obj.id}' first (the fingers need that room along its {side})"
+        )
+    if obstacle == support:
+        return f"put '{obj.id}' elsewhere on '{obstacle}' or on another support"
+    return f"choose a placement at least 2 cm farther from '{obstacle}'"
+
+
+def _collision_failure(model, obj, grasp, name, q, opening, carried, support, where):
+    contacts = model.contacts(q)
+    phase = "pick" if name in _PICK else "place"
+    if contacts:
+        c = contacts[0]
+        part, obstacle = c.robot_part, c.obstacle
+    else:  # the checker saw a collision along the move that its clearance query missed
+        part, obstacle = "gripper:rg2_base_link", "table"
+    doing = "picking" if phase == "pick" else "placing"
+    msg = (
+        f"cannot move '{obj.id}': {doing} it at ({where.x:.3f}, {where.y:.3f}), "
+        f"{_words(part, obj, support)} would hit {_words(obstacle, obj, support)} at the "
+        f"{name.replace('_', '-')} (grasp {describe(grasp)}, best of every grasp tried); "
+        f"{_help(phase, obstacle, obj, grasp, support)}"
+    )
+    return GraspFailure(
+        object_id=obj.id,
+        reason="collision",
+        phase=phase,
+        keyframe=name,
+        obstacle=obstacle,
+        robot_part=part,
+        message=msg,
+        grasp=grasp,
+        q=np.asarray(q, float).copy(),
+        opening_m=opening,
+        carried=carried,
+    )
+
+
+def _first_collision(model, scene, obj, goal, chain, grasp, on) -> GraspFailure | None:
+    # Each keyframe and each straight move between them, checked as the planner runs it.
+    from twin.motion.paths import interpolate
+
+    after = scene.replaced(obj.moved(goal, on=on))
+    narrow = min(grasp.closing_width_m + MIN_FINGER_GAP_M, grasp.open_width_m)
+    carry = (obj, grasp.X_OG.inverse())
+    held = grasp.closing_width_m
+    k = {kf.name: kf.q for kf in chain}
+    checks = (
+        ("pre_grasp", None, scene, dict(opening=narrow), obj.on),
+        ("grasp", "pre_grasp", scene, dict(opening=narrow, ignore=obj.id), obj.on),
+        (
+            "lift",
+            "grasp",
+            scene,
+            dict(opening=held, carry=carry, resting_on=obj.on or "table"),
+            None,
+        ),
+        ("pre_place", None, scene, dict(opening=held, carry=carry), on),
+        (
+            "place",
+            "pre_place",
+            scene,
+            dict(opening=held, carry=carry, resting_on=on or "table"),
+            on,
+        ),
+        ("retreat", "release", after, dict(opening=narrow, ignore=obj.id), on),
+    )
+    for name, start, sc, kw, support in checks:
+        model.configure(sc, **kw)
+        qs = [k[name]] if start is None else list(interpolate(k[start], k[name]))
+        for q in qs:
+            if not model.is_free(q):
+                where = obj.pose if name in _PICK else goal
+                carried = "carry" in kw
+                return _collision_failure(
+                    model, obj, grasp, name, q, kw["opening"], carried, support, where
+                )
+    return None
+
+
+def _reach_failure(obj, grasp, name, goal) -> GraspFailure:
+    phase = "pick" if name in _PICK else "place"
+    where = obj.pose if phase == "pick" else goal
+    return GraspFailure(
+        object_id=obj.id,
+        reason="reach",
+        phase=phase,
+        keyframe=name,
+        obstacle=None,
+        robot_part=None,
+        message=(
+            f"cannot reach the {name.replace('_', '-')} pose of '{obj.id}' at "
+            f"({where.x:.3f}, {where.y:.3f}) with any grasp: out of the arm's reach or joint "
+            "limits; choose a placement nearer the robot"
+        ),
+        grasp=grasp,
+    )
+
+
+def fit_failure(obj: ObjectState) -> GraspFailure | None:
+    """The refusal of an object no candidate can hold (too thin, too wide), or None."""
+    problem = fit_problem(obj)
+    if problem is None:
+        return None
+    return GraspFailure(obj.id, "fit", None, None, None, None, problem)
+
+
+def grasp_options(
+    station,
+    scene: Scene,
+    obj: ObjectState,
+    goal: Pose2,
+    *,
+    on: str | None,
+    q_start: np.ndarray,
+    collisions=None,
+    context=None,
+    grasps: list[Grasp] | None = None,
+    enough: int = OPTIONS_COMPARED,
+) -> list[GraspOption]:
+    """Reachable, collision-free grasps of a pick-and-place, best first.
+
+    Args:
+        station: The Drake station (IK).
+        scene: The scene before the move.
+        obj: The object moved.
+        goal: Where its centre goes.
+        on: The support it goes on (None: the table).
+        q_start: The arm configuration before the move.
+        collisions: A ``CollisionModel``; None checks IK only.
+        context: A station context for IK (see ``solve_tcp_pose``).
+        grasps: The candidates (default: every ``grasp_candidates``).
+        enough: Stop after this many collision-free candidates.
+
+    Raises:
+        GraspRefusal: none passes; its failure names the nearest miss.
+    """
+    from twin.motion.ik import _solve_chain, keyframe_poses
+
+    fit = fit_failure(obj) if grasps is None else None
+    if fit is not None:
+        raise GraspRefusal(fit)
+    candidates = grasp_candidates(obj) if grasps is None else list(grasps)
+    after = scene.replaced(obj.moved(goal, on=on))
+    X_pick, X_place = object_pose(scene, obj), object_pose(after, after.get(obj.id))
+
+    def clearance(g: Grasp) -> float:
+        return min(_pad_gap(scene, obj, X_pick, g, obj.on), _pad_gap(after, obj, X_place, g, on))
+
+    gaps = {id(g): clearance(g) for g in candidates}
+    ranked = sorted(candidates, key=lambda g: -min(gaps[id(g)], CLEARANCE_CAP_M))
+    options: list[GraspOption] = []
+    failures: list[GraspFailure] = []
+    for g in ranked:
+        poses, _ = keyframe_poses(scene, obj, goal, grasp=g, on=on)
+        chain = _solve_chain(station, poses, q_start, context)
+        if isinstance(chain, str):
+            failures.append(_reach_failure(obj, g, chain, goal))
+            continue
+        if collisions is not None:
+            hit = _first_collision(collisions, scene, obj, goal, chain, g, on)
+            if hit is not None:
+                failures.append(hit)
+                continue
+        qs = [np.asarray(q_start, float)] + [kf.q for kf in chain]
+        travel = sum(float(np.sum(np.abs(b - a))) for a, b in zip(qs[:-1], qs[1:], strict=True))
+        options.append(GraspOption(g, tuple(chain), travel, gaps[id(g)]))
+        if len(options) >= enough:
+            break
+    if not options:
+        best = max(failures, key=lambda f: f.progress)  # the first of the nearest misses
+        raise GraspRefusal(best, tuple(failures))
+    return sorted(options, key=lambda o: (-min(o.pad_clearance_m, CLEARANCE_CAP_M), o.travel_rad))
