@@ -13,7 +13,9 @@ meanwhile the gripper's geometry does not collide with it (the pads would only f
 the attachment) until the gripper has retreated. At the release the object is let go at
 rest and falls the last few millimetres onto its support under contact and gravity; the final poses are read from the simulated plant
 after it has settled, not copied from the plan. Objects at rest sleep (their floating
-joints locked) until grasped or touched: see SETTLE_S. Every 5 ms the contact results are
+joints locked) until grasped or touched: see SETTLE_S. A released object wakes what lies
+under it, so that a stack carries it under real contact; after the last release, a scene
+with a stack is left awake for STACK_HOLD_S before it is read back, so a tower must stand. Every 5 ms the contact results are
 checked for any contact between the robot and anything but the grasped object, and the
 robot's clearance to the rest of the scene is measured every 20 ms.
 """
@@ -48,6 +50,14 @@ REST_SPEED = 0.005
 REST_ANGULAR_SPEED = 0.05
 # Distances beyond this are not measured for the clearance figure, metres.
 CLEARANCE_RANGE_M = 0.10
+# After the last release, stacks (anything resting on another object) are left awake under
+# real contact this long, then read back: a tower must still stand.
+STACK_HOLD_S = 2.0
+# A released object wakes the objects whose centres lie this close to its own (horizontally),
+# so that the stack under it carries it under contact rather than as locked bodies.
+WAKE_RADIUS_M = 0.12
+# An object rests on another when its bottom is within this of the other's top, metres.
+REST_GAP_M = 0.01
 
 
 def _floating_joint(plant, instance):
@@ -86,11 +96,14 @@ def _yaw(R: np.ndarray) -> float:
 
 
 def read_scene(station, context, scene: Scene) -> Scene:
-    """The scene as the simulated plant holds it: each object's x, y, yaw and support.
+    """The scene as the simulated plant holds it: each object's x, y, yaw, `z` and support.
 
-    An object rests on a support when its centre lies over the support's footprint and
-    its bottom is at least half the support's height above the table.
+    An object rests on a support or a stackable object when its centre lies over that one's
+    footprint and its bottom is within REST_GAP_M of that one's top (the highest such); its
+    `z` is its bottom's measured height.
     """
+    from dataclasses import replace
+
     from twin.geometry import point_in_polygon
     from twin.scene import Pose2
 
@@ -102,17 +115,27 @@ def read_scene(station, context, scene: Scene) -> Scene:
     moved = []
     for obj in scene.objects:
         pose, z = poses[obj.id]
-        on = None
+        bottom = z - obj.height / 2
+        on, best_top = None, -1.0
         for sup in scene.objects:
-            if sup.id == obj.id or not sup.support:
+            if sup.id == obj.id or not sup.is_stackable:
                 continue
-            s_pose, _ = poses[sup.id]
+            s_pose, s_z = poses[sup.id]
+            top = s_z + sup.height / 2
             fp = sup.moved(s_pose).footprint()
-            bottom = z - obj.height / 2
-            if point_in_polygon(np.array([pose.x, pose.y]), fp) and bottom > sup.height / 2:
-                on = sup.id
-        moved.append(obj.moved(pose, on=on))
-    return scene.replaced(*moved)
+            if (
+                point_in_polygon(np.array([pose.x, pose.y]), fp)
+                and abs(bottom - top) <= REST_GAP_M
+                and top > best_top
+            ):
+                on, best_top = sup.id, top
+        moved.append(replace(obj.moved(pose, on=on), z=max(bottom, 0.0)))
+    # The measured heights, not the chain's: `on` then checks them (SPEC, within 5 mm).
+    return replace(scene, objects=tuple(moved))
+
+
+def _has_stack(scene: Scene) -> bool:
+    return any(o.on is not None for o in scene.objects)
 
 
 class SimExecutor:
@@ -212,6 +235,15 @@ class SimExecutor:
                 t = min(t + CONTROL_DT, tl.end)
                 simulator.AdvanceTo(t)
                 run.tick(t)
+            if _has_stack(read_scene(station, context, scene)):
+                # Real contact through the whole stack: nothing sleeps while it must stand.
+                run.wake_all(t)
+                end = t + STACK_HOLD_S
+                while t < end - 1e-9:
+                    t = min(t + CONTROL_DT, end)
+                    simulator.AdvanceTo(t)
+                    run.tick(t)
+                run.log.append(LogEntry(t, f"stacks left standing {STACK_HOLD_S:.1f} s"))
         except RuntimeError as e:
             raise ExecutionError(f"the simulation failed at t={t:.2f} s: {e}") from None
         if drawing:
@@ -223,7 +255,7 @@ class SimExecutor:
             collision_free=not run.contacts,
             min_clearance_m=float(run.min_clearance),
             planning_s=motion_plan.planning_s,
-            simulated_s=float(tl.end),
+            simulated_s=float(t),
             wall_s=time.perf_counter() - wall0,
             log=tuple(sorted(run.log, key=lambda e: e.t)),
             completed=True,
@@ -328,11 +360,28 @@ class _SimRun:
         )
         self.finger_filter = (fid, end)
 
+    def wake_all(self, t: float, *, until: float | None = None) -> None:
+        """Unlock every object (it settles under contact, then may sleep after ``until``)."""
+        for oid, joint in self.joints.items():
+            if joint.is_locked(self.pc):
+                joint.Unlock(self.pc)
+            self.wake_until[oid] = until if until is not None else float("inf")
+
     def _release(self, w: Window, t: float) -> None:
         # Let go at rest: the arm stands still while the fingers open (a slipping grasp
         # lets go wherever the object is, and it falls).
         self.plant.SetFreeBodySpatialVelocity(self.pc, self.attached[0], _zero_velocity())
         self.wake_until[w.object_id] = t + SETTLE_S
+        # What it lands on carries it under contact too (a stack, not locked bodies).
+        p = self.plant.EvalBodyPoseInWorld(self.pc, self.attached[0]).translation()
+        for oid, joint in self.joints.items():
+            if oid == w.object_id:
+                continue
+            q = self.plant.EvalBodyPoseInWorld(self.pc, self.station.object_body(oid)).translation()
+            if math.hypot(q[0] - p[0], q[1] - p[1]) <= WAKE_RADIUS_M and q[2] < p[2]:
+                if joint.is_locked(self.pc):
+                    joint.Unlock(self.pc)
+                self.wake_until[oid] = max(self.wake_until.get(oid, 0.0), t + SETTLE_S)
         self.attached = None
         self.window_i += 1
         self.log.append(LogEntry(t, f"released {w.object_id}"))
