@@ -1,7 +1,8 @@
 """`twin perceive`: wrist D435 images -> the observed objects (a SPEC `state` list).
 
 Without --image it renders the twin of --scene from the look pose; with --image/--depth
-it observes a real capture (uint16 millimetre depth aligned to colour).
+it observes a real capture (uint16 millimetre depth aligned to colour); with --live it
+captures one from the attached D435 (pyrealsense2).
 """
 
 from __future__ import annotations
@@ -23,6 +24,12 @@ def register(subparsers) -> None:
     p.add_argument("--image", type=Path, help="real capture: colour PNG/JPEG")
     p.add_argument("--depth", type=Path, help="real capture: depth PNG, uint16 millimetres")
     p.add_argument("--intrinsics", type=Path, help="real capture: rs2_intrinsics-style YAML")
+    p.add_argument(
+        "--live",
+        action="store_true",
+        help="capture from the attached wrist D435 (colour + depth aligned, its own intrinsics)",
+    )
+    p.add_argument("--serial", help="with --live: the D435's serial number (default: the only one)")
     p.add_argument(
         "--camera-pose",
         type=Path,
@@ -104,100 +111,129 @@ def _make_labeller(args):
     return TwinLabeller()
 
 
-def run(args: argparse.Namespace) -> int:
-    import numpy as np
-
-    from twin.cell import load_cell_config
+def _check_args(args: argparse.Namespace) -> str:
+    # Which source the command observes: "render", "files" or "live".
     from twin.errors import ConfigError
-    from twin.perception.camera import load_camera_pose, load_intrinsics, pose_to_matrix
-    from twin.perception.observe import observe_images, observe_scene
-    from twin.perception.render import load_capture, robot_mask, save_images
-    from twin.scene import load_scene, save_scene
 
-    real = args.image is not None or args.depth is not None
-    if not real and args.scene is None:
+    files = args.image is not None or args.depth is not None or args.intrinsics is not None
+    if args.live and files:
+        raise ConfigError("--live captures from the camera; leave out --image/--depth/--intrinsics")
+    if args.serial is not None and not args.live:
+        raise ConfigError("--serial chooses the camera for --live; add --live")
+    if not files and not args.live and args.scene is None:
         raise ConfigError(
-            "give --scene FILE (render the twin) or --image RGB --depth DEPTH (a capture)"
+            "give --scene FILE (render the twin), --image RGB --depth DEPTH (a capture) "
+            "or --live (the attached D435)"
         )
-    if real and (args.image is None or args.depth is None or args.intrinsics is None):
+    if files and (args.image is None or args.depth is None or args.intrinsics is None):
         raise ConfigError(
             "a real capture needs --image RGB.png, --depth DEPTH.png and --intrinsics FILE"
         )
     if args.camera_pose is not None and args.hand_eye is not None:
         raise ConfigError("give --camera-pose or --hand-eye, not both")
-    candidates = [w.strip() for w in args.objects.split(",") if w.strip()] if args.objects else None
-    prior = load_scene(args.scene) if args.scene is not None else None
-    cell = load_cell_config(args.cell)
-    segmenter = _make_segmenter(args)
-    labeller = _make_labeller(args)
-    if not real:
-        if candidates is not None and args.labeller != "clip":
-            raise ConfigError("--objects names CLIP's candidates; add --labeller clip")
-        observation = observe_scene(prior, cell=cell, segmenter=segmenter, labeller=labeller)
-        if candidates is not None:
-            observation = observe_images(
-                observation.images.rgb,
-                observation.images.depth,
-                observation.intrinsics,
-                observation.X_TC,
-                prior=prior,
-                segmenter=segmenter,
-                labeller=labeller,
-                candidates=candidates,
-            )
-        images = observation.images
-    else:
-        intrinsics = load_intrinsics(args.intrinsics)
-        rgb, depth = load_capture(args.image, args.depth, intrinsics)
-        ignore = None
-        if args.camera_pose is not None:
-            X_TC = load_camera_pose(args.camera_pose)
-        else:
-            from twin.perception.camera import pose_to_matrix as as_matrix
-            from twin.perception.render import render_station
-            from twin.scene import Scene, Workspace
-            from twin.station import build_station
+    if args.save_images is not None and args.live is False and files:
+        raise ConfigError(
+            "--save-images writes the rendered twin or the live capture; it needs --scene "
+            "without --image, or --live"
+        )
+    if args.objects and args.labeller != "clip":
+        raise ConfigError("--objects names CLIP's candidates; add --labeller clip")
+    return "live" if args.live else ("files" if files else "render")
 
-            station = build_station(Scene("capture", Workspace(), ()), cell=cell, camera=True)
-            context = station.create_default_context()
-            station.set_arm_q(context, _joints(args.joints, cell))
-            if args.hand_eye is not None:
-                X_FC = load_camera_pose(args.hand_eye)
-                X_TF = as_matrix(
-                    station.tool0_frame.CalcPoseInWorld(station.plant_context(context))
-                )
-                X_TC = X_TF @ X_FC
-            else:
-                X_TC = pose_to_matrix(station.camera_pose(context))
-                rendered = render_station(station, context)
-                if rendered.rgb.shape[:2] == depth.shape:
-                    ignore = robot_mask(station, rendered)
+
+def _observe_rendered(args, prior, cell, segmenter, labeller, candidates):
+    from twin.perception.observe import observe_images, observe_scene
+
+    observation = observe_scene(prior, cell=cell, segmenter=segmenter, labeller=labeller)
+    if candidates is not None:
         observation = observe_images(
-            rgb,
-            depth,
-            intrinsics,
-            X_TC,
+            observation.images.rgb,
+            observation.images.depth,
+            observation.intrinsics,
+            observation.X_TC,
             prior=prior,
             segmenter=segmenter,
             labeller=labeller,
             candidates=candidates,
-            ignore=ignore,
         )
-        images = None
-    if args.save_images is not None:
-        if images is None:
-            raise ConfigError(
-                "--save-images writes the rendered twin; it needs --scene without --image"
-            )
-        save_images(images, args.save_images)
-    if args.save_scene is not None:
-        save_scene(observation.scene, args.save_scene)
+    return observation, observation.images
+
+
+def _capture_pose(args, cell, shape):
+    # X_TC of a real capture, and the robot's own pixels where the twin can draw them.
+    from twin.perception.camera import load_camera_pose, pose_to_matrix
+    from twin.perception.render import render_station, robot_mask
+    from twin.scene import Scene, Workspace
+    from twin.station import build_station
+
+    if args.camera_pose is not None:
+        return load_camera_pose(args.camera_pose), None
+    station = build_station(Scene("capture", Workspace(), ()), cell=cell, camera=True)
+    context = station.create_default_context()
+    station.set_arm_q(context, _joints(args.joints, cell))
+    if args.hand_eye is not None:
+        X_FC = load_camera_pose(args.hand_eye)
+        X_TF = pose_to_matrix(station.tool0_frame.CalcPoseInWorld(station.plant_context(context)))
+        return X_TF @ X_FC, None
+    rendered = render_station(station, context)
+    ignore = robot_mask(station, rendered) if rendered.rgb.shape[:2] == shape else None
+    return pose_to_matrix(station.camera_pose(context)), ignore
+
+
+def _live_capture(args):
+    # One settled capture from the attached D435, as the images perception takes.
+    from twin.perception.realsense import CaptureOptions, capture_frames
+    from twin.perception.render import RenderedImages
+
+    frames = capture_frames(CaptureOptions(serial=args.serial))
+    return frames, RenderedImages(
+        rgb=frames.rgb,
+        depth=frames.depth_m,
+        label=None,
+        label_ids={},
+        intrinsics=frames.intrinsics,
+        X_TC=None,
+    )
+
+
+def _observe_capture(args, source, prior, cell, segmenter, labeller, candidates):
+    from dataclasses import replace
+
+    from twin.perception.camera import load_intrinsics
+    from twin.perception.observe import observe_images
+    from twin.perception.render import load_capture
+
+    images = None
+    if source == "live":
+        frames, images = _live_capture(args)
+        rgb, depth, intrinsics = frames.rgb, frames.depth_m, frames.intrinsics
+    else:
+        intrinsics = load_intrinsics(args.intrinsics)
+        rgb, depth = load_capture(args.image, args.depth, intrinsics)
+    X_TC, ignore = _capture_pose(args, cell, depth.shape)
+    observation = observe_images(
+        rgb,
+        depth,
+        intrinsics,
+        X_TC,
+        prior=prior,
+        segmenter=segmenter,
+        labeller=labeller,
+        candidates=candidates,
+        ignore=ignore,
+    )
+    if images is not None:
+        images = replace(images, X_TC=observation.X_TC)
+    return observation, images
+
+
+def _print_observation(args, observation) -> None:
+    import numpy as np
+
     if args.json and not args.details:
         # SPEC: the observed objects as a `state` list; what a person should know goes to
         # stderr, as in the text form.
         print(json.dumps(observation.scene.to_state(), indent=2))
-        for w in observation.warnings:
-            print(f"warning: {w}", file=sys.stderr)
     elif args.json:
         out = {
             "state": observation.scene.to_state(),
@@ -211,22 +247,49 @@ def run(args: argparse.Namespace) -> int:
                     "seen": o.segment is not None,
                     "shape_estimate": o.shape_estimate,
                     "cut_by_border": o.cut_by_border,
+                    "z": round(o.z, 4),
                 }
                 for o in observation.objects
             ],
             "camera_position": [round(float(v), 4) for v in np.asarray(observation.X_TC)[:3, 3]],
         }
         print(json.dumps(out, indent=2))
+        return
     else:
+        z = {o.id: o.z for o in observation.objects}
         for o in observation.scene.objects:
             x, y, yaw = o.pose.to_list()
-            where = f" on {o.on}" if o.on else ""
+            where = f" on {o.on} (bottom {z.get(o.id, 0.0) * 1000:.0f} mm up)" if o.on else ""
             seen = "" if o.id not in observation.missing else "  (not seen: kept from the twin)"
             print(
                 f"{o.id:14s} {o.label:12s} {o.shape:9s} "
                 f"{o.size[0] * 1000:5.0f} x {o.size[1] * 1000:4.0f} x {o.size[2] * 1000:4.0f} mm "
                 f"at ({x:+.3f}, {y:+.3f}) {yaw:+6.1f} deg{where}{seen}"
             )
-        for w in observation.warnings:
-            print(f"warning: {w}", file=sys.stderr)
+    for w in observation.warnings:
+        print(f"warning: {w}", file=sys.stderr)
+
+
+def run(args: argparse.Namespace) -> int:
+    from twin.cell import load_cell_config
+    from twin.perception.render import save_images
+    from twin.scene import load_scene, save_scene
+
+    source = _check_args(args)
+    candidates = [w.strip() for w in args.objects.split(",") if w.strip()] if args.objects else None
+    prior = load_scene(args.scene) if args.scene is not None else None
+    cell = load_cell_config(args.cell)
+    segmenter = _make_segmenter(args)
+    labeller = _make_labeller(args)
+    if source == "render":
+        observation, images = _observe_rendered(args, prior, cell, segmenter, labeller, candidates)
+    else:
+        observation, images = _observe_capture(
+            args, source, prior, cell, segmenter, labeller, candidates
+        )
+    if args.save_images is not None:
+        save_images(images, args.save_images)
+    if args.save_scene is not None:
+        save_scene(observation.scene, args.save_scene)
+    _print_observation(args, observation)
     return 0

@@ -60,6 +60,8 @@ class ObservedObject:
     shape_estimate: str | None
     # Whether its mask reached the image border.
     cut_by_border: bool
+    # Height of its bottom above the table, metres (the top of what it rests on).
+    z: float = 0.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -445,10 +447,11 @@ def _objects(
                 )
             elif truncated or a.segment in partial:
                 warnings.append(f"{a.id} is {why}; its size and pose are partial")
+        z = base if on is not None else 0.0
         if keep:
-            obj = replace(p, on=on)
+            obj = replace(p, on=on, z=z)
         elif p is not None:
-            obj = replace(p, size=(length, width, height), pose=Pose2(x, y, yaw), on=on)
+            obj = replace(p, size=(length, width, height), pose=Pose2(x, y, yaw), on=on, z=z)
         else:
             color = None
             if rgb is not None:
@@ -462,9 +465,12 @@ def _objects(
                 support=a.label in SUPPORT_WORDS,
                 on=on,
                 color=color,
+                z=z,
             )
         objects.append(obj)
-        observed.append(ObservedObject(a.id, a.segment, p is not None, shape_est, s.touches_border))
+        observed.append(
+            ObservedObject(a.id, a.segment, p is not None, shape_est, s.touches_border, base)
+        )
     if len(set(ids)) != len(ids):
         raise PerceptionError(f"two regions were given one id ({', '.join(ids)}); report this")
     return objects, observed

@@ -36,8 +36,9 @@ class RenderedImages:
     rgb: np.ndarray
     # Depth along the optical axis, HxW float32 metres; 0 where nothing is in range.
     depth: np.ndarray
-    # Render label per pixel (TABLE_LABEL, object index + 1, or a Drake reserved label).
-    label: np.ndarray
+    # Render label per pixel (TABLE_LABEL, object index + 1, or a Drake reserved label);
+    # None for a live capture.
+    label: np.ndarray | None
     # Object id of each positive label value.
     label_ids: dict[int, str]
     # The camera's intrinsics.
@@ -197,7 +198,10 @@ def save_images(images: RenderedImages, folder: str | os.PathLike) -> dict[str, 
     }
     cv2.imwrite(str(paths["rgb"]), images.rgb[..., ::-1])
     cv2.imwrite(str(paths["depth"]), images.depth_png_u16())
-    cv2.imwrite(str(paths["label"]), np.clip(images.label, 0, 65535).astype(np.uint16))
+    if images.label is not None:
+        cv2.imwrite(str(paths["label"]), np.clip(images.label, 0, 65535).astype(np.uint16))
+    else:
+        del paths["label"]  # a live capture has no render labels
     save_intrinsics(images.intrinsics, paths["intrinsics"])
     write_atomically(paths["camera_pose"], yaml.safe_dump(camera_pose_to_dict(images.X_TC)))
     return paths
