@@ -82,6 +82,12 @@ def _plan_clause(
     make_room: bool = True,
 ) -> StepResult | _ClauseRefused:
     """Propose, verify and repair one clause for up to max_rounds rounds."""
+    # An object that no grasp can hold (too thin, too wide) is refused before any round
+    # is spent on it: no goal a planner proposes changes that.
+    unmovable = getattr(verifier, "refusal_before_proposing", None)
+    reason = unmovable(current, clause.moved) if unmovable is not None else None
+    if reason is not None:
+        return _ClauseRefused(f"'{clause.text}': {reason}")
     feedback: list[str] = []
     rejected: list[Rejection] = []
     for round_no in range(1, max_rounds + 1):
@@ -97,6 +103,13 @@ def _plan_clause(
         proposal = planner.propose(request)
         if isinstance(proposal, Refusal):
             return _ClauseRefused(f"'{clause.text}': {proposal.reason}")
+        if unmovable is not None and not clause.moved:
+            # The objects the planner's own relations place (bystanders moved aside may
+            # still be repaired with feedback).
+            own = [r.args[0] for r in proposal.relations if r.args]
+            reason = unmovable(current, own)
+            if reason is not None:
+                return _ClauseRefused(f"'{clause.text}': {reason}")
         # Placements of unknown objects cannot be applied; the sanity check refuses them.
         # Moved-aside bystanders go first, then the clause's own objects.
         known = [p for p in getattr(proposal, "executed", proposal.placements) if current.has(p.id)]

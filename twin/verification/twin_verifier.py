@@ -165,6 +165,15 @@ class TwinVerifier:
             out.extend(self._timed("reachability", lambda: self._reachability().verify(**kw)))
         return tuple(out)
 
+    def refusal_before_proposing(self, scene: Scene, ids) -> str | None:
+        """Why one of these objects cannot be picked by any grasp (too thin, too wide), so
+        that the pipeline spends no planning round on it; None when each may be."""
+        if not self.reachability:
+            return None
+        from twin.verification.reach import refusal_before_proposing
+
+        return refusal_before_proposing(scene, ids)
+
     def check_geometry(self, after: Scene, proposal: StepProposal, hint: str = "") -> CheckOutcome:
         """The proposed state on the Drake geometry twin."""
         return self._geometry.check(after, proposal, hint)
