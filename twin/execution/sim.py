@@ -33,6 +33,7 @@ from twin.execution.base import ExecutionResult, LogEntry
 from twin.execution.timeline import Timeline, Window, build_timeline
 from twin.motion.types import GripCommand, MotionPlan
 from twin.scene import Scene
+from twin.verification.stability import stacked_ids
 
 # Simulation time step, seconds.
 TIME_STEP = 1e-3
@@ -134,10 +135,6 @@ def read_scene(station, context, scene: Scene) -> Scene:
     return replace(scene, objects=tuple(moved))
 
 
-def _has_stack(scene: Scene) -> bool:
-    return any(o.on is not None for o in scene.objects)
-
-
 class SimExecutor:
     """Runs motion plans on the Drake twin.
 
@@ -162,7 +159,7 @@ class SimExecutor:
         self.meshcat = meshcat
         self.html = html
         self.time_step = time_step
-        # A disturbance: the grasp of this object slips halfway through its transfer.
+        # A disturbance: the grasp of this object slips as it is lifted.
         self.slip = slip
 
     def _build(self, scene: Scene, timeline: Timeline):
@@ -235,9 +232,10 @@ class SimExecutor:
                 t = min(t + CONTROL_DT, tl.end)
                 simulator.AdvanceTo(t)
                 run.tick(t)
-            if _has_stack(read_scene(station, context, scene)):
-                # Real contact through the whole stack: nothing sleeps while it must stand.
-                run.wake_all(t)
+            stacks = stacked_ids(read_scene(station, context, scene))
+            if stacks:
+                # Real contact through the whole stack: none of it sleeps while it must stand.
+                run.wake(stacks)
                 end = t + STACK_HOLD_S
                 while t < end - 1e-9:
                     t = min(t + CONTROL_DT, end)
@@ -360,12 +358,13 @@ class _SimRun:
         )
         self.finger_filter = (fid, end)
 
-    def wake_all(self, t: float, *, until: float | None = None) -> None:
-        """Unlock every object (it settles under contact, then may sleep after ``until``)."""
-        for oid, joint in self.joints.items():
+    def wake(self, ids) -> None:
+        """Unlock these objects for the rest of the run (they never sleep again)."""
+        for oid in ids:
+            joint = self.joints[oid]
             if joint.is_locked(self.pc):
                 joint.Unlock(self.pc)
-            self.wake_until[oid] = until if until is not None else float("inf")
+            self.wake_until[oid] = float("inf")
 
     def _release(self, w: Window, t: float) -> None:
         # Let go at rest: the arm stands still while the fingers open (a slipping grasp

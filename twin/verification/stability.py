@@ -158,16 +158,27 @@ def stack_problems(scene: Scene, *, ids: Iterable[str] | None = None) -> list[st
     return problems
 
 
-def stacked_ids(scene: Scene, ids: Iterable[str]) -> list[str]:
-    """The objects of every stack (an object on a non-support, and what is under it) that
-    holds one of ids."""
+def in_stack(scene: Scene, obj: ObjectState) -> bool:
+    """Whether obj rests on an object that is not a plain support (a plate, a tray, a
+    container), directly or further down its chain."""
+    cur = obj
+    for below in scene.chain_below(obj):
+        if not below.support and cur.on == below.id:
+            return True
+        cur = below
+    return False
+
+
+def stacked_ids(scene: Scene, ids: Iterable[str] | None = None) -> list[str]:
+    """The objects of every stack (see ``in_stack``; with what is under and on it) that
+    holds one of ids (any: None). A pear in a bowl is no stack: it stands as on the table."""
     out: dict[str, None] = {}
-    for oid in ids:
+    for oid in scene.ids if ids is None else ids:
         if not scene.has(oid):
             continue
         o = scene.get(oid)
         members = [o, *scene.chain_below(o), *above(scene, oid)]
-        if any(m.on is not None for m in members):
+        if any(in_stack(scene, m) for m in members):
             for m in members:
                 out[m.id] = None
     return list(out)
