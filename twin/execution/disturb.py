@@ -1,8 +1,8 @@
 """Disturbances for the simulated cell, so that the closed loop's recovery is tested.
 
 A disturbance makes the simulated table disagree with the plan, once: an object nudged
-after a pick-and-place (a person bumps it), a grasp that slips during the transfer (the
-object falls where it is), or an object taken away after a pick-and-place. Written on the
+after a pick-and-place (a person bumps it), a grasp that slips as the object is lifted
+(it drops back near where it was taken), or an object taken away after a pick-and-place. Written on the
 command line as ``nudge:ID:DX:DY`` (metres), ``slip:ID``, ``remove:ID`` or ``random:SEED``.
 """
 
@@ -54,7 +54,7 @@ class Disturbance:
                 f"after pick-and-place {self.after_pick + 1}"
             )
         if self.kind == "slip":
-            return f"the grasp of {self.object_id} slips during its transfer"
+            return f"the grasp of {self.object_id} slips as it is lifted"
         return f"{self.object_id} removed after pick-and-place {self.after_pick + 1}"
 
     def to_json(self) -> dict:

@@ -18,8 +18,11 @@ FINGER_SPEED = 0.10
 GRIPPER_SETTLE_S = 0.15
 # Time left for the scene to come to rest after the last command, seconds.
 FINAL_SETTLE_S = 0.4
-# A slipping grasp lets go this far into the transfer (fraction of its duration).
-SLIP_FRACTION = 0.5
+# A slipping grasp lets go this far into the lift (fraction of its duration): the object
+# drops back a few centimetres, near where it was taken (from the transfer height a
+# round vegetable would roll off the table).
+SLIP_MOVE = "lift"
+SLIP_FRACTION = 0.4
 
 
 @dataclass(frozen=True)
@@ -103,7 +106,7 @@ def build_timeline(plan: MotionPlan, *, initial_width: float, slip: str | None =
     Args:
         plan: The motion plan.
         initial_width: The finger opening at t = 0, metres.
-        slip: Id of an object whose grasp slips: it is let go halfway through the transfer.
+        slip: Id of an object whose grasp slips: it is let go during the lift.
     """
     clock = _Clock(np.asarray(plan.start_q, float), initial_width)
     holds: list[Window] = []
@@ -118,7 +121,7 @@ def build_timeline(plan: MotionPlan, *, initial_width: float, slip: str | None =
             seg = cmd.segment
             if seg.name == "descend":
                 touch_start = clock.t
-            if held is not None and held[0] == slip and seg.carrying and slip_at is None:
+            if held is not None and held[0] == slip and seg.name == SLIP_MOVE and slip_at is None:
                 slip_at = clock.t + SLIP_FRACTION * seg.duration
                 events.append((slip_at, f"grasp of {slip} slips"))
             events.append((clock.t, f"move {seg.name} ({seg.duration:.2f} s)"))
