@@ -24,13 +24,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"twin {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     for name in COMMANDS:
-        try:
-            module = importlib.import_module(f"twin.commands.{name}")
-        except ModuleNotFoundError as e:
-            if e.name == f"twin.commands.{name}":
-                continue  # that command is not part of this build
-            raise
-        module.register(sub)
+        importlib.import_module(f"twin.commands.{name}").register(sub)
     return parser
 
 

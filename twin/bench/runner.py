@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib
 import json
 import time
 from collections.abc import Callable, Sequence
@@ -13,7 +12,7 @@ from typing import Any
 from twin.bench.methods import Method
 from twin.bench.scoring import TaskScore, score_plan
 from twin.bench.tasks import Task
-from twin.errors import ConfigError, TwinError
+from twin.errors import TwinError
 from twin.pipeline import plan_instruction
 from twin.result import PlanResult
 from twin.scene import Scene, write_atomically
@@ -65,22 +64,18 @@ class TaskRun:
 class SimExecution:
     """``--execute sim``: motion planning and a Drake simulation of the plan.
 
-    Uses engineer "motion"'s ``plan_motion`` and ``SimExecutor`` (imported lazily).
+    ``twin.motion.planner.plan_motion`` and ``twin.execution.sim.SimExecutor``, imported
+    on first use so that a benchmark without ``--execute`` does not load them.
     """
 
     def __init__(self) -> None:
-        try:
-            sim = importlib.import_module("twin.execution.sim")
-            planner = importlib.import_module("twin.motion.planner")
-            station = importlib.import_module("twin.station")
-        except ImportError as e:
-            raise ConfigError(
-                f"--execute sim needs twin.motion.planner, twin.execution.sim and "
-                f"twin.station ({e}); run without --execute"
-            ) from None
-        self._build_station = station.build_station
-        self._plan_motion = planner.plan_motion
-        self._executor = sim.SimExecutor()
+        from twin.execution.sim import SimExecutor
+        from twin.motion.planner import plan_motion
+        from twin.station import build_station
+
+        self._build_station = build_station
+        self._plan_motion = plan_motion
+        self._executor = SimExecutor()
 
     def __call__(self, scene: Scene, result: PlanResult) -> tuple[Scene, dict[str, Any]]:
         """The state read back after simulating the plan, and the executed section."""

@@ -42,15 +42,11 @@ def categories_of(runs: Sequence[TaskRun]) -> list[str]:
 
 def versions() -> dict[str, str]:
     """twin, drake and python versions (drake read from package metadata, no import)."""
-    from importlib.metadata import PackageNotFoundError, version
+    from importlib.metadata import version
 
     from twin import __version__
 
-    try:
-        drake = version("drake")
-    except PackageNotFoundError:
-        drake = "not installed"
-    return {"twin": __version__, "drake": drake, "python": platform.python_version()}
+    return {"twin": __version__, "drake": version("drake"), "python": platform.python_version()}
 
 
 def summarise(runs: Sequence[TaskRun], *, meta: dict[str, Any] | None = None) -> dict[str, Any]:

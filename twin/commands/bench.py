@@ -41,7 +41,7 @@ def register(subparsers) -> None:
         "--verifier",
         choices=("auto", "relations", "twin"),
         default="auto",
-        help="verifier of the planner methods (auto: twin when available)",
+        help="verifier of the planner methods (auto, the default, is twin)",
     )
     p.add_argument("--no-verify", action="store_true", help="accept every first proposal")
     p.add_argument("--verify-baselines", action="store_true", help="verify the baselines as well")

@@ -73,13 +73,9 @@ def register(subparsers) -> None:
 
 
 def _perceive(scene, cell) -> tuple[object, bool, list[str]]:
-    # The observed scene (or the file's when perception is not installed).
-    try:
-        from twin.perception.observe import observe_scene
-    except ImportError as e:
-        if e.name and e.name.startswith("twin.perception"):
-            return scene, False, ["perception is not installed: using the scene file as is"]
-        raise
+    # The observed scene, whether perception ran, and its warnings.
+    from twin.perception.observe import observe_scene
+
     obs = observe_scene(scene, cell=cell)
     return obs.scene, True, list(obs.warnings)
 
@@ -228,12 +224,8 @@ def _run(args: argparse.Namespace) -> int:
         "min_clearance_m": round(motion_plan.min_clearance_m, 4),
     }
     if args.real:
-        try:
-            from twin.execution.real import run_real
-        except ImportError as e:
-            if e.name == "twin.execution.real":
-                raise ConfigError("the real executor is not installed") from None
-            raise
+        from twin.execution.real import run_real
+
         if args.json:
             print(json.dumps(replace(result, extra={**result.extra, **extra}).to_json(), indent=2))
         done = run_real(
