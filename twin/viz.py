@@ -34,10 +34,54 @@ def start_meshcat(*, port: int | None = None):
     if old is not None and "meshcat" not in old.split(":"):
         os.environ["DRAKE_ALLOW_NETWORK"] = "meshcat"
     try:
-        return Meshcat(params)
+        meshcat = Meshcat(params)
     finally:
         if old is not None:
             os.environ["DRAKE_ALLOW_NETWORK"] = old
+    frame_cell(meshcat)
+    return meshcat
+
+
+# The arm's highest reach above the table top that a view of the cell should include (the
+# UR5e at home or at the look pose stays below it), metres.
+ARM_VIEW_HEIGHT_M = 0.80
+# Where the view looks from: in front of the table (-y), to the right (+x), above it.
+VIEW_DIRECTION = (0.55, -1.0, 0.85)
+# Meshcat's default camera: a three.js perspective camera of 75 deg vertical view.
+MESHCAT_FOV_Y_DEG = 75.0
+
+
+def cell_view(cell=None) -> tuple[np.ndarray, np.ndarray]:
+    """Camera position and target (table frame) that frame the table top and the arm."""
+    if cell is None:
+        from twin.cell import load_cell_config
+
+        cell = load_cell_config()
+    cx, cy = cell.table.center_xy
+    sx, sy = cell.table.size[0], cell.table.size[1]
+    base = np.asarray(cell.base.xyz, float)
+    lo = np.array([min(cx - sx / 2, base[0]), min(cy - sy / 2, base[1]), 0.0])
+    hi = np.array([max(cx + sx / 2, base[0]), max(cy + sy / 2, base[1]), ARM_VIEW_HEIGHT_M])
+    # Aim below the box's middle: the table top, where the objects are, is most of it.
+    target = np.array([(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, 0.3 * hi[2]])
+    # Far enough that the box's bounding sphere fits the vertical view, less a margin
+    # (the sphere is loose around a flat table).
+    radius = float(np.linalg.norm(hi - lo)) / 2
+    distance = 0.95 * radius / math.sin(math.radians(MESHCAT_FOV_Y_DEG / 2))
+    direction = np.asarray(VIEW_DIRECTION, float)
+    direction /= np.linalg.norm(direction)
+    return target + distance * direction, target
+
+
+def frame_cell(meshcat, cell=None) -> None:
+    """Open Meshcat's view on the table and the arm rather than on the whole floor grid.
+
+    The camera pose is part of the scene, so the static pages (``save_static_html``) open
+    with the same view; the grid is hidden because it cuts through the table top.
+    """
+    camera, target = cell_view(cell)
+    meshcat.SetCameraPose(camera_in_world=camera, target_in_world=target)
+    meshcat.SetProperty("/Grid", "visible", False)
 
 
 def _visualizer(station):

@@ -43,6 +43,7 @@ def run(args: argparse.Namespace) -> int:
         animate_joints,
         draw_camera_view,
         draw_workspace,
+        frame_cell,
         publish,
         save_static_html,
         start_meshcat,
@@ -56,6 +57,7 @@ def run(args: argparse.Namespace) -> int:
     cell = load_cell_config(args.cell)
     meshcat = start_meshcat(port=args.port)
     station = build_station(scene, cell=cell, meshcat=meshcat)
+    frame_cell(meshcat, cell)  # this cell's table and arm, not the default one's
     context = station.create_default_context()
     draw_workspace(meshcat, scene.workspace)
 

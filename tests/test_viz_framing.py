@@ -1,0 +1,100 @@
+"""The Meshcat pages open on the table and the arm: a headless-Chromium screenshot, read.
+
+The page `twin show --html` writes is opened in Debian's chromium (software WebGL) and
+the screenshot's pixels are classified by colour: the table top, the arm's blue joints
+and four objects of distinct colours at the corners of the workspace must each be
+present and large. With Meshcat's default camera (the whole floor grid) the table fills
+about 1% of the frame and each object a few dozen pixels or none.
+"""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from twin.cli import main
+
+CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
+WIDTH, HEIGHT = 1280, 800
+
+# Four objects near the workspace's corners (0.70 x 0.50 m), each of its own hue.
+OBJECTS = {
+    "red_box": ("box", [0.08, 0.08, 0.06], [-0.28, -0.18, 0], [0.90, 0.05, 0.05]),
+    "green_can": ("cylinder", [0.08, 0.08, 0.10], [0.28, -0.18, 0], [0.10, 0.80, 0.10]),
+    "magenta_egg": ("ellipsoid", [0.10, 0.07, 0.06], [-0.28, 0.18, 0], [0.85, 0.10, 0.85]),
+    "cyan_box": ("box", [0.08, 0.06, 0.06], [0.28, 0.18, 30], [0.05, 0.80, 0.80]),
+}
+# OpenCV HSV windows (H 0..180, S and V 0..255) of each colour as Meshcat shades it.
+HUES = {
+    "red_box": [((0, 6), (120, 256), (60, 256)), ((174, 181), (120, 256), (60, 256))],
+    "green_can": [((50, 70), (120, 256), (60, 256))],
+    "magenta_egg": [((140, 160), (120, 256), (60, 256))],
+    "cyan_box": [((85, 96), (120, 256), (60, 256))],
+    "arm_blue": [((100, 114), (100, 256), (60, 256))],
+    "table": [((12, 28), (25, 90), (150, 256))],
+}
+
+
+def _mask(hsv: np.ndarray, windows) -> np.ndarray:
+    out = np.zeros(hsv.shape[:2], bool)
+    for (h0, h1), (s0, s1), (v0, v1) in windows:
+        h, s, v = hsv[..., 0], hsv[..., 1], hsv[..., 2]
+        out |= (h >= h0) & (h < h1) & (s >= s0) & (s < s1) & (v >= v0) & (v < v1)
+    return out
+
+
+def pixel_fractions(png: Path) -> dict[str, float]:
+    """The fraction of the frame each colour of HUES covers."""
+    import cv2
+
+    image = cv2.imread(str(png))
+    assert image is not None, f"{png} is not an image"
+    hsv = cv2.cvtColor(image, cv2.COLOR_BGR2HSV)
+    return {name: float(_mask(hsv, w).mean()) for name, w in HUES.items()}
+
+
+def screenshot(page: Path, png: Path, profile: Path) -> None:
+    """A headless Chromium screenshot of a local page, after its scripts have run."""
+    subprocess.run(
+        [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+         "--no-first-run", "--disable-background-networking", "--disable-component-update",
+         "--disable-sync", "--enable-unsafe-swiftshader", f"--user-data-dir={profile}",
+         f"--window-size={WIDTH},{HEIGHT}", "--virtual-time-budget=15000",
+         f"--screenshot={png}", page.resolve().as_uri()],
+        capture_output=True, timeout=180, check=True,
+    )  # fmt: skip
+    assert png.exists()
+
+
+@pytest.mark.slow  # Meshcat page and a software-WebGL screenshot: about 15 s
+@pytest.mark.skipif(
+    CHROMIUM is None, reason="needs Debian's chromium (apt-get install chromium; .ci/run does)"
+)
+def test_twin_show_page_opens_on_the_table_the_arm_and_every_object(tmp_path, capsys):
+    scene = {
+        "name": "corners",
+        "objects": [
+            {"id": i, "shape": s, "size": size, "pose": pose, "color": color}
+            for i, (s, size, pose, color) in OBJECTS.items()
+        ],
+    }
+    path = tmp_path / "corners.yaml"
+    path.write_text(yaml.safe_dump(scene))
+    page = tmp_path / "show.html"
+    assert main(["show", "--scene", str(path), "--html", str(page), "--no-wait"]) == 0
+    capsys.readouterr()
+    png = tmp_path / "show.png"
+    screenshot(page, png, tmp_path / "chromium")
+    seen = pixel_fractions(png)
+    pixels = {k: round(v * WIDTH * HEIGHT) for k, v in seen.items()}
+    # The table top is a large part of the frame, the arm is in it, and every object is
+    # seen as a patch of hundreds of pixels, not a speck.
+    assert seen["table"] > 0.08, pixels
+    assert seen["arm_blue"] > 0.004, pixels
+    for name in OBJECTS:
+        assert pixels[name] > 400, (name, pixels)
