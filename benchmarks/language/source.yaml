@@ -541,7 +541,7 @@ refusals:
   - {scene: toys, say: put the ball 5 centimetres behind the doll, why: distances are not SPEC relations}
   - {scene: toys, say: throw the ball across the room, why: not a placement}
   - {scene: toys, say: put it in the basket, why: the pronoun refers to nothing}
-  - {scene: breakfast, say: put the egg on the fork, why: the fork is not a support}
+  - {scene: breakfast, say: put the fork inside the egg, why: the egg is not a support (an ellipsoid is not stackable either)}
   - {scene: breakfast, say: put the knife in the middle of the plate, why: no middle relation}
   - {scene: breakfast, say: put the cup on the plate, why: no cup}
   - {scene: breakfast, say: switch the fork and the knife, why: no swap relation}

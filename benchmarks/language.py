@@ -1,0 +1,142 @@
+"""The offline reader on the language benchmark: read correctly, refused, read wrongly.
+
+For every task of benchmarks/language/{dev,test} the instruction is read by
+``twin.reasoning.instruction.parse_instruction`` and compared with the task's ``expect``:
+*correct* when it has one clause per expected step and each clause's relations are exactly
+one alternative of that step (objects and relations alike; labels in ``expect`` stand for
+every object of the label; beside/near/far_from/together ignore argument order), *refused*
+when a clause was not understood (its error is the reason), *wrong* otherwise. A task that
+must be refused (``expect_refusal: true``) is correct when refused and wrong when read.
+Parse time is the wall time of parse_instruction per instruction.
+
+    .venv/bin/python benchmarks/language.py            # both parts
+    .venv/bin/python benchmarks/language.py --part dev --show   # list what is not correct
+
+End to end (read, planned, verified and scored by the SPEC): ``twin bench
+benchmarks/language/test --out /tmp/lang --methods reference``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import itertools
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from twin.bench.tasks import load_tasks  # noqa: E402
+from twin.reasoning.instruction import parse_instruction  # noqa: E402
+from twin.relations import resolve  # noqa: E402
+
+SYMMETRIC = {"beside", "near", "far_from", "together"}
+
+
+def _canonical(relations, scene) -> frozenset:
+    out = set()
+    for r in relations:
+        groups = [[o.id for o in resolve(scene, a)] or [a] for a in r.args]
+        if r.name == "together":
+            out.add((r.name, tuple(sorted({i for g in groups for i in g}))))
+            continue
+        for combo in itertools.product(*groups):
+            if len(set(combo)) != len(combo):
+                continue
+            if r.name in SYMMETRIC:
+                args = tuple(sorted(combo))
+            elif r.name == "between":  # between b and c is between c and b
+                args = (combo[0], *sorted(combo[1:]))
+            else:
+                args = combo
+            out.add((r.name, args))
+    return frozenset(out)
+
+
+def judge(task) -> tuple[str, str, float]:
+    """(correct | refused | wrong, detail, parse seconds) of one task."""
+    t0 = time.perf_counter()
+    parsed = parse_instruction(task.instruction, task.scene)
+    dt = time.perf_counter() - t0
+    errors = [c.error for c in parsed.clauses if c.error]
+    if task.expect_refusal:
+        if errors:
+            return "correct", errors[0], dt
+        return (
+            "wrong",
+            "read as " + "; ".join(str(r) for c in parsed.clauses for r in c.relations),
+            dt,
+        )
+    if errors:
+        return "refused", errors[0], dt
+    got = [_canonical(c.relations, task.scene) for c in parsed.clauses]
+    if len(got) == len(task.expect) and all(
+        any(_canonical(alt, task.scene) == g for alt in e.alternatives)
+        for g, e in zip(got, task.expect, strict=True)
+    ):
+        return "correct", "", dt
+    said = " | ".join("; ".join(str(r) for r in c.relations) for c in parsed.clauses)
+    return "wrong", f"read as {said}", dt
+
+
+def run_part(part: str) -> dict:
+    tasks = load_tasks([ROOT / "benchmarks" / "language" / part])
+    rows = [(t, *judge(t)) for t in tasks]
+    times = sorted(r[3] for r in rows)
+    n = len(rows)
+
+    def count(outcome: str, refusal: bool) -> int:
+        return sum(1 for t, o, _, _ in rows if o == outcome and t.expect_refusal == refusal)
+
+    placing = sum(1 for t in tasks if not t.expect_refusal)
+    return {
+        "part": part,
+        "tasks": n,
+        "placements": placing,
+        "read_correctly": count("correct", False),
+        "refused": count("refused", False),
+        "read_wrongly": count("wrong", False),
+        "must_refuse": n - placing,
+        "refused_correctly": count("correct", True),
+        "must_refuse_read": count("wrong", True),
+        "parse_p50_ms": 1000 * statistics.median(times),
+        "parse_p95_ms": 1000 * times[min(n - 1, int(0.95 * n))],
+        "rows": [
+            {"id": t.id, "instruction": t.instruction, "outcome": o, "detail": d}
+            for t, o, d, _ in rows
+        ],
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--part", choices=("dev", "test", "both"), default="both")
+    p.add_argument("--show", action="store_true", help="list the tasks not read correctly")
+    p.add_argument("--json", type=Path, help="write the figures (and every row) here")
+    args = p.parse_args(argv)
+    parts = ("dev", "test") if args.part == "both" else (args.part,)
+    results = [run_part(part) for part in parts]
+    for r in results:
+        pct = 100.0 * r["read_correctly"] / max(r["placements"], 1)
+        print(
+            f"{r['part']}: {r['read_correctly']}/{r['placements']} read correctly ({pct:.1f}%), "
+            f"{r['refused']} refused, {r['read_wrongly']} read wrongly; must-refuse "
+            f"{r['refused_correctly']}/{r['must_refuse']} refused, {r['must_refuse_read']} read; "
+            f"parse p50 {r['parse_p50_ms']:.1f} ms, p95 {r['parse_p95_ms']:.1f} ms"
+        )
+        if args.show:
+            for row in r["rows"]:
+                if row["outcome"] != "correct":
+                    print(
+                        f"  [{row['outcome']}] {row['id']}: {row['instruction']}\n      {row['detail']}"
+                    )
+    if args.json:
+        args.json.write_text(json.dumps(results, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,103 @@
+"""The sentence-embedding fallback: words the lexicon lacks, matched by meaning.
+
+Used only where the curated words found nothing: a noun that is no label, id, synonym or
+category ("the mobile handset"), a scene label the taxonomy does not know (is a "kiwi" a
+fruit?), a placement phrase that is not in the bank ("wedged up against"). A match is
+accepted only when its cosine similarity clears a threshold AND beats the best
+alternative by a margin; otherwise the reader refuses and says which words it did not
+understand. The model is the packaged all-MiniLM-L6-v2 that experience retrieval uses;
+without it, every fallback answers None (a refusal), never a guess.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from twin.reasoning.language import phrases
+
+# Thresholds (cosine similarity), chosen on the dev part of benchmarks/language only.
+NOUN_MIN = 0.72
+NOUN_MARGIN = 0.10
+CATEGORY_MIN = 0.50
+CATEGORY_MARGIN = 0.08
+RELATION_MIN = 0.80
+RELATION_MARGIN = 0.08
+
+
+_CACHE: dict[str, np.ndarray] = {}
+
+
+def _vectors(texts: list[str]) -> list[np.ndarray] | None:
+    """Embeddings of texts (one batched call for those not seen before), or None."""
+    missing = [t for t in dict.fromkeys(texts) if t not in _CACHE]
+    if missing:
+        try:
+            from twin.reasoning.memory import embed
+
+            rows = embed(missing)
+        except Exception:  # no model files, no package: no fallback, a refusal instead
+            return None
+        for t, v in zip(missing, rows, strict=True):
+            _CACHE[t] = np.asarray(v, dtype=np.float32)
+    return [_CACHE[t] for t in texts]
+
+
+def _best(query: str, options: list[str]) -> tuple[int, float, float] | None:
+    """Index of the option most similar to query, its similarity and its margin."""
+    vs = _vectors([query, *options]) if options else None
+    if vs is None:
+        return None
+    q = vs[0]
+    sims = [float(np.dot(q, v)) for v in vs[1:]]
+    order = np.argsort(sims)[::-1]
+    best = float(sims[order[0]])
+    second = float(sims[order[1]]) if len(order) > 1 else 0.0
+    return int(order[0]), best, best - second
+
+
+def similar_label(noun: str, labels: list[str]) -> str | None:
+    """The scene label a noun means, when the model is sure enough (else None)."""
+    found = _best(noun, labels)
+    if found is None:
+        return None
+    i, sim, margin = found
+    return labels[i] if sim >= NOUN_MIN and margin >= NOUN_MARGIN else None
+
+
+def category_of(label: str, categories: list[str]) -> str | None:
+    """The taxonomy category of a label the taxonomy lacks, when the model is sure enough."""
+    found = _best(label, categories)
+    if found is None:
+        return None
+    i, sim, margin = found
+    return categories[i] if sim >= CATEGORY_MIN and margin >= CATEGORY_MARGIN else None
+
+
+_RELATION_KINDS = ("left_of", "right_of", "in_front_of", "behind", "on", "beside", "near")
+_RELATION_KINDS += ("far_from", "between", "off")
+
+
+@lru_cache(maxsize=1)
+def _relation_options() -> tuple[tuple[str, str], ...]:
+    return tuple((kind, text) for kind in _RELATION_KINDS for text in phrases.phrases_of(kind)[:12])
+
+
+def nearest_relation(words: str) -> tuple[str | None, str]:
+    """(relation, phrase): the relation an unknown placement phrase means, or None, and
+    the nearest phrase of the bank (for a "did you mean" suggestion either way)."""
+    options = _relation_options()
+    texts = [t for _, t in options]
+    vs = _vectors([words, *texts])
+    if vs is None:
+        import difflib
+
+        near = difflib.get_close_matches(words, texts, n=1, cutoff=0.0)
+        return None, near[0] if near else phrases.CANONICAL["beside"]
+    sims = np.array([float(np.dot(vs[0], v)) for v in vs[1:]])
+    order = np.argsort(sims)[::-1]
+    best_kind, best_text = options[order[0]]
+    other = next((sims[j] for j in order[1:] if options[j][0] != best_kind), 0.0)
+    ok = sims[order[0]] >= RELATION_MIN and sims[order[0]] - other >= RELATION_MARGIN
+    return (best_kind if ok else None), best_text

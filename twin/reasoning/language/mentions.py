@@ -1,0 +1,362 @@
+"""Noun phrases -> the scene objects they name.
+
+A mention is grounded by its head noun (an object id, a label, a label's last word such
+as "board" for "cutting board", a synonym, a category of the tabletop taxonomy, a generic
+"one"/"thing", a pronoun), narrowed by colour, size and position words, and counted by
+its determiner ("the", "both", "all", "one of the", "the other"). It never guesses: a
+singular mention that fits several objects, or a modifier that does not pick one out
+clearly, is a ``ClauseError`` that lists the candidates. Unknown nouns fall back to the
+sentence-embedding model, above a threshold and a margin only.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from twin.reasoning.language import fallback, lexicon
+from twin.scene import ObjectState, Scene
+
+# Two objects' sizes must differ by this ratio for "big"/"small" to choose between them.
+SIZE_RATIO = 1.2
+# Two objects' positions must differ by this much (m) for "left"/"front" to choose.
+POSITION_GAP = 0.03
+
+
+class ClauseError(Exception):
+    """A clause that cannot be read; its message becomes ParsedClause.error."""
+
+
+@dataclass(frozen=True)
+class Mention:
+    """One grounded noun phrase."""
+
+    # Its words, for messages.
+    text: str
+    # The objects it names (empty for a pronoun, bound later).
+    objects: tuple[ObjectState, ...] = ()
+    # Whether it names several on purpose (a plural, "both", "all", a category).
+    plural: bool = False
+    # "it" / "them" when it is a pronoun.
+    pronoun: str | None = None
+    # "one of the blocks", "a block": the group it picked one object from.
+    group: tuple[str, ...] = ()
+    # "the other (one)".
+    other: bool = False
+    # "everything", "all the things": every object but supports and the references.
+    everything: bool = False
+
+
+@dataclass
+class _Words:
+    det: str | None = None
+    universal: bool = False
+    both: bool = False
+    quantity: int | None = None
+    indefinite: bool = False
+    other: bool = False
+    colors: list[str] = field(default_factory=list)
+    sizes: list[str] = field(default_factory=list)
+    positions: list[str] = field(default_factory=list)
+    noun: list[str] = field(default_factory=list)
+
+
+def label_text(o: ObjectState) -> str:
+    return o.label.replace("_", " ").lower()
+
+
+def seen(scene: Scene) -> str:
+    return ", ".join(sorted({label_text(o) for o in scene.objects})) or "nothing"
+
+
+def singular_forms(word: str) -> list[str]:
+    """Candidate singulars of a plural noun ("tomatoes" -> tomato, "knives" -> knife)."""
+    out = []
+    if word.endswith("ies"):
+        out.append(word[:-3] + "y")
+    if word.endswith("ves"):
+        out += [word[:-3] + "f", word[:-3] + "fe"]
+    if word.endswith("es"):
+        out.append(word[:-2])
+    if word.endswith("s") and not word.endswith("ss"):
+        out.append(word[:-1])
+    return out
+
+
+class Nouns:
+    """The nouns of one scene: word sequences -> ("id" | "label" | "category", value)."""
+
+    def __init__(self, scene: Scene) -> None:
+        self.scene = scene
+        self.labels = sorted({label_text(o) for o in scene.objects})
+        table: dict[str, tuple[str, str]] = {}
+        heads: dict[str, set[str]] = {}
+        for lab in self.labels:
+            table[lab] = ("label", lab)
+            if " " in lab:
+                heads.setdefault(lab.split()[-1], set()).add(lab)
+        for head, labs in heads.items():
+            if head not in table and len(labs) == 1:
+                table[head] = ("label", next(iter(labs)))
+        for word, canonical in lexicon.SYNONYMS.items():
+            c = canonical.replace("_", " ")
+            if word not in table and c in table:
+                table[word] = table[c]
+        for word, key in lexicon.CATEGORY_WORDS.items():
+            table.setdefault(word, ("category", key))
+        for o in scene.objects:
+            for t in (o.id, o.id.replace("_", " ")):
+                if t not in table or t != label_text(o):
+                    table.setdefault(t, ("id", o.id))
+        self.table = table
+        self.longest = max((len(k.split()) for k in table), default=1)
+        # Words of multi-word names ("cutting" of "cutting board").
+        self.parts = {w for k in table if " " in k for w in k.split()}
+
+    def knows(self, word: str) -> bool:
+        return (
+            word in self.table
+            or word in self.parts
+            or any(s in self.table for s in singular_forms(word))
+            or word in lexicon.GENERIC
+        )
+
+    def lookup(self, words: list[str]) -> tuple[int, str, str, bool] | None:
+        """The longest known noun at the end of ``words``: (start, kind, value, plural)."""
+        for n in range(min(self.longest, len(words)), 0, -1):
+            tail = words[len(words) - n :]
+            text = " ".join(tail)
+            if text in self.table:
+                kind, value = self.table[text]
+                plural = kind == "category" and (
+                    text in lexicon.MASS_CATEGORIES or text.endswith("s")
+                )
+                return len(words) - n, kind, value, plural
+            for s in singular_forms(tail[-1]):
+                text = " ".join([*tail[:-1], s])
+                if text in self.table:
+                    kind, value = self.table[text]
+                    return len(words) - n, kind, value, True
+        if words and words[-1] in lexicon.GENERIC:
+            return len(words) - 1, "generic", words[-1], words[-1].endswith("s")
+        return None
+
+    def members(self, key: str) -> list[ObjectState]:
+        """The scene objects of a taxonomy category (the embedding classifies unknown labels)."""
+        names = lexicon.TAXONOMY[key]
+        out = []
+        for o in self.scene.objects:
+            lab = o.label.lower()
+            canonical = lexicon.SYNONYMS.get(label_text(o), lab)
+            if lab in names or canonical in names or lab.split("_")[-1] in names:
+                out.append(o)
+            elif (
+                not o.support
+                and lab not in lexicon.KNOWN_NOUNS
+                and lab.split("_")[-1] not in lexicon.KNOWN_NOUNS
+                and canonical not in lexicon.KNOWN_NOUNS
+            ):
+                if fallback.category_of(label_text(o), list(lexicon.TAXONOMY)) == key:
+                    out.append(o)
+        return out
+
+
+def _split_words(words: list[str]) -> _Words:
+    w = _Words()
+    i = 0
+    while i < len(words):
+        x = words[i]
+        nxt = words[i + 1] if i + 1 < len(words) else None
+        if x in lexicon.DETERMINERS:
+            w.det = w.det or x
+            w.indefinite = w.indefinite or x in ("a", "an")
+        elif x in ("all", "every", "each"):
+            w.universal = True
+        elif x == "both":
+            w.both = True
+        elif x == "one" and nxt == "of":
+            w.indefinite = True
+            i += 1
+        elif x == "of" and i > 0:
+            pass
+        elif x == "one" and nxt is not None and not w.other:
+            w.indefinite = True
+        elif x in lexicon.NUMBERS and x != "one" and nxt is not None:
+            w.quantity = lexicon.NUMBERS[x]
+        elif x.isdigit() and nxt is not None:
+            w.quantity = int(x)
+        elif x == "other":
+            w.other = True
+        elif lexicon.COLOR_ALIASES.get(x, x) in lexicon.COLORS and nxt is not None:
+            w.colors.append(lexicon.COLOR_ALIASES.get(x, x))
+        elif x in lexicon.SIZES and nxt is not None:
+            w.sizes.append(x)
+        elif x in lexicon.POSITIONS and nxt is not None:
+            w.positions.append(x)
+        elif x in lexicon.MEASURES and nxt == "of":
+            i += 1
+        else:
+            w.noun = words[i:]
+            break
+        i += 1
+    return w
+
+
+def _pick(objs: list[ObjectState], word: str, noun: str) -> list[ObjectState]:
+    """The one of several objects a size or position word picks out clearly, else an error."""
+    if len(objs) < 2:
+        return objs
+    if word in lexicon.SIZES:
+        attr, sign = lexicon.SIZES[word]
+
+        def value(o: ObjectState) -> float:
+            return {"area": o.footprint_area, "length": o.length, "height": o.height}[attr]
+
+        ranked = sorted(objs, key=lambda o: -sign * value(o))
+        a, b = value(ranked[0]), value(ranked[1])
+        if max(a, b) < SIZE_RATIO * min(a, b):
+            raise ClauseError(f"no {noun} is clearly the {word} one: say which")
+        return [ranked[0]]
+    axis, sign = lexicon.POSITIONS[word]
+
+    def coord(o: ObjectState) -> float:
+        return o.pose.x if axis == 0 else o.pose.y
+
+    ranked = sorted(objs, key=lambda o: -sign * coord(o))
+    if abs(coord(ranked[0]) - coord(ranked[1])) < POSITION_GAP:
+        raise ClauseError(f"no {noun} is clearly the {word} one: say which")
+    return [ranked[0]]
+
+
+def _names(objs) -> str:
+    ids = [o.id for o in objs]
+    return ", ".join(ids[:-1]) + f" or {ids[-1]}" if len(ids) > 1 else "".join(ids)
+
+
+def ground(
+    words: list[str],
+    nouns: Nouns,
+    *,
+    antecedent: str | None = None,
+    mentioned: tuple[str, ...] = (),
+    extra_positions: tuple[str, ...] = (),
+    groups: tuple[tuple[str, ...], ...] = (),
+) -> Mention:
+    """The objects a noun phrase names.
+
+    Args:
+        words: The phrase's words ("the", "little", "green", "fruit").
+        nouns: The scene's nouns.
+        antecedent: The label of the last object named before, for "the big one".
+        mentioned: Ids named so far in the instruction, for "the other one".
+        extra_positions: Side words said after the noun ("the tomato on the left").
+        groups: Groups that "one of ..." picked from, latest first, for a bare "the other".
+    """
+    text = " ".join(words)
+    scene = nouns.scene
+    if len(words) == 1 and words[0] in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL:
+        return Mention(text, pronoun=words[0])
+    w = _split_words(words)
+    w.positions += list(extra_positions)
+    noun_words = w.noun
+    everything = bool(noun_words) and noun_words[-1] in lexicon.EVERYTHING
+    if everything:
+        noun_words = []
+    found = nouns.lookup(noun_words) if noun_words else None
+    if noun_words and found is None:
+        # A tabletop noun the lexicon knows is not matched by meaning: "cup" is not "mug".
+        last = noun_words[-1]
+        known = last in lexicon.KNOWN_NOUNS or any(
+            y in lexicon.KNOWN_NOUNS for y in singular_forms(last)
+        )
+        label = None if known else fallback.similar_label(" ".join(noun_words), nouns.labels)
+        if label is None:
+            raise ClauseError(
+                f"there is no {' '.join(noun_words)} on the table (I see: {seen(scene)})"
+            )
+        found = (0, "label", label, False)
+    if found is not None:
+        start, kind, value, plural = found
+        for x in noun_words[:start]:
+            if (
+                x not in lexicon.COMPOUND
+                and not nouns.knows(x)
+                and lexicon.COLOR_ALIASES.get(x, x) not in lexicon.COLORS
+                and x not in lexicon.SIZES
+                and x not in lexicon.POSITIONS
+            ):
+                raise ClauseError(f"I did not understand '{x}' in '{text}'")
+            if lexicon.COLOR_ALIASES.get(x, x) in lexicon.COLORS:
+                w.colors.append(lexicon.COLOR_ALIASES.get(x, x))
+            elif x in lexicon.SIZES:
+                w.sizes.append(x)
+            elif x in lexicon.POSITIONS:
+                w.positions.append(x)
+    else:
+        kind, value, plural = "generic", "one", False
+    noun = value if kind != "generic" else "object"
+    if kind == "id":
+        objs = [scene.get(value)]
+    elif kind == "label":
+        objs = [o for o in scene.objects if label_text(o) == value]
+    elif kind == "category":
+        objs = nouns.members(value)
+        if not objs:
+            raise ClauseError(f"there is no {noun_words[-1]} on the table (I see: {seen(scene)})")
+        # A mass noun narrowed by a modifier means one of it ("the little green fruit").
+        if (
+            plural
+            and noun_words[-1] in lexicon.MASS_CATEGORIES
+            and (w.colors or w.sizes or w.positions)
+        ):
+            plural = False
+    else:
+        everything = everything or (w.universal and not w.colors and not w.sizes)
+        objs = [o for o in scene.objects if not (everything and o.support)]
+        plural = plural or everything or w.universal
+        if antecedent is not None and not everything and (w.sizes or w.positions or w.colors):
+            same = [o for o in objs if label_text(o) == antecedent]
+            if len(same) > 1:
+                objs = same
+    if w.other:
+        group = [o for o in objs if o.id not in mentioned]
+        if kind == "generic" and groups:
+            group = [o for o in group if o.id in groups[0]]
+        elif kind == "generic" and antecedent is not None:
+            group = [o for o in group if label_text(o) == antecedent]
+        if len(group) != 1:
+            if not group:
+                raise ClauseError(f"'{text}': there is no other {noun} on the table")
+            raise ClauseError(f"'{text}' could mean {_names(group)}: say which")
+        return Mention(text, (group[0],), other=True)
+    for c in w.colors:
+        if kind == "generic" or len(objs) > 1:
+            objs = [o for o in objs if o.color is not None and lexicon.color_name(o.color) == c]
+        elif objs[0].color is not None and lexicon.color_name(objs[0].color) != c:
+            raise ClauseError(
+                f"the {noun} on the table is {lexicon.color_name(objs[0].color)}, not {c}"
+            )
+        if not objs:
+            raise ClauseError(f"there is no {c} {noun} on the table")
+    for word in [*w.sizes, *w.positions]:
+        objs = _pick(objs, word, noun)
+    if not objs:
+        raise ClauseError(f"there is no {text} on the table (I see: {seen(scene)})")
+    many = plural or w.universal or w.both or (w.quantity or 0) > 1
+    if w.quantity is not None and w.quantity != len(objs):
+        raise ClauseError(f"there are {len(objs)} of {noun} on the table, not {w.quantity}")
+    if w.both and len(objs) == 1 and not plural:
+        w.both = False  # "both the apple and the pear": the list says two
+    if w.both and len(objs) != 2:
+        raise ClauseError(f"'both' needs two {noun}s; the table has {len(objs)}")
+    if many:
+        return Mention(text, tuple(objs), plural=True, everything=everything)
+    if len(objs) > 1:
+        if w.indefinite:
+            return Mention(text, (objs[0],), group=tuple(o.id for o in objs))
+        if kind == "generic":
+            raise ClauseError(f"'{text}' could mean {_names(objs)}: say which")
+        raise ClauseError(
+            f"there are {len(objs)} objects called {noun} ({', '.join(o.id for o in objs)}): "
+            "say which one"
+        )
+    return Mention(text, (objs[0],))

@@ -1,0 +1,616 @@
+"""One clause's words -> SPEC relations: mentions and placement phrases, wherever they are.
+
+The clause is cut into units: placement phrases of the bank (longest first), noun
+phrases, conjunctions, "except", "too", verbs and filler. Roles follow from the order of
+mentions and phrases, not from a verb template: the mentions before a phrase are what
+is placed, the first mention after it is the reference, and mentions left over before the
+next phrase are the next placement's objects ("put the carrot next to the eggplant and
+the potato next to the pineapple"). So "the cup should end up behind the plate", "would
+you mind putting the cup behind the plate" and "cup behind plate" read alike. Pronouns
+bind to the previous clause ("it", "them", "there"), "the other one" to the rest of a
+group, "too" repeats the last placement. Anything not understood is an error naming the
+words, never a guess.
+"""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass, field
+
+from twin.reasoning.language import fallback, lexicon, phrases
+from twin.reasoning.language.mentions import (
+    ClauseError,
+    Mention,
+    Nouns,
+    ground,
+    label_text,
+)
+from twin.relations import DIRECTIONS, Relation
+from twin.scene import ObjectState, Scene
+
+_SUPPORTED = (
+    "on, in, to the left/right of, in front of, behind, next to, near, far from, between, "
+    "together, off"
+)
+
+
+@dataclass
+class Context:
+    """What earlier clauses said, for pronouns and ellipsis."""
+
+    # Ids the previous clause placed, and its references.
+    targets: tuple[str, ...] = ()
+    references: tuple[str, ...] = ()
+    # The previous clause's relations.
+    relations: tuple[Relation, ...] = ()
+    # Every id named so far.
+    mentioned: tuple[str, ...] = ()
+    # Groups an indefinite mention picked from ("one of the blocks").
+    groups: list[tuple[str, ...]] = field(default_factory=list)
+
+
+@dataclass
+class _Unit:
+    kind: str  # np, rel, conj, except, too, verb, unknown
+    words: list[str]
+    phrase: phrases.Phrase | None = None
+    mention: Mention | None = None
+    positions: list[str] = field(default_factory=list)
+
+
+@dataclass
+class Reading:
+    """A clause read: its relations and the objects it moves."""
+
+    relations: tuple[Relation, ...]
+    moved: tuple[str, ...]
+    references: tuple[str, ...]
+    # Groups that "one of the ..." picked from, for "the other one" in a later clause.
+    groups: tuple[tuple[str, ...], ...] = ()
+
+
+def _np_word(w: str, nouns: Nouns) -> bool:
+    return (
+        w in lexicon.DETERMINERS
+        or w in lexicon.UNIVERSAL
+        or w in lexicon.NUMBERS
+        or w.isdigit()
+        or w in ("other", "of")
+        or lexicon.COLOR_ALIASES.get(w, w) in lexicon.COLORS
+        or w in lexicon.SIZES
+        or w in lexicon.POSITIONS
+        or w in lexicon.MEASURES
+        or w in lexicon.GENERIC
+        or w in lexicon.EVERYTHING
+        or nouns.knows(w)
+    )
+
+
+def _except_at(ws: list[str], i: int) -> int:
+    for e in lexicon.EXCEPT:
+        e_words = e.split()
+        if ws[i : i + len(e_words)] == e_words:
+            return len(e_words)
+    return 0
+
+
+def _units(ws: list[str], nouns: Nouns) -> list[_Unit]:
+    """Cut a clause's words into units; unsupported words raise at once."""
+    for w, unit in itertools.pairwise(ws):
+        if (w.replace(".", "", 1).isdigit() or w in lexicon.NUMBERS) and unit in phrases.UNITS:
+            raise ClauseError(
+                f"'{w} {unit}': the twin has no relation for distances or angles; say where "
+                f"it goes instead ({_SUPPORTED})"
+            )
+    units: list[_Unit] = []
+    i = 0
+    while i < len(ws):
+        w = ws[i]
+        m = phrases.match(ws, i)
+        if m is not None:
+            phrase, end = m
+            if phrase.kind == "unsupported":
+                raise ClauseError(
+                    f"'{phrase.text}': the twin has no relation for {phrase.detail}; it "
+                    f"understands {_SUPPORTED}"
+                )
+            units.append(_Unit("rel", ws[i:end], phrase=phrase))
+            i = end
+            continue
+        if w in lexicon.NEGATIONS:
+            raise ClauseError(f"'{w}': I do not act on negated instructions; say what to put where")
+        if w in phrases.UNSUPPORTED_VERBS and not (
+            units and units[-1].kind == "np" and nouns.knows(w)
+        ):
+            raise ClauseError(
+                f"'{w}' is not a placement the twin supports: it only moves objects so that "
+                f"a relation holds ({_SUPPORTED})"
+            )
+        n = _except_at(ws, i)
+        if n:
+            units.append(_Unit("except", ws[i : i + n]))
+            i += n
+            continue
+        if w in lexicon.CONJUNCTIONS:
+            units.append(_Unit("conj", [w]))
+        elif w in ("too", "also") or ws[i : i + 2] == ["as", "well"]:
+            n = 2 if w == "as" else 1
+            units.append(_Unit("too", ws[i : i + n]))
+            i += n
+            continue
+        elif w in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL:
+            units.append(_Unit("np", [w]))
+        elif _np_word(w, nouns) and not (
+            (w in lexicon.FILLER or w in lexicon.PLACE_VERBS) and not _np_start(ws, i, nouns)
+        ):
+            j = i + 1
+            while j < len(ws) and _in_np(ws, j, nouns) and phrases.match(ws, j) is None:
+                j += 1
+            units.append(_Unit("np", ws[i:j]))
+            i = j
+            continue
+        elif w in lexicon.PLACE_VERBS or w in lexicon.TAKE_VERBS:
+            units.append(_Unit("verb", [w]))
+        elif w in lexicon.FILLER:
+            pass
+        elif units and units[-1].kind == "unknown":
+            units[-1].words.append(w)
+        else:
+            units.append(_Unit("unknown", [w]))
+        i += 1
+    return units
+
+
+def _np_start(ws: list[str], i: int, nouns: Nouns) -> bool:
+    """Whether a word that may be filler ("back", "one") starts a noun phrase here."""
+    w = ws[i]
+    nxt = ws[i + 1] if i + 1 < len(ws) else ""
+    return (
+        nouns.knows(w)
+        and w not in lexicon.PLACE_VERBS
+        or (w in lexicon.POSITIONS and nouns.knows(nxt))
+    )
+
+
+def _in_np(ws: list[str], j: int, nouns: Nouns | None = None) -> bool:
+    """Whether ws[j] continues the noun phrase before it."""
+    w = ws[j]
+    prev = ws[j - 1] if j > 0 else ""
+    if nouns is None:
+        return False
+    if w in lexicon.CONJUNCTIONS or w in lexicon.NEGATIONS or w in ("too", "also"):
+        return False
+    if w == "of":
+        return prev in lexicon.MEASURES or prev in lexicon.UNIVERSAL or prev in ("one", "two")
+    if w in lexicon.DETERMINERS:
+        return prev == "of" or prev in lexicon.UNIVERSAL
+    if w in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL or _except_at(ws, j):
+        return False
+    if _np_word(w, nouns):
+        return True
+    if w in lexicon.FILLER or w in lexicon.PLACE_VERBS or w in lexicon.TAKE_VERBS:
+        return False
+    if w in phrases.UNSUPPORTED_VERBS:
+        return False
+    # An unknown word after the article is part of the name ("the gizmo").
+    return prev in lexicon.DETERMINERS
+
+
+class _Reader:
+    def __init__(self, scene: Scene, context: Context, nouns: Nouns) -> None:
+        self.scene = scene
+        self.ctx = context
+        self.nouns = nouns
+        self.mentioned = list(context.mentioned)
+        last = context.targets[-1] if context.targets else None
+        self.last_label = label_text(scene.get(last)) if last and scene.has(last) else None
+        self.verbs: list[str] = []
+        self.indefinite: list[Mention] = []
+        self.others: list[Mention] = []
+        self._last_refs: list[ObjectState] = []
+        self._everything = False
+
+    # --- mentions ---------------------------------------------------------------------
+
+    def _ground(self, unit: _Unit) -> Mention:
+        m = ground(
+            unit.words,
+            self.nouns,
+            antecedent=self.last_label,
+            mentioned=tuple(self.mentioned),
+            extra_positions=tuple(unit.positions),
+            groups=tuple(g.group for g in self.indefinite) + tuple(self.ctx.groups),
+        )
+        if m.objects:
+            self.last_label = label_text(m.objects[-1])
+            self.mentioned += [o.id for o in m.objects]
+        if m.group:
+            self.indefinite.append(m)
+        if m.other:
+            self.others.append(m)
+        return m
+
+    def _bind_target(self, m: Mention, before: list[ObjectState]) -> list[ObjectState]:
+        """A pronoun in the placed role: this clause's earlier object, else the last clause's."""
+        if before:
+            return []  # "pick up the pear and set it ...": the pear, already counted
+        ids = self.ctx.targets
+        if not ids:
+            raise ClauseError(f"'{m.pronoun}' refers to nothing: name the object to move")
+        if m.pronoun in lexicon.PRONOUNS_SINGULAR and len(ids) > 1:
+            raise ClauseError(f"'{m.pronoun}' could mean {_or(ids)}: say which")
+        return [self.scene.get(i) for i in ids]
+
+    def _bind_reference(
+        self, m: Mention, targets: list[ObjectState], earlier: list[tuple[list, list]]
+    ) -> list[ObjectState]:
+        """A pronoun as the reference: the most salient earlier object that is not placed now."""
+        placed = {o.id for o in targets}
+        layers = [([o.id for o in t], [o.id for o in r]) for t, r in reversed(earlier)]
+        layers.append((list(self.ctx.targets), list(self.ctx.references)))
+        for t_ids, r_ids in layers:
+            for ids in (t_ids, r_ids):
+                rest = [i for i in ids if i not in placed]
+                if not rest or len(rest) != len(ids):
+                    continue
+                if m.pronoun in lexicon.PRONOUNS_SINGULAR and len(rest) > 1:
+                    raise ClauseError(f"'{m.pronoun}' could mean {_or(rest)}: say which")
+                return [self.scene.get(i) for i in rest]
+        raise ClauseError(f"'{m.pronoun}' refers to nothing here: name the reference object")
+
+    # --- the clause -------------------------------------------------------------------
+
+    def read(self, ws: list[str]) -> Reading:
+        units = _units(ws, self.nouns)
+        self.verbs = [u.words[0] for u in units if u.kind == "verb"]
+        units = self._attach_positions(units)
+        units = self._fallback_relation(units, ws)
+        rels = [k for k, u in enumerate(units) if u.kind == "rel"]
+        if not rels:
+            return self._without_phrase(units, ws)
+        out: list[Relation] = []
+        moved: list[str] = []
+        refs_all: list[str] = []
+        earlier: list[tuple[list, list]] = []
+        start = 0
+        prev_targets: list[ObjectState] = []
+        for n, k in enumerate(rels):
+            phrase = units[k].phrase
+            assert phrase is not None
+            end = rels[n + 1] if n + 1 < len(rels) else len(units)
+            after = units[k + 1 : end]
+            if phrase.kind == "tower_of":
+                targets, refs, used, too = self._objects(after), [], len(after), False
+            else:
+                targets = self._targets(units[start:k], prev_targets)
+                refs, used, too = self._references(after, phrase, targets, earlier)
+            if not targets:
+                raise ClauseError(
+                    f"I did not understand what to put {phrase.text} in '{_text(ws)}'"
+                )
+            relations, refs, placed = self._relations(phrase, targets, refs, ws)
+            out += relations
+            moved += [t.id for t in placed if t.id not in moved]
+            refs_all += [r.id for r in refs]
+            earlier.append((targets, refs))
+            prev_targets = targets
+            rest = [u for u in after[used:] if u.kind == "np"]
+            if too and rest:
+                extra = self._objects(rest)
+                more, _, placed = self._relations(phrase, extra, refs, ws)
+                out += more
+                moved += [t.id for t in placed if t.id not in moved]
+                earlier.append((extra, refs))
+                start = end
+            elif rest and n + 1 == len(rels):
+                names = " and ".join(" ".join(u.words) for u in rest)
+                raise ClauseError(
+                    f"'{phrase.text}' is followed by more than one object ({names}): say one "
+                    f"placement per object, e.g. '{phrase.text} the first and "
+                    f"{phrase.text} the second'"
+                )
+            else:
+                start = k + 1 + used
+        out = self._other_assignment(out)
+        return Reading(
+            tuple(dict.fromkeys(out)),
+            tuple(moved),
+            tuple(dict.fromkeys(refs_all)),
+            tuple(m.group for m in self.indefinite),
+        )
+
+    def _attach_positions(self, units: list[_Unit]) -> list[_Unit]:
+        """Bare sides ("the tomato on the left"): a modifier of the noun before, when a
+        placement follows; else a side of the last reference ("and the other to the right")."""
+        out: list[_Unit] = []
+        for k, u in enumerate(units):
+            if u.kind == "rel" and u.phrase.kind == "position":
+                later = any(v.kind == "rel" and v.phrase.kind != "position" for v in units[k + 1 :])
+                earlier_rel = any(v.kind == "rel" for v in out)
+                following_np = any(v.kind == "np" for v in units[k + 1 :])
+                if out and out[-1].kind == "np" and later and not earlier_rel:
+                    out[-1].positions.append(u.phrase.detail)
+                    continue
+                if earlier_rel and not following_np:
+                    side = u.phrase.detail
+                    kind = {"left": "left_of", "right": "right_of", "front": "in_front_of"}.get(
+                        side, "behind"
+                    )
+                    out.append(
+                        _Unit("rel", u.words, phrase=phrases.Phrase(kind, u.phrase.text, "same"))
+                    )
+                    continue
+                raise ClauseError(
+                    f"'{u.phrase.text}' of what? say which object it should be "
+                    f"{phrases.CANONICAL[_side_kind(u.phrase.detail)]}"
+                )
+            out.append(u)
+        return out
+
+    def _fallback_relation(self, units: list[_Unit], ws: list[str]) -> list[_Unit]:
+        """Unknown words between two mentions where no phrase is: the embedding's relation."""
+        unknown = [k for k, u in enumerate(units) if u.kind == "unknown"]
+        if not unknown:
+            return units
+        has_rel = any(u.kind == "rel" for u in units)
+        k = unknown[0]
+        words = " ".join(units[k].words)
+        if has_rel or len(unknown) > 1:
+            raise ClauseError(f"I did not understand '{words}' in '{_text(ws)}'")
+        placed_between = any(u.kind == "np" for u in units[:k]) and any(
+            u.kind == "np" for u in units[k + 1 :]
+        )
+        kind, near = fallback.nearest_relation(words)
+        if placed_between and kind is not None:
+            phrase = phrases.Phrase(kind, words, "embedding")
+            return [*units[:k], _Unit("rel", units[k].words, phrase=phrase), *units[k + 1 :]]
+        suggestion = phrases.CANONICAL.get(_kind_of(near), near)
+        raise ClauseError(
+            f"I did not understand '{words}' in '{_text(ws)}': did you mean '{suggestion}'?"
+        )
+
+    def _objects(self, units: list[_Unit]) -> list[ObjectState]:
+        objs: list[ObjectState] = []
+        for u in units:
+            if u.kind == "np":
+                m = u.mention or self._ground(u)
+                u.mention = m
+                if m.pronoun:
+                    objs += [o for o in self._bind_target(m, objs) if o not in objs]
+                else:
+                    objs += [o for o in m.objects if o not in objs]
+        return objs
+
+    def _targets(self, units: list[_Unit], prev_targets: list[ObjectState]) -> list[ObjectState]:
+        objs: list[ObjectState] = []
+        excluded: list[ObjectState] = []
+        mode = "add"
+        everything = False
+        for u in units:
+            if u.kind == "except":
+                if not objs:
+                    raise ClauseError(f"'{' '.join(u.words)}' what? nothing was named before it")
+                mode = "except"
+                continue
+            if u.kind != "np":
+                continue
+            m = u.mention or self._ground(u)
+            u.mention = m
+            everything = everything or m.everything
+            if m.pronoun:
+                found = self._bind_target(m, objs)
+            else:
+                found = list(m.objects)
+            if mode == "except":
+                excluded += found
+            else:
+                objs += [o for o in found if o not in objs]
+        if excluded:
+            objs = [o for o in objs if o not in excluded]
+            if not objs:
+                raise ClauseError("nothing is left to move once the exceptions are taken out")
+        if not objs and not units:
+            objs = list(prev_targets) or [self.scene.get(i) for i in self.ctx.targets]
+        self._everything = everything
+        return objs
+
+    def _references(
+        self, after: list[_Unit], phrase: phrases.Phrase, targets: list, earlier: list
+    ) -> tuple[list[ObjectState], int, bool]:
+        """(references, how many units they take, whether a 'too' follows)."""
+        nps = [k for k, u in enumerate(after) if u.kind == "np"]
+        too = any(u.kind == "too" for u in after)
+        if phrase.kind in ("together", "each_beside", "each_near", "each_far", "stack", "there"):
+            return [], 0, too
+        if phrase.detail == "same":
+            return [], 0, too
+        want = 2 if phrase.kind == "between" else 1
+        refs: list[ObjectState] = []
+        used = 0
+        for k in nps:
+            if len(refs) >= want:
+                break
+            u = after[k]
+            m = u.mention or self._ground(u)
+            u.mention = m
+            if m.pronoun:
+                found = self._bind_reference(m, targets, earlier)
+            else:
+                found = list(m.objects)
+                if m.everything:
+                    raise ClauseError(f"'{m.text}' cannot be the reference of '{phrase.text}'")
+            if want == 1 and len(found) > 1 and phrase.kind not in ("off",):
+                raise ClauseError(
+                    f"'{m.text}' names {len(found)} objects "
+                    f"({', '.join(o.id for o in found)}); name one reference"
+                )
+            refs += found
+            used = k + 1
+        return refs, used, too
+
+    def _relations(
+        self, phrase: phrases.Phrase, targets: list[ObjectState], refs: list[ObjectState], ws
+    ) -> tuple[list[Relation], list[ObjectState], list[ObjectState]]:
+        """(relations, references, the objects placed)."""
+        kind = phrase.kind
+        if kind == "there":
+            if not self.ctx.relations:
+                raise ClauseError("'there' refers to no earlier placement: name where")
+            last = self.ctx.relations[-1]
+            refs = [self.scene.get(a) for a in last.args[1:] if self.scene.has(a)]
+            kind = "on" if phrase.text.split()[0] in ("in", "on", "into") else last.name
+            if kind == "together":
+                ids = tuple(dict.fromkeys((*last.args, *(t.id for t in targets))))
+                return [Relation("together", ids)], refs, targets
+        if phrase.detail == "same":
+            refs = list(self._last_refs)
+        if kind == "from":
+            if not set(self.verbs) & lexicon.TAKE_VERBS:
+                raise ClauseError(
+                    f"I did not understand 'from' in '{_text(ws)}': did you mean 'off'?"
+                )
+            kind = "off"
+        if self._everything:
+            targets = [t for t in targets if t not in refs]
+        if kind in ("stack", "tower_of"):
+            return self._group("stack", targets, refs, ws), refs, targets[1:]
+        if kind in ("together", "each_beside", "each_near", "each_far"):
+            return self._group(kind, targets, refs, ws), refs, targets
+        if kind == "together_with":
+            members = list(dict.fromkeys([*targets, *refs]))
+            if len(members) < 2:
+                raise ClauseError("'together' needs at least two objects")
+            return [Relation("together", tuple(o.id for o in members))], refs, targets
+        if not refs:
+            raise ClauseError(f"'{phrase.text}' what? name the reference object in '{_text(ws)}'")
+        out = []
+        if kind == "between":
+            if len(refs) != 2:
+                raise ClauseError(f"'between' needs two objects; got {len(refs)}")
+            for t in targets:
+                if t in refs:
+                    raise ClauseError(f"the {label_text(t)} cannot be between itself and another")
+                out.append(Relation("between", (t.id, refs[0].id, refs[1].id)))
+            self._last_refs = refs
+            return out, refs, targets
+        ref = refs[0]
+        inside = {"in", "into", "inside", "within"} & set(phrase.text.split())
+        if kind == "on" and not (ref.support if inside else _can_hold(ref)):
+            supports = ", ".join(o.id for o in self.scene.objects if o.support) or "none"
+            raise ClauseError(
+                f"the {label_text(ref)} is not a support: nothing can be put on or in it "
+                f"(supports here: {supports})"
+            )
+        for t in targets:
+            if t.id == ref.id:
+                raise ClauseError(f"the {label_text(t)} cannot be placed relative to itself")
+            if kind == "off" and t.on != ref.id:
+                raise ClauseError(f"the {label_text(t)} is not on the {label_text(ref)}")
+            out.append(Relation(kind, (t.id, ref.id)))
+        self._last_refs = refs
+        return out, refs, targets
+
+    def _group(self, kind: str, targets: list[ObjectState], refs, ws) -> list[Relation]:
+        if len(targets) < 2:
+            raise ClauseError(f"'{_text(ws)}' needs at least two objects")
+        ids = [t.id for t in targets]
+        if kind == "together" or (kind in ("each_beside", "each_near") and len(ids) > 2):
+            return [Relation("together", tuple(ids))]
+        if kind == "each_beside":
+            return [Relation("beside", (ids[0], ids[1]))]
+        if kind == "each_near":
+            return [Relation("near", (ids[0], ids[1]))]
+        if kind == "each_far":
+            return [Relation("far_from", (a, b)) for a, b in itertools.combinations(ids, 2)]
+        # A tower: the first named is the base, each next one on the one before.
+        out = []
+        for below, above in itertools.pairwise(targets):
+            if not _can_hold(below):
+                raise ClauseError(f"nothing can be stacked on the {label_text(below)}")
+            out.append(Relation("on", (above.id, below.id)))
+        return out
+
+    def _without_phrase(self, units: list[_Unit], ws: list[str]) -> Reading:
+        """A clause with no placement phrase: a tower, an unstack, or a repeated placement."""
+        objs = self._objects(units)
+        verbs = set(self.verbs)
+        if verbs & {"unstack", "unstacks", "unstacking"}:
+            out = []
+            for o in objs:
+                if o.on is None:
+                    raise ClauseError(f"the {label_text(o)} does not rest on anything")
+                out.append(Relation("off", (o.id, o.on)))
+            return Reading(tuple(out), tuple(o.id for o in objs), tuple(o.on for o in objs))
+        if verbs & {"stack", "stacks", "stacking", "pile", "piles"} and len(objs) >= 2:
+            rels = self._group("stack", objs, [], ws)
+            return Reading(tuple(rels), tuple(o.id for o in objs[1:]), (objs[0].id,))
+        if any(u.kind == "too" for u in units) and objs and self.ctx.relations:
+            last = self.ctx.relations[-1]
+            if last.name == "together":
+                rel = Relation(
+                    "together", tuple(dict.fromkeys((*last.args, *(o.id for o in objs))))
+                )
+                return Reading((rel,), tuple(o.id for o in objs), ())
+            refs = last.args[1:]
+            rels = tuple(Relation(last.name, (o.id, *refs)) for o in objs if o.id not in refs)
+            return Reading(rels, tuple(o.id for o in objs), tuple(refs))
+        raise ClauseError(
+            f"I did not understand where to put things in '{_text(ws)}': say where, with "
+            f"one of: {_SUPPORTED}"
+        )
+
+    def _other_assignment(self, relations: list[Relation]) -> list[Relation]:
+        """'one block ... and the other ...': the object already nearer the first side goes
+        there (the shorter motion)."""
+        if len(self.indefinite) != 1 or len(self.others) != 1:
+            return relations
+        a = self.indefinite[0].objects[0].id
+        b = self.others[0].objects[0].id
+        if set(self.indefinite[0].group) != {a, b}:
+            return relations
+        first = next((r for r in relations if r.args[0] == a), None)
+        if first is None or first.name not in DIRECTIONS:
+            return relations
+        ref = self.scene.get(first.args[1])
+        d = DIRECTIONS[first.name]
+
+        def score(i: str) -> float:
+            o = self.scene.get(i)
+            return (o.pose.x - ref.pose.x) * d[0] + (o.pose.y - ref.pose.y) * d[1]
+
+        if score(b) <= score(a):
+            return relations
+        swap = {a: b, b: a}
+        return [Relation(r.name, tuple(swap.get(x, x) for x in r.args)) for r in relations]
+
+
+def _can_hold(o: ObjectState) -> bool:
+    """Whether others may rest on it: a support, or (with 3D stacking) a stackable object."""
+    return bool(o.support or getattr(o, "is_stackable", False))
+
+
+def _side_kind(side: str) -> str:
+    return {"left": "left_of", "right": "right_of", "front": "in_front_of"}.get(side, "behind")
+
+
+def _kind_of(text: str) -> str:
+    for kind in phrases.CANONICAL:
+        if text in phrases.phrases_of(kind):
+            return kind
+    return ""
+
+
+def _or(ids) -> str:
+    ids = list(ids)
+    return ", ".join(ids[:-1]) + f" or {ids[-1]}" if len(ids) > 1 else "".join(ids)
+
+
+def _text(ws: list[str]) -> str:
+    return " ".join(w for w in ws if w not in (",",))
+
+
+def read_clause(ws: list[str], scene: Scene, context: Context, nouns: Nouns) -> Reading:
+    """Read one clause's words against a scene (ClauseError when it cannot be read)."""
+    if not ws:
+        raise ClauseError("I did not understand the clause: say what to put where")
+    return _Reader(scene, context, nouns).read(ws)

@@ -1,0 +1,123 @@
+"""Words of an instruction: normalising, and splitting it into clauses (steps).
+
+A clause ends at a joiner ("then", "after that", "once that's done", ";", "."), and at
+"and" followed by a new placement verb when the words before already say where something
+goes ("put the cup on the plate and move the pen ..."). "pick up the pear and set it near
+the bowl" stays one clause: its first half places nothing.
+"""
+
+from __future__ import annotations
+
+import re
+
+from twin.reasoning.language import lexicon, phrases
+
+_CONTRACTIONS = {
+    "don't": "do not", "doesn't": "does not", "can't": "can not", "cannot": "can not",
+    "won't": "will not", "shouldn't": "should not", "isn't": "is not", "aren't": "are not",
+    "that's": "that is", "it's": "it is", "there's": "there is", "i'd": "i would",
+    "i'm": "i am", "you're": "you are", "let's": "let us", "we'd": "we would",
+    "you'd": "you would", "i've": "i have", "you've": "you have", "what's": "what is",
+}  # fmt: skip
+_HAND = re.compile(r"\b(left|right)[\s-]*hand(ed)?\b")
+
+
+def normalise(text: str) -> str:
+    """Lower case, plain quotes and spaces, contractions spelled out, "left-hand" -> "left"."""
+    t = text.lower().replace("’", "'").replace("‘", "'").replace("-", " ")
+    t = re.sub(r"[!?\"()]+", " ", t)
+    for short, long in _CONTRACTIONS.items():
+        t = re.sub(rf"\b{re.escape(short)}\b", long, t)
+    t = re.sub(r"\b(\w+)n't\b", r"\1 not", t)
+    t = re.sub(r"'s\b", "", t)  # "the table's middle", "my mum's cup": the noun is enough
+    t = t.replace("'", " ")
+    t = _HAND.sub(r"\1", t)
+    t = re.sub(r"(\d)\s*(cm|mm|m|in)\b", r"\1 \2", t)
+    t = re.sub(r"\s*([,;:])\s*", r" \1 ", t)
+    t = re.sub(r"(?<!\d)\.|\.(?!\d)", " . ", t)  # a full stop, not a decimal point
+    return re.sub(r"\s+", " ", t).strip(" ,.")
+
+
+def words(text: str) -> list[str]:
+    """The words and punctuation marks of a normalised text."""
+    return normalise(text).split()
+
+
+def join(ws: list[str]) -> str:
+    """A clause's words as text."""
+    return re.sub(r"\s+([,;.:])", r"\1", " ".join(ws)).strip(" ,.;:")
+
+
+def _joiner_at(ws: list[str], i: int) -> int:
+    """The length of the clause joiner starting at ws[i] (0 when none)."""
+    for joiner in phrases.JOINERS:
+        j = joiner.split()
+        if ws[i : i + len(j)] == j:
+            return len(j)
+    return 0
+
+
+def _places(ws: list[str]) -> bool:
+    """Whether words contain a placement phrase of the bank (any kind but a bare side)."""
+    i = 0
+    while i < len(ws):
+        m = phrases.match(ws, i)
+        if m is not None and m[0].kind not in ("position", "from"):
+            return True
+        i = m[1] if m is not None else i + 1
+    return False
+
+
+def _is_verb(w: str) -> bool:
+    return w in lexicon.PLACE_VERBS or w in lexicon.TAKE_VERBS
+
+
+def split_words(text: str) -> list[list[str]]:
+    """The clauses of an instruction, as word lists."""
+    ws = words(text)
+    clauses: list[list[str]] = []
+    current: list[str] = []
+    i = 0
+    while i < len(ws):
+        w = ws[i]
+        if w in (";", ".", ":"):
+            clauses.append(current)
+            current = []
+            i += 1
+            continue
+        n = _joiner_at(ws, i)
+        # "then" inside "and then the ball too" still ends the clause; "next" only when a
+        # clause was already said ("next to" is a placement).
+        if n and not (ws[i] == "next" and i + 1 < len(ws) and ws[i + 1] in ("to", "door")):
+            if current:
+                clauses.append(current)
+                current = []
+            i += n
+            continue
+        if w == "and" and i + 1 < len(ws):
+            k = i + 1
+            while k < len(ws) and ws[k] in ("also", "please", "just", "now", "carefully"):
+                k += 1
+            if k < len(ws) and _is_verb(ws[k]) and _places(current):
+                clauses.append(current)
+                current = []
+                i = k
+                continue
+        current.append(w)
+        i += 1
+    clauses.append(current)
+    out = []
+    for c in clauses:
+        c = [w for w in c]
+        while c and c[0] in (",", "and", "first", "firstly", "now", "also", "so"):
+            c = c[1:]
+        while c and c[-1] in (",", "and"):
+            c = c[:-1]
+        if c:
+            out.append(c)
+    return out
+
+
+def split_clauses(text: str) -> list[str]:
+    """The clauses of a sequential instruction, in order (empty pieces dropped)."""
+    return [join(c) for c in split_words(text)]
