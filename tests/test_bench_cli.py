@@ -183,12 +183,15 @@ def test_execute_sim_scores_the_simulated_end_state(tmp_path):
         # The simulated eggplant ends near its planned pose (the plate does not move).
         assert abs(o["pose"][0] - planned[o["id"]][0]) < 0.03
         assert abs(o["pose"][1] - planned[o["id"]][1]) < 0.03
+    # The simulated arm put the eggplant on the plate without touching anything else: the
+    # executed end state satisfies the task, and the summary counts no collision.
+    assert ex["collision_free"] is True
     assert j["score"]["steps"][0]["detail"].startswith("executed: ")
-    assert j["score"]["outcome"] == ("satisfied" if j["score"]["steps"][0]["met"] else "wrong")
+    assert j["score"]["steps"][0]["met"] is True and j["score"]["outcome"] == "satisfied"
     summary = _read(out / "summary.json")
     assert summary["execute"] == "sim" and "--execute sim" in summary["command"]
     overall = summary["methods"]["reference"]["overall"]
-    assert overall["executed"] == 1 and overall["collisions"] == (0 if ex["collision_free"] else 1)
+    assert overall["executed"] == 1 and overall["collisions"] == 0
     assert "Simulated executions" in (out / "report.md").read_text()
 
 
