@@ -146,7 +146,13 @@ def score_plan(task: Task, result: PlanResult, *, final_state: Scene | None = No
     if result.status != "ok":
         return TaskScore(result.status, (), result.reason or result.status)
     states = [s.state for s in result.steps]
-    moved = [[m.id for m in s.moves] for s in result.steps]
+    # A bystander moved aside counts as concerned only where the task allows it (may_move);
+    # any other one then fails validity's "keep their pose": a wrong execution.
+    allowed = set(getattr(task, "may_move", ()))
+    moved = [
+        [m.id for m in s.moves] + [a.id for a in getattr(s, "moved_aside", ()) if a.id in allowed]
+        for s in result.steps
+    ]
     clauses = [s.instruction for s in result.steps]
     steps = list(score_states(task, states, moved=moved, clauses=clauses))
     if final_state is not None and steps and len(states) == len(task.expect):

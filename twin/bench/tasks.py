@@ -56,6 +56,9 @@ class Task:
     tags: tuple[str, ...] = ()
     # The correct result is a refusal (SPEC: ``expect: []`` with ``expect_refusal: true``).
     expect_refusal: bool = False
+    # Bystanders a correct plan may move aside to make room (SPEC "Making room"); moving
+    # any other bystander is a wrong execution.
+    may_move: tuple[str, ...] = ()
 
 
 def _relation(item: Any, *, where: str, scene: Scene) -> Relation:
@@ -144,6 +147,15 @@ def task_from_dict(data: Any, *, path: Path) -> Task:
     tags = data.get("tags", [])
     if not isinstance(tags, list) or not all(isinstance(t, str) for t in tags):
         raise ConfigError(f"{path}: field 'tags' must be a list of words")
+    may_move = data.get("may_move", [])
+    if not isinstance(may_move, list) or not all(isinstance(m, str) for m in may_move):
+        raise ConfigError(f"{path}: field 'may_move' must be a list of object ids")
+    unknown = [m for m in may_move if not scene.has(m)]
+    if unknown:
+        raise ConfigError(
+            f"{path}: field 'may_move': no object {', '.join(unknown)} in scene "
+            f"'{scene.name}' (ids: {', '.join(scene.ids)})"
+        )
     return Task(
         id=tid.strip(),
         path=path,
@@ -156,6 +168,7 @@ def task_from_dict(data: Any, *, path: Path) -> Task:
         ),
         tags=tuple(tags),
         expect_refusal=expect_refusal,
+        may_move=tuple(may_move),
     )
 
 

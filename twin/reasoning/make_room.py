@@ -37,8 +37,15 @@ TOP_OFFSET = 0.03
 MIN_TCP_HEIGHT = 0.02
 # Clearance a moved-aside object keeps to its neighbours when the table allows it.
 ASIDE_CLEARANCE = 0.02
+# A neighbour this close under the housing's bottom counts as in its way.
+HOUSING_SLACK = 0.01
+# How far a moved-aside object keeps from the fingers' pads at the step's pick and goal,
+# per earlier rejected round (the gripper's housing and a tall neighbour need more).
+KEEP_OUT_MARGINS = (0.015, 0.035, 0.06)
 # Goal candidates tried, cheapest first, before making room is given up.
 GOAL_CANDIDATES = 8
+# Spots farther than this from where a moved-aside object stood are not considered.
+ASIDE_MAX_DISTANCE = 0.50
 # A moved-aside object goes to the nearest spot: the cost is mostly its motion.
 ASIDE_RANKING = freespace.Ranking(ideal=1.0, motion=0.0, wall=0.5, turn=0.05)
 
@@ -80,13 +87,19 @@ def finger_blockers(
     placed = obj if pose is None else obj.moved(pose, on=on)
     probe = scene.replaced(placed) if scene.has(obj.id) else scene
     rects = freespace.finger_rects(placed, margin=freespace.FINGER_MARGIN)
+    housing = freespace.housing_rect(placed, margin=freespace.FINGER_MARGIN)[None]
     tips = fingertip_height(probe, probe.get(obj.id))
+    housing_z = tips + TCP_ABOVE_TIPS + freespace.HOUSING_ABOVE_TCP - HOUSING_SLACK
     exempt = _exempt(probe, probe.get(obj.id))
     out = []
     for o in probe.objects:
-        if o.id in exempt or probe.base_height(o) + o.height <= tips:
+        top = probe.base_height(o) + o.height
+        if o.id in exempt or top <= tips:
             continue
-        if (freespace.rect_gaps(rects, o.footprint()) <= 0.0).any():
+        fp = o.footprint()
+        if (freespace.rect_gaps(rects, fp) <= 0.0).any() or (
+            top > housing_z and (freespace.rect_gaps(housing, fp) <= 0.0).any()
+        ):
             out.append(o.id)
     return tuple(out)
 
@@ -147,6 +160,7 @@ def relocate(
             extra_obstacles=avoid,
             keep_out=keep_out,
             excluded=[obj.pose],
+            max_distance=ASIDE_MAX_DISTANCE,
         )
         if spot:
             return AsideMove(id=oid, pose=spot[0].obj.pose, on=None, why=why)
@@ -171,13 +185,16 @@ def _clear(
     goal: ObjectState | None,
     why: dict[str, str],
     protect: Sequence[ObjectState] = (),
+    keep_out_margin: float = KEEP_OUT_MARGINS[0],
 ) -> RoomMade | None:
     """Move each blocker aside in turn; None when one of them has no spot."""
     avoid = [_ghost(o, "stays") for o in protect]
-    keep_out = list(freespace.finger_rects(target, margin=freespace.FINGER_MARGIN))
+    keep_out = [*freespace.finger_rects(target, margin=keep_out_margin)]
+    keep_out.append(freespace.housing_rect(target, margin=keep_out_margin))
     if goal is not None:
         avoid.append(_ghost(goal, "goal"))
-        keep_out += list(freespace.finger_rects(goal, margin=freespace.FINGER_MARGIN))
+        keep_out += [*freespace.finger_rects(goal, margin=keep_out_margin)]
+        keep_out.append(freespace.housing_rect(goal, margin=keep_out_margin))
     moves = []
     current = scene
     for oid in blockers:
@@ -196,6 +213,7 @@ def clear_pick(
     *,
     fixed: Iterable[str],
     protect: Sequence[ObjectState] = (),
+    keep_out_margin: float = KEEP_OUT_MARGINS[0],
 ) -> RoomMade | NoRoom:
     """Move aside the objects in the fingers' way of picking ``target_id``."""
     fixed = set(fixed) | {target_id}
@@ -210,7 +228,15 @@ def clear_pick(
             tuple(blockers),
         )
     why = {b: f"it stood where the RG2's fingers go down to pick {target_id}" for b in blockers}
-    room = _clear(scene, blockers, target=target, goal=None, why=why, protect=protect)
+    room = _clear(
+        scene,
+        blockers,
+        target=target,
+        goal=None,
+        why=why,
+        protect=protect,
+        keep_out_margin=keep_out_margin,
+    )
     if room is None:
         return NoRoom(
             f"{target_id} is boxed in by {', '.join(blockers)} and there is no free spot "
@@ -228,6 +254,7 @@ def room_for_goal(
     fixed: Iterable[str],
     what: str,
     protect: Sequence[ObjectState] = (),
+    keep_out_margin: float = KEEP_OUT_MARGINS[0],
 ) -> tuple[RoomMade, ObjectState] | NoRoom:
     """The fewest bystanders to move aside so that ``target_id`` has a goal pose.
 
@@ -238,6 +265,7 @@ def room_for_goal(
         fixed: Ids that must not move aside (the instruction's objects).
         what: The relation in words, for the reasons.
         protect: Footprints the moved-aside objects must also clear.
+        keep_out_margin: How far they keep from the fingers' pads at the pick and the goal.
 
     Returns:
         The moves and the goal pose, or NoRoom naming what is in the way.
@@ -266,8 +294,18 @@ def room_for_goal(
     for cand in cands:
         if not cand.blockers:
             return RoomMade((), scene), cand.obj
+        if any(b in tried for b in cand.blockers):
+            continue  # a bystander found no spot for a cheaper goal: it will not now
         why = {b: f"it stood where {target_id} goes ({what})" for b in cand.blockers}
-        room = _clear(scene, cand.blockers, target=target, goal=cand.obj, why=why, protect=protect)
+        room = _clear(
+            scene,
+            cand.blockers,
+            target=target,
+            goal=cand.obj,
+            why=why,
+            protect=protect,
+            keep_out_margin=keep_out_margin,
+        )
         if room is None:
             tried += [b for b in cand.blockers if b not in tried]
             continue

@@ -17,7 +17,10 @@ from twin.relations import resolve
 from twin.scene import ObjectState, Scene
 
 # The reachability check's words when the open fingers hit a neighbour at a pick.
-_PICK_HIT = re.compile(r"would hit ([a-z0-9_]+) when picking ([a-z0-9_]+)")
+_PICK_HIT = (
+    re.compile(r"would hit ([a-z0-9_]+) when picking ([a-z0-9_]+)"),
+    re.compile(r"cannot move '([a-z0-9_]+)': picking it at [^;]*? would hit '([a-z0-9_]+)'"),
+)
 NO_ROOM_HINT = "making room is off (--no-make-room): move it aside first, or allow making room"
 
 
@@ -25,7 +28,8 @@ def feedback_blockers(feedback) -> dict[str, set[str]]:
     """Per object, the neighbours the verifier found in the fingers' way at its pick."""
     out: dict[str, set[str]] = {}
     for text in feedback:
-        for hit, target in _PICK_HIT.findall(text):
+        pairs = _PICK_HIT[0].findall(text) + [(h, t) for t, h in _PICK_HIT[1].findall(text)]
+        for hit, target in pairs:
             if hit != "something":
                 out.setdefault(target, set()).add(hit)
     return out
@@ -47,6 +51,9 @@ class RoomMaker:
         # (the aside moves happen before any of the clause's own moves).
         self.protect: list[ObjectState] = [scene.get(m) for m in parsed.moved if scene.has(m)]
         self.forced = feedback_blockers(request.feedback)
+        # Each rejected round keeps the moved-aside objects farther from the fingers.
+        margins = make_room.KEEP_OUT_MARGINS
+        self.keep_out_margin = margins[min(len(request.feedback), len(margins) - 1)]
         self.moves: list[AsideMove] = []
 
     def _moved(self) -> set[str]:
@@ -67,7 +74,12 @@ class RoomMaker:
                 f"down beside it; {NO_ROOM_HINT}"
             )
         room = make_room.clear_pick(
-            scene, target_id, blockers, fixed=self.fixed, protect=self.protect
+            scene,
+            target_id,
+            blockers,
+            fixed=self.fixed,
+            protect=self.protect,
+            keep_out_margin=self.keep_out_margin,
         )
         if isinstance(room, make_room.NoRoom):
             return Refusal(room.reason)
@@ -80,7 +92,13 @@ class RoomMaker:
         """The scene with room made for ``target_id``'s goal, and the goal (or a Refusal)."""
         fixed = self.fixed | self._moved()
         room = make_room.room_for_goal(
-            scene, target_id, search=search, fixed=fixed, what=what, protect=self.protect
+            scene,
+            target_id,
+            search=search,
+            fixed=fixed,
+            what=what,
+            protect=self.protect,
+            keep_out_margin=self.keep_out_margin,
         )
         if isinstance(room, make_room.NoRoom):
             return Refusal(room.reason)

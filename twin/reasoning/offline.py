@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from twin.geometry import wrap_angle
 from twin.reasoning import freespace, stacking
 from twin.reasoning.make_room_step import RoomMaker
 from twin.reasoning.types import Placement, Refusal, StepProposal, StepRequest
@@ -77,10 +78,6 @@ _AXIS_ANGLE = {name: math.atan2(v[1], v[0]) for name, v in DIRECTIONS.items()}
 # the object's pose) is kept there.
 _VAGUE = freespace.Ranking(ideal=0.2, motion=1.0)
 RANKINGS = {"near": _VAGUE, "beside": _VAGUE, "far_from": _VAGUE}
-
-
-def _wrap(a: float) -> float:
-    return math.atan2(math.sin(a), math.cos(a))
 
 
 def _clip(v: float, lo: float, hi: float) -> float:
@@ -151,7 +148,9 @@ def _template(relation: Relation, experience: object | None) -> _Template:
     t, r = objs
     angle = math.radians(direction_deg(t, r))
     if name in _AXIS_ANGLE:
-        off = _clip(_wrap(angle - _AXIS_ANGLE[name]), -MAX_DIRECTION_OFFSET, MAX_DIRECTION_OFFSET)
+        off = _clip(
+            wrap_angle(angle - _AXIS_ANGLE[name]), -MAX_DIRECTION_OFFSET, MAX_DIRECTION_OFFSET
+        )
         angle = _AXIS_ANGLE[name] + off
     return _Template(angle=angle, gap=_clip(gap(t, r), *GAP_BOUNDS[name]), source=src)
 
@@ -187,7 +186,7 @@ def _with_margin(scene: Scene, relation: Relation) -> bool:
         return g <= BESIDE_MAX_GAP - GAP_MARGIN
     if name == "near":
         return g <= NEAR_MAX_GAP - GAP_MARGIN
-    angle = abs(_wrap(math.radians(direction_deg(a, b)) - _AXIS_ANGLE[name]))
+    angle = abs(wrap_angle(math.radians(direction_deg(a, b)) - _AXIS_ANGLE[name]))
     return g <= DIRECTIONAL_MAX_GAP - GAP_MARGIN and math.degrees(angle) <= (
         DIRECTION_TOLERANCE_DEG - ANGLE_MARGIN_DEG
     )
@@ -248,7 +247,7 @@ def _necessary_region(name: str, target: ObjectState, refs: list[ObjectState]):
 
 def _candidate_angles(preferred: float, *, count: int = 16) -> list[float]:
     steps = [preferred + k * 2 * math.pi / count for k in range(count)]
-    return sorted(steps, key=lambda a: abs(_wrap(a - preferred)))
+    return sorted(steps, key=lambda a: abs(wrap_angle(a - preferred)))
 
 
 class OfflinePlanner:
@@ -458,7 +457,9 @@ class OfflinePlanner:
                 def accept(cand: ObjectState) -> bool:
                     return freespace.wholly_on(cand, support) and loose(cand)
 
-                fallback = loose
+                def fallback(cand: ObjectState) -> bool:
+                    # Overhanging, but with its centre over the support's real top.
+                    return freespace.centre_on(cand, support) and loose(cand)
         elif name == "between":
             b, c_ = refs
             pb = np.array([b.pose.x, b.pose.y])
