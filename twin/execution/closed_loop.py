@@ -181,6 +181,9 @@ class Look:
     seconds: float
     # What the loop did: "continue", "replan" or "stop".
     action: str = "continue"
+    # CPU time of this process over the same step (on a shared machine the wall time
+    # also counts waiting for a core), seconds.
+    cpu_seconds: float = 0.0
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -188,6 +191,7 @@ class Look:
             "moved": self.object_id,
             "deviations": [d.to_json() for d in self.deviations],
             "seconds": round(self.seconds, 3),
+            "cpu_seconds": round(self.cpu_seconds, 3),
             "action": self.action,
         }
 
@@ -366,12 +370,20 @@ def _observe_default(capture: Capture, prior: Scene):
 
 def look(setup: LoopSetup, expected: Scene, *, pick: int, object_id: str) -> Look:
     """Capture, observe with the expected scene as the prior, compare with it."""
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     capture = setup.camera.capture()
     observe = setup.observe or _observe_default
     observed = observe(capture, expected).scene
     deviations = compare(expected, observed, setup.config)
-    return Look(pick, object_id, expected, observed, tuple(deviations), time.perf_counter() - t0)
+    return Look(
+        pick,
+        object_id,
+        expected,
+        observed,
+        tuple(deviations),
+        time.perf_counter() - t0,
+        cpu_seconds=time.process_time() - c0,
+    )
 
 
 def run_closed_loop(
