@@ -103,10 +103,13 @@ def run_task(
     *,
     execute: Callable[[Scene, PlanResult], tuple[Scene, dict[str, Any]]] | None = None,
     max_rounds: int | None = None,
+    make_room: bool = True,
 ) -> TaskRun:
     """Plan a task with a method, execute it when asked, and score it."""
     t0 = time.perf_counter()
     kw = {} if max_rounds is None else {"max_rounds": max_rounds}
+    if not make_room:
+        kw["make_room"] = False
     result = plan_instruction(
         task.scene,
         task.instruction,
@@ -143,6 +146,7 @@ def run_benchmark(
     execute: Callable | None = None,
     progress: bool = True,
     max_rounds: int | None = None,
+    make_room: bool = True,
 ) -> list[TaskRun]:
     """Every method on every task, with a tqdm progress bar on stderr."""
     from tqdm import tqdm
@@ -152,7 +156,7 @@ def run_benchmark(
     with tqdm(total=len(pairs), desc="twin bench", unit="task", disable=not progress) as bar:
         for m, t in pairs:
             bar.set_postfix_str(f"{m.name} {t.id}")
-            runs.append(run_task(t, m, execute=execute, max_rounds=max_rounds))
+            runs.append(run_task(t, m, execute=execute, max_rounds=max_rounds, make_room=make_room))
             bar.update(1)
     return runs
 

@@ -46,6 +46,11 @@ def register(subparsers) -> None:
     p.add_argument("--no-verify", action="store_true", help="accept every first proposal")
     p.add_argument("--verify-baselines", action="store_true", help="verify the baselines as well")
     p.add_argument("--max-rounds", type=int, default=None, help="proposal rounds per clause")
+    p.add_argument(
+        "--no-make-room",
+        action="store_true",
+        help="planners never move a bystander aside: refuse, naming what is in the way",
+    )
     p.add_argument("--record", action="store_true", help="record LLM replies into the cassette")
     p.add_argument(
         "--experiences",
@@ -87,6 +92,8 @@ def command_line(args: argparse.Namespace) -> str:
         parts += ["--verifier", args.verifier]
     if args.max_rounds is not None:
         parts += ["--max-rounds", str(args.max_rounds)]
+    if getattr(args, "no_make_room", False):
+        parts.append("--no-make-room")
     if args.experiences is not None:
         parts += ["--experiences", args.experiences]
     if args.retrieval != "embedding":
@@ -127,7 +134,12 @@ def run(args: argparse.Namespace) -> int:
         retrieval=args.retrieval,
     )
     runs = run_benchmark(
-        tasks, methods, execute=execute, progress=not args.quiet, max_rounds=args.max_rounds
+        tasks,
+        methods,
+        execute=execute,
+        progress=not args.quiet,
+        max_rounds=args.max_rounds,
+        make_room=not args.no_make_room,
     )
     out: Path = args.out
     write_runs(runs, out, single=len(methods) == 1)
