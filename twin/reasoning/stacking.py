@@ -24,6 +24,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from twin.geometry import wrap_angle
 from twin.reasoning import freespace
 from twin.reasoning.types import AsideMove, Placement, Refusal, StepProposal, StepRequest
 from twin.relations import Relation, footprint_inside, holds, validity_violations
@@ -128,7 +129,7 @@ def _square_yaws(target: ObjectState, base: ObjectState) -> list[float]:
     yaws = [base.pose.yaw + k * math.pi / 2 for k in range(4)]
     return sorted(
         yaws,
-        key=lambda y: abs(math.atan2(math.sin(y - target.pose.yaw), math.cos(y - target.pose.yaw))),
+        key=lambda y: abs(wrap_angle(y - target.pose.yaw)),
     )
 
 
