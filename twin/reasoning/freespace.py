@@ -49,6 +49,11 @@ FINGER_WIDTH = 0.020
 FINGER_OFFSET = 0.005
 # Margin around the pads when judging whether a neighbour is in their way.
 FINGER_MARGIN = 0.003
+# The RG2's housing above the fingers: 95 mm along the closing axis, 58 mm across, its
+# bottom 55 mm above the TCP (a neighbour taller than that is in its way too).
+HOUSING_ALONG = 0.095
+HOUSING_ACROSS = 0.058
+HOUSING_ABOVE_TCP = 0.055
 # The stroke the grasp must fit (RG2 110 mm less the 6 mm approach clearance).
 GRASP_MAX_WIDTH = 0.110 - 0.006
 
@@ -155,9 +160,19 @@ def finger_rects(obj: ObjectState, pose: Pose2 | None = None, *, margin: float =
     )
 
 
+def _outline(obj: ObjectState) -> np.ndarray:
+    """Points of the object's outline: its rectangle's corners, or its ellipse for round shapes."""
+    if obj.shape == "box":
+        return obj.footprint()
+    t = np.linspace(0.0, 2 * math.pi, 16, endpoint=False)
+    local = np.stack([obj.length / 2 * np.cos(t), obj.width / 2 * np.sin(t)], axis=1)
+    c, s = math.cos(obj.pose.yaw), math.sin(obj.pose.yaw)
+    return local @ np.array([[c, s], [-s, c]]) + [obj.pose.x, obj.pose.y]
+
+
 def wholly_on(obj: ObjectState, support: ObjectState) -> bool:
-    """Whether obj's whole footprint lies on the support's top (its disc, for a cylinder)."""
-    corners = obj.footprint() - [support.pose.x, support.pose.y]
+    """Whether obj's whole outline lies on the support's top (its disc, for a cylinder)."""
+    corners = _outline(obj) - [support.pose.x, support.pose.y]
     c, s = math.cos(-support.pose.yaw), math.sin(-support.pose.yaw)
     local = corners @ np.array([[c, s], [-s, c]])
     a, b = support.length / 2, support.width / 2
@@ -168,12 +183,30 @@ def wholly_on(obj: ObjectState, support: ObjectState) -> bool:
     return bool((((local[:, 0] / a) ** 2 + (local[:, 1] / b) ** 2) <= 1.0 + 1e-9).all())
 
 
+def centre_on(obj: ObjectState, support: ObjectState) -> bool:
+    """Whether obj's centre lies over the support's top (its disc, for a cylinder)."""
+    dx, dy = obj.pose.x - support.pose.x, obj.pose.y - support.pose.y
+    c, s = math.cos(-support.pose.yaw), math.sin(-support.pose.yaw)
+    lx, ly = c * dx - s * dy, s * dx + c * dy
+    a, b = support.length / 2, support.width / 2
+    if support.shape == "box":
+        return abs(lx) <= a and abs(ly) <= b
+    return (lx / a) ** 2 + (ly / b) ** 2 <= 1.0
+
+
 def fits_on(obj: ObjectState, support: ObjectState) -> bool:
     """Whether obj's footprint fits wholly on the support in one of the searched yaws."""
     return any(
         wholly_on(obj.moved(Pose2(support.pose.x, support.pose.y, yaw), on=support.id), support)
         for yaw in yaw_options(obj.pose.yaw)
     )
+
+
+def housing_rect(obj: ObjectState, pose: Pose2 | None = None, *, margin: float = 0.0):
+    """The RG2 housing's footprint (4x2) above the object grasped at its centre."""
+    pose = pose or obj.pose
+    axis = pose.yaw + (math.pi / 2 if closing_along_y(obj) else 0.0)
+    return rectangle(pose.x, pose.y, HOUSING_ALONG + 2 * margin, HOUSING_ACROSS + 2 * margin, axis)
 
 
 # --- vectorised footprint geometry -----------------------------------------------------------
@@ -185,40 +218,27 @@ def _rects(cx: np.ndarray, cy: np.ndarray, length: float, width: float, yaw: flo
     return base[None, :, :] + np.stack([cx, cy], axis=1)[:, None, :]
 
 
-def _point_segments(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Distances (... x S) from points p (... x 2) to segments a-b (S x 2)."""
-    ab = b - a
-    t = np.einsum("...sk,sk->...s", p[..., None, :] - a, ab) / np.maximum((ab * ab).sum(1), 1e-18)
-    t = np.clip(t, 0.0, 1.0)
-    closest = a + t[..., None] * ab
-    return np.linalg.norm(p[..., None, :] - closest, axis=-1)
-
-
 def rect_gaps(cands: np.ndarray, poly: np.ndarray) -> np.ndarray:
-    """Shortest distance (N,) from each of N convex quads (N x 4 x 2, all with the same
-    edge directions) to one convex polygon (M x 2); 0 where they touch or overlap."""
+    """The separation (N,) of each of N convex quads (N x 4 x 2, all with the same edge
+    directions) from one convex polygon (M x 2): 0 where they touch or overlap, else the
+    largest gap along a separating axis (the exact gap when edges face each other, a
+    little less at a corner: never more, so a clearance it grants is there)."""
     n = len(cands)
     if n == 0:
         return np.zeros(0)
-    sep = np.zeros(n, bool)
+    best = np.full(n, -np.inf)
     edges = [cands[0, 1] - cands[0, 0], cands[0, 2] - cands[0, 1]]
     edges += [poly[(i + 1) % len(poly)] - poly[i] for i in range(len(poly))]
     for e in edges:
-        normal = np.array([-e[1], e[0]])
+        length = math.hypot(e[0], e[1])
+        if length < 1e-12:
+            continue
+        normal = np.array([-e[1], e[0]]) / length
         pa = cands @ normal
         pb = poly @ normal
-        sep |= (pa.max(1) < pb.min() - 1e-12) | (pb.max() < pa.min(1) - 1e-12)
-    seg_a, seg_b = poly, np.roll(poly, -1, axis=0)
-    d1 = _point_segments(cands, seg_a, seg_b).min(axis=(1, 2))
-    ca, cb = cands, np.roll(cands, -1, axis=1)
-    # Polygon vertices to each candidate's edges.
-    ab = cb - ca
-    p = poly[None, :, None, :]
-    t = ((p - ca[:, None]) * ab[:, None]).sum(-1) / np.maximum((ab * ab).sum(-1), 1e-18)[:, None]
-    t = np.clip(t, 0.0, 1.0)
-    closest = ca[:, None] + t[..., None] * ab[:, None]
-    d2 = np.linalg.norm(p - closest, axis=-1).min(axis=(1, 2))
-    return np.where(sep, np.minimum(d1, d2), 0.0)
+        sep = np.maximum(pb.min() - pa.max(axis=1), pa.min(axis=1) - pb.max())
+        best = np.maximum(best, sep)
+    return np.clip(best, 0.0, None)
 
 
 def _in_convex(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
@@ -467,7 +487,12 @@ def rank(
             clear[idx] = np.minimum(clear[idx], g)
             finger_hit[idx] |= hit_f
         for poly in keep_out:
-            ok &= rect_gaps(rects, poly) >= min_clearance
+            centre = poly.mean(axis=0)
+            radius = float(np.max(np.hypot(*(poly - centre).T)))
+            near = np.hypot(x - centre[0], y - centre[1]) <= radius + r_obj + min_clearance
+            if near.any():
+                idx = np.nonzero(near)[0]
+                ok[idx] &= rect_gaps(rects[idx], poly) >= min_clearance
         edge = np.minimum(hx - (np.abs(x) + ex), hy - (np.abs(y) + ey))
         cost = ranking.ideal * d_first
         cost = cost + ranking.motion * np.hypot(x - obj.pose.x, y - obj.pose.y)

@@ -457,7 +457,9 @@ class OfflinePlanner:
                 def accept(cand: ObjectState) -> bool:
                     return freespace.wholly_on(cand, support) and loose(cand)
 
-                fallback = loose
+                def fallback(cand: ObjectState) -> bool:
+                    # Overhanging, but with its centre over the support's real top.
+                    return freespace.centre_on(cand, support) and loose(cand)
         elif name == "between":
             b, c_ = refs
             pb = np.array([b.pose.x, b.pose.y])
