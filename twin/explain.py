@@ -37,6 +37,20 @@ def _rejected_rounds(rounds: Iterable[Mapping[str, Any]]) -> list[str]:
     return lines
 
 
+def _readings(step) -> list[str]:
+    """The offline reading and the planner's claimed relations, where they disagree."""
+    claimed = tuple(getattr(step, "claimed", ()) or ())
+    error = getattr(step, "parse_error", None)
+    read = () if error else tuple(step.relations)
+    if not claimed or {(r.name, r.args) for r in claimed} == {(r.name, r.args) for r in read}:
+        return []
+    offline = "; ".join(map(str, read)) if read else f"not understood ({error})"
+    return [
+        f"    offline reading: {offline}",
+        f"    planner claimed: {'; '.join(map(str, claimed))}",
+    ]
+
+
 def format_checks(plan_result: PlanResult) -> str:
     """The plan's verification in words: per step, each round's checks and their outcome.
 
@@ -60,6 +74,7 @@ def format_checks(plan_result: PlanResult) -> str:
         lines.append(f"  step {i}: {step.instruction!r} ({rounds})")
         if step.reference:
             lines.append(f"    reference experience: {step.reference}")
+        lines.extend(_readings(step))
         lines.extend(_rejected_rounds(rj.to_json() for rj in step.repairs))
         for a in getattr(step, "moved_aside", ()):
             lines.append(f"    moved aside first: {_move(a.as_move())}: {a.why}")

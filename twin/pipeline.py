@@ -132,6 +132,8 @@ def _plan_clause(
                 moved_aside=tuple(
                     MovedAside(a.id, a.pose, a.why, a.on) for a in proposal.moved_aside
                 ),
+                claimed=proposal.relations,
+                parse_error=clause.error,
             )
         rejected.append(Rejection(round=round_no, moves=moves, failed=failures))
         feedback.append(feedback_text(failures))

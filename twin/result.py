@@ -101,6 +101,10 @@ class StepResult:
     repairs: tuple[Rejection, ...] = ()
     # Bystanders moved aside before ``moves``, in order, to make room for them.
     moved_aside: tuple[MovedAside, ...] = ()
+    # The relations the planner itself claimed (an LLM's reading; the offline planner's
+    # equal the parser's), and why the offline parser could not read the clause, if so.
+    claimed: tuple[Relation, ...] = ()
+    parse_error: str | None = None
 
     @property
     def executed_moves(self) -> tuple[Move, ...]:
