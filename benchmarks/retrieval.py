@@ -1,13 +1,14 @@
 """Embedding retrieval speed and accuracy at memory scale.
 
 Builds N distinct experience instructions (objects x relations x phrasings), embeds them
-with the packaged all-MiniLM-L6-v2 on the CPU, and measures, for held-out queries,
-(a) the query embedding time, (b) the top-k search time over the N-row index, and
-(c) whether the top hit has the query's relation and objects (a paraphrase of a stored
-instruction). Prints the figures.
+with the packaged all-MiniLM-L6-v2 on the CPU (twin.reasoning.encoder, NumPy), and
+measures, for held-out queries, (a) the query embedding time, (b) the top-k search time
+over the N-row index, (c) the time of ``retrieve()``'s choice (the best row of the
+relation the text names, over all N rows), and (d) whether the chosen experience has the
+query's relation and objects (a paraphrase of a stored instruction). Prints the figures.
 
     .venv/bin/python benchmarks/retrieval.py            # N=10000, k=5
-    .venv/bin/python benchmarks/retrieval.py --n 2000 --threads 2
+    .venv/bin/python benchmarks/retrieval.py --n 2000
 """
 
 from __future__ import annotations
@@ -69,15 +70,12 @@ def main() -> None:
     parser.add_argument("--n", type=int, default=10_000, help="stored experiences (default 10000)")
     parser.add_argument("--k", type=int, default=5, help="top-k (default 5)")
     parser.add_argument("--queries", type=int, default=200, help="queries timed (default 200)")
-    parser.add_argument("--threads", type=int, default=2, help="torch CPU threads (default 2)")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
 
     import numpy as np
-    import torch
 
-    torch.set_num_threads(args.threads)
-    from twin.reasoning.memory import EmbeddingIndex, embed, embedding_model
+    from twin.reasoning.memory import EmbeddingIndex, best_row, embed, embedding_model
 
     t0 = time.perf_counter()
     embedding_model()
@@ -91,10 +89,11 @@ def main() -> None:
     rng = random.Random(args.seed + 1)
     queries = rng.sample(items, min(args.queries, len(items)))
     from twin.reasoning.instruction import relation_hint
-    from twin.reasoning.memory import RERANK_K
 
-    embed_ms, search_ms, correct, same_relation = [], [], 0, 0
-    reranked_correct, reranked_relation = 0, 0
+    relations = np.array([rel for _, rel, *_ in items], object)
+    window = 10  # what retrieve() once reranked: the 10 nearest
+    embed_ms, search_ms, choose_ms, correct, same_relation = [], [], [], 0, 0
+    chosen_correct, chosen_relation, window_correct, window_relation = 0, 0, 0, 0
     for _, rel, a, b in queries:
         text = QUERY_FORMS[rel].format(a=a, b=b)
         t0 = time.perf_counter()
@@ -107,18 +106,24 @@ def main() -> None:
         _, hrel, ha, hb = items[hits[0][0]]
         correct += (hrel, ha, hb) == (rel, a, b)
         same_relation += hrel == rel
-        # EmbeddingRetriever.retrieve: the nearest of the RERANK_K with the named relation.
+        # EmbeddingRetriever.retrieve: the best row of the named relation, over all rows.
+        t0 = time.perf_counter()
         wanted = relation_hint(text)
-        near = [items[r] for r, _ in index.search(q, RERANK_K)]
-        best = next((it for it in near if it[1] == wanted), near[0])
-        reranked_correct += best[1:] == (rel, a, b)
-        reranked_relation += best[1] == rel
+        best = items[best_row(index.scores(q), relations, wanted)]
+        choose_ms.append((time.perf_counter() - t0) * 1e3)
+        chosen_correct += best[1:] == (rel, a, b)
+        chosen_relation += best[1] == rel
+        # The former rule: the first of the 10 nearest with the named relation.
+        near = [items[r] for r, _ in index.search(q, window)]
+        old = next((it for it in near if it[1] == wanted), near[0])
+        window_correct += old[1:] == (rel, a, b)
+        window_relation += old[1] == rel
 
     def pct(v, p):
         return float(np.percentile(v, p))
 
     print(f"embedding retrieval benchmark: N={args.n} experiences, top-{args.k}, "
-          f"{len(queries)} paraphrased queries, {args.threads} torch thread(s)")  # fmt: skip
+          f"{len(queries)} paraphrased queries, {os.cpu_count()} CPU core(s)")  # fmt: skip
     print(f"  model load                 {load_s:8.2f} s")
     print(f"  index build (embed N)      {build_s:8.2f} s  ({args.n / build_s:.0f} texts/s)")
     print(f"  index size                 {matrix.nbytes / 1e6:8.2f} MB (float32 {matrix.shape})")
@@ -128,16 +133,22 @@ def main() -> None:
     print(
         f"  top-k search      median   {statistics.median(search_ms):8.3f} ms   p95 {pct(search_ms, 95):.3f} ms"
     )
-    total = [e + s for e, s in zip(embed_ms, search_ms, strict=True)]
     print(
-        f"  query total       median   {statistics.median(total):8.2f} ms   p95 {pct(total, 95):.2f} ms"
+        f"  retrieve() choice median   {statistics.median(choose_ms):8.3f} ms   p95 {pct(choose_ms, 95):.3f} ms"
+    )
+    total = [e + c for e, c in zip(embed_ms, choose_ms, strict=True)]
+    print(
+        f"  retrieve() total  median   {statistics.median(total):8.2f} ms   p95 {pct(total, 95):.2f} ms"
+        "  (query embedding + choice)"
     )
     print(f"  top-1 = same relation and objects: {correct}/{len(queries)} "
           f"({100 * correct / len(queries):.1f}%)")  # fmt: skip
     print(f"  top-1 = same relation:              {same_relation}/{len(queries)} "
           f"({100 * same_relation / len(queries):.1f}%)")  # fmt: skip
-    print(f"  retrieve() (relation rerank of top-{RERANK_K}): same relation and objects "
-          f"{reranked_correct}/{len(queries)}, same relation {reranked_relation}/{len(queries)}")  # fmt: skip
+    print(f"  retrieve() (named relation over all rows): same relation and objects "
+          f"{chosen_correct}/{len(queries)}, same relation {chosen_relation}/{len(queries)}")  # fmt: skip
+    print(f"  former rule (named relation among the {window} nearest): same relation and "
+          f"objects {window_correct}/{len(queries)}, same relation {window_relation}/{len(queries)}")  # fmt: skip
 
 
 if __name__ == "__main__":
