@@ -84,7 +84,8 @@ class ReachabilityChecker:
         model = self.model_for(station) if self.finger_clearance else None
         current = before
         widths = []
-        for p in proposal.placements:
+        # Moved-aside bystanders are picked and placed first, in order (SPEC "Making room").
+        for p in proposal.executed:
             obj = current.get(p.id)
             try:
                 best = grasp_options(
