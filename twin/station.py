@@ -71,6 +71,9 @@ class PdGains:
 # position to ~0.03 mm).
 ARM_GAINS = PdGains(kp=40000.0, kd=800.0)
 FINGER_GAINS = PdGains(kp=2000.0, kd=40.0)
+# The discrete plant's contact solver. SAP: a block resting on a block keeps its yaw (to
+# 0.1 deg over seconds); "lagged" lets a stack creep about 0.6 deg/s, as fast to simulate.
+CONTACT_APPROXIMATION = "sap"
 # Hunt-Crossley dissipation of the objects' contacts (s/m).
 OBJECT_DISSIPATION = 3.0
 
@@ -603,7 +606,7 @@ def build_station(
     cell = cell if cell is not None else load_cell_config()
     builder = DiagramBuilder()
     plant_config = MultibodyPlantConfig(
-        time_step=time_step, discrete_contact_approximation="lagged" if time_step > 0 else ""
+        time_step=time_step, discrete_contact_approximation=CONTACT_APPROXIMATION if time_step > 0 else ""
     )
     sg_config = SceneGraphConfig()
     sg_config.default_proximity_properties.compliance_type = "rigid"

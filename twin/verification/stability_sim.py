@@ -56,14 +56,17 @@ def settle_stacks(
         object_shape,
         rest_points,
     )
+    from twin.station import CONTACT_APPROXIMATION
 
     if friction is None:
         from twin.cell import CellConfig
 
         friction = CellConfig().friction
     builder = DiagramBuilder()
-    # The station's plant: discrete, "lagged" contact approximation, rigid point contact.
-    config = MultibodyPlantConfig(time_step=TIME_STEP, discrete_contact_approximation="lagged")
+    # The station's plant: discrete, its contact solver, rigid point contact.
+    config = MultibodyPlantConfig(
+        time_step=TIME_STEP, discrete_contact_approximation=CONTACT_APPROXIMATION
+    )
     plant, _ = AddMultibodyPlant(config, builder)
 
     def material() -> ProximityProperties:
