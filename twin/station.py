@@ -606,7 +606,8 @@ def build_station(
     cell = cell if cell is not None else load_cell_config()
     builder = DiagramBuilder()
     plant_config = MultibodyPlantConfig(
-        time_step=time_step, discrete_contact_approximation=CONTACT_APPROXIMATION if time_step > 0 else ""
+        time_step=time_step,
+        discrete_contact_approximation=CONTACT_APPROXIMATION if time_step > 0 else "",
     )
     sg_config = SceneGraphConfig()
     sg_config.default_proximity_properties.compliance_type = "rigid"
