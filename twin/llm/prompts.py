@@ -72,8 +72,12 @@ def object_representation(obj: ObjectState) -> dict[str, Any]:
     }
     if obj.support:
         d["support"] = True
+    if obj.container:
+        d["container"] = True
     if obj.on is not None:
         d["on"] = obj.on
+        # A stack is a chain: the height of its bottom above the table, metres.
+        d["z"] = _r(obj.z)
     return d
 
 
@@ -206,6 +210,79 @@ PLACEMENT_SCHEMA: dict[str, Any] = {
     "additionalProperties": False,
 }
 
+# The placement reply when bystanders block the step: it may also move them aside first.
+PLACEMENT_WITH_ASIDE_SCHEMA: dict[str, Any] = {
+    **PLACEMENT_SCHEMA,
+    "properties": {
+        **PLACEMENT_SCHEMA["properties"],
+        "moved_aside": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "properties": {
+                    "id": {"type": "string"},
+                    "x": {"type": "number"},
+                    "y": {"type": "number"},
+                    "yaw_deg": {"type": "number"},
+                    "why": {"type": "string"},
+                },
+                "required": ["id", "x", "y", "yaw_deg", "why"],
+                "additionalProperties": False,
+            },
+        },
+    },
+}
+
+# The placement reply of a step that stacks: each placement may state its bottom's height.
+PLACEMENT_STACK_SCHEMA: dict[str, Any] = {
+    **PLACEMENT_WITH_ASIDE_SCHEMA,
+    "properties": {
+        **PLACEMENT_WITH_ASIDE_SCHEMA["properties"],
+        "placements": {
+            "type": "array",
+            "items": {
+                **PLACEMENT_SCHEMA["properties"]["placements"]["items"],
+                "properties": {
+                    **PLACEMENT_SCHEMA["properties"]["placements"]["items"]["properties"],
+                    "z": {"type": "number"},
+                },
+            },
+        },
+    },
+}
+# Words of a step that stacks, unstacks or fills a container.
+_STACK_WORDS = ("stack", "tower", "on top", " off ", "pile", " into ", " inside ")
+
+_STACKING = (
+    "Boxes and upright cylinders have a flat top: another object may be put on one (a "
+    "stack), unless it is a support, which carries things anyway; nothing goes on an "
+    'ellipsoid. An object on another has "on" set to it and "z", the height of its bottom '
+    "above the table, equal to the top of the one under it (that one's z plus its height). "
+    "Put a stacked object's centre over the centre of the one under it, turned square with "
+    "it, never a wider object on a narrower one; build a tower from the bottom up, and take "
+    "off what rests on an object before moving that object (list such moves under "
+    '"moved_aside", with why). An object put in a container (container: true) must fit '
+    "inside its rim, with room for the gripper's open fingers."
+)
+
+
+def stacking_step(scene: Scene, clause: str) -> bool:
+    """Whether a step stacks, unstacks or fills a container (its prompt then says how)."""
+    text = f" {clause.lower()} "
+    if any(w in text for w in _STACK_WORDS):
+        return True
+    if any(
+        o.on is not None and not scene.get(o.on).support
+        for o in scene.objects
+        if scene.has(o.on or "")
+    ):
+        return True
+    names = {
+        o.label.lower() for o in scene.objects if o.container or (o.is_stackable and not o.support)
+    }
+    return any(f" on the {n}" in text or f" in the {n}" in text for n in names)
+
+
 _PLACEMENT_SYSTEM = (
     "You are the spatial reasoning of a robot arm that rearranges objects on a table. You "
     "are given the objects the camera sees, an instruction, and a similar past arrangement "
@@ -247,6 +324,7 @@ def placement_prompt(
     reference: object | None,
     done: Sequence[str] = (),
     moved: Sequence[str] = (),
+    blockers: Sequence[tuple[str, str]] = (),
 ) -> Prompt:
     """Prompt 3: goal poses for the objects one step of the instruction moves.
 
@@ -258,6 +336,8 @@ def placement_prompt(
             ``before``, ``roles``, ``relation``), or None for the no-reference ablation.
         done: The earlier steps' texts, already carried out.
         moved: Ids the parser found the step moves (a hint; empty when unknown).
+        blockers: Bystanders in the way of the step that may be moved aside first, as
+            (id, what they block); the reply may then list "moved_aside" moves.
     """
     parts = [
         f"Objects on the table now:\n{objects_block(scene.objects)}",
@@ -274,6 +354,18 @@ def placement_prompt(
         parts.append(f"The objects this step moves: {', '.join(moved)}")
     if reference is not None:
         parts.append(_reference_block(reference))
+    stacking = stacking_step(scene, clause)
+    if stacking:
+        parts.append(_STACKING)
+    if blockers:
+        parts.append(
+            "Bystanders in the way, which you may move aside first if there is no other way "
+            "(move only those that must move, each to the nearest free spot that leaves the "
+            "goal and the gripper's fingers room, and give why):\n"
+            + "\n".join(f"- {oid}: {why}" for oid, why in blockers)
+            + '\nList such moves under "moved_aside": [{"id": ..., "x": ..., "y": ..., '
+            '"yaw_deg": ..., "why": ...}] (they happen before the placements).'
+        )
     parts.append(
         "For each object this step moves, give its goal centre x, y (metres) and yaw_deg. "
         "Keep its current rotation unless turning it avoids an overlap. If it goes on or "
@@ -284,7 +376,10 @@ def placement_prompt(
         'Answer with JSON: {"placements": [{"id": ..., "x": ..., "y": ..., "yaw_deg": ..., '
         '"on": null}], "relations": [[...]], "reasoning": "one sentence"}.'
     )
-    return Prompt(_PLACEMENT_SYSTEM, (Message("user", "\n\n".join(parts)),), PLACEMENT_SCHEMA)
+    schema = PLACEMENT_WITH_ASIDE_SCHEMA if blockers else PLACEMENT_SCHEMA
+    if stacking:
+        schema = PLACEMENT_STACK_SCHEMA
+    return Prompt(_PLACEMENT_SYSTEM, (Message("user", "\n\n".join(parts)),), schema)
 
 
 def feedback_message(failure: str) -> Message:

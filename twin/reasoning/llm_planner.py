@@ -22,6 +22,7 @@ from twin.llm.base import LLM, Message
 from twin.llm.prompts import feedback_message, objects_involved_prompt, placement_prompt
 from twin.llm.structured import complete_json
 from twin.reasoning.types import (
+    AsideMove,
     ParsedInstruction,
     Placement,
     Refusal,
@@ -135,6 +136,7 @@ class LLMPlanner:
             reference=request.reference,
             done=earlier_steps(request.instruction, request.clause),
             moved=request.parsed.moved,
+            blockers=in_the_way(request) if request.make_room else (),
         )
         key = (scene, request.instruction, request.clause)
         history = self._history.setdefault(key, [])
@@ -192,13 +194,55 @@ class LLMPlanner:
                     on = support
             placements.append(Placement(id=oid, pose=pose, on=on))
         reasoning = value.get("reasoning")
+        aside = []
+        for item in value.get("moved_aside", []) or []:
+            oid = _resolve_id(scene, item["id"]) or item["id"]
+            pose = Pose2(float(item["x"]), float(item["y"]), math.radians(float(item["yaw_deg"])))
+            aside.append(AsideMove(id=oid, pose=pose, on=None, why=str(item.get("why", ""))))
         return StepProposal(
             clause=request.clause,
             placements=tuple(placements),
             relations=tuple(relations),
             reference=getattr(request.reference, "id", None),
             notes=reasoning if isinstance(reasoning, str) else "",
+            moved_aside=tuple(aside),
         )
+
+
+def in_the_way(request: StepRequest) -> tuple[tuple[str, str], ...]:
+    """Bystanders that block the step and may be moved aside: (id, what they block).
+
+    Neighbours in the RG2's way at a moved object's pick (the fingers' and housing's
+    footprints), what already rests on a support the step puts something on, and any
+    neighbour the verifier reported hit at a pick. Never the step's own objects or
+    references, nor what the RG2 cannot hold.
+    """
+    from twin.reasoning import make_room
+    from twin.reasoning.make_room_step import feedback_blockers
+    from twin.relations import resolve
+
+    scene = request.scene
+    parsed = request.parsed
+    fixed = set(parsed.moved)
+    for r in parsed.relations:
+        for a in r.args:
+            fixed |= {o.id for o in resolve(scene, a)}
+    can = make_room.movable(scene, fixed=fixed)
+    out: dict[str, str] = {}
+    forced = feedback_blockers(request.feedback)
+    for oid in parsed.moved:
+        if not scene.has(oid):
+            continue
+        hits = set(make_room.finger_blockers(scene, scene.get(oid))) | forced.get(oid, set())
+        for b in sorted(hits & can):
+            out.setdefault(b, f"it stands where the RG2's fingers go down to pick {oid}")
+    for r in parsed.relations:
+        if r.name != "on" or not scene.has(r.args[1]):
+            continue
+        for o in scene.resting_on(r.args[1]):
+            if o.id in can:
+                out.setdefault(o.id, f"it already takes {r.args[1]}, where {r.args[0]} goes")
+    return tuple(out.items())
 
 
 def with_involved_objects(
