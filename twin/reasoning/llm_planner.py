@@ -57,7 +57,9 @@ def _resolve_id(scene: Scene, name: Any) -> str | None:
 
 def _over_support(scene: Scene, x: float, y: float, support_id: str) -> bool:
     support = scene.get(support_id)
-    return support.support and point_in_polygon(np.array([x, y]), support.footprint())
+    # A support, or (a stack) a flat-topped object; a reply's own "z" is not trusted: the
+    # height follows from the `on` chain.
+    return support.is_stackable and point_in_polygon(np.array([x, y]), support.footprint())
 
 
 def earlier_steps(instruction: str, clause: str) -> tuple[str, ...]:
