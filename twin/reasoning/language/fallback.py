@@ -21,7 +21,7 @@ from twin.reasoning.language import phrases
 NOUN_MIN = 0.72
 NOUN_MARGIN = 0.10
 CATEGORY_MIN = 0.50
-CATEGORY_MARGIN = 0.08
+CATEGORY_MARGIN = 0.10
 RELATION_MIN = 0.80
 RELATION_MARGIN = 0.08
 
@@ -66,13 +66,27 @@ def similar_label(noun: str, labels: list[str]) -> str | None:
     return labels[i] if sim >= NOUN_MIN and margin >= NOUN_MARGIN else None
 
 
-def category_of(label: str, categories: list[str]) -> str | None:
-    """The taxonomy category of a label the taxonomy lacks, when the model is sure enough."""
-    found = _best(label, categories)
-    if found is None:
+def category_of(label: str, taxonomy: dict[str, frozenset[str]]) -> str | None:
+    """The taxonomy category of a label the taxonomy lacks, when the model is sure enough.
+
+    A category's score is the mean similarity of the label to its three most similar
+    members (prototypes), which the small model judges far better than the bare word.
+    """
+    keys = list(taxonomy)
+    members = [sorted(n.replace("_", " ") for n in taxonomy[k]) for k in keys]
+    vs = _vectors([label, *(m for ms in members for m in ms)])
+    if vs is None:
         return None
-    i, sim, margin = found
-    return categories[i] if sim >= CATEGORY_MIN and margin >= CATEGORY_MARGIN else None
+    q, rest = vs[0], vs[1:]
+    scores, at = [], 0
+    for ms in members:
+        sims = sorted((float(np.dot(q, v)) for v in rest[at : at + len(ms)]), reverse=True)
+        scores.append(float(np.mean(sims[:3])))
+        at += len(ms)
+    order = np.argsort(scores)[::-1]
+    best, second = scores[order[0]], scores[order[1]]
+    ok = best >= CATEGORY_MIN and best - second >= CATEGORY_MARGIN
+    return keys[order[0]] if ok else None
 
 
 _RELATION_KINDS = ("left_of", "right_of", "in_front_of", "behind", "on", "beside", "near")

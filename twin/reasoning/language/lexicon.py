@@ -92,7 +92,7 @@ FILLER = frozenset(
     please kindly could can would will you mind i we want wanted like need needs needed
     should must shall have has had to be is are am was were been being do does did
     up down over back across? now just simply gently carefully slowly quickly neatly nicely
-    ok okay hey thanks thank so that which who such sure try let us lets me for also
+    ok okay hey thanks thank love so that which who such sure try let us lets me for also
     well go ahead really maybe perhaps somewhere exactly precisely directly immediately
     if possible right away here again instead rather actually there's whilst while
     """.replace("?", "").split()

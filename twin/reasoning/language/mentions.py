@@ -155,7 +155,7 @@ class Nouns:
                 and lab.split("_")[-1] not in lexicon.KNOWN_NOUNS
                 and canonical not in lexicon.KNOWN_NOUNS
             ):
-                if fallback.category_of(label_text(o), list(lexicon.TAXONOMY)) == key:
+                if fallback.category_of(label_text(o), lexicon.TAXONOMY) == key:
                     out.append(o)
         return out
 
@@ -341,7 +341,7 @@ def ground(
         objs = _pick(objs, word, noun)
     if not objs:
         raise ClauseError(f"there is no {text} on the table (I see: {seen(scene)})")
-    many = plural or w.universal or w.both or (w.quantity or 0) > 1
+    many = (plural or w.universal or w.both or (w.quantity or 0) > 1) and not w.indefinite
     if w.quantity is not None and w.quantity != len(objs):
         raise ClauseError(f"there are {len(objs)} of {noun} on the table, not {w.quantity}")
     if w.both and len(objs) == 1 and not plural:

@@ -32,6 +32,10 @@ def normalise(text: str) -> str:
     t = re.sub(r"'s\b", "", t)  # "the table's middle", "my mum's cup": the noun is enough
     t = t.replace("'", " ")
     t = _HAND.sub(r"\1", t)
+    # "would it be possible to put ...": the "it" of the wrapper names no object.
+    t = re.sub(
+        r"\b(?:would|will|is|could) it be (?:possible|ok|okay|alright) (?:for you )?to\b", "", t
+    )
     t = re.sub(r"(\d)\s*(cm|mm|m|in)\b", r"\1 \2", t)
     t = re.sub(r"\s*([,;:])\s*", r" \1 ", t)
     t = re.sub(r"(?<!\d)\.|\.(?!\d)", " . ", t)  # a full stop, not a decimal point
@@ -106,6 +110,14 @@ def split_words(text: str) -> list[list[str]]:
         current.append(w)
         i += 1
     clauses.append(current)
+    # "pick the carrot up, then pop it onto the plate": picking up is not a step of its own.
+    merged: list[list[str]] = []
+    for c in clauses:
+        if merged and not _places(merged[-1]) and set(merged[-1]) & lexicon.TAKE_VERBS:
+            merged[-1] = [*merged[-1], "and", *c]
+        else:
+            merged.append(c)
+    clauses = merged
     out = []
     for c in clauses:
         c = [w for w in c]
