@@ -236,7 +236,9 @@ def box_of_points(xy: np.ndarray) -> RotatedBox:
     return RotatedBox(float(cx), float(cy), float(w), float(h), float(theta))
 
 
-def _oriented_box(xy: np.ndarray, hull: np.ndarray, *, min_aspect: float = 1.1) -> RotatedBox:
+def _oriented_box(
+    xy: np.ndarray, hull: np.ndarray, *, min_aspect: float = 1.1, max_tighter: float = 0.96
+) -> RotatedBox:
     # The minimum-area rectangle of an ellipse is nearly the same area at any angle, so its
     # angle is noisy; the points' principal axis is exact for ellipses and rectangles alike.
     # Near-square shapes have no principal axis: keep minAreaRect there.
@@ -253,9 +255,16 @@ def _oriented_box(xy: np.ndarray, hull: np.ndarray, *, min_aspect: float = 1.1) 
     mid = (lo + hi) / 2
     cx = centre[0] + c * mid[0] - s * mid[1]
     cy = centre[1] + s * mid[0] + c * mid[1]
-    return RotatedBox(
+    axis_box = RotatedBox(
         float(cx), float(cy), float(hi[0] - lo[0]), float(hi[1] - lo[1]), math.degrees(yaw)
     )
+    # Points spread unevenly (a box's top and one visible wall) tilt the principal axis
+    # of a near-square box; its sides are then the tighter rectangle. An ellipse's
+    # rectangles all have about the same area, so the axis stays.
+    tight = box_of_points(hull)
+    if tight.w * tight.h < max_tighter * axis_box.w * axis_box.h:
+        return tight
+    return axis_box
 
 
 def pixel_box(mask: np.ndarray) -> tuple[RotatedBox, tuple[float, float], float]:

@@ -33,7 +33,13 @@ from twin.perception.measure import (
 )
 from twin.perception.render import RenderedImages
 from twin.perception.segment import DepthSegmenter
-from twin.perception.support import Rest, find_rests, join_supports, with_hidden_parts
+from twin.perception.support import (
+    Rest,
+    find_rests,
+    join_supports,
+    split_stacks,
+    with_hidden_parts,
+)
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 
 # A footprint this much longer than wide has a measurable yaw.
@@ -241,6 +247,7 @@ def observe_images(
     warnings += seg.warnings
     segments = _on_tabletop(seg.segments, workspace, warnings)
     if seg.heights is not None and segments:
+        segments = split_stacks(segments, depth=depth, points=seg.points, heights=seg.heights)
         segments, rests = join_supports(
             segments, depth=depth, points=seg.points, heights=seg.heights
         )

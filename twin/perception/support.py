@@ -31,7 +31,17 @@ class SupportOptions:
     # Share of the ring on the support's top that makes it the support.
     min_share: float = 0.35
     # A smaller share is enough when the object's centre lies inside the support.
-    min_share_inside: float = 0.1
+    min_share_inside: float = 0.02
+    # A flat top: the points within flat_m of the top cover this share of the area of
+    # those within 3 flat_m (a rounded top grows gradually instead).
+    flat_m: float = 0.004
+    flat_share: float = 0.75
+    # Points this far outside a flat top's outline, and lower, belong to what it stands on.
+    outline_m: float = 0.005
+    # That many of them make a second object.
+    min_below_px: int = 60
+    # The upper object keeps the points this close to its top's outline.
+    edge_m: float = 0.0015
 
 
 @dataclass(frozen=True)
@@ -73,6 +83,79 @@ def _shares(
     return shares
 
 
+def _hull_mm(xy_m: np.ndarray) -> np.ndarray:
+    return cv2.convexHull((xy_m * 1000.0).astype(np.float32)).reshape(-1, 2)
+
+
+def _outside_hull(xy_m: np.ndarray, hull_mm: np.ndarray, margin_m: float) -> np.ndarray:
+    # Points farther than margin outside a convex polygon (either winding).
+    p = xy_m * 1000.0
+    a, b = hull_mm, np.roll(hull_mm, -1, axis=0)
+    edge = b - a
+    length = np.linalg.norm(edge, axis=1).clip(1e-9)
+    cross = (edge[None, :, 0] * (p[:, None, 1] - a[None, :, 1])) - (
+        edge[None, :, 1] * (p[:, None, 0] - a[None, :, 0])
+    )
+    dist = cross / length[None, :]
+    sign = 1.0 if cv2.contourArea(hull_mm.astype(np.float32), oriented=True) > 0 else -1.0
+    return (sign * dist < -1000.0 * margin_m).any(axis=1)
+
+
+def split_stacks(
+    segments: Sequence[Segment],
+    *,
+    depth: np.ndarray | None,
+    points: np.ndarray,
+    heights: np.ndarray,
+    options: SupportOptions | None = None,
+) -> list[Segment]:
+    """Split a flat-topped object from the one it stands on when they came as one region.
+
+    A block on a slightly larger block shows little of the lower one's top, and the two
+    walls run into each other; but the walls of a box stand under its top's outline, so
+    the lower points outside that outline are another object's.
+    """
+    options = options or SupportOptions()
+    out: list[Segment] = []
+    for s in segments:
+        parts = _split_stack(s, depth=depth, points=points, heights=heights, options=options)
+        out.extend(parts)
+    return out
+
+
+def _split_stack(s, *, depth, points, heights, options) -> list[Segment]:
+    fp = s.footprint
+    if fp is None:
+        return [s]
+    vs, us = np.nonzero(s.mask & np.isfinite(heights))
+    h = heights[vs, us]
+    xy = points[vs, us, :2].astype(np.float64)
+    cap, upper = h > fp.top - options.flat_m, h > fp.top - 3 * options.flat_m
+    if cap.sum() < 30 or upper.sum() < 30:
+        return [s]
+    cap_hull = _hull_mm(xy[cap])
+    cap_area = cv2.contourArea(cap_hull)
+    if cap_area < options.flat_share * cv2.contourArea(_hull_mm(xy[upper])):
+        return [s]  # a rounded top: no outline to stand under
+    below = (h < fp.top - 3 * options.flat_m) & _outside_hull(xy, cap_hull, options.outline_m)
+    if int(below.sum()) < options.min_below_px:
+        return [s]
+    # The upper object: its top's outline (the walls stand under it). The lower one: the
+    # rest, up to its own top; what lies between (edge pixels) is neither's.
+    inside = ~_outside_hull(xy, cap_hull, options.edge_m)
+    lower_top = float(np.percentile(h[below], 95))
+    lower = np.zeros_like(s.mask)
+    pick = ~inside & (h <= lower_top + options.surface_m)
+    lower[vs[pick], us[pick]] = True
+    upper_mask = np.zeros_like(s.mask)
+    upper_mask[vs[inside], us[inside]] = True
+    made = [
+        make_segment(m, depth=depth, points=points, heights=heights, score=s.score)
+        for m in (upper_mask, lower)
+    ]
+    return [m for m in made if m.footprint is not None] or [s]
+
+
 def _inside(inner: Segment, outer: Segment) -> bool:
     f, g = inner.footprint, outer.footprint
     return point_in_polygon(np.array([f.x, f.y]), rectangle(g.x, g.y, g.length, g.width, g.yaw))
@@ -92,7 +175,14 @@ def find_rests(
             share = shares[b, a]
             if share <= 0:
                 break
-            ok = share >= options.min_share or (
+            # Pieces of one support (cut apart by b itself) count together.
+            top = segments[a].footprint.top
+            pieces = sum(
+                shares[b, k]
+                for k in range(len(segments))
+                if shares[b, k] > 0 and abs(segments[k].footprint.top - top) < options.surface_m
+            )
+            ok = pieces >= options.min_share or (
                 share >= options.min_share_inside and _inside(sb, segments[a])
             )
             if ok and (best is None or segments[a].footprint.top > segments[best].footprint.top):
@@ -150,11 +240,18 @@ def with_hidden_parts(
     """Supports measured with what rests on them: the part under an object is theirs.
 
     The footprint's centre, sides, yaw and fill come from the union of the support's and
-    its resting objects' masks; its top and base stay the support's own.
+    its resting objects' masks (except over a rectangular support already seen whole); its
+    top and base stay the support's own.
     """
     out = list(segments)
     for a, s in enumerate(segments):
-        above = [segments[b].mask for b, r in enumerate(rests) if r.on == a]
+        # A box whose own pixels already span its rectangle around the object lacks
+        # nothing (and an object overhanging its sides must not widen it).
+        above = [
+            segments[b].mask
+            for b, r in enumerate(rests)
+            if r.on == a and not (_inside(segments[b], s) and s.footprint.fill > 0.9)
+        ]
         if not above or s.footprint is None:
             continue
         union = np.logical_or.reduce([s.mask, *above])
