@@ -69,6 +69,11 @@ def register(subparsers) -> None:
         help="fraction of the planned speed on the real arm (default 0.25)",
     )
     real.add_argument("--hand-eye", metavar="FILE", help="hand-eye calibration YAML")
+    real.add_argument(
+        "--camera-serial",
+        metavar="SERIAL",
+        help="the wrist D435's serial number (default: the only RealSense attached)",
+    )
     parser.set_defaults(func=run)
 
 
@@ -120,8 +125,12 @@ def _motion_summary(motion_plan, execution, plan_result, *, loop=None) -> str:
 
 def real_options(args: argparse.Namespace):
     """The command line's real-cell options as the real executor takes them."""
-    from twin.execution.real import RealOptions
+    from datetime import UTC, datetime
 
+    from twin.execution.real import DEFAULT_LOG_DIR, RealOptions
+
+    # One command log for the whole run (the move to the look pose and the plan).
+    stamp = datetime.now(UTC).strftime("%Y%m%d-%H%M%S")
     return RealOptions(
         robot_ip=args.robot_ip,
         gripper_ip=args.gripper_ip,
@@ -129,7 +138,7 @@ def real_options(args: argparse.Namespace):
         yes=args.yes,
         speed=args.speed,
         hand_eye=args.hand_eye,
-        log=getattr(args, "log", None),
+        log=getattr(args, "log", None) or DEFAULT_LOG_DIR / f"real-{stamp}.jsonl",
     )
 
 
@@ -163,7 +172,7 @@ def run(args: argparse.Namespace) -> int:
 
 def _run(args: argparse.Namespace) -> int:
     from twin.cell import load_cell_config
-    from twin.errors import ConfigError, PlanningError
+    from twin.errors import ConfigError, ExecutionError, PlanningError
     from twin.scene import load_scene
 
     if args.html and not args.sim:
@@ -174,27 +183,40 @@ def _run(args: argparse.Namespace) -> int:
     options = real_options(args) if args.real else None
     cell = load_cell_config()
     truth = load_scene(args.scene)
-    start_q = None
+    start_q, camera, notes = None, None, []
     if args.real:
         # Before anything slow: a wrong address ends here, within seconds. The motion then
         # starts from where the real arm is, which the executor checks again before moving.
+        from twin.commands.real_run import open_camera
         from twin.execution.real import preflight, read_arm_q
 
         preflight(options)
         start_q = read_arm_q(options)
+        camera, why = open_camera(args)
+        if camera is None and options.execute and not args.no_look:
+            raise ExecutionError(f"refusing to move the arm without a look: {why}")
+        notes = [why] if why else []
     from twin.commands.plan import plan_scene, reasoning_from_args
 
     # Reasoning first: it loads torch (sentence embeddings), which has crashed on import
     # after VTK rendering had loaded its libraries.
     reasoning = reasoning_from_args(args)
-    notes: list[str] = []
     if args.no_perceive:
         observed, perceived = truth, False
     elif args.real:
-        # The simulated camera would only see the file's scene again; a real table is
-        # captured with `twin perceive --image ... --save-scene FILE` and passed as --scene.
-        observed, perceived = truth, False
-        notes = ["real cell: the scene is the file's (capture it with twin perceive --image)"]
+        from twin.commands.real_run import look_at_start
+
+        observed, perceived, seen_notes, start_q = look_at_start(
+            args,
+            options,
+            cell=cell,
+            scene=truth,
+            q=start_q,
+            camera=camera,
+            report=report,
+            confirm=terminal_confirm(),
+        )
+        notes += seen_notes
     else:
         observed, perceived, notes = _perceive(truth, cell)
     # Plan on what was observed: `twin plan`'s flow, from the observed scene.
@@ -224,10 +246,31 @@ def _run(args: argparse.Namespace) -> int:
         "min_clearance_m": round(motion_plan.min_clearance_m, 4),
     }
     if args.real:
-        from twin.execution.real import run_real
+        return _run_real(
+            args, options, cell, result, motion_plan, station, reasoning, extra, camera
+        )
+    meshcat = None
+    if args.html:
+        from twin.viz import start_meshcat
 
-        if args.json:
-            print(json.dumps(replace(result, extra={**result.extra, **extra}).to_json(), indent=2))
+        meshcat = start_meshcat()
+    return _run_sim(args, cell, truth, result, motion_plan, reasoning, extra, meshcat=meshcat)
+
+
+def _run_real(args, options, cell, result, motion_plan, station, reasoning, extra, camera) -> int:
+    from twin.commands.plan import plan_scene
+    from twin.commands.real_run import real_camera, wait_for_a_look
+    from twin.execution.closed_loop import LoopSetup
+    from twin.execution.real import read_arm_q, run_real
+
+    loop = None
+    if camera is not None:
+        loop = LoopSetup(
+            camera=real_camera(camera, options, cell, lambda: read_arm_q(options)),
+            replan=lambda scene: plan_scene(args, scene, reasoning),
+            plan_motion=plan_motion_on(cell),
+        )
+    try:
         done = run_real(
             options,
             plan_result=result,
@@ -235,21 +278,31 @@ def _run(args: argparse.Namespace) -> int:
             station=station,
             report=report,
             confirm=terminal_confirm(),
+            loop=loop,
         )
-        if done.executed:
-            _remember(args, reasoning, result, out=sys.stderr)
-        elif done.started_view and terminal_confirm() is not None:
-            # The Meshcat lives as long as this process: keep it up until the user has looked.
-            report("press Enter to close the Meshcat view")
-            sys.stdin.readline()
-        return 0
-
-    meshcat = None
-    if args.html:
-        from twin.viz import start_meshcat
-
-        meshcat = start_meshcat()
-    return _run_sim(args, cell, truth, result, motion_plan, reasoning, extra, meshcat=meshcat)
+    finally:
+        if camera is not None:
+            camera.close()
+    wait_for_a_look(done, report)
+    if done.loop is not None:
+        execution = done.loop.execution()
+        extra["executed"] = {**execution.to_json(), **done.loop.to_json()}
+        if done.loop.status == "done" and done.loop.satisfied:
+            extra["remembered"] = _remember(args, reasoning, done.loop.plan_result)
+    elif done.execution is not None:
+        extra["executed"] = done.execution.to_json()
+        extra["notes"] = extra["notes"] + [
+            "not remembered: nobody looked at the table afterwards (no camera)"
+        ]
+    result = replace(result, extra={**result.extra, **extra})
+    if args.json:
+        print(json.dumps(result.to_json(), indent=2))
+    for exp_id in extra.get("remembered", []):
+        report(f"remembered: experience {exp_id}")
+    if done.loop is not None and done.loop.status != "done":
+        print(f"twin run: stopped: {done.loop.reason}", file=sys.stderr)
+        return EXIT_FAILED
+    return 0
 
 
 def plan_motion_on(cell):

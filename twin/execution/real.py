@@ -34,7 +34,16 @@ DEFAULT_LOG_DIR = Path("runs")
 Report = Callable[[str], None]
 Confirm = Callable[[str], bool]
 
-__all__ = ["RealOptions", "RealRun", "load_hand_eye", "preflight", "read_arm_q", "run_real"]
+__all__ = [
+    "RealOptions",
+    "RealRun",
+    "at_look_pose",
+    "load_hand_eye",
+    "look_move",
+    "preflight",
+    "read_arm_q",
+    "run_real",
+]
 
 
 @dataclass(frozen=True)
@@ -163,6 +172,30 @@ def _make_mirror(station):
     return mirror
 
 
+def look_move(station, q_from: np.ndarray):
+    """A motion plan of one straight joint-space move from q_from to the cell's look pose.
+
+    It goes through run_real like any plan: the same gates (joint limits, the TCP box,
+    clearance to the table and the scene's objects), the confirmation, the command log.
+    """
+    from twin.motion.timing import time_path
+    from twin.motion.types import MotionPlan, MoveCommand, PickPlace
+    from twin.result import PlanResult
+
+    look = np.asarray(station.cell.look_q, float)
+    segment = time_path([np.asarray(q_from, float), look], name="to the look pose")
+    move = PickPlace("", None, (), (MoveCommand(segment),), None)
+    result = PlanResult("go to the look pose", "ok", None, initial=station.scene)
+    return MotionPlan(start_q=np.asarray(q_from, float), picks=(move,), plan_result=result)
+
+
+def at_look_pose(station, q: np.ndarray, *, limits: SafetyLimits | None = None) -> bool:
+    """Whether the arm at q stands at the cell's look pose (within the start tolerance)."""
+    tolerance = (limits or SafetyLimits()).start_tolerance_rad
+    look = np.asarray(station.cell.look_q, float)
+    return bool(np.max(np.abs(np.asarray(q, float) - look)) <= tolerance)
+
+
 def _ask(options: RealOptions, confirm: Confirm | None, question: str) -> None:
     if options.yes:
         return
@@ -261,6 +294,7 @@ def run_real(
     try:
         session.open(
             station,
+            grips=any(p.gripper_commands for p in motion_plan.picks),
             meshcat=meshcat,
             control_factory=control_factory,
             receive_factory=receive_factory,
@@ -303,7 +337,7 @@ class _Session:
         for close in reversed(self.closers):
             close()
 
-    def _gripper(self):
+    def _gripper(self, *, grips: bool):
         options = self.options
         if options.gripper_ip:
             from twin.execution.rg2 import RG2Gripper
@@ -313,20 +347,20 @@ class _Session:
             self.closers.append(gripper.close)
             self.report(f"gripper at {options.gripper_ip}: opening {gripper.width() * 1000:.1f} mm")
             return gripper
-        if options.execute:
+        if options.execute and grips:
             raise ConfigError(
                 "--execute needs --gripper-ip ADDRESS (the OnRobot Compute Box) to pick anything"
             )
         return NoOpGripper()
 
-    def open(self, station, *, meshcat, control_factory, receive_factory) -> None:
+    def open(self, station, *, grips, meshcat, control_factory, receive_factory) -> None:
         """Read the hand-eye file, reach the gripper and the arm, start the mirror."""
         if self.options.hand_eye:
             X_FC = load_hand_eye(self.options.hand_eye)
             p = X_FC.translation()
             self.report(f"hand-eye X_FC: translation ({p[0]:.4f}, {p[1]:.4f}, {p[2]:.4f}) m")
             self.log("hand_eye", path=str(self.options.hand_eye), X_FC=X_FC.GetAsMatrix4())
-        gripper = self._gripper()
+        gripper = self._gripper(grips=grips)
         self.view = _view_station(station, meshcat)
         if self.view is not None and getattr(self.view, "meshcat", None) is not None:
             self.report(f"twin: the arm is mirrored at {self.view.meshcat.web_url()}")
