@@ -48,7 +48,9 @@ def draw_object(ax: Any, o: ObjectState, *, ghost: bool = False, fontsize: float
         ax.text(o.pose.x, y, o.id, ha="center", va="center", fontsize=fontsize, zorder=5)
 
 
-def draw_move(ax: Any, a: ObjectState, b: ObjectState, *, ghost: bool = True) -> None:
+def draw_move(
+    ax: Any, a: ObjectState, b: ObjectState, *, ghost: bool = True, colour: str = ARROW_COLOUR
+) -> None:
     """An arrow from where an object was (a, drawn as a ghost) to where it is (b)."""
     if ghost:
         draw_object(ax, a, ghost=True)
@@ -56,7 +58,7 @@ def draw_move(ax: Any, a: ObjectState, b: ObjectState, *, ghost: bool = True) ->
         "",
         xy=(b.pose.x, b.pose.y),
         xytext=(a.pose.x, a.pose.y),
-        arrowprops={"arrowstyle": "->", "color": ARROW_COLOUR, "lw": 1.1},
+        arrowprops={"arrowstyle": "->", "color": colour, "lw": 1.1},
         zorder=6,
     )
 

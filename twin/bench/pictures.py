@@ -9,7 +9,7 @@ from pathlib import Path
 
 from twin.bench.runner import TaskRun
 from twin.bench.tasks import Task
-from twin.drawing import draw_move, draw_scene, moved
+from twin.drawing import ARROW_COLOUR, draw_move, draw_scene, moved
 from twin.scene import Scene
 
 OUTCOME_COLOURS = {
@@ -25,13 +25,38 @@ def _draw_scene(ax, scene: Scene) -> None:
     ax.tick_params(labelsize=6)
 
 
-def _draw_path(ax, task: Task, states: Sequence[Scene]) -> None:
+# Bystanders moved aside to make room: their arrows and a ring around where they went.
+ASIDE_COLOUR = "#d35400"
+
+
+def _draw_path(ax, task: Task, states: Sequence[Scene], aside: frozenset = frozenset()) -> None:
     # Each moved object: a ghost where it started, an arrow for every step that moved it.
+    from matplotlib.patches import Circle
+
     for o in task.scene.objects:
         track = [o] + [s.get(o.id) for s in states if s.has(o.id)]
         steps = [(a, b) for a, b in zip(track, track[1:], strict=False) if moved(a, b)]
+        colour = ASIDE_COLOUR if o.id in aside else ARROW_COLOUR
         for i, (a, b) in enumerate(steps):
-            draw_move(ax, o if i == 0 else a, b, ghost=i == 0)
+            draw_move(ax, o if i == 0 else a, b, ghost=i == 0, colour=colour)
+        if o.id in aside and steps:
+            end = steps[-1][1]
+            r = 0.6 * max(end.length, end.width)
+            ax.add_patch(
+                Circle((end.pose.x, end.pose.y), r, fill=False, ec=ASIDE_COLOUR, lw=1.2, zorder=6)
+            )
+    if aside:
+        ax.text(
+            0.98,
+            0.98,
+            "moved aside: " + ", ".join(sorted(aside)),
+            transform=ax.transAxes,
+            ha="right",
+            va="top",
+            fontsize=5.5,
+            color=ASIDE_COLOUR,
+            zorder=7,
+        )
 
 
 def draw_task(task: Task, runs: Sequence[TaskRun], path: Path) -> Path:
@@ -68,7 +93,8 @@ def draw_task(task: Task, runs: Sequence[TaskRun], path: Path) -> Path:
                 )
             ]
         _draw_scene(ax, states[-1] if states else task.scene)
-        _draw_path(ax, task, states)
+        aside = frozenset(a.id for s in run.result.steps for a in getattr(s, "moved_aside", ()))
+        _draw_path(ax, task, states, aside)
         outcome = run.score.outcome
         ax.set_title(f"{run.method}: {outcome}", fontsize=8, color=OUTCOME_COLOURS[outcome])
         if outcome != "satisfied" and run.score.reason:

@@ -10,9 +10,11 @@ free it clears the cheapest goal with the fewest bystanders. With making room of
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
+from dataclasses import replace
 
 from twin.reasoning import make_room
-from twin.reasoning.types import AsideMove, Refusal, StepRequest
+from twin.reasoning.types import AsideMove, Refusal, StepProposal, StepRequest
 from twin.relations import resolve
 from twin.scene import ObjectState, Scene
 
@@ -111,3 +113,38 @@ class RoomMaker:
             )
         self.moves += made.moves
         return made.scene, goal
+
+
+def room_on_supports(
+    request: StepRequest, propose: Callable[[StepRequest], StepProposal | Refusal]
+) -> StepProposal | None:
+    """A proposal after moving aside what already rests where the clause puts something.
+
+    For a support (a bowl, a box) the clause puts an object on or in, the movable objects
+    resting there are moved aside, one at a time nearest its centre first, then all of
+    them, until ``propose`` (the stacking planner) finds a place. None when none helps.
+    """
+    scene, parsed = request.scene, request.parsed
+    maker = RoomMaker(request)
+    for r in parsed.relations:
+        if r.name != "on" or not scene.has(r.args[0]) or not scene.has(r.args[1]):
+            continue
+        target, support = scene.get(r.args[0]), scene.get(r.args[1])
+        can = make_room.movable(scene, fixed=maker.fixed)
+        held = sorted(
+            (o for o in scene.resting_on(support.id) if o.id in can),
+            key=lambda o: (o.pose.x - support.pose.x) ** 2 + (o.pose.y - support.pose.y) ** 2,
+        )
+        subsets = [[o.id] for o in held] + ([[o.id for o in held]] if len(held) > 1 else [])
+        why = f"it already took {support.id}, where {target.id} goes ({r})"
+        for ids in subsets:
+            room = make_room.clear_pick(
+                scene, target.id, ids, fixed=maker.fixed, protect=maker.protect
+            )
+            if isinstance(room, make_room.NoRoom):
+                continue
+            moves = tuple(replace(m, why=why) for m in room.moves)
+            result = propose(replace(request, scene=room.scene))
+            if isinstance(result, StepProposal):
+                return replace(result, moved_aside=moves + result.moved_aside)
+    return None

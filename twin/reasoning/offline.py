@@ -17,13 +17,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from twin.geometry import wrap_angle
 from twin.reasoning import freespace, stacking
-from twin.reasoning.make_room_step import RoomMaker
+from twin.reasoning.make_room_step import RoomMaker, room_on_supports
 from twin.reasoning.types import Placement, Refusal, StepProposal, StepRequest
 from twin.relations import (
     BESIDE_MAX_GAP,
@@ -271,7 +271,22 @@ class OfflinePlanner:
                 return Refusal(f"there is no object '{oid}' on the table")
         if stacking.handles(request):
             # Stacks, containers, taking off, or a loaded object to move: ordered there.
-            return stacking.StackPlanner(fallback=self.propose).propose(request)
+            planner = stacking.StackPlanner(fallback=self.propose)
+            # The fingers' way to each object it picks is cleared first.
+            maker = RoomMaker(request)
+            scene = request.scene
+            for oid in parsed.moved:
+                scene = maker.clear_pick(scene, oid)
+                if isinstance(scene, Refusal):
+                    return scene
+            cleared = replace(request, scene=scene)
+            result = planner.propose(cleared)
+            if isinstance(result, Refusal) and request.make_room:
+                # A container or stack already holding something: make room in it first.
+                result = room_on_supports(cleared, planner.propose) or result
+            if isinstance(result, StepProposal) and maker.moves:
+                result = replace(result, moved_aside=(*maker.moves, *result.moved_aside))
+            return result
         for oid in parsed.moved:
             carried = [
                 o.id for o in request.scene.objects if o.on == oid and o.id not in parsed.moved

@@ -1,0 +1,8 @@
+id: clutter-breakfast-taken
+category: make_room
+tags: [taken]
+scene: ../scenes/breakfast.yaml
+instruction: put the pear on the saucer
+may_move: [cup]
+expect:
+  - all: [["on", pear, saucer]]
