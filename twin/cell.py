@@ -49,6 +49,8 @@ class TableConfig:
 # The RG2's stroke: the largest opening between its fingertip pads, metres (OnRobot RG2
 # datasheet: 0-110 mm).
 RG2_STROKE_M = 0.110
+# The fingers must open at least this much wider than an object to pass around it.
+MIN_APPROACH_CLEARANCE_M = 0.006
 
 
 @dataclass(frozen=True)

@@ -17,14 +17,11 @@ from dataclasses import replace
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
+from twin.cell import MIN_APPROACH_CLEARANCE_M, RG2_STROKE_M
 from twin.errors import PlanningError
 from twin.motion.types import Grasp
 from twin.scene import ObjectState
 
-# RG2 finger stroke (fully open), metres.
-RG2_STROKE_M = 0.110
-# The fingers must open at least this much wider than the object to pass around it.
-MIN_APPROACH_CLEARANCE_M = 0.006
 # Opening beyond the object's width used for the approach, when the stroke allows.
 APPROACH_CLEARANCE_M = 0.03
 # Grasp this far below the top of tall objects (but not below half height).

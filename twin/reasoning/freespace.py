@@ -28,6 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from twin.cell import MIN_APPROACH_CLEARANCE_M, RG2_STROKE_M
 from twin.geometry import polygon_gap, rectangle, wrap_angle
 from twin.scene import ObjectState, Pose2, Scene, overlaps
 
@@ -55,7 +56,7 @@ HOUSING_ALONG = 0.095
 HOUSING_ACROSS = 0.058
 HOUSING_ABOVE_TCP = 0.055
 # The stroke the grasp must fit (RG2 110 mm less the 6 mm approach clearance).
-GRASP_MAX_WIDTH = 0.110 - 0.006
+GRASP_MAX_WIDTH = RG2_STROKE_M - MIN_APPROACH_CLEARANCE_M
 
 
 @dataclass(frozen=True)
