@@ -39,8 +39,9 @@ format: install
 test: install lint
 	$(BIN)/python -m pytest
 
+# (--allow-root: JupyterLab refuses root without it, as in a container.)
 notebook: $(BIN)/jupyter-lab
-	$(BIN)/jupyter lab --notebook-dir=notebooks
+	$(BIN)/jupyter lab --notebook-dir=notebooks $(if $(filter 0,$(shell id -u)),--allow-root)
 
 bench: install
 	$(BIN)/twin bench benchmarks/paper --out bench_out --methods random,geometric,no-reference,reference
