@@ -7,3 +7,4 @@ objects:
   - {id: blue_block, label: block, shape: box, size: [0.04, 0.04, 0.04], pose: [0.12, -0.06, -15], color: [0.15, 0.3, 0.85]}
   - {id: plate, label: plate, shape: cylinder, size: [0.22, 0.22, 0.02], pose: [0.10, 0.10, 0], support: true, color: [0.92, 0.92, 0.88]}
   - {id: apple, label: apple, shape: ellipsoid, size: [0.07, 0.07, 0.07], pose: [-0.20, 0.10, 0], color: [0.8, 0.1, 0.1]}
+  - {id: plank, label: plank, shape: box, size: [0.16, 0.04, 0.02], pose: [-0.10, -0.20, 0], color: [0.75, 0.6, 0.4]}

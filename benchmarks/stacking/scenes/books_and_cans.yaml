@@ -9,3 +9,4 @@ objects:
   - {id: basket, label: basket, shape: box, size: [0.20, 0.15, 0.06], pose: [0.16, 0.12, 0], container: true, color: [0.6, 0.45, 0.25]}
   - {id: pear, label: pear, shape: ellipsoid, size: [0.07, 0.065, 0.09], pose: [-0.22, -0.10, 0], color: [0.7, 0.8, 0.2]}
   - {id: glass, label: glass, shape: cylinder, size: [0.065, 0.065, 0.10], pose: [0.28, -0.16, 0], container: true, color: [0.85, 0.9, 0.95]}
+  - {id: board, label: board, shape: box, size: [0.18, 0.05, 0.02], pose: [-0.04, 0.21, 0], color: [0.6, 0.45, 0.3]}
