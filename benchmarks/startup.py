@@ -1,7 +1,8 @@
 """Whole-process start-up of the commands a user types first, and what their imports cost.
 
 Runs each command as a fresh process (the console script's interpreter), several times,
-and prints the wall time (median and best); then runs it once more under
+and prints the wall time (median and best) and the CPU time the process used (user +
+system, less sensitive than wall time to other work on the cores); then runs it once more under
 ``python -X importtime`` and prints the top-level modules by cumulative import time.
 TWIN_HOME points at a temporary folder, so nothing the runs learn is kept.
 
@@ -14,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import resource
 import statistics
 import subprocess
 import sys
@@ -47,14 +49,17 @@ def _env(home: str, checkout: Path) -> dict[str, str]:
 
 def _run(
     argv: list[str], env: dict[str, str], cwd: Path, *, importtime: bool = False
-) -> tuple[float, str]:
+) -> tuple[float, float, str]:
     cmd = [sys.executable, *(["-X", "importtime"] if importtime else []), "-m", "twin.cli", *argv]
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     done = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, check=False)
     wall = time.perf_counter() - t0
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
     if done.returncode != 0:
         raise SystemExit(f"{' '.join(argv)} exited {done.returncode}: {done.stderr.strip()[-400:]}")
-    return wall, done.stderr
+    return wall, cpu, done.stderr
 
 
 def top_imports(stderr: str, top: int) -> list[tuple[str, float]]:
@@ -90,12 +95,13 @@ def main() -> None:
         env = _env(home, checkout)
         _run(COMMANDS["twin plan"], env, checkout)  # warm the file cache and the index cache
         for label, argv in COMMANDS.items():
-            walls = [_run(argv, env, checkout)[0] for _ in range(args.runs)]
+            runs = [_run(argv, env, checkout)[:2] for _ in range(args.runs)]
+            walls, cpus = [w for w, _ in runs], [c for _, c in runs]
             print(
                 f"  {label:16s} wall median {statistics.median(walls):5.2f} s   "
-                f"best {min(walls):5.2f} s"
+                f"best {min(walls):5.2f} s   CPU median {statistics.median(cpus):5.2f} s"
             )
-            _, stderr = _run(argv, env, checkout, importtime=True)
+            _, _, stderr = _run(argv, env, checkout, importtime=True)
             total = sum(s for _, s in top_imports(stderr, 10_000))
             print(f"    imports (top level, -X importtime): {total:.2f} s in all")
             for name, s in top_imports(stderr, args.top):
