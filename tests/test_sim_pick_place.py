@@ -5,6 +5,7 @@ import math
 import numpy as np
 import pytest
 
+from twin.geometry import wrap_angle
 from twin.motion.types import GripCommand, MoveCommand
 from twin.result import Move, PlanResult, StepResult
 from twin.scene import Pose2, load_scene
@@ -75,7 +76,7 @@ def test_eggplant_ends_within_a_centimetre_and_five_degrees(executed):
     scene, goal, _, result = executed
     egg = result.final.get("eggplant")
     assert math.hypot(egg.pose.x - goal.x, egg.pose.y - goal.y) < 0.01
-    d_yaw = math.atan2(math.sin(egg.pose.yaw - goal.yaw), math.cos(egg.pose.yaw - goal.yaw))
+    d_yaw = wrap_angle(egg.pose.yaw - goal.yaw)
     assert abs(math.degrees(d_yaw)) < 5.0
     assert egg.on is None
     # Read from the simulation: the object really left its start, the plate stayed put.

@@ -16,6 +16,7 @@ import cv2
 import numpy as np
 
 from twin.errors import TwinError
+from twin.geometry import wrap_angle
 from twin.perception.camera import Intrinsics, pose_to_matrix
 
 
@@ -125,7 +126,7 @@ class Segmentation:
 
 def _wrap_half(a: float) -> float:
     # Wrap to (-pi/2, pi/2]: a rectangle's axis has no direction.
-    a = math.atan2(math.sin(a), math.cos(a))
+    a = wrap_angle(a)
     if a <= -math.pi / 2:
         a += math.pi
     elif a > math.pi / 2:
