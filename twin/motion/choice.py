@@ -19,7 +19,13 @@ import numpy as np
 
 from twin.errors import PlanningError
 from twin.geometry import polygon_gap, rectangle
-from twin.motion.grasp import PAD_WIDTH_M, describe, fit_problem, grasp_candidates
+from twin.motion.grasp import (
+    FINGERTIP_DEPTH_M,
+    PAD_WIDTH_M,
+    describe,
+    fit_problem,
+    grasp_candidates,
+)
 from twin.motion.types import Grasp, Keyframe
 from twin.objects import object_pose
 from twin.scene import ObjectState, Pose2, Scene
@@ -28,6 +34,13 @@ from twin.scene import ObjectState, Pose2, Scene
 MIN_FINGER_GAP_M = 0.01
 # Finger thickness along the closing axis (the RG2 model's 12 mm pads).
 _PAD_THICKNESS_M = 0.012
+# The RG2 housing (x_G by y_G) and how far above the TCP its bottom is; the D435 beside
+# it (centre along x_G, size, bottom above the TCP): from the cell's models.
+_HOUSING_M = (0.058, 0.095)
+_HOUSING_ABOVE_TCP_M = 0.055
+_CAMERA_X_M = -0.075
+_CAMERA_M = (0.03, 0.095)
+_CAMERA_ABOVE_TCP_M = 0.075
 # Pad clearances beyond this count the same when ranking, metres.
 CLEARANCE_CAP_M = 0.02
 # Collision-free candidates compared before the best is taken (a grasp and its flip).
@@ -90,29 +103,39 @@ class GraspRefusal(PlanningError):
         self.failures = failures or (failure,)
 
 
-def _pads(X_TG, opening: float) -> list[np.ndarray]:
+def _footprints(X_TG, opening: float) -> list[tuple[np.ndarray, float]]:
+    # Footprints in T of the open finger pads, the RG2 housing and the D435, each with
+    # the height of its lowest point above the table.
     p = X_TG.translation()
     R = X_TG.rotation().matrix()
     x, y = R[:2, 0], R[:2, 1]
     yaw = math.atan2(x[1], x[0])
+
+    def at(dx: float, dy: float, size_x: float, size_y: float) -> np.ndarray:
+        c = p[:2] + dx * x + dy * y
+        return rectangle(float(c[0]), float(c[1]), size_x, size_y, yaw)
+
     d = opening / 2.0 + _PAD_THICKNESS_M / 2.0
-    return [
-        rectangle(p[0] + s * d * y[0], p[1] + s * d * y[1], PAD_WIDTH_M, _PAD_THICKNESS_M, yaw)
-        for s in (1.0, -1.0)
-    ]
+    tips = p[2] - FINGERTIP_DEPTH_M
+    out = [(at(0.0, s * d, PAD_WIDTH_M, _PAD_THICKNESS_M), tips) for s in (1.0, -1.0)]
+    out.append((at(0.0, 0.0, *_HOUSING_M), p[2] + _HOUSING_ABOVE_TCP_M))
+    out.append((at(_CAMERA_X_M, 0.0, *_CAMERA_M), p[2] + _CAMERA_ABOVE_TCP_M))
+    return out
 
 
 def _pad_gap(scene: Scene, obj: ObjectState, X_TO, grasp: Grasp, support: str | None) -> float:
+    # Least footprint distance from the gripper's parts to a neighbour tall enough to
+    # reach them (a cheap ranking; Drake's checker decides).
     opening = min(grasp.closing_width_m + MIN_FINGER_GAP_M, grasp.open_width_m)
-    pads = _pads(X_TO @ grasp.X_OG, opening)
-    tips = scene.base_height(obj)
+    parts = _footprints(X_TO @ grasp.X_OG, opening)
     best = math.inf
     for o in scene.objects:
         if o.id in (obj.id, support) or o.on == obj.id:
             continue
-        if scene.base_height(o) + o.height < tips:
-            continue  # lower than the fingertips reach
-        best = min(best, *(polygon_gap(pad, o.footprint()) for pad in pads))
+        top = scene.base_height(o) + o.height
+        for fp, low in parts:
+            if top > low:
+                best = min(best, polygon_gap(fp, o.footprint()))
     return best
 
 

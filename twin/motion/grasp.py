@@ -39,10 +39,12 @@ FINGERTIP_CLEARANCE_M = 0.003
 MIN_PAD_CONTACT_M = 0.002
 # Width of a finger pad across the closing axis, metres (the RG2 model's 20 mm).
 PAD_WIDTH_M = 0.020
-# Objects at least this long across the pads also get off-centre grasps, at this
-# fraction of their length either side of the centroid.
+# Objects at least this long across the pads also get off-centre grasps, at these
+# fractions of their length either side of the centroid (the outer ones only when the
+# pads still sit OFFSET_MARGIN_M inside the end).
 MIN_OFFSET_LENGTH_M = 0.06
-OFFSET_FRACTION = 0.25
+OFFSET_FRACTIONS = (0.25, 0.4)
+OFFSET_MARGIN_M = 0.005
 # Default grip force, newtons (the RG2 gives up to 40 N).
 GRIP_FORCE_N = 20.0
 
@@ -147,8 +149,10 @@ def grasp_candidates(obj: ObjectState) -> list[Grasp]:
             continue
         offsets = [0.0]
         if along >= MIN_OFFSET_LENGTH_M:
-            d = OFFSET_FRACTION * along
-            offsets += [d, -d]
+            for f in OFFSET_FRACTIONS:
+                d = f * along
+                if d + PAD_WIDTH_M / 2 + OFFSET_MARGIN_M <= along / 2:
+                    offsets += [d, -d]
         for offset in offsets:
             width = across
             if _rounded(obj) and offset:
