@@ -231,3 +231,20 @@ def test_a_table_that_does_not_satisfy_the_instruction_at_the_end_is_replanned(s
     assert len(calls) == 1 and out.replans == 1
     assert out.status == "done" and out.satisfied
     assert [e[0] for e in cell.executed] == [a.id, b.id, a.id]
+
+
+def test_meshcat_shows_the_observed_objects_and_the_plans_ghosts(scene):
+    from twin.execution.loop_view import OBSERVED_PATH, PLANNED_PATH, draw_observed_and_planned
+    from twin.viz import start_meshcat
+
+    meshcat = start_meshcat()
+    a = scene.objects[0]
+    seen = removed(nudged(scene, _nudge(a.id, 0.05, 0.0)), scene.objects[1].id)
+    draw_observed_and_planned(meshcat, observed=seen, planned=scene)
+    for obj in scene.objects:
+        assert meshcat.HasPath(f"{PLANNED_PATH}/{obj.id}")
+        assert meshcat.HasPath(f"{OBSERVED_PATH}/{obj.id}") == seen.has(obj.id)
+    # The next look replaces the layers: no stale object is left drawn.
+    draw_observed_and_planned(meshcat, observed=removed(seen, a.id), planned=seen)
+    assert not meshcat.HasPath(f"{OBSERVED_PATH}/{a.id}")
+    assert not meshcat.HasPath(f"{PLANNED_PATH}/{scene.objects[1].id}")
