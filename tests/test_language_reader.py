@@ -95,6 +95,9 @@ def test_particles_and_intensifiers(kitchen):
 def test_clause_joiners_make_steps(kitchen):
     text = "first move the carrot behind the plate, and after that put the potato near it"
     assert split_clauses(text) == ["move the carrot behind the plate", "put the potato near it"]
+    # "it" as the reference could be the carrot or the plate: a refusal naming both.
+    assert "carrot or plate" in _error(text, kitchen)
+    text = "first move the carrot behind the plate, and after that put the potato near the carrot"
     assert _rels(text, kitchen) == [[["behind", "carrot", "plate"]], [["near", "potato", "carrot"]]]
     assert len(_rels("put the carrot on the plate. once you have done that, put it near the "
                      "pineapple", kitchen)) == 2  # fmt: skip
@@ -160,6 +163,11 @@ def test_pronouns_bind_across_clauses(potatoes, kitchen):
         [["behind", "carrot", "plate"]],
         [["behind", "potato", "plate"]],
     ]
+    # "on it" can only mean the plate (the potato is no support).
+    assert _rels("put the potato beside the plate and then put the carrot on it", kitchen) == [
+        [["beside", "potato", "plate"]],
+        [["on", "carrot", "plate"]],
+    ]
     # "it" with two earlier objects placed is a refusal that lists them.
     error = _error("put the carrot and the potato near the plate, then move it behind the plate",
                    kitchen)  # fmt: skip
@@ -219,3 +227,19 @@ def test_relation_hint_needs_no_scene():
     assert relation_hint("the cup should end up on the left-hand side of the bowl") == "left_of"
     assert relation_hint("put them next to each other") == "beside"
     assert relation_hint("hello") is None
+
+
+def test_exceptions_floating_quantifiers_its_and_gapping(kitchen):
+    assert _rels("put the vegetables on the plate except the potato", kitchen) == [
+        [["on", "carrot", "plate"], ["on", "eggplant", "plate"]]
+    ]
+    assert _rels("the carrot and the potato should both go on the plate", kitchen) == [
+        [["on", "carrot", "plate"], ["on", "potato", "plate"]]
+    ]
+    # "its" binds like "it": the only single earlier object not placed now is the plate.
+    text = "put the carrot and the potato on the plate, then put the eggplant on its left"
+    assert _rels(text, kitchen)[1] == [["left_of", "eggplant", "plate"]]
+    assert _rels("put the carrot near the pineapple, then the eggplant", kitchen) == [
+        [["near", "carrot", "pineapple"]],
+        [["near", "eggplant", "pineapple"]],
+    ]

@@ -186,6 +186,13 @@ def bank() -> dict[tuple[str, ...], Phrase]:
     for kind, texts in _RELATIONS.items():
         for text in texts:
             out[tuple(text.split())] = Phrase(kind, text)
+    # "the apple on its left": the side of the object just named ("its" binds like "it").
+    for side, kind in (("left", "left_of"), ("right", "right_of")):
+        for prep in ("on", "to", "at"):
+            for tail in ("", " side", " hand side"):
+                out[tuple(f"{prep} its {side}{tail}".split())] = Phrase(kind, "", "its")
+    for text, kind in (("in its front", "in_front_of"), ("at its back", "behind")):
+        out[tuple(text.split())] = Phrase(kind, text, "its")
     return out
 
 

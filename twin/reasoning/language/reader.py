@@ -140,6 +140,8 @@ def _units(ws: list[str], nouns: Nouns) -> list[_Unit]:
             continue
         elif w in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL:
             units.append(_Unit("np", [w]))
+        elif w in lexicon.UNIVERSAL and not (i + 1 < len(ws) and _in_np(ws, i + 1, nouns)):
+            pass  # "the cup and the mug should both go ...": a floating quantifier
         elif _np_word(w, nouns) and not (
             (w in lexicon.FILLER or w in lexicon.PLACE_VERBS) and not _np_start(ws, i, nouns)
         ):
@@ -242,20 +244,36 @@ class _Reader:
         return [self.scene.get(i) for i in ids]
 
     def _bind_reference(
-        self, m: Mention, targets: list[ObjectState], earlier: list[tuple[list, list]]
+        self,
+        m: Mention,
+        targets: list[ObjectState],
+        earlier: list[tuple[list, list]],
+        phrase: phrases.Phrase,
     ) -> list[ObjectState]:
-        """A pronoun as the reference: the most salient earlier object that is not placed now."""
+        """A pronoun as the reference: an object named just before (this clause's last
+        placement, else the last clause's) that is not being placed now and that the
+        placement can use ("on it" needs a support). Two such candidates: a refusal."""
         placed = {o.id for o in targets}
         layers = [([o.id for o in t], [o.id for o in r]) for t, r in reversed(earlier)]
         layers.append((list(self.ctx.targets), list(self.ctx.references)))
+        singular = m.pronoun in lexicon.PRONOUNS_SINGULAR
         for t_ids, r_ids in layers:
+            candidates: list[list[str]] = []
             for ids in (t_ids, r_ids):
                 rest = [i for i in ids if i not in placed]
                 if not rest or len(rest) != len(ids):
                     continue
-                if m.pronoun in lexicon.PRONOUNS_SINGULAR and len(rest) > 1:
-                    raise ClauseError(f"'{m.pronoun}' could mean {_or(rest)}: say which")
-                return [self.scene.get(i) for i in rest]
+                if phrase.kind == "on" and not all(_holds(self.scene.get(i), phrase) for i in rest):
+                    continue
+                if singular:
+                    candidates += [[i] for i in rest] if len(rest) == 1 else []
+                elif len(rest) > 1:
+                    candidates.append(rest)
+            if len(candidates) > 1:
+                names = _or([" and ".join(c) for c in candidates])
+                raise ClauseError(f"'{m.pronoun}' could mean {names}: say which")
+            if candidates:
+                return [self.scene.get(i) for i in candidates[0]]
         raise ClauseError(f"'{m.pronoun}' refers to nothing here: name the reference object")
 
     # --- the clause -------------------------------------------------------------------
@@ -265,6 +283,7 @@ class _Reader:
         self.verbs = [u.words[0] for u in units if u.kind == "verb"]
         units = self._attach_positions(units)
         units = self._fallback_relation(units, ws)
+        units = _except_first(units)
         rels = [k for k, u in enumerate(units) if u.kind == "rel"]
         if not rels:
             return self._without_phrase(units, ws)
@@ -424,6 +443,12 @@ class _Reader:
             return [], 0, too
         if phrase.detail == "same":
             return [], 0, too
+        if phrase.detail == "its":
+            return (
+                self._bind_reference(Mention("its", pronoun="it"), targets, earlier, phrase),
+                0,
+                too,
+            )
         want = 2 if phrase.kind == "between" else 1
         refs: list[ObjectState] = []
         used = 0
@@ -434,7 +459,7 @@ class _Reader:
             m = u.mention or self._ground(u)
             u.mention = m
             if m.pronoun:
-                found = self._bind_reference(m, targets, earlier)
+                found = self._bind_reference(m, targets, earlier, phrase)
             else:
                 found = list(m.objects)
                 if m.everything:
@@ -494,8 +519,7 @@ class _Reader:
             self._last_refs = refs
             return out, refs, targets
         ref = refs[0]
-        inside = {"in", "into", "inside", "within"} & set(phrase.text.split())
-        if kind == "on" and not (ref.support if inside else _can_hold(ref)):
+        if kind == "on" and not _holds(ref, phrase):
             supports = ", ".join(o.id for o in self.scene.objects if o.support) or "none"
             raise ClauseError(
                 f"the {label_text(ref)} is not a support: nothing can be put on or in it "
@@ -544,7 +568,9 @@ class _Reader:
         if verbs & {"stack", "stacks", "stacking", "pile", "piles"} and len(objs) >= 2:
             rels = self._group("stack", objs, [], ws)
             return Reading(tuple(rels), tuple(o.id for o in objs[1:]), (objs[0].id,))
-        if any(u.kind == "too" for u in units) and objs and self.ctx.relations:
+        # "then the potato (too)": the last placement again, for the objects named now.
+        repeat = any(u.kind == "too" for u in units) or not self.verbs
+        if repeat and objs and self.ctx.relations:
             last = self.ctx.relations[-1]
             if last.name == "together":
                 rel = Relation(
@@ -582,6 +608,27 @@ class _Reader:
             return relations
         swap = {a: b, b: a}
         return [Relation(r.name, tuple(swap.get(x, x) for x in r.args)) for r in relations]
+
+
+def _except_first(units: list[_Unit]) -> list[_Unit]:
+    """ "put the fruit in the bowl except the banana": the exception joins the objects placed."""
+    for e, u in enumerate(units):
+        if u.kind != "except":
+            continue
+        r = max((k for k in range(e) if units[k].kind == "rel"), default=None)
+        if r is None:
+            return units
+        end = e + 1
+        while end < len(units) and units[end].kind in ("np", "conj"):
+            end += 1
+        return [*units[:r], *units[e:end], *units[r:e], *units[end:]]
+    return units
+
+
+def _holds(o: ObjectState, phrase: phrases.Phrase) -> bool:
+    """Whether an 'on'/'in' phrase can put something on or in o ("in" needs a support)."""
+    inside = {"in", "into", "inside", "within"} & set(phrase.text.split())
+    return o.support if inside else _can_hold(o)
 
 
 def _can_hold(o: ObjectState) -> bool:
