@@ -157,7 +157,7 @@ def score_plan(task: Task, result: PlanResult, *, final_state: Scene | None = No
     steps = list(score_states(task, states, moved=moved, clauses=clauses))
     if final_state is not None and steps and len(states) == len(task.expect):
         # The executed end state: validity against the start (anything any step moved may
-        # have moved), and the last expectation.
+        # have moved, the allowed moved-aside bystanders included), and the last expectation.
         every_moved = sorted({i for m in moved for i in m})
         violations = tuple(validity_violations(task.scene, final_state, concerned=every_moved))
         met, alt, detail = meets(final_state, task.expect[-1])

@@ -73,7 +73,7 @@ class Ranking:
     fingers: float = 0.3
     # Per metre closer than WALL_MARGIN to a workspace edge.
     wall: float = 1.5
-    # Per quarter turn of yaw from the current one.
+    # Per quarter turn of yaw from the ideal one (the current yaw, unless turned on purpose).
     turn: float = 0.03
     # Per 45 deg of misalignment with the reference's axes.
     align: float = 0.01
@@ -217,6 +217,28 @@ def _rects(cx: np.ndarray, cy: np.ndarray, length: float, width: float, yaw: flo
     """Corners (N x 4 x 2) of N equal rectangles at centres (cx, cy)."""
     base = rectangle(0.0, 0.0, length, width, yaw)
     return base[None, :, :] + np.stack([cx, cy], axis=1)[:, None, :]
+
+
+def box_gaps(
+    cx: np.ndarray, cy: np.ndarray, length: float, width: float, yaw: float, poly: np.ndarray
+) -> np.ndarray:
+    """``rect_gaps`` of N equal rectangles centred at (cx, cy), from their centres alone
+    (a rectangle's projection on an axis is its centre's, plus or minus a fixed radius)."""
+    best = np.full(np.shape(cx), -np.inf)
+    c, s = math.cos(yaw), math.sin(yaw)
+    normals = [(c, s), (-s, c)]
+    for i in range(len(poly)):
+        e = poly[(i + 1) % len(poly)] - poly[i]
+        length_e = math.hypot(e[0], e[1])
+        if length_e > 1e-12:
+            normals.append((-e[1] / length_e, e[0] / length_e))
+    for nx, ny in normals:
+        radius = length / 2 * abs(c * nx + s * ny) + width / 2 * abs(-s * nx + c * ny)
+        centre = cx * nx + cy * ny
+        pb = poly @ np.array([nx, ny])
+        sep = np.maximum(pb.min() - (centre + radius), (centre - radius) - pb.max())
+        best = np.maximum(best, sep)
+    return np.clip(best, 0.0, None)
 
 
 def rect_gaps(cands: np.ndarray, poly: np.ndarray) -> np.ndarray:
@@ -366,10 +388,30 @@ def _obstacles(
     return out
 
 
-def rank(
+def rank(scene: Scene, moving_id: str, **kw) -> list[Candidate]:
+    """The cheapest free poses of an object that ``accept`` takes, best first.
+
+    The object's own yaw, a quarter turn and the table's axes are searched first; the
+    diagonals only when nothing fits that way (see ``_rank`` for the arguments).
+    """
+    ideals = kw.get("ideals") or ()
+    if not ideals:
+        return []
+    every = yaw_options(ideals[0].yaw)
+    square = [a for a in every if min(_turn(a, ideals[0].yaw), _turn(a, 0.0)) < 1e-6]
+    square += [a for a in every if a not in square and _turn(a, ideals[0].yaw) > 1.5]
+    found = _rank(scene, moving_id, yaws=square, **kw)
+    rest = [a for a in every if a not in square]
+    if found or not rest:
+        return found
+    return _rank(scene, moving_id, yaws=every, **kw)
+
+
+def _rank(
     scene: Scene,
     moving_id: str,
     *,
+    yaws: Sequence[float],
     ideals: Sequence[Pose2],
     accept: Callable[[ObjectState], bool],
     prefer: Callable[[ObjectState], bool] | None = None,
@@ -389,6 +431,7 @@ def rank(
 
     Args:
         scene: The scene; every object but ``moving_id`` stays where it is.
+        yaws: The yaws searched.
         moving_id: The object to place.
         ideals: Poses the relation wants, best first; the cost counts the distance from the
             first. They are candidates themselves, as is the object's current pose.
@@ -428,7 +471,6 @@ def rank(
     ys = np.arange(-hy, hy + 1e-9, GRID_STEP)
     gx, gy = (a.ravel() for a in np.meshgrid(xs, ys))
     batches: list[_Batch] = []
-    yaws = yaw_options(first.yaw)
     specials = [(p.x, p.y, p.yaw) for p in ideals] + [(obj.pose.x, obj.pose.y, obj.pose.yaw)]
     for yaw in yaws:
         sx = np.array([p[0] for p in specials if abs(math.sin(p[2] - yaw)) < 1e-6], float)
@@ -450,18 +492,10 @@ def rank(
         x, y, d_first = x[keep], y[keep], d_first[keep]
         if len(x) == 0:
             continue
-        rects = _rects(x, y, obj.length, obj.width, yaw)
-        fingers = [
-            _rects(
-                x + sgn * d * math.cos(axis),
-                y + sgn * d * math.sin(axis),
-                FINGER_THICKNESS + 2 * FINGER_MARGIN,
-                FINGER_WIDTH + 2 * FINGER_MARGIN,
-                axis,
-            )
-            for axis, d in [_finger_axis(obj, yaw)]
-            for sgn in (1.0, -1.0)
-        ]
+        axis, d = _finger_axis(obj, yaw)
+        # The two pads' centres; each pad a rectangle turned to the closing axis.
+        pads = [(x + sgn * d * math.cos(axis), y + sgn * d * math.sin(axis)) for sgn in (1.0, -1.0)]
+        pad_size = (FINGER_THICKNESS + 2 * FINGER_MARGIN, FINGER_WIDTH + 2 * FINGER_MARGIN)
         ok = np.ones(len(x), bool)
         clear = np.full(len(x), np.inf)
         finger_hit = np.zeros(len(x), bool)
@@ -473,10 +507,10 @@ def rank(
             if not near.any():
                 continue
             idx = np.nonzero(near)[0]
-            g = rect_gaps(rects[idx], fp)
+            g = box_gaps(x[idx], y[idx], obj.length, obj.width, yaw, fp)
             hit_f = np.zeros(len(idx), bool)
-            for f in fingers:
-                hit_f |= rect_gaps(f[idx], fp) <= 0.0
+            for px, py in pads:
+                hit_f |= box_gaps(px[idx], py[idx], *pad_size, axis, fp) <= 0.0
             if oid in movable:
                 in_way = (g < min_clearance) | hit_f
                 for j in idx[in_way]:
@@ -493,20 +527,22 @@ def rank(
             near = np.hypot(x - centre[0], y - centre[1]) <= radius + r_obj + min_clearance
             if near.any():
                 idx = np.nonzero(near)[0]
-                ok[idx] &= rect_gaps(rects[idx], poly) >= min_clearance
+                ok[idx] &= (
+                    box_gaps(x[idx], y[idx], obj.length, obj.width, yaw, poly) >= min_clearance
+                )
         edge = np.minimum(hx - (np.abs(x) + ex), hy - (np.abs(y) + ey))
         cost = ranking.ideal * d_first
         cost = cost + ranking.motion * np.hypot(x - obj.pose.x, y - obj.pose.y)
         cost = cost + ranking.clearance * np.clip(PREFERRED_CLEARANCE - clear, 0.0, None)
         cost = cost + ranking.fingers * finger_hit
         cost = cost + ranking.wall * np.clip(WALL_MARGIN - edge, 0.0, None)
-        cost = cost + ranking.turn * _turn(yaw, obj.pose.yaw) / (math.pi / 2)
+        cost = cost + ranking.turn * _turn(yaw, first.yaw) / (math.pi / 2)
         misalign = min(_turn(yaw, align), _turn(yaw, align + math.pi / 2))
         cost = cost + ranking.align * misalign / (math.pi / 4)
         n_block = np.array([len(b) for b in blocked_by])
         cost = cost + ranking.blocker * n_block
         if support_fp is not None:
-            whole = _in_convex(rects, support_fp).all(axis=1)
+            whole = _in_convex(_rects(x, y, obj.length, obj.width, yaw), support_fp).all(axis=1)
             cost = cost + ranking.overhang * ~whole
         sel = np.nonzero(ok)[0]
         batches.append(
