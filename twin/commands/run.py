@@ -101,7 +101,9 @@ def _motion_summary(motion_plan, execution, plan_result, *, loop=None) -> str:
     ]
     goal = loop.planned if loop is not None else plan_result.final_state
     seen = "seen" if loop is not None else "now"
-    for object_id in dict.fromkeys(m.id for s in plan_result.steps for m in s.moves):
+    # Moved-aside bystanders too: each was a pick-and-place of its own.
+    moved = (m.id for s in plan_result.steps for m in getattr(s, "executed_moves", s.moves))
+    for object_id in dict.fromkeys(moved):
         if not execution.final.has(object_id) or not goal.has(object_id):
             lines.append(f"  {object_id} is not on the table")
             continue
