@@ -243,3 +243,17 @@ def test_exceptions_floating_quantifiers_its_and_gapping(kitchen):
         [["near", "carrot", "pineapple"]],
         [["near", "eggplant", "pineapple"]],
     ]
+
+
+def test_destinations_and_the_table(office):
+    assert _rels("move the phone to the tray", office) == [[["on", "phone", "tray"]]]
+    assert _rels("move the phone from the mug to the tray", office)[0] == [["on", "phone", "tray"]]
+    assert _rels("put the green box on the table", office) == [[["off", "box_b", "box_a"]]]
+    assert _rels("put the phone on the table next to the tray", office) == [
+        [["beside", "phone", "tray"]]
+    ]
+    assert "not an object" in _error("put the phone on the left side of the table", office)
+    # A side right after the reference says which reference: the right-hand mug.
+    assert _rels("put the phone to the left of the mug on the right", office) == [
+        [["left_of", "phone", "mug_2"]]
+    ]

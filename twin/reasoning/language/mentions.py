@@ -268,6 +268,11 @@ def ground(
         known = last in lexicon.KNOWN_NOUNS or any(
             y in lexicon.KNOWN_NOUNS for y in singular_forms(last)
         )
+        if last in ("table", "tabletop", "workspace", "surface"):
+            raise ClauseError(
+                f"'{text}': the table is not an object of the scene; say where relative to "
+                f"an object (I see: {seen(scene)})"
+            )
         label = None if known else fallback.similar_label(" ".join(noun_words), nouns.labels)
         if label is None:
             raise ClauseError(

@@ -104,6 +104,11 @@ _RELATIONS: dict[str, list[str]] = {
         for p in ("of", "with", "from", "out of", "using", "made of")
     ],
     "there": ["there", "in there", "on there", "into there", "over there", "there too"],
+    "table": [
+        f"{p} the {t}"
+        for p in ("on", "onto", "down on", "back on", "on to")
+        for t in ("table", "tabletop", "table top", "bare table")
+    ],
 }  # fmt: skip
 
 # Bare sides without "of": a modifier ("the tomato on the left") or, at the end of a

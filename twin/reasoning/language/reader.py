@@ -107,6 +107,8 @@ def _units(ws: list[str], nouns: Nouns) -> list[_Unit]:
     while i < len(ws):
         w = ws[i]
         m = phrases.match(ws, i)
+        if m is None and w == "to" and i + 1 < len(ws) and ws[i + 1] in lexicon.DETERMINERS:
+            m = phrases.Phrase("to", "to"), i + 1  # "move the cup to the tray"
         if m is not None:
             phrase, end = m
             if phrase.kind == "unsupported":
@@ -280,6 +282,15 @@ class _Reader:
 
     def read(self, ws: list[str]) -> Reading:
         units = _units(ws, self.nouns)
+        kinds = {u.phrase.kind for u in units if u.kind == "rel"}
+        if kinds - {"to", "from", "table"}:
+            # A real placement is said: "to" was a plain preposition, "on the table" and
+            # "from" only say where things are now.
+            units = [u for u in units if not (u.kind == "rel" and u.phrase.kind in ("to", "table"))]
+            if "from" in kinds and not set(ws) & lexicon.TAKE_VERBS:
+                units = _drop_from(units)
+        elif "to" in kinds:
+            units = _drop_from(units)
         self.verbs = [u.words[0] for u in units if u.kind == "verb"]
         units = self._attach_positions(units)
         units = self._fallback_relation(units, ws)
@@ -347,7 +358,11 @@ class _Reader:
                 later = any(v.kind == "rel" and v.phrase.kind != "position" for v in units[k + 1 :])
                 earlier_rel = any(v.kind == "rel" for v in out)
                 following_np = any(v.kind == "np" for v in units[k + 1 :])
-                if out and out[-1].kind == "np" and later and not earlier_rel:
+                last_rel = max((j for j, v in enumerate(out) if v.kind == "rel"), default=-1)
+                nps_since = sum(1 for v in out[last_rel + 1 :] if v.kind == "np")
+                # Right after the one noun since the last phrase: it says which one that is
+                # ("the tomato on the left goes ...", "left of the plate on the right").
+                if out and out[-1].kind == "np" and nps_since == 1 and (later or earlier_rel):
                     out[-1].positions.append(u.phrase.detail)
                     continue
                 if earlier_rel and not following_np:
@@ -439,7 +454,9 @@ class _Reader:
         """(references, how many units they take, whether a 'too' follows)."""
         nps = [k for k, u in enumerate(after) if u.kind == "np"]
         too = any(u.kind == "too" for u in after)
-        if phrase.kind in ("together", "each_beside", "each_near", "each_far", "stack", "there"):
+        if phrase.kind in (
+            "together", "each_beside", "each_near", "each_far", "stack", "there", "table",
+        ):  # fmt: skip
             return [], 0, too
         if phrase.detail == "same":
             return [], 0, too
@@ -489,6 +506,20 @@ class _Reader:
                 return [Relation("together", ids)], refs, targets
         if phrase.detail == "same":
             refs = list(self._last_refs)
+        if kind == "to":
+            if refs and not refs[0].support:
+                raise ClauseError(
+                    f"'to the {label_text(refs[0])}': say where relative to it (on, next to, "
+                    "left of, ...)"
+                )
+            kind = "on"
+        if kind == "table":
+            out = [Relation("off", (t.id, t.on)) for t in targets if t.on is not None]
+            if len(out) != len(targets):
+                raise ClauseError(
+                    "already on the table: say where on the table, relative to an object"
+                )
+            return out, [self.scene.get(r.args[1]) for r in out], targets
         if kind == "from":
             if not set(self.verbs) & lexicon.TAKE_VERBS:
                 raise ClauseError(
@@ -608,6 +639,20 @@ class _Reader:
             return relations
         swap = {a: b, b: a}
         return [Relation(r.name, tuple(swap.get(x, x) for x in r.args)) for r in relations]
+
+
+def _drop_from(units: list[_Unit]) -> list[_Unit]:
+    """ "move the cup from the plate to the tray": where it comes from is not a goal."""
+    out, skip = [], False
+    for u in units:
+        if u.kind == "rel" and u.phrase.kind == "from":
+            skip = True
+            continue
+        if skip and u.kind == "np":
+            skip = False
+            continue
+        out.append(u)
+    return out
 
 
 def _except_first(units: list[_Unit]) -> list[_Unit]:
