@@ -1,10 +1,12 @@
 """Verification on the twin: every proposed step is checked before anything moves.
 
-One protocol (``Verifier``) and one verifier per check: the sanity of the reply
-(``sanity``), the clause's relations and SPEC validity (``relations``), the physical
-geometry on a Drake SceneGraph (``geometry``), and reachability (RG2 stroke and IK,
-``reach``), composed by ``TwinVerifier``. ``make_verifier`` builds the one a
-``--verifier`` name asks for.
+One protocol (``Verifier``, ``base``) and one verifier per check: the sanity of the
+reply (``sanity``), the clause's relations and SPEC validity (``relations``), the
+physical geometry on a Drake SceneGraph (``geometry``), the stability of stacks
+(``stability``), and reachability (RG2 stroke and IK, ``reach``), composed by
+``TwinVerifier`` (``twin_verifier``). ``make_verifier`` (``factory``) builds the one a
+``--verifier`` name asks for; ``twin plan``, ``twin run``, ``twin bench``, the notebooks
+and the benchmark scripts all get theirs from it.
 """
 
 from twin.verification.base import AcceptFirstVerifier, Verifier, passed
