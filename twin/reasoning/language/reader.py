@@ -25,13 +25,9 @@ from twin.reasoning.language.mentions import (
     ground,
     label_text,
 )
+from twin.reasoning.language.units import SUPPORTED, Unit, cut, drop_from, except_first
 from twin.relations import DIRECTIONS, Relation
 from twin.scene import ObjectState, Scene
-
-_SUPPORTED = (
-    "on, in, to the left/right of, in front of, behind, next to, near, far from, between, "
-    "together, off"
-)
 
 
 @dataclass
@@ -50,15 +46,6 @@ class Context:
 
 
 @dataclass
-class _Unit:
-    kind: str  # np, rel, conj, except, too, verb, unknown
-    words: list[str]
-    phrase: phrases.Phrase | None = None
-    mention: Mention | None = None
-    positions: list[str] = field(default_factory=list)
-
-
-@dataclass
 class Reading:
     """A clause read: its relations and the objects it moves."""
 
@@ -67,137 +54,6 @@ class Reading:
     references: tuple[str, ...]
     # Groups that "one of the ..." picked from, for "the other one" in a later clause.
     groups: tuple[tuple[str, ...], ...] = ()
-
-
-def _np_word(w: str, nouns: Nouns) -> bool:
-    return (
-        w in lexicon.DETERMINERS
-        or w in lexicon.UNIVERSAL
-        or w in lexicon.NUMBERS
-        or w.isdigit()
-        or w in ("other", "of")
-        or lexicon.COLOR_ALIASES.get(w, w) in lexicon.COLORS
-        or w in lexicon.SIZES
-        or w in lexicon.POSITIONS
-        or w in lexicon.MEASURES
-        or w in lexicon.GENERIC
-        or w in lexicon.EVERYTHING
-        or nouns.knows(w)
-    )
-
-
-def _except_at(ws: list[str], i: int) -> int:
-    for e in lexicon.EXCEPT:
-        e_words = e.split()
-        if ws[i : i + len(e_words)] == e_words:
-            return len(e_words)
-    return 0
-
-
-def _units(ws: list[str], nouns: Nouns) -> list[_Unit]:
-    """Cut a clause's words into units; unsupported words raise at once."""
-    for w, unit in itertools.pairwise(ws):
-        if (w.replace(".", "", 1).isdigit() or w in lexicon.NUMBERS) and unit in phrases.UNITS:
-            raise ClauseError(
-                f"'{w} {unit}': the twin has no relation for distances or angles; say where "
-                f"it goes instead ({_SUPPORTED})"
-            )
-    units: list[_Unit] = []
-    i = 0
-    while i < len(ws):
-        w = ws[i]
-        m = phrases.match(ws, i)
-        if m is None and w == "to" and i + 1 < len(ws) and ws[i + 1] in lexicon.DETERMINERS:
-            m = phrases.Phrase("to", "to"), i + 1  # "move the cup to the tray"
-        if m is not None:
-            phrase, end = m
-            if phrase.kind == "unsupported":
-                raise ClauseError(
-                    f"'{phrase.text}': the twin has no relation for {phrase.detail}; it "
-                    f"understands {_SUPPORTED}"
-                )
-            units.append(_Unit("rel", ws[i:end], phrase=phrase))
-            i = end
-            continue
-        if w in lexicon.NEGATIONS:
-            raise ClauseError(f"'{w}': I do not act on negated instructions; say what to put where")
-        if w in phrases.UNSUPPORTED_VERBS and not (
-            units and units[-1].kind == "np" and nouns.knows(w)
-        ):
-            raise ClauseError(
-                f"'{w}' is not a placement the twin supports: it only moves objects so that "
-                f"a relation holds ({_SUPPORTED})"
-            )
-        n = _except_at(ws, i)
-        if n:
-            units.append(_Unit("except", ws[i : i + n]))
-            i += n
-            continue
-        if w in lexicon.CONJUNCTIONS:
-            units.append(_Unit("conj", [w]))
-        elif w in ("too", "also") or ws[i : i + 2] == ["as", "well"]:
-            n = 2 if w == "as" else 1
-            units.append(_Unit("too", ws[i : i + n]))
-            i += n
-            continue
-        elif w in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL:
-            units.append(_Unit("np", [w]))
-        elif w in lexicon.UNIVERSAL and not (i + 1 < len(ws) and _in_np(ws, i + 1, nouns)):
-            pass  # "the cup and the mug should both go ...": a floating quantifier
-        elif _np_word(w, nouns) and not (
-            (w in lexicon.FILLER or w in lexicon.PLACE_VERBS) and not _np_start(ws, i, nouns)
-        ):
-            j = i + 1
-            while j < len(ws) and _in_np(ws, j, nouns) and phrases.match(ws, j) is None:
-                j += 1
-            units.append(_Unit("np", ws[i:j]))
-            i = j
-            continue
-        elif w in lexicon.PLACE_VERBS or w in lexicon.TAKE_VERBS:
-            units.append(_Unit("verb", [w]))
-        elif w in lexicon.FILLER:
-            pass
-        elif units and units[-1].kind == "unknown":
-            units[-1].words.append(w)
-        else:
-            units.append(_Unit("unknown", [w]))
-        i += 1
-    return units
-
-
-def _np_start(ws: list[str], i: int, nouns: Nouns) -> bool:
-    """Whether a word that may be filler ("back", "one") starts a noun phrase here."""
-    w = ws[i]
-    nxt = ws[i + 1] if i + 1 < len(ws) else ""
-    return (
-        nouns.knows(w)
-        and w not in lexicon.PLACE_VERBS
-        or (w in lexicon.POSITIONS and nouns.knows(nxt))
-    )
-
-
-def _in_np(ws: list[str], j: int, nouns: Nouns | None = None) -> bool:
-    """Whether ws[j] continues the noun phrase before it."""
-    w = ws[j]
-    prev = ws[j - 1] if j > 0 else ""
-    if nouns is None:
-        return False
-    if w in lexicon.CONJUNCTIONS or w in lexicon.NEGATIONS or w in ("too", "also"):
-        return False
-    if w == "of":
-        return prev in lexicon.MEASURES or prev in lexicon.UNIVERSAL or prev in ("one", "two")
-    if w in lexicon.DETERMINERS:
-        return prev == "of" or prev in lexicon.UNIVERSAL
-    if w in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL or _except_at(ws, j):
-        return False
-    if _np_word(w, nouns):
-        return True
-    if w in lexicon.FILLER or w in lexicon.PLACE_VERBS or w in lexicon.TAKE_VERBS:
-        return False
-    if w in phrases.UNSUPPORTED_VERBS:
-        return False
-    # An unknown word after the article is part of the name ("the gizmo").
-    return prev in lexicon.DETERMINERS
 
 
 class _Reader:
@@ -216,7 +72,7 @@ class _Reader:
 
     # --- mentions ---------------------------------------------------------------------
 
-    def _ground(self, unit: _Unit) -> Mention:
+    def _ground(self, unit: Unit) -> Mention:
         m = ground(
             unit.words,
             self.nouns,
@@ -281,20 +137,20 @@ class _Reader:
     # --- the clause -------------------------------------------------------------------
 
     def read(self, ws: list[str]) -> Reading:
-        units = _units(ws, self.nouns)
+        units = cut(ws, self.nouns)
         kinds = {u.phrase.kind for u in units if u.kind == "rel"}
         if kinds - {"to", "from", "table"}:
             # A real placement is said: "to" was a plain preposition, "on the table" and
             # "from" only say where things are now.
             units = [u for u in units if not (u.kind == "rel" and u.phrase.kind in ("to", "table"))]
             if "from" in kinds and not set(ws) & lexicon.TAKE_VERBS:
-                units = _drop_from(units)
+                units = drop_from(units)
         elif "to" in kinds:
-            units = _drop_from(units)
+            units = drop_from(units)
         self.verbs = [u.words[0] for u in units if u.kind == "verb"]
         units = self._attach_positions(units)
         units = self._fallback_relation(units, ws)
-        units = _except_first(units)
+        units = except_first(units)
         rels = [k for k, u in enumerate(units) if u.kind == "rel"]
         if not rels:
             return self._without_phrase(units, ws)
@@ -349,10 +205,10 @@ class _Reader:
             tuple(m.group for m in self.indefinite),
         )
 
-    def _attach_positions(self, units: list[_Unit]) -> list[_Unit]:
+    def _attach_positions(self, units: list[Unit]) -> list[Unit]:
         """Bare sides ("the tomato on the left"): a modifier of the noun before, when a
         placement follows; else a side of the last reference ("and the other to the right")."""
-        out: list[_Unit] = []
+        out: list[Unit] = []
         for k, u in enumerate(units):
             if u.kind == "rel" and u.phrase.kind == "position":
                 later = any(v.kind == "rel" and v.phrase.kind != "position" for v in units[k + 1 :])
@@ -371,7 +227,7 @@ class _Reader:
                         side, "behind"
                     )
                     out.append(
-                        _Unit("rel", u.words, phrase=phrases.Phrase(kind, u.phrase.text, "same"))
+                        Unit("rel", u.words, phrase=phrases.Phrase(kind, u.phrase.text, "same"))
                     )
                     continue
                 raise ClauseError(
@@ -381,7 +237,7 @@ class _Reader:
             out.append(u)
         return out
 
-    def _fallback_relation(self, units: list[_Unit], ws: list[str]) -> list[_Unit]:
+    def _fallback_relation(self, units: list[Unit], ws: list[str]) -> list[Unit]:
         """Unknown words between two mentions where no phrase is: the embedding's relation."""
         unknown = [k for k, u in enumerate(units) if u.kind == "unknown"]
         if not unknown:
@@ -397,13 +253,13 @@ class _Reader:
         kind, near = fallback.nearest_relation(words)
         if placed_between and kind is not None:
             phrase = phrases.Phrase(kind, words, "embedding")
-            return [*units[:k], _Unit("rel", units[k].words, phrase=phrase), *units[k + 1 :]]
+            return [*units[:k], Unit("rel", units[k].words, phrase=phrase), *units[k + 1 :]]
         suggestion = phrases.CANONICAL.get(_kind_of(near), near)
         raise ClauseError(
             f"I did not understand '{words}' in '{_text(ws)}': did you mean '{suggestion}'?"
         )
 
-    def _objects(self, units: list[_Unit]) -> list[ObjectState]:
+    def _objects(self, units: list[Unit]) -> list[ObjectState]:
         objs: list[ObjectState] = []
         for u in units:
             if u.kind == "np":
@@ -415,7 +271,7 @@ class _Reader:
                     objs += [o for o in m.objects if o not in objs]
         return objs
 
-    def _targets(self, units: list[_Unit], prev_targets: list[ObjectState]) -> list[ObjectState]:
+    def _targets(self, units: list[Unit], prev_targets: list[ObjectState]) -> list[ObjectState]:
         objs: list[ObjectState] = []
         excluded: list[ObjectState] = []
         mode = "add"
@@ -449,7 +305,7 @@ class _Reader:
         return objs
 
     def _references(
-        self, after: list[_Unit], phrase: phrases.Phrase, targets: list, earlier: list
+        self, after: list[Unit], phrase: phrases.Phrase, targets: list, earlier: list
     ) -> tuple[list[ObjectState], int, bool]:
         """(references, how many units they take, whether a 'too' follows)."""
         nps = [k for k, u in enumerate(after) if u.kind == "np"]
@@ -585,7 +441,7 @@ class _Reader:
             out.append(Relation("on", (above.id, below.id)))
         return out
 
-    def _without_phrase(self, units: list[_Unit], ws: list[str]) -> Reading:
+    def _without_phrase(self, units: list[Unit], ws: list[str]) -> Reading:
         """A clause with no placement phrase: a tower, an unstack, or a repeated placement."""
         objs = self._objects(units)
         verbs = set(self.verbs)
@@ -613,7 +469,7 @@ class _Reader:
             return Reading(rels, tuple(o.id for o in objs), tuple(refs))
         raise ClauseError(
             f"I did not understand where to put things in '{_text(ws)}': say where, with "
-            f"one of: {_SUPPORTED}"
+            f"one of: {SUPPORTED}"
         )
 
     def _other_assignment(self, relations: list[Relation]) -> list[Relation]:
@@ -639,35 +495,6 @@ class _Reader:
             return relations
         swap = {a: b, b: a}
         return [Relation(r.name, tuple(swap.get(x, x) for x in r.args)) for r in relations]
-
-
-def _drop_from(units: list[_Unit]) -> list[_Unit]:
-    """ "move the cup from the plate to the tray": where it comes from is not a goal."""
-    out, skip = [], False
-    for u in units:
-        if u.kind == "rel" and u.phrase.kind == "from":
-            skip = True
-            continue
-        if skip and u.kind == "np":
-            skip = False
-            continue
-        out.append(u)
-    return out
-
-
-def _except_first(units: list[_Unit]) -> list[_Unit]:
-    """ "put the fruit in the bowl except the banana": the exception joins the objects placed."""
-    for e, u in enumerate(units):
-        if u.kind != "except":
-            continue
-        r = max((k for k in range(e) if units[k].kind == "rel"), default=None)
-        if r is None:
-            return units
-        end = e + 1
-        while end < len(units) and units[end].kind in ("np", "conj"):
-            end += 1
-        return [*units[:r], *units[e:end], *units[r:e], *units[end:]]
-    return units
 
 
 def _holds(o: ObjectState, phrase: phrases.Phrase) -> bool:
