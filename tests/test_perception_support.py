@@ -131,3 +131,28 @@ def test_near_square_box_keeps_its_sides():
 
     box = _oriented_box(xy, cv2.convexHull(xy).reshape(-1, 2))
     assert sorted([box.w, box.h]) == pytest.approx([58, 60], abs=1.0)
+
+
+def test_block_on_the_end_of_a_box_with_the_twin_as_prior(view):
+    # The block hides the end of the box it stands on; the twin's prior (the block's
+    # known height) puts it on the box, and the box keeps its whole footprint.
+    box = _obj("box", "box", (0.13, 0.06, 0.05), 0.10, -0.10, 0)
+    block = _obj("block", "box", (0.05, 0.05, 0.04), 0.14, -0.10, 0, on="box", z=0.05)
+    scene = Scene("end", Workspace(), (box, block))
+    obs = observe_scene(scene, X_TC=view[1])
+    seen = obs.scene
+    assert seen.get("block").on == "box"
+    assert seen.get("block").z == pytest.approx(0.05, abs=0.005)
+    assert seen.get("block").size[2] == pytest.approx(0.04, abs=0.006)
+    assert max(seen.get("box").size[:2]) == pytest.approx(0.13, abs=0.01)
+    # Moved off the box onto the table: no longer on it.
+    off = scene.replaced(block.moved(Pose2(0.12, -0.02, 0.0)))
+    seen_off = observe_images(
+        *_render(off, view), view[0], view[1], prior=scene, workspace=scene.workspace
+    ).scene
+    assert seen_off.get("block").on is None and seen_off.get("block").z == 0.0
+
+
+def _render(scene, view):
+    images = render_scene(scene, intrinsics=view[0], X_TC=view[1])
+    return images.rgb, images.depth

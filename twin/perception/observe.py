@@ -50,6 +50,9 @@ SUPPORT_WORDS = frozenset({"plate", "bowl", "tray", "box", "basket", "dish"})
 TRUNCATED_M = 0.006
 # A region whose centre is further than this outside the workspace is not on the tabletop.
 OUTSIDE_MARGIN_M = 0.05
+# An object the twin had on another is still on it when its top is its known height
+# above the other's top, within this.
+STACK_TOLERANCE_M = 0.01
 
 
 @dataclass(frozen=True)
@@ -395,6 +398,21 @@ def _ordered_scene(
     return scene, ranked
 
 
+def _resting(a, fp, p, rests, by_segment, segments) -> tuple[str | None, float]:
+    # What the object rests on and its bottom's height. A block on the end of another
+    # shows too little of the lower one's top to tell from the images alone; when the twin
+    # had it there and its known height puts its bottom on that one's top, it still is.
+    rest = rests[a.segment]
+    if rest.on is not None:
+        return by_segment[rest.on], rest.base
+    if p is not None and p.on is not None:
+        for k, oid in by_segment.items():
+            top = segments[k].footprint.top
+            if oid == p.on and abs(fp.top - p.size[2] - top) < STACK_TOLERANCE_M:
+                return oid, top
+    return None, 0.0
+
+
 def _objects(
     segments: Sequence[Segment],
     assignments: Sequence[Assignment],
@@ -414,9 +432,7 @@ def _objects(
         s = segments[a.segment]
         fp = s.footprint
         p = prior.get(a.id) if (a.known and prior is not None) else None
-        rest = rests[a.segment]
-        on = by_segment[rest.on] if rest.on is not None else None
-        base = rest.base
+        on, base = _resting(a, fp, p, rests, by_segment, segments)
         height = max(fp.top - base, 0.005)
         shape_est = estimate_shape(fp.fill, fp.flat)
         prior_yaw = p.pose.yaw if p is not None else fp.yaw

@@ -133,16 +133,6 @@ class DepthSegmenter:
         return grow_labels(labels, h, fg, max_step_m=self.edge_jump_m, passes=4 * r + 4)
 
 
-def _shifted(a: np.ndarray, dv: int, du: int, fill: float) -> np.ndarray:
-    # a moved by (dv, du) pixels, the uncovered border filled (no wrap-around).
-    out = np.full_like(a, fill)
-    H, W = a.shape
-    out[max(dv, 0) : H + min(dv, 0), max(du, 0) : W + min(du, 0)] = a[
-        max(-dv, 0) : H + min(-dv, 0), max(-du, 0) : W + min(-du, 0)
-    ]
-    return out
-
-
 def grow_labels(
     labels: np.ndarray, h: np.ndarray, fg: np.ndarray, *, max_step_m: float, passes: int
 ) -> np.ndarray:
@@ -152,21 +142,40 @@ def grow_labels(
     is closest to its own, when that step is below max_step_m.
     """
     labels = labels.astype(np.int32, copy=True)
+    if not fg.any():
+        return labels
+    # Work inside the foreground's bounding box: the rest of the frame is table.
+    x, y, w, hh = cv2.boundingRect(fg.astype(np.uint8))
+    box = (slice(max(0, y - 1), y + hh + 1), slice(max(0, x - 1), x + w + 1))
+    lab, sub_h, sub_fg = labels[box].copy(), h[box], fg[box]
+    # (destination, source) views of the four neighbours, and their smooth steps: the
+    # heights do not change between passes.
+    whole = slice(None)
+    pairs = [
+        ((whole, slice(1, None)), (whole, slice(None, -1))),
+        ((whole, slice(None, -1)), (whole, slice(1, None))),
+        ((slice(1, None), whole), (slice(None, -1), whole)),
+        ((slice(None, -1), whole), (slice(1, None), whole)),
+    ]
+    steps = []
+    for dst, src in pairs:
+        step = np.abs(sub_h[src] - sub_h[dst])
+        steps.append(np.where(step < max_step_m, step, np.inf).astype(np.float32))
     for _ in range(passes):
-        todo = fg & (labels == 0)
+        todo = sub_fg & (lab == 0)
         if not todo.any():
             break
-        best = np.full(h.shape, np.inf, np.float32)
-        new = np.zeros_like(labels)
-        for dv, du in ((0, 1), (0, -1), (1, 0), (-1, 0)):
-            nl = _shifted(labels, dv, du, 0)
-            step = np.abs(_shifted(h, dv, du, np.inf) - h)
-            take = todo & (nl > 0) & (step < max_step_m) & (step < best)
-            best[take] = step[take]
-            new[take] = nl[take]
+        best = np.full(sub_h.shape, np.inf, np.float32)
+        new = np.zeros_like(lab)
+        for (dst, src), step in zip(pairs, steps, strict=True):
+            nl = lab[src]
+            take = todo[dst] & (nl > 0) & (step < best[dst])
+            best[dst][take] = step[take]
+            new[dst][take] = nl[take]
         if not new.any():
             break
-        labels = np.where(new > 0, new, labels)
+        lab = np.where(new > 0, new, lab)
+    labels[box] = lab
     return labels
 
 

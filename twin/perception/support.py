@@ -54,33 +54,43 @@ class Rest:
     base: float
 
 
-def _rings(segments: Sequence[Segment], heights: np.ndarray, ring_px: int) -> list[np.ndarray]:
-    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * ring_px + 1, 2 * ring_px + 1))
-    valid = np.isfinite(heights)
-    return [
-        cv2.dilate(s.mask.astype(np.uint8), kernel).astype(bool) & ~s.mask & valid for s in segments
-    ]
+def _box(mask: np.ndarray, pad: int) -> tuple[slice, slice]:
+    # The mask's bounding box grown by pad pixels, as slices.
+    x, y, w, h = cv2.boundingRect(mask.astype(np.uint8))
+    H, W = mask.shape
+    return slice(max(0, y - pad), min(H, y + h + pad)), slice(max(0, x - pad), min(W, x + w + pad))
 
 
 def _shares(
     segments: Sequence[Segment], heights: np.ndarray, options: SupportOptions
-) -> np.ndarray:
-    # shares[b, a]: the share of b's ring that lies on a's top surface (a lower than b).
+) -> tuple[np.ndarray, np.ndarray]:
+    # shares[b, a]: the share of b's ring that lies on a's top surface (a lower than b);
+    # levels[b, a]: the median height of those ring pixels (where b stands on a).
     n = len(segments)
     shares = np.zeros((n, n))
-    rings = _rings(segments, heights, options.ring_px)
+    levels = np.zeros((n, n))
+    r = options.ring_px
+    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
     for b, sb in enumerate(segments):
         fb = sb.footprint
-        total = int(rings[b].sum())
-        if fb is None or total == 0:
+        if fb is None:
+            continue
+        box = _box(sb.mask, r + 1)
+        sub = sb.mask[box]
+        hb = heights[box]
+        ring = cv2.dilate(sub.astype(np.uint8), kernel).astype(bool) & ~sub & np.isfinite(hb)
+        total = int(ring.sum())
+        if total == 0:
             continue
         for a, sa in enumerate(segments):
             fa = sa.footprint
             if a == b or fa is None or fa.top > fb.top - options.step_m:
                 continue
-            on_top = rings[b] & sa.mask & (np.abs(heights - fa.top) < options.surface_m)
+            on_top = ring & sa.mask[box] & (np.abs(hb - fa.top) < options.surface_m)
             shares[b, a] = float(on_top.sum()) / total
-    return shares
+            if shares[b, a] > 0:
+                levels[b, a] = float(np.median(hb[on_top]))
+    return shares, levels
 
 
 def _hull_mm(xy_m: np.ndarray) -> np.ndarray:
@@ -88,17 +98,22 @@ def _hull_mm(xy_m: np.ndarray) -> np.ndarray:
 
 
 def _outside_hull(xy_m: np.ndarray, hull_mm: np.ndarray, margin_m: float) -> np.ndarray:
-    # Points farther than margin outside a convex polygon (either winding).
-    p = xy_m * 1000.0
-    a, b = hull_mm, np.roll(hull_mm, -1, axis=0)
-    edge = b - a
-    length = np.linalg.norm(edge, axis=1).clip(1e-9)
-    cross = (edge[None, :, 0] * (p[:, None, 1] - a[None, :, 1])) - (
-        edge[None, :, 1] * (p[:, None, 0] - a[None, :, 0])
-    )
-    dist = cross / length[None, :]
-    sign = 1.0 if cv2.contourArea(hull_mm.astype(np.float32), oriented=True) > 0 else -1.0
-    return (sign * dist < -1000.0 * margin_m).any(axis=1)
+    # Points farther than margin outside a convex polygon, on a 0.5 mm raster of it.
+    res = 0.5
+    pad = 1000.0 * margin_m + 2.0
+    lo = hull_mm.min(0) - pad
+    size = np.ceil((hull_mm.max(0) + pad - lo) / res).astype(int) + 1
+    grid = np.zeros((size[1], size[0]), np.uint8)
+    cv2.fillConvexPoly(grid, np.round((hull_mm - lo) / res).astype(np.int32), 1)
+    grow = int(round(1000.0 * margin_m / res))
+    if grow > 0:
+        k = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * grow + 1, 2 * grow + 1))
+        grid = cv2.dilate(grid, k)
+    ij = np.round((xy_m * 1000.0 - lo) / res).astype(int)
+    ok = (ij[:, 0] >= 0) & (ij[:, 1] >= 0) & (ij[:, 0] < size[0]) & (ij[:, 1] < size[1])
+    out = np.ones(len(xy_m), bool)
+    out[ok] = grid[ij[ok, 1], ij[ok, 0]] == 0
+    return out
 
 
 def split_stacks(
@@ -166,7 +181,7 @@ def find_rests(
 ) -> list[Rest]:
     """Per segment, the segment it rests on (the highest qualifying one) and its base."""
     options = options or SupportOptions()
-    shares = _shares(segments, heights, options)
+    shares, levels = _shares(segments, heights, options)
     rests = []
     for b, sb in enumerate(segments):
         best: int | None = None
@@ -187,7 +202,7 @@ def find_rests(
             )
             if ok and (best is None or segments[a].footprint.top > segments[best].footprint.top):
                 best = a
-        rests.append(Rest(best, segments[best].footprint.top if best is not None else 0.0))
+        rests.append(Rest(best, float(levels[b, best]) if best is not None else 0.0))
     return rests
 
 
@@ -208,7 +223,7 @@ def join_supports(
     segments = list(segments)
     for _ in range(len(segments)):
         rests = find_rests(segments, heights, options)
-        shares = _shares(segments, heights, options)
+        shares, _ = _shares(segments, heights, options)
         group: list[int] | None = None
         for b, rest in enumerate(rests):
             if rest.on is None:
