@@ -257,3 +257,9 @@ def test_destinations_and_the_table(office):
     assert _rels("put the phone to the left of the mug on the right", office) == [
         [["left_of", "phone", "mug_2"]]
     ]
+
+
+def test_a_group_leaves_out_its_own_reference(kitchen):
+    assert _rels("move all the vegetables close to the carrot", kitchen) == [
+        [["near", "eggplant", "carrot"], ["near", "potato", "carrot"]]
+    ]

@@ -286,7 +286,8 @@ class _Reader:
                 continue
             m = u.mention or self._ground(u)
             u.mention = m
-            everything = everything or m.everything
+            # A group ("all the vegetables", "everything") never includes its own reference.
+            everything = everything or m.everything or (m.plural and mode == "add")
             if m.pronoun:
                 found = self._bind_target(m, objs)
             else:
@@ -384,6 +385,8 @@ class _Reader:
             kind = "off"
         if self._everything:
             targets = [t for t in targets if t not in refs]
+            if not targets:
+                raise ClauseError(f"nothing is left to put {phrase.text} the reference")
         if kind in ("stack", "tower_of"):
             return self._group("stack", targets, refs, ws), refs, targets[1:]
         if kind in ("together", "each_beside", "each_near", "each_far"):
