@@ -18,6 +18,7 @@ import yaml
 
 HERE = Path(__file__).resolve().parent
 PARTS = ("dev", "test")
+FRESH = "fresh"
 
 
 def _category(expect: list) -> str:
@@ -69,7 +70,45 @@ def main() -> None:
             yaml.safe_dump(task, sort_keys=False, default_flow_style=None)
         )
         counts[part] += 1
+    counts[FRESH] = _fresh(source)
     print(", ".join(f"{p}: {n} tasks" for p, n in counts.items()))
+
+
+def _fresh(source: dict) -> int:
+    """The fresh part: a later, separate set (see source.yaml), all in fresh/."""
+    shutil.rmtree(HERE / FRESH, ignore_errors=True)
+    (HERE / FRESH).mkdir()
+    n = 0
+    for intent in source.get("fresh_intents", []):
+        for k, text in enumerate(intent["say"], 1):
+            task = {
+                "id": f"{intent['id']}-{k}",
+                "category": _category(intent["expect"]),
+                "tags": [intent["id"]],
+                "scene": f"../scenes/{intent['scene']}.yaml",
+                "instruction": text,
+                "expect": intent["expect"],
+            }
+            (HERE / FRESH / f"{task['id']}.yaml").write_text(
+                yaml.safe_dump(task, sort_keys=False, default_flow_style=None)
+            )
+            n += 1
+    for k, item in enumerate(source.get("fresh_refusals", []), 1):
+        task = {
+            "id": f"refuse-{item['scene']}-{k}",
+            "category": "refusal",
+            "tags": ["refusal"],
+            "scene": f"../scenes/{item['scene']}.yaml",
+            "instruction": item["say"],
+            "why": item["why"],
+            "expect": [],
+            "expect_refusal": True,
+        }
+        (HERE / FRESH / f"{task['id']}.yaml").write_text(
+            yaml.safe_dump(task, sort_keys=False, default_flow_style=None)
+        )
+        n += 1
+    return n
 
 
 if __name__ == "__main__":

@@ -559,3 +559,103 @@ refusals:
   - {scene: garden, say: put the pepper opposite the garlic, why: no opposite relation}
   - {scene: garden, say: put the courgette below the board, why: no below relation}
   - {scene: garden, say: never move the garlic near the onion, why: negation}
+# A fresh part, written after the test part had been read once (and the reader changed
+# once after that): a new scene and new sentences, read once, to check the change.
+fresh_intents:
+  - id: bathroom-soap-tray
+    scene: bathroom
+    expect: [{all: [["on", soap, tray]]}]
+    say:
+      - pop the soap onto the tray
+      - the bar of soap belongs on the tray
+      - would you mind moving the green soap onto the tray
+      - I want the soap on the tray
+      - soap on the tray please
+  - id: bathroom-toothbrush-beside-bottle
+    scene: bathroom
+    expect: [{all: [[beside, toothbrush, bottle]]}]
+    say:
+      - lay the toothbrush down next to the bottle
+      - the toothbrush should sit beside the bottle
+      - can you put the blue toothbrush by the bottle
+      - place the toothbrush alongside the red bottle
+      - put my toothbrush right next to the bottle
+  - id: bathroom-small-cup-tray
+    scene: bathroom
+    expect: [{all: [["on", cup_1, tray]]}]
+    say:
+      - put the small cup on the tray
+      - the little cup goes onto the tray
+      - could you set the white cup on the tray
+      - move the smaller cup to the tray
+      - place the tiny cup on top of the tray
+  - id: bathroom-sponge-left-then-front
+    scene: bathroom
+    expect: [{all: [[left_of, sponge, bottle]]}, {all: [[in_front_of, sponge, bottle]]}]
+    say:
+      - put the sponge to the left of the bottle, then move it in front of the bottle
+      - first the sponge goes left of the bottle, and after that in front of it
+      - place the yellow sponge on the left side of the bottle; once that's done, put it in front of the bottle
+      - put the sponge left of the bottle and then in front of the bottle
+  - id: bathroom-comb-near-cup-soap-behind-sponge
+    scene: bathroom
+    expect: [{all: [[near, comb, cup_2], [behind, soap, sponge]]}]
+    say:
+      - put the comb near the pink cup and the soap behind the sponge
+      - the comb goes close to the big cup, and the soap to the back of the sponge
+      - move the black comb near the larger cup and the soap behind the sponge
+      - comb near the big cup and soap behind the sponge
+      - I'd like the comb close to the pink cup and the soap behind the sponge
+  - id: bathroom-bottle-tray
+    scene: bathroom
+    expect: [{all: [["on", bottle, tray]]}]
+    say:
+      - grab the bottle and drop it onto the tray
+      - take the shampoo bottle and set it down on the tray
+      - could you pick the bottle up and place it on the tray
+      - lift the red bottle and put it on the tray
+      - the bottle should end up on the tray
+  - id: bathroom-one-cup-tray-other-front
+    scene: bathroom
+    expect:
+      - any: [[["on", cup_1, tray], [in_front_of, cup_2, tray]],
+              [["on", cup_2, tray], [in_front_of, cup_1, tray]]]
+    say:
+      - put one cup on the tray and the other one in front of the tray
+      - one of the cups goes on the tray and the other cup in front of the tray
+      - put one of the cups on the tray and the other in front of the tray
+  - id: bathroom-soap-sponge-each-other
+    scene: bathroom
+    expect: [{all: [[beside, soap, sponge]]}]
+    say:
+      - put the soap and the sponge next to each other
+      - place the sponge and soap side by side
+      - the soap and the sponge should be beside one another
+      - could you put the soap and sponge next to one another
+  - id: bathroom-toothbrush-far-tray
+    scene: bathroom
+    expect: [{all: [[far_from, toothbrush, tray]]}]
+    say:
+      - keep the toothbrush far away from the tray
+      - move the toothbrush well away from the tray
+      - the toothbrush should be far from the tray
+      - put the blue toothbrush a long way from the tray
+  - id: bathroom-comb-between-cups
+    scene: bathroom
+    expect: [{all: [[between, comb, cup_1, cup_2]]}]
+    say:
+      - put the comb between the cups
+      - the comb goes in between the two cups
+      - place the comb between the small cup and the big cup
+      - move the black comb between both cups
+fresh_refusals:
+  - {scene: bathroom, say: put the cup on the tray, why: two cups}
+  - {scene: bathroom, say: put the soap under the tray, why: no under relation}
+  - {scene: bathroom, say: put the toothbrush 5 cm left of the bottle, why: distances are not SPEC relations}
+  - {scene: bathroom, say: swap the soap and the sponge, why: no swap relation}
+  - {scene: bathroom, say: put the towel on the tray, why: no towel}
+  - {scene: bathroom, say: put the sponge in the bottle, why: the bottle is not a support}
+  - {scene: bathroom, say: do not move the comb, why: negation}
+  - {scene: bathroom, say: put the bottle in the corner, why: no corner relation}
+  - {scene: bathroom, say: rotate the comb, why: no rotation relation}
+  - {scene: bathroom, say: put the soap next to it, why: the pronoun refers to nothing}

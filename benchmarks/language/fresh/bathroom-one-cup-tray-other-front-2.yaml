@@ -1,0 +1,11 @@
+id: bathroom-one-cup-tray-other-front-2
+category: multiple
+tags: [bathroom-one-cup-tray-other-front]
+scene: ../scenes/bathroom.yaml
+instruction: one of the cups goes on the tray and the other cup in front of the tray
+expect:
+- any:
+  - - ['on', cup_1, tray]
+    - [in_front_of, cup_2, tray]
+  - - ['on', cup_2, tray]
+    - [in_front_of, cup_1, tray]
