@@ -38,10 +38,12 @@ def test_receive_interface_handshakes_and_streams_joint_states(emu):
         assert kinds[0] == "V" and emu.received[0].payload == 2
         assert kinds.index("v") < kinds.index("O") < kinds.index("S")
         assert "actual_q" in emu.messages("O")[0].payload
-        # e-Series rate: the timestamp advances ~0.2 s in 0.2 s, fed by ~500 Hz packages.
-        t0 = r.getTimestamp()
+        # e-Series rate: the timestamp keeps pace with the wall clock, fed by ~500 Hz
+        # packages (compared with the time that really passed: sleeps overrun when shared).
+        t0, w0 = r.getTimestamp(), time.monotonic()
         time.sleep(0.2)
-        assert 0.15 < r.getTimestamp() - t0 < 0.3
+        advanced, waited = r.getTimestamp() - t0, time.monotonic() - w0
+        assert advanced > 0.15 and abs(advanced - waited) < 0.1
     finally:
         r.disconnect()
 
