@@ -73,3 +73,15 @@ def test_wrap_angle():
     assert wrap_angle(-3 * math.pi / 2) == pytest.approx(math.pi / 2)
     assert wrap_angle(0.25) == pytest.approx(0.25)
     assert abs(wrap_angle(math.pi)) == pytest.approx(math.pi)
+
+
+def test_a_footprint_with_a_non_finite_corner_is_empty():
+    # A reply's NaN must not raise inside GEOS: such a footprint covers and touches nothing.
+    nan = rectangle(float("nan"), 0.0, 0.1, 0.1, 0.0)
+    sq = rectangle(0, 0, 1, 1, 0)
+    assert polygon_area(nan) == 0.0 and intersection_area(nan, sq) == 0.0
+    assert polygon_gap(nan, sq) == math.inf
+    assert not point_in_polygon(np.array([0.0, 0.0]), nan)
+    assert not point_in_polygon(np.array([float("nan"), 0.0]), sq, margin=0.01)
+    # Finite footprints are unaffected by the cache of polygons.
+    assert polygon_gap(sq, rectangle(1.5, 0, 1, 1, 0)) == pytest.approx(0.5)

@@ -38,38 +38,41 @@ _POLYGONS_KEPT = 4096
 
 
 def _polygon(corners: np.ndarray) -> shapely.Polygon:
+    # A footprint with a non-finite corner (a reply's NaN) is empty: it covers, overlaps and
+    # touches nothing; the sanity check is what refuses such a reply, in words.
     corners = np.ascontiguousarray(corners, float)
     key = corners.tobytes()
     poly = _POLYGONS.get(key)
     if poly is None:
         if len(_POLYGONS) >= _POLYGONS_KEPT:
             _POLYGONS.clear()
-        poly = _POLYGONS[key] = shapely.polygons(corners)
+        finite = len(corners) >= 3 and bool(np.isfinite(corners).all())
+        poly = shapely.polygons(corners) if finite else shapely.Polygon()
+        _POLYGONS[key] = poly
     return poly
 
 
 def polygon_area(poly: np.ndarray) -> float:
     """Area of a simple polygon."""
-    if len(poly) < 3:
-        return 0.0
     return float(_polygon(poly).area)
 
 
 def intersection_area(p1: np.ndarray, p2: np.ndarray) -> float:
     """Area of the intersection of two polygons."""
-    if len(p1) < 3 or len(p2) < 3:
-        return 0.0
     return float(shapely.intersection(_polygon(p1), _polygon(p2)).area)
 
 
 def polygon_gap(p1: np.ndarray, p2: np.ndarray) -> float:
-    """Shortest distance between two polygons; 0 where they touch or overlap."""
-    return float(shapely.distance(_polygon(p1), _polygon(p2)))
+    """Shortest distance between two polygons; 0 where they touch or overlap (inf if empty)."""
+    d = float(shapely.distance(_polygon(p1), _polygon(p2)))
+    return math.inf if math.isnan(d) else d
 
 
 def point_in_polygon(p: np.ndarray, poly: np.ndarray, *, margin: float = 0.0) -> bool:
     """Whether point p lies inside a polygon or on its boundary (or within margin of it)."""
     x, y = float(p[0]), float(p[1])
+    if not (math.isfinite(x) and math.isfinite(y)):
+        return False
     if margin <= 0.0:
         return bool(shapely.intersects_xy(_polygon(poly), x, y))
     return bool(shapely.dwithin(_polygon(poly), shapely.Point(x, y), margin))
