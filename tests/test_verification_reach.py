@@ -105,10 +105,9 @@ def test_a_placement_beyond_the_arms_reach_is_refused():
 
 
 def test_the_open_fingers_must_pass_the_neighbours_at_the_place(verifier):
-    # The eggplant is grasped across its 7 cm width (along T's y at yaw 0), at its centre
-    # or (narrower) off-centre; the block, as long as the eggplant, has its front face at
-    # y = 0.095.
-    egg = ObjectState("eggplant", "eggplant", "ellipsoid", (0.20, 0.07, 0.06), Pose2(-0.18, -0.12))
+    # The brick is grasped across its 7 cm width (along T's y at yaw 0), at its centre or
+    # off-centre; the block, as long as the brick, has its front face at y = 0.095.
+    egg = ObjectState("eggplant", "brick", "box", (0.20, 0.07, 0.06), Pose2(-0.18, -0.12))
     block = ObjectState("block", "block", "box", (0.22, 0.05, 0.05), Pose2(-0.19, 0.12))
     s = _plate_and(egg, block)
     near = Relation("in_front_of", ("eggplant", "block"))

@@ -86,13 +86,10 @@ class CollisionModel:
         self._q = self.plant.GetPositions(self._fk_context).copy()
         self._housing = self.plant.GetBodyByName("rg2_base_link", gripper)
         self._tcp = self.plant.GetFrameByName("rg2_tcp", gripper)
-        self._robot_bodies = [
-            self.plant.get_body(i)
-            for inst in (arm, gripper, cam)
-            for i in self.plant.GetBodyIndices(inst)
-        ]
-        self._ignored: list = []
         self._housing_ignored: list = []
+        self._object_indices = np.setdiff1d(
+            np.arange(n), np.concatenate([self.arm_indices, self.gripper_indices])
+        )
         self._carried: ObjectState | None = None
         self._carry_X_GO: RigidTransform | None = None
         self.acceleration = float(min(self.cell.acceleration_limits))
@@ -128,37 +125,39 @@ class CollisionModel:
         """
         q = self._q
         set_object_poses(self.plant, self._fk_context, self.objects, scene)
-        if carry is not None:
-            body = self.plant.GetBodyByName(carry[0].id, self.objects[carry[0].id])
+        # The object carried rides on the gripper as an added shape; the one straddled may
+        # be touched: both bodies are parked out of the way (cheaper than filtering every
+        # robot body against them, and the same for every check).
+        for oid in {carry[0].id if carry is not None else None, ignore} - {None}:
+            body = self.plant.GetBodyByName(oid, self.objects[oid])
             self.plant.SetFreeBodyPose(self._fk_context, body, _PARKED)
         q_objects = self.plant.GetPositions(self._fk_context)
-        others = np.setdiff1d(
-            np.arange(len(q)), np.concatenate([self.arm_indices, self.gripper_indices])
-        )
-        q[others] = q_objects[others]
+        q[self._object_indices] = q_objects[self._object_indices]
         q[self.gripper_indices] = opening / 2.0
-        for body in self._ignored:
-            for rb in self._robot_bodies:
-                self.checker.SetCollisionFilteredBetween(rb, body, False)
-        for body in self._housing_ignored:
-            self.checker.SetCollisionFilteredBetween(self._housing, body, False)
-        self._ignored, self._housing_ignored = [], []
-        if ignore is not None:
-            body = self.plant.GetBodyByName(ignore, self.objects[ignore])
-            for rb in self._robot_bodies:
-                self.checker.SetCollisionFilteredBetween(rb, body, True)
-            self._ignored.append(body)
+        wanted: list = []
         if carry is not None and resting_on is not None:
             if resting_on == "table":
-                bodies = [self.plant.get_body(i) for i in self.plant.GetBodyIndices(self.table)]
+                wanted = [self.plant.get_body(i) for i in self.plant.GetBodyIndices(self.table)]
             else:
-                bodies = [self.plant.GetBodyByName(resting_on, self.objects[resting_on])]
-            for body in bodies:
-                self.checker.SetCollisionFilteredBetween(self._housing, body, True)
-                self._housing_ignored.append(body)
-        self._remove_carried()
-        if carry is not None:
-            self._add_carried(*carry)
+                wanted = [self.plant.GetBodyByName(resting_on, self.objects[resting_on])]
+        # Only the filters that change are set (each call updates every checker context).
+        now = {b.index(): b for b in self._housing_ignored}
+        want = {b.index(): b for b in wanted}
+        for i in now.keys() - want.keys():
+            self.checker.SetCollisionFilteredBetween(self._housing, now[i], False)
+        for i in want.keys() - now.keys():
+            self.checker.SetCollisionFilteredBetween(self._housing, want[i], True)
+        self._housing_ignored = wanted
+        same = (
+            carry is not None
+            and self._carried is not None
+            and carry[0] == self._carried
+            and np.allclose(carry[1].GetAsMatrix4(), self._carry_X_GO.GetAsMatrix4())
+        )
+        if not same:
+            self._remove_carried()
+            if carry is not None:
+                self._add_carried(*carry)
 
     def _remove_carried(self) -> None:
         self.checker.RemoveAllAddedCollisionShapes(_CARRIED_GROUP)
