@@ -36,6 +36,9 @@ MAX_OVERHANG_FRACTION = 0.2
 COM_MARGIN_FRACTION = 0.3
 # A stack's height over the narrowest side of its base, at most.
 MAX_ASPECT = 5.0
+# An object this many times as tall as its narrower side is checked by the physics even
+# on a plate or in a container.
+TOP_HEAVY_ASPECT = 2.0
 # The physics check: the stack is left to settle this long...
 SETTLE_S = 1.0
 # ...and each object must stay this close to its planned pose.
@@ -169,6 +172,15 @@ def in_stack(scene: Scene, obj: ObjectState) -> bool:
     return False
 
 
+def top_heavy(obj: ObjectState) -> bool:
+    """Whether an object stands on a small base for its height: an ellipsoid taller than
+    its narrower side (it stands on its tip), or anything TOP_HEAVY_ASPECT times as tall."""
+    narrow = min(obj.length, obj.width)
+    if obj.shape == "ellipsoid":
+        return obj.height > narrow
+    return obj.height > TOP_HEAVY_ASPECT * narrow
+
+
 def stacked_ids(scene: Scene, ids: Iterable[str] | None = None) -> list[str]:
     """The objects of every stack (see ``in_stack``; with what is under and on it) that
     holds one of ids (any: None). A pear in a bowl is no stack: it stands as on the table."""
@@ -221,6 +233,12 @@ class StabilityVerifier:
         del before, parsed
         moved = [p.id for p in proposal.placements if after.has(p.id)]
         members = stacked_ids(after, moved)
+        # A tall object put on a plate or into a container (a pear on its tip) is judged by
+        # the physics too: nothing but its own shape holds it up there.
+        for oid in moved:
+            o = after.get(oid)
+            if o.on is not None and oid not in members and top_heavy(o):
+                members += [oid, *(b.id for b in after.chain_below(o))]
         if not members:
             return ()
         problems = stack_problems(after, ids=moved)
@@ -242,7 +260,7 @@ class StabilityVerifier:
                         f"in simulation {oid} slides {d * 1000:.1f} mm and turns {turn:.1f} deg "
                         f"within {self.settle_s:.1f} s (at most "
                         f"{SETTLE_TOLERANCE_M * 1000:.0f} mm and {SETTLE_TOLERANCE_DEG:.0f} deg): "
-                        "the stack would not stand",
+                        "it would not stand there",
                     ),
                 )
         d, turn = (worst[1], worst[2]) if worst else (0.0, 0.0)
