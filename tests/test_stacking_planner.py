@@ -58,7 +58,7 @@ def test_a_tower_is_built_bottom_up_whatever_the_order_said():
 
 
 def test_what_rests_on_an_object_to_move_is_moved_aside_first_with_the_reason():
-    plate = box("plate", 0.15, 0.12, (0.2, 0.2, 0.02), shape="cylinder", support=True)
+    plate = box("plate", 0.0, 0.15, (0.2, 0.2, 0.02), shape="cylinder", support=True)
     s = blocks(plate)
     s = s.replaced(s.get("blue").moved(Pose2(-0.15, -0.05), on="red"))
     p = propose(s, ("on", "red", "plate"))
@@ -119,7 +119,7 @@ def test_the_fingers_must_clear_the_walls_at_release():
 
 
 def test_handles_only_stacking_clauses():
-    plate = box("plate", 0.15, 0.12, (0.2, 0.2, 0.02), shape="cylinder", support=True)
+    plate = box("plate", 0.0, 0.15, (0.2, 0.2, 0.02), shape="cylinder", support=True)
     s = blocks(plate)
     assert handles(request(s, clause(("on", "red", "blue"))))
     assert handles(request(s, clause(("off", "red", "blue"))))
@@ -128,7 +128,7 @@ def test_handles_only_stacking_clauses():
 
 
 def test_a_plain_relation_with_a_stack_in_one_clause_uses_the_fallback():
-    plate = box("plate", 0.15, 0.12, (0.2, 0.2, 0.02), shape="cylinder", support=True)
+    plate = box("plate", 0.0, 0.15, (0.2, 0.2, 0.02), shape="cylinder", support=True)
     p = OfflinePlanner().propose(
         request(blocks(plate), clause(("left_of", "red", "plate"), ("on", "blue", "red")))
     )
