@@ -74,6 +74,8 @@ FINGER_GAINS = PdGains(kp=2000.0, kd=40.0)
 # The discrete plant's contact solver. SAP: a block resting on a block keeps its yaw (to
 # 0.1 deg over seconds); "lagged" lets a stack creep about 0.6 deg/s, as fast to simulate.
 CONTACT_APPROXIMATION = "sap"
+# Frames a second that Meshcat draws and records (a 15 s run: about 1.5 MB of animation).
+MESHCAT_FPS = 20.0
 # Hunt-Crossley dissipation of the objects' contacts (s/m).
 OBJECT_DISSIPATION = 3.0
 
@@ -563,8 +565,12 @@ def _add_camera(builder, plant, scene_graph, cell: CellConfig, camera_instance):
 def _add_visualizers(builder, scene_graph, meshcat):
     from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role
 
+    # Drawn (and recorded) at MESHCAT_FPS: a recorded run saved as static HTML stays small.
     visualizer = MeshcatVisualizer.AddToBuilder(
-        builder, scene_graph, meshcat, MeshcatVisualizerParams(role=Role.kIllustration)
+        builder,
+        scene_graph,
+        meshcat,
+        MeshcatVisualizerParams(role=Role.kIllustration, publish_period=1.0 / MESHCAT_FPS),
     )
     MeshcatVisualizer.AddToBuilder(
         builder,
