@@ -449,12 +449,13 @@ class _Reader:
         objs = self._objects(units)
         verbs = set(self.verbs)
         if verbs & {"unstack", "unstacks", "unstacking"}:
-            out = []
-            for o in objs:
-                if o.on is None:
-                    raise ClauseError(f"the {label_text(o)} does not rest on anything")
-                out.append(Relation("off", (o.id, o.on)))
-            return Reading(tuple(out), tuple(o.id for o in objs), tuple(o.on for o in objs))
+            # "unstack the blocks": each one that rests on another comes off it (the bottom
+            # one stays); a single object named must rest on something.
+            resting = [o for o in objs if o.on is not None]
+            if not resting:
+                raise ClauseError(f"the {label_text(objs[0])} does not rest on anything")
+            out = [Relation("off", (o.id, o.on)) for o in resting]
+            return Reading(tuple(out), tuple(o.id for o in resting), tuple(o.on for o in resting))
         if verbs & {"stack", "stacks", "stacking", "pile", "piles"} and len(objs) >= 2:
             rels = self._group("stack", objs, [], ws)
             return Reading(tuple(rels), tuple(o.id for o in objs[1:]), (objs[0].id,))
