@@ -124,13 +124,14 @@ def _to_table(scene: Scene, obj: ObjectState, accept=lambda c: True) -> ObjectSt
     )
 
 
-def _square_yaws(target: ObjectState, base: ObjectState) -> list[float]:
-    """Yaws square with base's, the one nearest target's own first."""
+def _square_yaws(target: ObjectState, base: ObjectState, turn: int = 0) -> list[float]:
+    """Yaws square with base's, the one nearest target's own first; after a rejected
+    proposal (``turn`` of them) a quarter turn more each time, so the fingers close along
+    the other axis."""
     yaws = [base.pose.yaw + k * math.pi / 2 for k in range(4)]
-    return sorted(
-        yaws,
-        key=lambda y: abs(wrap_angle(y - target.pose.yaw)),
-    )
+    yaws = sorted(yaws, key=lambda y: abs(wrap_angle(y - target.pose.yaw)))
+    k = turn % len(yaws)
+    return yaws[k:] + yaws[:k]
 
 
 def _inner(container: ObjectState) -> ObjectState:
@@ -170,7 +171,9 @@ def _finger_span(obj: ObjectState) -> float:
     return float(proj.max() - proj.min())
 
 
-def _into_container(scene: Scene, target: ObjectState, box: ObjectState) -> ObjectState | Refusal:
+def _into_container(
+    scene: Scene, target: ObjectState, box: ObjectState, turn: int = 0
+) -> ObjectState | Refusal:
     inner = _inner(box)
     fits_any = False
     fingers_any = False
@@ -179,7 +182,7 @@ def _into_container(scene: Scene, target: ObjectState, box: ObjectState) -> Obje
         return footprint_inside(cand, inner) and fingers_inside(cand, box)
 
     ideals = []
-    for yaw in _square_yaws(target, box):
+    for yaw in _square_yaws(target, box, turn):
         cand = target.moved(Pose2(box.pose.x, box.pose.y, yaw), on=box.id)
         fits_any |= footprint_inside(cand, inner)
         fingers_any |= ok(cand)
@@ -222,10 +225,12 @@ def _into_container(scene: Scene, target: ObjectState, box: ObjectState) -> Obje
     return found
 
 
-def _on_top(scene: Scene, target: ObjectState, base: ObjectState) -> ObjectState | Refusal:
+def _on_top(
+    scene: Scene, target: ObjectState, base: ObjectState, turn: int = 0
+) -> ObjectState | Refusal:
     """target centred on base's top, square with it, if it stands there."""
     problems: list[str] = []
-    for yaw in _square_yaws(target, base):
+    for yaw in _square_yaws(target, base, turn):
         cand = target.moved(Pose2(base.pose.x, base.pose.y, yaw), on=base.id)
         trial = scene.replaced(cand)
         why = stack_problems(trial, ids=[cand.id])
@@ -364,7 +369,7 @@ class StackPlanner:
             elif t == b:
                 return Refusal(f"{t} cannot be put on itself")
             elif base.container:
-                placed = _into_container(working, target, base)
+                placed = _into_container(working, target, base, len(request.feedback))
                 notes.append(f"{t} into {b}")
             elif base.support:
                 placed = _on_support(working, target, base)
@@ -374,7 +379,7 @@ class StackPlanner:
                     f"nothing can be put on {b}: a {base.shape} has no flat top to stack on"
                 )
             else:
-                placed = _on_top(working, target, base)
+                placed = _on_top(working, target, base, len(request.feedback))
                 notes.append(f"{t} on top of {b}")
             if isinstance(placed, Refusal):
                 return placed
