@@ -8,6 +8,7 @@ import pytest
 
 from twin.errors import ConfigError
 from twin.pipeline import plan_instruction
+from twin.reasoning.experience_store import REPOSITORY_EXPERIENCES
 from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.memory import (
     ExperienceStore,
@@ -171,8 +172,10 @@ def test_learned_experiences_live_in_twin_home_and_the_shipped_stay_read_only(
     assert added.id not in {e.id for e in load_experiences(learned=False)}
     # Naming the shipped folder is the same memory, and its files are never written.
     assert len(load_experiences(shipped_experiences_dir())) == len(again)
-    with pytest.raises(ConfigError, match="read-only"):
-        ExperienceStore(directory=shipped_experiences_dir()).save(added)
+    assert len(load_experiences(REPOSITORY_EXPERIENCES)) == len(again)
+    for folder in (shipped_experiences_dir(), REPOSITORY_EXPERIENCES):
+        with pytest.raises(ConfigError, match="read-only"):
+            ExperienceStore(directory=folder).save(added)
 
 
 def test_forget_removes_a_learned_experience_and_refuses_a_shipped_one(tmp_path, monkeypatch):

@@ -42,8 +42,19 @@ LEARNED = "learned"
 
 
 def shipped_experiences_dir() -> Path:
-    """The repository's ``experiences/`` folder (next to the ``twin`` package), read-only."""
-    return Path(__file__).resolve().parents[2] / "experiences"
+    """The shipped experiences, read-only: the project's ``experiences/`` folder.
+
+    ``$TWIN_SHIPPED_EXPERIENCES`` names another folder (an install without the source
+    tree; the tests, which use a copy of the files git tracks).
+    """
+    other = os.environ.get("TWIN_SHIPPED_EXPERIENCES", "").strip()
+    if other:
+        return Path(other).expanduser()
+    return REPOSITORY_EXPERIENCES
+
+
+# The project's own folder of shipped experiences, next to the ``twin`` package.
+REPOSITORY_EXPERIENCES = Path(__file__).resolve().parents[2] / "experiences"
 
 
 def user_data_dir() -> Path:
@@ -70,6 +81,13 @@ def _same_folder(a: Path, b: Path) -> bool:
         return a.resolve() == b.resolve()
     except OSError:
         return False
+
+
+def is_shipped_folder(path: str | os.PathLike) -> bool:
+    """Whether a folder holds shipped experiences (never written)."""
+    return any(
+        _same_folder(Path(path), p) for p in (shipped_experiences_dir(), REPOSITORY_EXPERIENCES)
+    )
 
 
 @dataclass
@@ -154,7 +172,7 @@ class ExperienceStore:
         Raises:
             ConfigError: ``directory`` is the shipped folder, which is never written.
         """
-        if _same_folder(self.directory, shipped_experiences_dir()):
+        if is_shipped_folder(self.directory):
             raise ConfigError(
                 f"{self.directory} holds the shipped experiences and is read-only; "
                 f"learned ones go to {learned_experiences_dir()} (set TWIN_HOME to move it)"
@@ -235,7 +253,7 @@ def load_experiences(
     missing folder is an empty store (saving creates it).
     """
     shipped = shipped_experiences_dir()
-    if directory is not None and not _same_folder(Path(directory), shipped):
+    if directory is not None and not is_shipped_folder(directory):
         store = ExperienceStore(directory=Path(directory))
         _load_folder(store, store.directory)
         return store

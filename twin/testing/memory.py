@@ -6,7 +6,7 @@ import shutil
 import subprocess
 from pathlib import Path
 
-from twin.reasoning.experience_store import shipped_experiences_dir
+from twin.reasoning.experience_store import REPOSITORY_EXPERIENCES
 
 
 def tracked_experience_files() -> list[Path]:
@@ -14,7 +14,7 @@ def tracked_experience_files() -> list[Path]:
 
     Outside a git checkout (an unpacked sdist) the folder's human-made files stand in.
     """
-    folder = shipped_experiences_dir()
+    folder = REPOSITORY_EXPERIENCES
     try:
         out = subprocess.run(
             ["git", "ls-files", "-z", "--", "."],
