@@ -151,6 +151,7 @@ def evaluate(truth, observed, stats: dict, visible: set[str] | None = None) -> N
     stats["objects"] += len(t)
     stats["found"] += len(pairs)
     stats["phantoms"] += len(o) - len(pairs)
+    size_ok = {}
     for i, j in pairs:
         a, b = t[i], o[j]
         stats["centroid_mm"].append(1000 * math.hypot(a.pose.x - b.pose.x, a.pose.y - b.pose.y))
@@ -159,6 +160,7 @@ def evaluate(truth, observed, stats: dict, visible: set[str] | None = None) -> N
         la, wa = max(a.size[:2]), min(a.size[:2])
         lb, wb = max(b.size[:2]), min(b.size[:2])
         stats["size_mm"].append(1000 * max(abs(la - lb), abs(wa - wb), abs(a.size[2] - b.size[2])))
+        size_ok[i] = stats["size_mm"][-1] <= 10
         stats["z_mm"].append(1000 * abs(truth.base_height(a) - observed.base_height(b)))
         stats["shape_ok"] += int(a.shape == b.shape)
         # Support: the observed one must be the truth's (matched by position).
@@ -166,6 +168,20 @@ def evaluate(truth, observed, stats: dict, visible: set[str] | None = None) -> N
             stats["stacked"] += int(a.on is not None)
             sup = next((t[k] for k, m in pairs if o[m].id == b.on), None)
             stats["on_ok"] += int(a.on is not None and sup is not None and sup.id == a.on)
+    for i, a in enumerate(t):
+        row = stats["kinds"].setdefault(kind_of(truth, a), [0, 0, 0])
+        row[0] += 1
+        row[1] += int(i in size_ok)
+        row[2] += int(size_ok.get(i, False))
+
+
+def kind_of(scene, obj) -> str:
+    """on support / stacked (on another object) / under something / on the table."""
+    if obj.on is not None:
+        return "on a support" if scene.get(obj.on).support else "stacked"
+    if any(o.on == obj.id for o in scene.objects):
+        return "under something"
+    return "on the table"
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -218,6 +234,7 @@ def main(argv: list[str] | None = None) -> int:
             "yaw_deg": [],
             "size_mm": [],
             "z_mm": [],
+            "kinds": {},
             "ms": [],
             "cpu_ms": [],
         }
@@ -329,6 +346,11 @@ def main(argv: list[str] | None = None) -> int:
             f"in view, {s['phantoms']} phantoms, size within 10 mm {np.mean(size <= 10):6.1%}, "
             f"base height within 10 mm {np.mean(z <= 10):6.1%}, on right {s['on_ok']}/{s['stacked']}"
         )
+        for kind, (n, found, ok) in sorted(s["kinds"].items()):
+            print(
+                f"    {kind:16s} {n:4d} objects: found {found / n:6.1%}, "
+                f"size within 10 mm {ok / max(found, 1):6.1%}"
+            )
     return 0
 
 

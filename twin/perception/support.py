@@ -32,6 +32,8 @@ class SupportOptions:
     min_share: float = 0.35
     # A smaller share is enough when the object's centre lies inside the support.
     min_share_inside: float = 0.02
+    # Any share is enough for a lower region that lies within this of the object's outline.
+    peek_m: float = 0.015
     # A flat top: the points within flat_m of the top cover this share of the area of
     # those within 3 flat_m (a rounded top grows gradually instead).
     flat_m: float = 0.004
@@ -171,6 +173,15 @@ def _split_stack(s, *, depth, points, heights, options) -> list[Segment]:
     return [m for m in made if m.footprint is not None] or [s]
 
 
+def _peeks_out(lower: Segment, upper: Segment, margin_m: float) -> bool:
+    # Whether all of lower lies within margin of upper's outline: the rim and walls of
+    # what upper stands on, showing around it (a block on a block of nearly its size).
+    f, g = lower.footprint, upper.footprint
+    outline = rectangle(g.x, g.y, g.length + 2 * margin_m, g.width + 2 * margin_m, g.yaw)
+    corners = rectangle(f.x, f.y, f.length, f.width, f.yaw)
+    return all(point_in_polygon(c, outline) for c in corners)
+
+
 def _inside(inner: Segment, outer: Segment) -> bool:
     f, g = inner.footprint, outer.footprint
     return point_in_polygon(np.array([f.x, f.y]), rectangle(g.x, g.y, g.length, g.width, g.yaw))
@@ -197,8 +208,10 @@ def find_rests(
                 for k in range(len(segments))
                 if shares[b, k] > 0 and abs(segments[k].footprint.top - top) < options.surface_m
             )
-            ok = pieces >= options.min_share or (
-                share >= options.min_share_inside and _inside(sb, segments[a])
+            ok = (
+                pieces >= options.min_share
+                or (share >= options.min_share_inside and _inside(sb, segments[a]))
+                or _peeks_out(segments[a], sb, options.peek_m)
             )
             if ok and (best is None or segments[a].footprint.top > segments[best].footprint.top):
                 best = a
