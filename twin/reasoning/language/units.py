@@ -75,9 +75,10 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
         if m is not None:
             phrase, end = m
             if phrase.kind == "unsupported":
+                said = f" ('{phrase.text}')" if phrase.text != phrase.detail else ""
                 raise ClauseError(
-                    f"'{phrase.text}': the twin has no relation for {phrase.detail}; it "
-                    f"understands {SUPPORTED}"
+                    f"the twin has no relation for {phrase.detail}{said}; it understands "
+                    f"{SUPPORTED}"
                 )
             units.append(Unit("rel", ws[i:end], phrase=phrase))
             i = end
