@@ -210,3 +210,13 @@ def test_a_named_folder_must_exist(tmp_path):
     with pytest.raises(ConfigError, match="does not exist"):
         open_memory(tmp_path / "typo")
     assert len(open_memory(copy_shipped_experiences(tmp_path / "exp"))) >= 10
+
+
+def test_without_twin_home_the_platform_data_folder_is_used(tmp_path, monkeypatch):
+    monkeypatch.delenv("TWIN_HOME", raising=False)
+    monkeypatch.setattr("sys.platform", "linux")
+    monkeypatch.setenv("XDG_DATA_HOME", str(tmp_path / "xdg"))
+    assert learned_experiences_dir() == tmp_path / "xdg" / "twin" / "experiences"
+    monkeypatch.delenv("XDG_DATA_HOME")
+    monkeypatch.setenv("HOME", str(tmp_path / "home"))
+    assert learned_experiences_dir() == tmp_path / "home" / ".local/share/twin/experiences"
