@@ -263,3 +263,13 @@ def test_a_group_leaves_out_its_own_reference(kitchen):
     assert _rels("move all the vegetables close to the carrot", kitchen) == [
         [["near", "eggplant", "carrot"], ["near", "potato", "carrot"]]
     ]
+
+
+def test_embedding_fallback_for_a_placement_phrase(kitchen):
+    # Not in the bank, but the model puts it clearly nearest "near" phrases.
+    assert _rels("put the carrot in proximity to the plate", kitchen) == [
+        [["near", "carrot", "plate"]]
+    ]
+    # Not clear enough: refused with the nearest supported phrasing.
+    error = _error("put the carrot leftwards of the plate", kitchen)
+    assert "'leftwards of'" in error and "did you mean 'to the left of'?" in error

@@ -137,7 +137,7 @@ class _Reader:
     # --- the clause -------------------------------------------------------------------
 
     def read(self, ws: list[str]) -> Reading:
-        units = cut(ws, self.nouns)
+        units = self._fallback_relation(cut(ws, self.nouns), ws)
         kinds = {u.phrase.kind for u in units if u.kind == "rel"}
         if kinds - {"to", "from", "table"}:
             # A real placement is said: "to" was a plain preposition, "on the table" and
@@ -148,9 +148,7 @@ class _Reader:
         elif "to" in kinds:
             units = drop_from(units)
         self.verbs = [u.words[0] for u in units if u.kind == "verb"]
-        units = self._attach_positions(units)
-        units = self._fallback_relation(units, ws)
-        units = except_first(units)
+        units = except_first(self._attach_positions(units))
         rels = [k for k, u in enumerate(units) if u.kind == "rel"]
         if not rels:
             return self._without_phrase(units, ws)
@@ -238,25 +236,41 @@ class _Reader:
         return out
 
     def _fallback_relation(self, units: list[Unit], ws: list[str]) -> list[Unit]:
-        """Unknown words between two mentions where no phrase is: the embedding's relation."""
+        """Unknown words between two mentions: the whole span between them ("in proximity
+        to") is matched by the embedding against the phrase bank, accepted above a margin."""
         unknown = [k for k, u in enumerate(units) if u.kind == "unknown"]
         if not unknown:
             return units
-        has_rel = any(u.kind == "rel" for u in units)
         k = unknown[0]
         words = " ".join(units[k].words)
-        if has_rel or len(unknown) > 1:
-            raise ClauseError(f"I did not understand '{words}' in '{_text(ws)}'")
-        placed_between = any(u.kind == "np" for u in units[:k]) and any(
-            u.kind == "np" for u in units[k + 1 :]
-        )
-        kind, near = fallback.nearest_relation(words)
-        if placed_between and kind is not None:
-            phrase = phrases.Phrase(kind, words, "embedding")
-            return [*units[:k], Unit("rel", units[k].words, phrase=phrase), *units[k + 1 :]]
+        left = max((j for j in range(k) if units[j].kind == "np"), default=None)
+        right = next((j for j in range(k + 1, len(units)) if units[j].kind == "np"), None)
+        span = units[left + 1 : right] if left is not None and right is not None else []
+        outside = [u for u in units if u.kind == "rel" and not any(u is v for v in span)]
+        if (
+            len(unknown) > 1
+            or outside
+            or not span
+            or any(u.kind != "rel" and u.kind != "unknown" for u in span)
+        ):
+            if len(unknown) > 1 or outside:
+                raise ClauseError(f"I did not understand '{words}' in '{_text(ws)}'")
+            span = [units[k]]
+        said = [w for u in span for w in u.words]
+        ref = units[right].words if right is not None else []
+        if ref[:1] == ["of"]:
+            said.append("of")
+        text = " ".join(said)
+        kind, near = fallback.nearest_relation(text)
+        if kind is not None and left is not None and right is not None:
+            if ref[:1] == ["of"]:
+                units[right] = Unit("np", ref[1:])
+            phrase = phrases.Phrase(kind, text, "embedding")
+            start, end = left + 1, left + 1 + len(span)
+            return [*units[:start], Unit("rel", said, phrase=phrase), *units[end:]]
         suggestion = phrases.CANONICAL.get(_kind_of(near), near)
         raise ClauseError(
-            f"I did not understand '{words}' in '{_text(ws)}': did you mean '{suggestion}'?"
+            f"I did not understand '{text}' in '{_text(ws)}': did you mean '{suggestion}'?"
         )
 
     def _objects(self, units: list[Unit]) -> list[ObjectState]:
