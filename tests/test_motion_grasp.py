@@ -79,3 +79,30 @@ def test_flip_turns_the_grasp_about_the_approach_axis():
     assert f.X_OG.rotation().matrix()[:, 2] == pytest.approx(g.X_OG.rotation().matrix()[:, 2])
     R = R_top_down(0.3).matrix()
     assert np.linalg.det(R) == pytest.approx(1.0)
+
+
+def test_candidates_cover_both_axes_offsets_and_flips():
+    from twin.motion.grasp import fit_problem, grasp_candidates
+
+    # 100 x 60 mm: both axes fit the stroke; 100 mm along the pads gets off-centre grasps.
+    cands = grasp_candidates(_obj((0.10, 0.06, 0.04)))
+    assert [c.axis for c in cands[:2]] == ["y", "y"] and cands[0].closing_width_m == 0.06
+    assert {c.axis for c in cands} == {"x", "y"}
+    assert sum(not c.flipped for c in cands) == sum(c.flipped for c in cands)
+    offsets = sorted({round(c.offset_m, 4) for c in cands if c.axis == "y"})
+    assert offsets == [-0.025, 0.0, 0.025]  # at 40 % the pads would pass the end
+    long = grasp_candidates(_obj((0.15, 0.06, 0.04)))
+    assert sorted({round(c.offset_m, 4) for c in long}) == [-0.06, -0.0375, 0.0, 0.0375, 0.06]
+    # The TCP moves along the object's x for a y-closing grasp, and stays at the same height.
+    for c in cands:
+        p = c.X_OG.translation()
+        assert p[0 if c.axis == "y" else 1] == pytest.approx(c.offset_m)
+        assert p[2] == pytest.approx(cands[0].X_OG.translation()[2])
+    # A round section is narrower off the centre.
+    egg = grasp_candidates(_obj((0.20, 0.07, 0.06), shape="ellipsoid"))
+    off = next(c for c in egg if abs(c.offset_m - 0.05) < 1e-9)
+    assert off.closing_width_m == pytest.approx(0.07 * math.sqrt(0.75))
+    # Too thin, too wide: refused with the reason.
+    assert "3 mm thin" in fit_problem(_obj((0.12, 0.08, 0.003)))
+    assert fit_problem(_obj((0.12, 0.08, 0.005))) is None
+    assert "opens only 110 mm" in fit_problem(_obj((0.15, 0.15, 0.05)))

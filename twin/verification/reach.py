@@ -96,6 +96,7 @@ class ReachabilityChecker:
                     on=p.on,
                     q_start=np.asarray(station.cell.look_q, float),
                     collisions=model,
+                    enough=1,  # one feasible grasp proves the move; planning compares more
                 )[0]
             except PlanningError as e:
                 return CheckOutcome("reachability", False, str(e))
