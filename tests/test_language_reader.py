@@ -155,13 +155,18 @@ def test_pronouns_bind_across_clauses(potatoes, kitchen):
         [["on", "potato_1", "plate"], ["on", "potato_2", "plate"]],
         [["left_of", "potato_1", "plate"], ["left_of", "potato_2", "plate"]],
     ]
+    # "there" is the last placement's place; "too" keeps the earlier one holding.
     assert _rels("put the carrot on the plate, then put the potato there as well", kitchen) == [
         [["on", "carrot", "plate"]],
-        [["on", "potato", "plate"]],
+        [["on", "carrot", "plate"], ["on", "potato", "plate"]],
     ]
     assert _rels("put the carrot behind the plate, then the potato too", kitchen) == [
         [["behind", "carrot", "plate"]],
-        [["behind", "potato", "plate"]],
+        [["behind", "carrot", "plate"], ["behind", "potato", "plate"]],
+    ]
+    assert _rels("put the carrot on the plate, then put the potato in there", kitchen) == [
+        [["on", "carrot", "plate"]],
+        [["on", "potato", "plate"]],
     ]
     # "on it" can only mean the plate (the potato is no support).
     assert _rels("put the potato beside the plate and then put the carrot on it", kitchen) == [

@@ -37,8 +37,8 @@ def main() -> None:
     seen: dict[str, int] = defaultdict(int)
     counts = {p: 0 for p in PARTS}
     for intent in source["intents"]:
-        part = PARTS[seen[intent["scene"]] % 2]
-        seen[intent["scene"]] += 1
+        part = intent.get("part") or PARTS[seen[intent["scene"]] % 2]
+        seen[intent["scene"]] += 0 if "part" in intent else 1
         for k, text in enumerate(intent["say"], 1):
             task = {
                 "id": f"{intent['id']}-{k}",

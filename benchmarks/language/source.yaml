@@ -239,12 +239,8 @@ intents:
     scene: toys
     expect: [{all: [["on", doll, basket]]}, {all: [["on", ball, basket]]}]
     say:
-      - put the doll in the basket, then put the ball there too
-      - first the doll goes in the basket, then the ball as well
       - put the doll in the basket and after that put the ball in there
-      - pop the doll in the basket, and then the ball too
       - put the pink doll in the basket, then the blue ball in the basket
-      - the doll goes into the basket. then put the ball there as well
   - id: toys-one-block-basket-other-front
     scene: toys
     expect:
@@ -518,6 +514,16 @@ intents:
       - every vegetable should be near the onion
       - could you bring all the veg close to the onion
       - put everything except the cutting board near the onion
+  # Added while tuning on dev: "too" keeps the earlier placement (the doll stays in).
+  - id: toys-doll-basket-then-ball-too
+    scene: toys
+    part: dev
+    expect: [{all: [["on", doll, basket]]}, {all: [["on", ball, basket], ["on", doll, basket]]}]
+    say:
+      - put the doll in the basket, then put the ball there too
+      - first the doll goes in the basket, then the ball as well
+      - pop the doll in the basket, and then the ball too
+      - the doll goes into the basket. then put the ball there as well
 refusals:
   - {scene: desk, say: put the black one on the tray, why: phone and stapler are both black}
   - {scene: desk, say: put the pen in the middle of the table, why: no SPEC relation}

@@ -2,7 +2,7 @@ id: toys-doll-basket-then-ball-there-2
 category: sequential
 tags: [toys-doll-basket-then-ball-there]
 scene: ../scenes/toys.yaml
-instruction: first the doll goes in the basket, then the ball as well
+instruction: put the pink doll in the basket, then the blue ball in the basket
 expect:
 - all:
   - ['on', doll, basket]

@@ -173,6 +173,8 @@ class _Reader:
                     f"I did not understand what to put {phrase.text} in '{_text(ws)}'"
                 )
             relations, refs, placed = self._relations(phrase, targets, refs, ws)
+            if phrase.kind == "there" and (too or phrase.text.endswith("too")):
+                relations += self._kept(targets)  # "there too": the earlier ones stay
             out += relations
             moved += [t.id for t in placed if t.id not in moved]
             refs_all += [r.id for r in refs]
@@ -484,11 +486,18 @@ class _Reader:
                 return Reading((rel,), tuple(o.id for o in objs), ())
             refs = last.args[1:]
             rels = tuple(Relation(last.name, (o.id, *refs)) for o in objs if o.id not in refs)
+            if any(u.kind == "too" for u in units):
+                rels += self._kept(objs)
             return Reading(rels, tuple(o.id for o in objs), tuple(refs))
         raise ClauseError(
             f"I did not understand where to put things in '{_text(ws)}': say where, with "
             f"one of: {SUPPORTED}"
         )
+
+    def _kept(self, placed_now: list[ObjectState]) -> tuple[Relation, ...]:
+        """ "... then the ball there too": the last clause's placements must still hold."""
+        now = {o.id for o in placed_now}
+        return tuple(r for r in self.ctx.relations if r.args[0] not in now)
 
     def _other_assignment(self, relations: list[Relation]) -> list[Relation]:
         """'one block ... and the other ...': the object already nearer the first side goes

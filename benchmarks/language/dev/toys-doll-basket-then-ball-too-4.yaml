@@ -1,6 +1,6 @@
-id: toys-doll-basket-then-ball-there-6
+id: toys-doll-basket-then-ball-too-4
 category: sequential
-tags: [toys-doll-basket-then-ball-there]
+tags: [toys-doll-basket-then-ball-too]
 scene: ../scenes/toys.yaml
 instruction: the doll goes into the basket. then put the ball there as well
 expect:
@@ -8,3 +8,4 @@ expect:
   - ['on', doll, basket]
 - all:
   - ['on', ball, basket]
+  - ['on', doll, basket]

@@ -1,6 +1,6 @@
-id: toys-doll-basket-then-ball-there-4
+id: toys-doll-basket-then-ball-too-3
 category: sequential
-tags: [toys-doll-basket-then-ball-there]
+tags: [toys-doll-basket-then-ball-too]
 scene: ../scenes/toys.yaml
 instruction: pop the doll in the basket, and then the ball too
 expect:
@@ -8,3 +8,4 @@ expect:
   - ['on', doll, basket]
 - all:
   - ['on', ball, basket]
+  - ['on', doll, basket]
