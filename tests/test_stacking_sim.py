@@ -7,6 +7,7 @@ import math
 import pytest
 
 from twin.bench.runner import SimExecution
+from twin.geometry import wrap_angle
 from twin.pipeline import plan_instruction
 from twin.reasoning.offline import OfflinePlanner
 from twin.reasoning.types import ParsedClause, ParsedInstruction
@@ -51,7 +52,5 @@ def test_a_simulated_tower_stands_where_it_was_planned():
         a, b = final.get(oid), planned.get(oid)
         assert math.hypot(a.pose.x - b.pose.x, a.pose.y - b.pose.y) <= 0.005
         assert abs(a.z - b.z) <= 0.005
-        turn = math.degrees(
-            math.atan2(math.sin(a.pose.yaw - b.pose.yaw), math.cos(a.pose.yaw - b.pose.yaw))
-        )
+        turn = math.degrees(wrap_angle(a.pose.yaw - b.pose.yaw))
         assert abs(turn) <= 2.0
