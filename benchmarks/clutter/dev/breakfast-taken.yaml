@@ -2,7 +2,7 @@ id: clutter-breakfast-taken
 category: make_room
 tags: [taken]
 scene: ../scenes/breakfast.yaml
-instruction: put the pear on the saucer
+instruction: put the salt shaker on the saucer
 may_move: [cup]
 expect:
-  - all: [["on", pear, saucer]]
+  - all: [["on", salt, saucer]]
