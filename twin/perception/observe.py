@@ -27,10 +27,10 @@ from twin.perception.label import Assignment, Labelling, TwinLabeller
 from twin.perception.measure import (
     PerceptionError,
     Segment,
-    Segmentation,
     check_image_size,
-    make_segment,
 )
+from twin.perception.merged import split_merged_regions
+from twin.perception.partial import agrees_with, occluded_by, partial_views
 from twin.perception.render import RenderedImages
 from twin.perception.segment import DepthSegmenter
 from twin.perception.support import (
@@ -125,84 +125,10 @@ def _extents(points_xy: np.ndarray, yaw: float) -> tuple[float, float, float, fl
     )
 
 
-def _occluded_by(
-    segments: Sequence[Segment], assignments: Sequence[Assignment], rests: Sequence[Rest]
-) -> dict[int, str]:
-    # Segment index -> id of a taller segment right next to it (it may hide a part); what
-    # rests on a segment hides a part that its footprint already includes.
-    import cv2
-
-    out: dict[int, str] = {}
-    kernel = np.ones((7, 7), np.uint8)
-    for a in assignments:
-        s = segments[a.segment]
-        if s.footprint is None:
-            continue
-        x, y, w, h = cv2.boundingRect(s.mask.astype(np.uint8))
-        y0, x0 = max(0, y - 4), max(0, x - 4)
-        y1, x1 = min(s.mask.shape[0], y + h + 4), min(s.mask.shape[1], x + w + 4)
-        sub = s.mask[y0:y1, x0:x1]
-        ring = cv2.dilate(sub.astype(np.uint8), kernel).astype(bool) & ~sub
-        for b in assignments:
-            t = segments[b.segment]
-            if b.segment == a.segment or t.footprint is None or rests[b.segment].on == a.segment:
-                continue
-            if t.footprint.top > s.footprint.top + 0.01 and (t.mask[y0:y1, x0:x1] & ring).any():
-                out[a.segment] = b.id
-                break
-    return out
-
-
-def _agrees(
-    points: np.ndarray, mask: np.ndarray, obj: ObjectState, *, margin: float = 0.008
-) -> bool:
-    # Whether (nearly) all visible points lie inside the object's footprint, grown by margin.
-    xy = points[mask][:, :2]
-    xy = xy[np.isfinite(xy).all(1)]
-    if len(xy) < 10:
-        return False
-    c, s = math.cos(obj.pose.yaw), math.sin(obj.pose.yaw)
-    d = xy - [obj.pose.x, obj.pose.y]
-    lx = np.abs(d[:, 0] * c + d[:, 1] * s)
-    ly = np.abs(-d[:, 0] * s + d[:, 1] * c)
-    inside = (lx <= obj.size[0] / 2 + margin) & (ly <= obj.size[1] / 2 + margin)
-    return float(inside.mean()) >= 0.97
-
-
 def _sides_along(fp: Any, yaw: float) -> tuple[float, float]:
     # The rectangle's side lengths, the one along yaw first.
     along_long = abs(math.cos(yaw - fp.yaw)) > abs(math.sin(yaw - fp.yaw))
     return (fp.length, fp.width) if along_long else (fp.width, fp.length)
-
-
-def _split_merged(
-    segment: Segment, ids: Sequence[str], prior: Scene, seg: Segmentation, depth: np.ndarray
-) -> list[Segment]:
-    # Give each pixel of a merged region to the known object whose footprint, scaled to
-    # unit size, it lies deepest in; then measure each part on its own.
-    objs = [prior.get(i) for i in ids]
-    vs, us = np.nonzero(segment.mask)
-    xy = seg.points[vs, us, :2]
-    ok = np.isfinite(xy).all(1)
-    cost = np.full((len(us), len(objs)), np.inf)
-    for k, o in enumerate(objs):
-        c, s = math.cos(o.pose.yaw), math.sin(o.pose.yaw)
-        d = xy - [o.pose.x, o.pose.y]
-        lx = (d[:, 0] * c + d[:, 1] * s) / (o.size[0] / 2)
-        ly = (-d[:, 0] * s + d[:, 1] * c) / (o.size[1] / 2)
-        cost[:, k] = np.hypot(lx, ly)
-    owner = np.where(ok, cost.argmin(1), -1)
-    parts = []
-    for k in range(len(objs)):
-        mask = np.zeros_like(segment.mask)
-        mask[vs[owner == k], us[owner == k]] = True
-        part = None
-        if mask.sum() >= 20:
-            part = make_segment(
-                mask, depth=depth, points=seg.points, heights=seg.heights, score=segment.score
-            )
-        parts.append(part if part is not None and part.footprint is not None else None)
-    return parts
 
 
 def observe_images(
@@ -257,13 +183,13 @@ def observe_images(
         segments = with_hidden_parts(segments, rests, points=seg.points, heights=seg.heights)
     labelling: Labelling = labeller.label(segments, rgb=rgb, prior=prior, candidates=candidates)
     warnings += labelling.warnings
-    segments, assignments, lost = _split_merged_regions(segments, labelling, prior, seg, depth)
+    segments, assignments, lost = split_merged_regions(segments, labelling, prior, seg, depth)
     rests = (
         find_rests(segments, seg.heights)
         if seg.heights is not None
         else [Rest(None, 0.0)] * len(segments)
     )
-    occluded = _occluded_by(segments, assignments, rests)
+    occluded = occluded_by(segments, assignments, rests)
     objects, observed = _objects(
         segments,
         assignments,
@@ -271,7 +197,7 @@ def observe_images(
         rgb,
         seg.points,
         warnings,
-        partial=_partial_views(segments, ignore),
+        partial=partial_views(segments, ignore),
         occluded=occluded,
         rests=rests,
     )
@@ -339,49 +265,6 @@ def _on_tabletop(
         else:
             segments.append(s)
     return segments
-
-
-def _split_merged_regions(
-    segments: list[Segment],
-    labelling: Labelling,
-    prior: Scene | None,
-    seg: Segmentation,
-    depth: np.ndarray,
-) -> tuple[list[Segment], list[Assignment], list[str]]:
-    # Split regions that hold several touching known objects; the ids no part went to.
-    segments = list(segments)
-    assignments = list(labelling.assignments)
-    for index, ids in labelling.merged:
-        parts = _split_merged(segments[index], ids, prior, seg, depth)
-        base = assignments[index]
-        first = True
-        for oid, part in zip(ids, parts, strict=True):
-            if part is None:
-                continue
-            o = prior.get(oid)
-            if first:
-                segments[index] = part
-                assignments[index] = Assignment(index, oid, o.label, True, base.score)
-                first = False
-            else:
-                segments.append(part)
-                assignments.append(Assignment(len(segments) - 1, oid, o.label, True, base.score))
-    assigned_ids = {a.id for a in assignments}
-    lost = [oid for _, ids in labelling.merged for oid in ids if oid not in assigned_ids]
-    return segments, assignments, lost
-
-
-def _partial_views(segments: Sequence[Segment], ignore: np.ndarray | None) -> dict[int, str]:
-    # Segment index -> why its view is partial (the image border, the robot's body).
-    partial = {i: "cut by the image border" for i, s in enumerate(segments) if s.touches_border}
-    if ignore is not None and ignore.any():
-        import cv2
-
-        hidden = cv2.dilate(ignore.astype(np.uint8), np.ones((5, 5), np.uint8)).astype(bool)
-        for i, s in enumerate(segments):
-            if (s.mask & hidden).any():
-                partial[i] = "partly hidden by the robot"
-    return partial
 
 
 def _ordered_scene(
@@ -463,7 +346,7 @@ def _objects(
                 max(length, width) < max(p.size[:2]) - TRUNCATED_M
                 or min(length, width) < min(p.size[:2]) - TRUNCATED_M
             )
-            keep = truncated and p is not None and _agrees(points, s.mask, p)
+            keep = truncated and p is not None and agrees_with(points, s.mask, p)
             if keep:
                 warnings.append(
                     f"{a.id} is {why}; what is seen agrees with the twin, kept its pose"
