@@ -95,8 +95,8 @@ def test_particles_and_intensifiers(kitchen):
 def test_clause_joiners_make_steps(kitchen):
     text = "first move the carrot behind the plate, and after that put the potato near it"
     assert split_clauses(text) == ["move the carrot behind the plate", "put the potato near it"]
-    # "it" as the reference could be the carrot or the plate: a refusal naming both.
-    assert "carrot or plate" in _error(text, kitchen)
+    # "it" is what was just placed.
+    assert _rels(text, kitchen)[1] == [["near", "potato", "carrot"]]
     text = "first move the carrot behind the plate, and after that put the potato near the carrot"
     assert _rels(text, kitchen) == [[["behind", "carrot", "plate"]], [["near", "potato", "carrot"]]]
     assert len(_rels("put the carrot on the plate. once you have done that, put it near the "
@@ -241,9 +241,11 @@ def test_exceptions_floating_quantifiers_its_and_gapping(kitchen):
     assert _rels("the carrot and the potato should both go on the plate", kitchen) == [
         [["on", "carrot", "plate"], ["on", "potato", "plate"]]
     ]
-    # "its" binds like "it": the only single earlier object not placed now is the plate.
-    text = "put the carrot and the potato on the plate, then put the eggplant on its left"
-    assert _rels(text, kitchen)[1] == [["left_of", "eggplant", "plate"]]
+    # "its" binds like "it"; two objects just placed: a refusal naming both.
+    text = "put the potato on the plate, then put the eggplant on its left"
+    assert _rels(text, kitchen)[1] == [["left_of", "eggplant", "potato"]]
+    text = "put the carrot near the plate and the potato near the pineapple, then put the "
+    assert "carrot or potato" in _error(text + "eggplant on its left", kitchen)
     assert _rels("put the carrot near the pineapple, then the eggplant", kitchen) == [
         [["near", "carrot", "pineapple"]],
         [["near", "eggplant", "pineapple"]],

@@ -108,30 +108,27 @@ class _Reader:
         earlier: list[tuple[list, list]],
         phrase: phrases.Phrase,
     ) -> list[ObjectState]:
-        """A pronoun as the reference: an object named just before (this clause's last
-        placement, else the last clause's) that is not being placed now and that the
-        placement can use ("on it" needs a support). Two such candidates: a refusal."""
+        """A pronoun as the reference: what was placed just before (this clause's last
+        placement, else the last clause's), unless it is placed now or cannot serve ("on it"
+        needs a support); then that placement's reference. Two candidates in that role
+        ("put the cup near the bowl and the pen near the tray, then ... next to it"): a
+        refusal that lists them."""
         placed = {o.id for o in targets}
         layers = [([o.id for o in t], [o.id for o in r]) for t, r in reversed(earlier)]
         layers.append((list(self.ctx.targets), list(self.ctx.references)))
         singular = m.pronoun in lexicon.PRONOUNS_SINGULAR
         for t_ids, r_ids in layers:
-            candidates: list[list[str]] = []
             for ids in (t_ids, r_ids):
                 rest = [i for i in ids if i not in placed]
                 if not rest or len(rest) != len(ids):
                     continue
                 if phrase.kind == "on" and not all(_holds(self.scene.get(i), phrase) for i in rest):
                     continue
-                if singular:
-                    candidates += [[i] for i in rest] if len(rest) == 1 else []
-                elif len(rest) > 1:
-                    candidates.append(rest)
-            if len(candidates) > 1:
-                names = _or([" and ".join(c) for c in candidates])
-                raise ClauseError(f"'{m.pronoun}' could mean {names}: say which")
-            if candidates:
-                return [self.scene.get(i) for i in candidates[0]]
+                if singular and len(rest) > 1:
+                    raise ClauseError(f"'{m.pronoun}' could mean {_or(rest)}: say which")
+                if not singular and len(rest) < 2:
+                    continue
+                return [self.scene.get(i) for i in rest]
         raise ClauseError(f"'{m.pronoun}' refers to nothing here: name the reference object")
 
     # --- the clause -------------------------------------------------------------------
