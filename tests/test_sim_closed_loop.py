@@ -248,3 +248,17 @@ def test_meshcat_shows_the_observed_objects_and_the_plans_ghosts(scene):
     draw_observed_and_planned(meshcat, observed=removed(seen, a.id), planned=seen)
     assert not meshcat.HasPath(f"{OBSERVED_PATH}/{a.id}")
     assert not meshcat.HasPath(f"{PLANNED_PATH}/{scene.objects[1].id}")
+
+
+def test_a_replan_meeting_the_instruction_another_way_is_judged_by_its_own_relations(scene):
+    # "one potato left of the plate, the other right of it": a re-plan may swap them.
+    a, b, plan = _two_step(scene)
+    cell = ScriptedCell(scene, {0: lambda s: nudged(s, _nudge(a.id, -0.05, 0.0))})
+
+    def replan(seen):
+        return _plan(
+            seen, [(a.id, Pose2(0.0, 0.18, 0.0), None)], [Relation("left_of", (a.id, b.id))]
+        )
+
+    out = run_closed_loop(plan, arm=cell, setup=_setup(cell, replan))
+    assert out.status == "done" and out.satisfied and out.replans == 1

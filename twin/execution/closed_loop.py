@@ -455,6 +455,9 @@ def run_closed_loop(
                         believed,
                     )
                 current, queue, replanned = new, _moves(new), True
+                # The re-plan may meet the instruction another way (the other potato on
+                # the left): the table must then satisfy the re-plan's relations.
+                relations = final_relations(new)
         if relations_hold(believed, relations) or replans >= config.max_replans:
             break
         # Every step ran but the table as seen does not satisfy the instruction.
@@ -468,6 +471,7 @@ def run_closed_loop(
                 believed,
             )
         current, queue, replanned = new, _moves(new), True
+        relations = final_relations(new)
     if not relations_hold(believed, relations):
         return result(
             "stopped",
