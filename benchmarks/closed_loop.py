@@ -227,13 +227,14 @@ def main(argv=None) -> int:
     from twin.bench.tasks import load_tasks, ordered
     from twin.cell import load_cell_config
 
-    tasks = ordered(load_tasks([args.tasks]))
+    # A task's seed is BASE + its index among all the tasks, with or without --only.
+    tasks = list(enumerate(ordered(load_tasks([args.tasks]))))
     if args.only:
         keep = set(args.only.split(","))
-        tasks = [t for t in tasks if t.id in keep]
+        tasks = [(i, t) for i, t in tasks if t.id in keep]
     plan, cell = _planner(), load_cell_config()
     records = []
-    for i, task in enumerate(tasks):
+    for i, task in tasks:
         for seed in ([None] if not args.no_clean else []) + [args.base + i]:
             rec = run_one(task, plan, cell, seed=seed)
             records.append(rec)
