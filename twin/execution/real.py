@@ -429,6 +429,14 @@ class _Session:
             return RealRun(True, self.log.path, self.view, False, execution=result)
         from twin.execution.closed_loop import run_closed_loop
 
+        meshcat = getattr(self.view, "meshcat", None)
+        if loop.on_look is None and meshcat is not None:
+            # The mirrored twin also shows each look: what was seen, and the plan's ghosts.
+            from dataclasses import replace
+
+            from twin.execution.loop_view import meshcat_drawer
+
+            loop = replace(loop, on_look=meshcat_drawer(meshcat))
         arm = _RealArm(self, station, confirm=confirm)
         outcome = run_closed_loop(plan_result, arm=arm, setup=loop, first=motion_plan)
         self.report(
