@@ -198,6 +198,11 @@ def main(argv: list[str] | None = None) -> int:
         "--split", choices=("dev", "test"), default="dev", help="dense: which seeds"
     )
     parser.add_argument("--views", default="overview,overview+noise,look")
+    parser.add_argument(
+        "--without-stacks",
+        action="store_true",
+        help="dense: leave out the scenes with an object on a non-support (a stack)",
+    )
     args = parser.parse_args(argv)
 
     from twin.cell import load_cell_config
@@ -216,6 +221,8 @@ def main(argv: list[str] | None = None) -> int:
         from perception_scenes import SPLIT_SEEDS, dense_scene
 
         scenes = [dense_scene(SPLIT_SEEDS[args.split], k) for k in range(args.random)]
+        if args.without_stacks:
+            scenes = [s for s in scenes if all(kind_of(s, o) != "stacked" for o in s.objects)]
     else:
         scenes = [load_scene(p) for p in sorted((ROOT / "examples" / "scenes").glob("*.yaml"))]
         scenes += [random_scene(rng, int(rng.integers(2, 7)), k) for k in range(args.random)]
@@ -304,7 +311,8 @@ def main(argv: list[str] | None = None) -> int:
 
     n_obj = sum(len(s.objects) for s in scenes)
     where = (
-        f"{args.random} dense, {args.split} split"
+        f"{args.random} dense{' less those with stacks' if args.without_stacks else ''}, "
+        f"{args.split} split"
         if args.layout == "dense"
         else f"3 examples + {args.random} random, seed {args.seed}"
     )
