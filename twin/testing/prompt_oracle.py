@@ -51,6 +51,7 @@ def _objects(lines: list[str]) -> tuple[ObjectState, ...]:
                 pose=Pose2(x, y, math.radians(theta)),
                 support=bool(d.get("support", False)),
                 on=d.get("on"),
+                container=bool(d.get("container", False)),
             )
         )
     return tuple(out)
@@ -93,6 +94,8 @@ class PromptOracle:
         first = turns[0] if turns else ""
         if "placements" in props:
             kind, reply = "placement", self.placement(first, turns[1:])
+            if "moved_aside" not in props:
+                reply.pop("moved_aside", None)
         elif "scores" in props:
             query = re.search(r"^Instruction: (.*)$", first, re.M).group(1)
             others = re.findall(r"^\d+\. (.*)$", first, re.M)
@@ -185,4 +188,9 @@ class PromptOracle:
             ],
             "relations": [r.to_list() for r in (clause.relations or proposal.relations)],
             "reasoning": proposal.notes or "offline transfer of the prompt's reference",
+            # Dropped again when the request's schema has no room for them.
+            "moved_aside": [
+                {"id": a.id, "x": a.pose.x, "y": a.pose.y, "yaw_deg": a.pose.yaw_deg, "why": a.why}
+                for a in getattr(proposal, "moved_aside", ())
+            ],
         }
