@@ -53,3 +53,24 @@ def test_the_twin_camera_reads_back_what_rests_on_what(scene):
     for top, support in RESTING:
         assert observed.get(top).on == support
     assert all(observed.get(o.id).on is None for o in scene.objects if o.on is None)
+
+
+def test_moved_aside_bystanders_are_picked_and_placed_first(scene):
+    from twin.motion.planner import plan_motion
+    from twin.pipeline import plan_instruction
+    from twin.reasoning.instruction import parse_instruction
+    from twin.reasoning.offline import OfflinePlanner
+
+    result = plan_instruction(
+        scene,
+        "put the salt shaker on the saucer",
+        planner=OfflinePlanner(),
+        parse=parse_instruction,
+    )
+    assert result.ok, result.reason
+    assert [a.id for a in result.steps[0].moved_aside] == ["cup"]
+    motion = plan_motion(build_station(scene), result)
+    assert [p.object_id for p in motion.picks] == ["cup", "salt"]
+    cup_goal = motion.picks[0].X_TO_goal.translation()
+    aside = result.steps[0].moved_aside[0].to
+    assert (cup_goal[0], cup_goal[1]) == pytest.approx((aside.x, aside.y), abs=1e-6)
