@@ -10,6 +10,9 @@ simulated runs that touched anything are counted.
 
     .venv/bin/python benchmarks/clutter/measure.py [--execute sim] [--no-make-room]
         [--json OUT.json] [--pictures DIR]
+
+Planning time is ``plan_instruction``'s wall time and this process's CPU time while
+planning (Drake's checks may use both cores); execution is not counted in either.
 """
 
 from __future__ import annotations
@@ -18,11 +21,15 @@ import argparse
 import json
 import statistics
 import time
+from dataclasses import replace
 from pathlib import Path
 
 from twin.bench.methods import build_methods
+from twin.bench.pictures import draw_task
 from twin.bench.runner import SimExecution, run_task
+from twin.bench.scoring import TaskScore, score_plan
 from twin.bench.tasks import load_tasks, ordered
+from twin.errors import TwinError
 
 HERE = Path(__file__).resolve().parent
 SPLITS = ("dev", "heldout")
@@ -30,12 +37,23 @@ SPLITS = ("dev", "heldout")
 EXPERIENCES = HERE.parents[1] / "experiences"
 
 
-def _measure(tasks, method, *, execute, make_room: bool) -> list[dict]:
+def _measure(tasks, method, *, execute, make_room: bool, pictures: Path | None) -> list[dict]:
     rows = []
     for task in tasks:
+        # Planning alone (CPU of this process), then the same plan executed and scored.
         cpu0 = time.process_time()
-        run = run_task(task, method, execute=execute, make_room=make_room)
+        run = run_task(task, method, make_room=make_room)
         cpu = time.process_time() - cpu0
+        if execute is not None and run.result.ok:
+            try:
+                final, executed = execute(task.scene, run.result)
+                score = score_plan(task, run.result, final_state=final)
+            except TwinError as e:
+                final, executed = None, {"error": str(e)}
+                score = TaskScore("failed", (), f"execution: {e}")
+            run = replace(run, executed=executed, final=final, score=score)
+        if pictures is not None:
+            draw_task(task, [run], pictures / f"{task.id}.png")
         aside = [a.id for s in run.result.steps for a in s.moved_aside]
         executed = run.executed or {}
         rows.append(
@@ -93,6 +111,7 @@ def main() -> int:
     ap.add_argument("--execute", choices=("sim",), help="also simulate every ok plan")
     ap.add_argument("--no-make-room", action="store_true", help="planners never move aside")
     ap.add_argument("--json", type=Path, help="write the rows and summaries here")
+    ap.add_argument("--pictures", type=Path, help="save a before/after picture of each task")
     args = ap.parse_args()
     execute = SimExecution() if args.execute == "sim" else None
     out: dict = {"command": "benchmarks/clutter/measure.py", "splits": {}}
@@ -103,7 +122,13 @@ def main() -> int:
             ("reference",), llm="offline", verifier="twin", experiences_dir=str(EXPERIENCES)
         )
         print(f"{split}: {len(tasks)} tasks", flush=True)
-        rows = _measure(tasks, method, execute=execute, make_room=not args.no_make_room)
+        rows = _measure(
+            tasks,
+            method,
+            execute=execute,
+            make_room=not args.no_make_room,
+            pictures=args.pictures,
+        )
         summary = _summary(rows)
         out["splits"][split] = {"summary": summary, "rows": rows}
         print(f"{split}: {json.dumps(summary)}", flush=True)
