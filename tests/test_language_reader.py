@@ -214,6 +214,9 @@ def test_stacking_words(office):
     assert _rels("stack the green box on the red box", office) == [[["on", "box_b", "box_a"]]]
     tower = _rels("build a tower of the tray, the red box and the phone", office)
     assert tower == [[["on", "box_a", "tray"], ["on", "phone", "box_a"]]]
+    text = "stack the tray, the red box and the phone on top of each other"
+    assert _rels(text, office) == tower
+    assert _rels("put the phone on top of the red box", office) == [[["on", "phone", "box_a"]]]
     assert _rels("take the green box off the red box", office) == [[["off", "box_b", "box_a"]]]
     assert _rels("unstack the green box", office) == [[["off", "box_b", "box_a"]]]
     assert "is not on" in _error("take the phone off the tray", office)
