@@ -1,10 +1,11 @@
 """Inverse kinematics of the RG2's TCP, and the keyframes of a pick-and-place.
 
-``solve_tcp_pose`` is Drake's ``InverseKinematics`` on the station's plant: TCP position
+``solve_tcp_pose`` is Drake's ``InverseKinematics`` on the cell's plant: TCP position
 (0.2 mm) and orientation (0.5 deg), joint limits, every other position of the plant (the
-gripper, the objects' free bodies) held at its value in the context, and a cost on the
-distance from the seed so that the arm stays in the seed's branch (elbow up, wrist away
-from the table). It takes a few milliseconds with SNOPT. Verification uses
+gripper, the objects' free bodies, when a context is given) held at its value, and a
+cost on the distance from the seed so that the arm stays in the seed's branch (elbow up,
+wrist away from the table). Without a context it solves on the cell without objects
+(the same kinematics, half the variables): about 10 ms with SNOPT. Verification uses
 ``keyframes_for`` as its reachability check.
 """
 
@@ -65,6 +66,28 @@ def _state(station) -> _IkState:
     return st
 
 
+# Kinematic twins (the cell without objects) per cell configuration: IK of the TCP does
+# not depend on the objects, and without their free bodies SNOPT solves about twice as
+# fast. Keyed by the configuration's value (few cells are ever used).
+_kinematic: dict[str, object] = {}
+
+
+def _kinematic_station(station):
+    from twin.scene import Scene, Workspace
+    from twin.station import build_station
+
+    if not station.objects:
+        return station
+    key = repr(station.cell)
+    kin = _kinematic.get(key)
+    if kin is None:
+        if len(_kinematic) >= 4:
+            _kinematic.clear()
+        kin = build_station(Scene("kinematics", Workspace(), ()), cell=station.cell)
+        _kinematic[key] = kin
+    return kin
+
+
 def tcp_pose(station, q: np.ndarray, *, context=None) -> RigidTransform:
     """Forward kinematics: pose X_TG of the TCP in T for arm configuration q."""
     st = _state(station)
@@ -89,6 +112,8 @@ def solve_tcp_pose(
     Returns:
         The six joint angles, or None when IK fails (out of reach, limits).
     """
+    if context is None:
+        station = _kinematic_station(station)
     st = _state(station)
     plant = station.plant
     if context is None:
