@@ -44,3 +44,12 @@ def test_bench_no_make_room_refuses_the_making_room_tasks(tmp_path, capsys):
     assert near["score"]["outcome"] == "satisfied"
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert "--no-make-room" in summary["command"]
+
+
+def test_run_takes_no_make_room_too():
+    from twin.cli import build_parser
+
+    args = build_parser().parse_args(
+        ["run", "--sim", "--scene", BREAKFAST, "--instruction", "x", "--no-make-room"]
+    )
+    assert args.no_make_room is True
