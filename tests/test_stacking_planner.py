@@ -175,3 +175,12 @@ def test_a_tower_plan_passes_the_twin_verifier():
     assert {c.name for c in step.checks} >= {"stability", "reachability", "geometry"}
     state = {e["id"]: e for e in step.state.to_state()}
     assert state["blue"]["on"] == "green" and state["blue"]["z"] == pytest.approx(0.095)
+
+
+def test_a_round_container_has_round_walls():
+    # 7 x 7 cm fits the bowl's 10 cm square footprint (the SPEC's rim) but not its round
+    # walls: the corners would be 5 cm from the centre, the wall 4.5 cm.
+    bowl = box("bowl", 0.15, 0.12, (0.10, 0.10, 0.05), shape="cylinder", container=True)
+    square = box("square", -0.2, 0.15, (0.07, 0.07, 0.03))
+    p = propose(blocks(bowl, square), ("on", "square", "bowl"))
+    assert isinstance(p, Refusal) and "does not fit inside bowl's rim" in p.reason

@@ -134,32 +134,30 @@ def _square_yaws(target: ObjectState, base: ObjectState, turn: int = 0) -> list[
     return yaws[k:] + yaws[:k]
 
 
-def _inner(container: ObjectState) -> ObjectState:
-    """The container's inside: its footprint less the walls."""
-    w = 2 * CONTAINER_WALL_M
-    return ObjectState(
-        id=container.id,
-        label=container.label,
-        shape="box",
-        size=(
-            max(container.length - w, 1e-4),
-            max(container.width - w, 1e-4),
-            container.height,
-        ),
-        pose=container.pose,
+def _inner_half(container: ObjectState) -> tuple[float, float]:
+    """Half extents of the container's inside: its footprint less the walls."""
+    return (
+        max(container.length / 2 - CONTAINER_WALL_M, 1e-4),
+        max(container.width / 2 - CONTAINER_WALL_M, 1e-4),
     )
 
 
+def inside_rim(points: np.ndarray, container: ObjectState) -> bool:
+    """Whether points (N x 2, in T) lie inside the container's walls: an ellipse for a
+    cylinder (a bowl, a mug), a rectangle for a box (a basket)."""
+    c, s = math.cos(-container.pose.yaw), math.sin(-container.pose.yaw)
+    d = np.asarray(points, float).reshape(-1, 2) - np.array([container.pose.x, container.pose.y])
+    lx = c * d[:, 0] - s * d[:, 1]
+    ly = s * d[:, 0] + c * d[:, 1]
+    a, b = _inner_half(container)
+    if container.shape == "cylinder":
+        return bool(((lx / a) ** 2 + (ly / b) ** 2 <= 1.0 + 1e-9).all())
+    return bool((np.abs(lx) <= a + 1e-9).all() and (np.abs(ly) <= b + 1e-9).all())
+
+
 def fingers_inside(obj: ObjectState, container: ObjectState) -> bool:
-    """Whether the RG2's open fingers around obj (at its pose) stay inside the rim."""
-    inner = _inner(container)
-    for pad in freespace.finger_rects(obj):
-        probe = ObjectState("pad", "pad", "box", (1e-4, 1e-4, 1e-4), Pose2(0, 0))
-        for corner in pad:
-            p = probe.moved(Pose2(float(corner[0]), float(corner[1])))
-            if not footprint_inside(p, inner):
-                return False
-    return True
+    """Whether the RG2's open fingers around obj (at its pose) stay inside the walls."""
+    return inside_rim(freespace.finger_rects(obj), container)
 
 
 def _finger_span(obj: ObjectState) -> float:
@@ -174,30 +172,34 @@ def _finger_span(obj: ObjectState) -> float:
 def _into_container(
     scene: Scene, target: ObjectState, box: ObjectState, turn: int = 0
 ) -> ObjectState | Refusal:
-    inner = _inner(box)
+    a, b = _inner_half(box)
     fits_any = False
     fingers_any = False
 
+    def fits(cand: ObjectState) -> bool:
+        # The SPEC's rim (the footprint inside the container's) and the real walls.
+        return footprint_inside(cand, box) and inside_rim(cand.footprint(), box)
+
     def ok(cand: ObjectState) -> bool:
-        return footprint_inside(cand, inner) and fingers_inside(cand, box)
+        return fits(cand) and fingers_inside(cand, box)
 
     ideals = []
     for yaw in _square_yaws(target, box, turn):
         cand = target.moved(Pose2(box.pose.x, box.pose.y, yaw), on=box.id)
-        fits_any |= footprint_inside(cand, inner)
+        fits_any |= fits(cand)
         fingers_any |= ok(cand)
         ideals.append(cand.pose)
+    inside = f"{2 * a * 100:.1f} x {2 * b * 100:.1f} cm inside its walls"
     if not fits_any:
         return Refusal(
             f"{target.id} ({target.length * 100:.1f} x {target.width * 100:.1f} cm) does not fit "
-            f"inside {box.id}'s rim ({inner.length * 100:.1f} x {inner.width * 100:.1f} cm "
-            "inside its walls); put it beside it, or in a larger container"
+            f"inside {box.id}'s rim ({inside}); put it beside it, or in a larger container"
         )
     if not fingers_any:
         return Refusal(
             f"{target.id} fits in {box.id}, but the RG2's open fingers "
             f"({_finger_span(target) * 100:.1f} cm across) would hit {box.id}'s walls "
-            f"({inner.length * 100:.1f} x {inner.width * 100:.1f} cm inside) when letting go"
+            f"({inside}) when letting go"
         )
 
     def region(x: np.ndarray, y: np.ndarray) -> np.ndarray:
