@@ -21,10 +21,13 @@ whose named obstacle is the real one, and the planning time per pick-and-place.
 Targets: >= 99 % of fitting objects planned and executed; 100 % of collision refusals
 name the real obstacle; median planning <= 1 s.
 
-Seeds 0-99 are the development range (tuning), 1000-1099 the held-out range:
+Seeds 0-99 are the development range (tuning), 1000-1099 the held-out range;
+``--tight`` draws crowded cases instead (tall boxes 5-15 mm beside the object or the
+goal), where most refusals happen, to measure how they name their obstacle:
 
     .venv/bin/python benchmarks/grasp.py --seeds 0:100
     .venv/bin/python benchmarks/grasp.py --seeds 1000:1100
+    .venv/bin/python benchmarks/grasp.py --tight --seeds 2000:2060
 """
 
 from __future__ import annotations
@@ -92,6 +95,9 @@ FAMILIES = {
     ],
 }
 SITUATIONS = ("alone", "neighbour", "support", "onto")
+# Crowded on purpose (``--tight``), to measure how refusals name their obstacle: tall boxes
+# 5-15 mm either side of the object at the pick, or one 5-15 mm beside the goal.
+TIGHT = ("tight_pick", "tight_place")
 # Where objects are drawn (inside the arm's comfortable reach), metres.
 _X, _Y = (-0.26, 0.26), (-0.19, 0.16)
 # A goal is at least this far from everything else.
@@ -189,11 +195,16 @@ def _beside(rng, obj: ObjectState, other: ObjectState, gap: float) -> ObjectStat
     return other.moved(Pose2(float(p[0]), float(p[1]), obj.pose.yaw))
 
 
-def make_case(seed: int, *, tries: int = 400) -> Case | None:
+def _tall_box(rng, name: str) -> ObjectState:
+    size = (float(rng.uniform(0.04, 0.08)), float(rng.uniform(0.04, 0.08)))
+    return ObjectState(name, "box", "box", (*size, float(rng.uniform(0.06, 0.12))), Pose2(0, 0))
+
+
+def make_case(seed: int, *, tight: bool = False, tries: int = 400) -> Case | None:
     """The case of one seed (None when no valid layout was drawn)."""
     rng = np.random.default_rng(seed)
     domain = ("kitchen", "desk", "workshop")[seed % 3]
-    situation = SITUATIONS[(seed // 3) % 4]
+    situation = TIGHT[(seed // 3) % 2] if tight else SITUATIONS[(seed // 3) % 4]
     ws = Workspace(0.70, 0.50)
     family, proto = _draw_object(rng, domain)
     for _ in range(tries):
@@ -216,12 +227,29 @@ def make_case(seed: int, *, tries: int = 400) -> Case | None:
             others.append(_beside(rng, obj, box, float(rng.uniform(0.02, 0.03))))
         elif situation == "support":
             others.append(_beside(rng, obj, _support(rng), float(rng.uniform(0.02, 0.03))))
+        elif situation == "tight_pick":
+            gap = float(rng.uniform(0.005, 0.015))
+            first = _beside(rng, obj, _tall_box(rng, "left"), gap)
+            # The second on the opposite side of the first.
+            d = np.array([first.pose.x - obj.pose.x, first.pose.y - obj.pose.y])
+            far = _tall_box(rng, "right")
+            u = d / np.linalg.norm(d)
+            axis_extent = abs(float(u @ [math.cos(obj.pose.yaw), math.sin(obj.pose.yaw)]))
+            half = obj.size[0] / 2 if axis_extent > 0.5 else obj.size[1] / 2
+            half_far = far.size[0] / 2 if axis_extent > 0.5 else far.size[1] / 2
+            p = np.array([obj.pose.x, obj.pose.y]) - u * (half + gap + half_far)
+            others += [first, far.moved(Pose2(float(p[0]), float(p[1]), obj.pose.yaw))]
+        elif situation == "tight_place":
+            others.append(_tall_box(rng, "tower").moved(_random_pose(rng)))
         elif situation == "onto":
             sup = _support(rng).moved(_random_pose(rng))
             if not _free(sup, [obj], ws, _GOAL_GAP_M):
                 continue
             others.append(sup)
-        if not all(_free(o, [obj], ws, 0.019) for o in others):
+        least = 0.004 if situation == "tight_pick" else 0.019
+        if not all(_free(o, [obj], ws, least) for o in others):
+            continue
+        if len(others) == 2 and polygon_gap(others[0].footprint(), others[1].footprint()) <= 0:
             continue
         on = None
         if situation == "onto":
@@ -233,6 +261,12 @@ def make_case(seed: int, *, tries: int = 400) -> Case | None:
             if max(obj.size[:2]) > 1.2 * max(sup.size[:2]) or min(obj.size[:2]) > min(sup.size[:2]):
                 continue
             on = sup.id
+        elif situation == "tight_place":
+            tower = others[0]
+            goal = _beside(rng, tower, obj, float(rng.uniform(0.005, 0.015))).pose
+            placed = obj.moved(goal)
+            if not _free(placed, [obj], ws, _GOAL_GAP_M) or not _free(placed, [tower], ws, 0.004):
+                continue
         else:
             goal = _random_pose(rng)
             if not _free(obj.moved(goal), [obj, *others], ws, _GOAL_GAP_M):
@@ -332,6 +366,8 @@ def summary_rows(outcomes: list[Outcome]) -> list[dict]:
     rows = []
     for k in order:
         g = groups.get(k, [])
+        if not g:
+            continue
         fit = [o for o in g if o.fits]
         done = [o for o in fit if o.planned and o.executed]
         planned = [o for o in fit if o.planned]
@@ -378,6 +414,9 @@ def main(argv=None) -> int:
         "--seeds", default="0:24", help="seed range a:b (dev 0:100, held-out 1000:1100)"
     )
     parser.add_argument("--no-sim", action="store_true", help="plan only, do not execute")
+    parser.add_argument(
+        "--tight", action="store_true", help="crowded cases (neighbours 5-15 mm away) instead"
+    )
     parser.add_argument("--out", type=Path, help="write every case's outcome as JSON here")
     parser.add_argument("-v", "--verbose", action="store_true", help="print every case")
     args = parser.parse_args(argv)
@@ -385,7 +424,7 @@ def main(argv=None) -> int:
     outcomes = []
     t0 = time.perf_counter()
     for seed in _seeds(args.seeds):
-        case = make_case(seed)
+        case = make_case(seed, tight=args.tight)
         if case is None:
             print(f"seed {seed}: no layout drawn", file=sys.stderr)
             continue
