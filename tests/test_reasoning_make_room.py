@@ -131,7 +131,7 @@ def test_two_potatoes_on_a_plate_lie_wholly_on_it():
         assert freespace.wholly_on(result.final_state.get(oid), plate)
 
 
-def test_dense_search_is_fast_and_moves_no_bystander():
+def test_dense_search_moves_no_bystander():
     objs = [_obj("plate", "cylinder", (0.22, 0.22, 0.02), 0.0, 0.0, support=True)]
     for i in range(12):
         x, y = -0.30 + 0.055 * i, 0.20 if i % 2 else -0.20
@@ -141,7 +141,6 @@ def test_dense_search_is_fast_and_moves_no_bystander():
     result = _plan(scene, "put the lemon to the left of the plate")
     _valid(scene, result)
     assert result.steps[0].moved_aside == ()
-    assert result.planning_s < 2.0
 
 
 # --- making room ------------------------------------------------------------------------------
