@@ -28,8 +28,30 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from twin.cell import MIN_APPROACH_CLEARANCE_M, RG2_STROKE_M
-from twin.geometry import polygon_gap, rectangle, wrap_angle
+from twin.geometry import polygon_gap
+from twin.reasoning.footprints import (  # noqa: F401  (the search's public names)
+    FINGER_MARGIN,
+    FINGER_OFFSET,
+    FINGER_THICKNESS,
+    FINGER_WIDTH,
+    GRASP_MAX_WIDTH,
+    HOUSING_ABOVE_TCP,
+    HOUSING_ACROSS,
+    HOUSING_ALONG,
+    _in_convex,
+    _rects,
+    _turn,
+    box_gaps,
+    centre_on,
+    closing_along_y,
+    finger_rects,
+    fits_on,
+    graspable,
+    housing_rect,
+    rect_gaps,
+    wholly_on,
+    yaw_options,
+)
 from twin.scene import ObjectState, Pose2, Scene, overlaps
 
 # Grid pitch of the candidate search, metres.
@@ -42,21 +64,6 @@ MIN_CLEARANCE = 0.006
 EXCLUDE_RADIUS = 0.03
 # Exact accept() tests per search at most (the costs bound the search long before).
 MAX_TESTS = 3000
-
-# The RG2's fingers as footprints: each pad is 12 mm thick along the closing axis and
-# 20 mm wide across it; open, they stand 5 mm off the object (motion's narrowest opening).
-FINGER_THICKNESS = 0.012
-FINGER_WIDTH = 0.020
-FINGER_OFFSET = 0.005
-# Margin around the pads when judging whether a neighbour is in their way.
-FINGER_MARGIN = 0.003
-# The RG2's housing above the fingers: 95 mm along the closing axis, 58 mm across, its
-# bottom 55 mm above the TCP (a neighbour taller than that is in its way too).
-HOUSING_ALONG = 0.095
-HOUSING_ACROSS = 0.058
-HOUSING_ABOVE_TCP = 0.055
-# The stroke the grasp must fit (RG2 110 mm less the 6 mm approach clearance).
-GRASP_MAX_WIDTH = RG2_STROKE_M - MIN_APPROACH_CLEARANCE_M
 
 
 @dataclass(frozen=True)
@@ -129,151 +136,6 @@ def pose_at_gap(
     return Pose2(cx + u[0] * hi, cy + u[1] * hi, yaw)
 
 
-# --- the gripper's fingers ------------------------------------------------------------------
-
-
-def closing_along_y(obj: ObjectState) -> bool:
-    """Whether the RG2 closes along the object's own y (across its width), as motion grasps."""
-    if obj.length >= obj.width:
-        return obj.width <= GRASP_MAX_WIDTH or obj.length > GRASP_MAX_WIDTH
-    return obj.length > GRASP_MAX_WIDTH
-
-
-def graspable(obj: ObjectState) -> bool:
-    """Whether the object fits the RG2's stroke along one of its axes."""
-    return min(obj.length, obj.width) <= GRASP_MAX_WIDTH
-
-
-def finger_rects(obj: ObjectState, pose: Pose2 | None = None, *, margin: float = 0.0):
-    """The two finger pads' footprints (2x4x2) around the object open for the grasp."""
-    pose = pose or obj.pose
-    along_y = closing_along_y(obj)
-    half = (obj.width if along_y else obj.length) / 2
-    d = half + FINGER_OFFSET + FINGER_THICKNESS / 2
-    axis = pose.yaw + (math.pi / 2 if along_y else 0.0)
-    ux, uy = math.cos(axis), math.sin(axis)
-    size_along, size_across = FINGER_THICKNESS + 2 * margin, FINGER_WIDTH + 2 * margin
-    return np.stack(
-        [
-            rectangle(pose.x + s * d * ux, pose.y + s * d * uy, size_along, size_across, axis)
-            for s in (1.0, -1.0)
-        ]
-    )
-
-
-def _outline(obj: ObjectState) -> np.ndarray:
-    """Points of the object's outline: its rectangle's corners, or its ellipse for round shapes."""
-    if obj.shape == "box":
-        return obj.footprint()
-    t = np.linspace(0.0, 2 * math.pi, 16, endpoint=False)
-    local = np.stack([obj.length / 2 * np.cos(t), obj.width / 2 * np.sin(t)], axis=1)
-    c, s = math.cos(obj.pose.yaw), math.sin(obj.pose.yaw)
-    return local @ np.array([[c, s], [-s, c]]) + [obj.pose.x, obj.pose.y]
-
-
-def wholly_on(obj: ObjectState, support: ObjectState) -> bool:
-    """Whether obj's whole outline lies on the support's top (its disc, for a cylinder)."""
-    corners = _outline(obj) - [support.pose.x, support.pose.y]
-    c, s = math.cos(-support.pose.yaw), math.sin(-support.pose.yaw)
-    local = corners @ np.array([[c, s], [-s, c]])
-    a, b = support.length / 2, support.width / 2
-    if support.shape == "box":
-        return bool(
-            (np.abs(local[:, 0]) <= a + 1e-9).all() and (np.abs(local[:, 1]) <= b + 1e-9).all()
-        )
-    return bool((((local[:, 0] / a) ** 2 + (local[:, 1] / b) ** 2) <= 1.0 + 1e-9).all())
-
-
-def centre_on(obj: ObjectState, support: ObjectState) -> bool:
-    """Whether obj's centre lies over the support's top (its disc, for a cylinder)."""
-    dx, dy = obj.pose.x - support.pose.x, obj.pose.y - support.pose.y
-    c, s = math.cos(-support.pose.yaw), math.sin(-support.pose.yaw)
-    lx, ly = c * dx - s * dy, s * dx + c * dy
-    a, b = support.length / 2, support.width / 2
-    if support.shape == "box":
-        return abs(lx) <= a and abs(ly) <= b
-    return (lx / a) ** 2 + (ly / b) ** 2 <= 1.0
-
-
-def fits_on(obj: ObjectState, support: ObjectState) -> bool:
-    """Whether obj's footprint fits wholly on the support in one of the searched yaws."""
-    return any(
-        wholly_on(obj.moved(Pose2(support.pose.x, support.pose.y, yaw), on=support.id), support)
-        for yaw in yaw_options(obj.pose.yaw)
-    )
-
-
-def housing_rect(obj: ObjectState, pose: Pose2 | None = None, *, margin: float = 0.0):
-    """The RG2 housing's footprint (4x2) above the object grasped at its centre."""
-    pose = pose or obj.pose
-    axis = pose.yaw + (math.pi / 2 if closing_along_y(obj) else 0.0)
-    return rectangle(pose.x, pose.y, HOUSING_ALONG + 2 * margin, HOUSING_ACROSS + 2 * margin, axis)
-
-
-# --- vectorised footprint geometry -----------------------------------------------------------
-
-
-def _rects(cx: np.ndarray, cy: np.ndarray, length: float, width: float, yaw: float):
-    """Corners (N x 4 x 2) of N equal rectangles at centres (cx, cy)."""
-    base = rectangle(0.0, 0.0, length, width, yaw)
-    return base[None, :, :] + np.stack([cx, cy], axis=1)[:, None, :]
-
-
-def box_gaps(
-    cx: np.ndarray, cy: np.ndarray, length: float, width: float, yaw: float, poly: np.ndarray
-) -> np.ndarray:
-    """``rect_gaps`` of N equal rectangles centred at (cx, cy), from their centres alone
-    (a rectangle's projection on an axis is its centre's, plus or minus a fixed radius)."""
-    best = np.full(np.shape(cx), -np.inf)
-    c, s = math.cos(yaw), math.sin(yaw)
-    normals = [(c, s), (-s, c)]
-    for i in range(len(poly)):
-        e = poly[(i + 1) % len(poly)] - poly[i]
-        length_e = math.hypot(e[0], e[1])
-        if length_e > 1e-12:
-            normals.append((-e[1] / length_e, e[0] / length_e))
-    for nx, ny in normals:
-        radius = length / 2 * abs(c * nx + s * ny) + width / 2 * abs(-s * nx + c * ny)
-        centre = cx * nx + cy * ny
-        pb = poly @ np.array([nx, ny])
-        sep = np.maximum(pb.min() - (centre + radius), (centre - radius) - pb.max())
-        best = np.maximum(best, sep)
-    return np.clip(best, 0.0, None)
-
-
-def rect_gaps(cands: np.ndarray, poly: np.ndarray) -> np.ndarray:
-    """The separation (N,) of each of N convex quads (N x 4 x 2, all with the same edge
-    directions) from one convex polygon (M x 2): 0 where they touch or overlap, else the
-    largest gap along a separating axis (the exact gap when edges face each other, a
-    little less at a corner: never more, so a clearance it grants is there)."""
-    n = len(cands)
-    if n == 0:
-        return np.zeros(0)
-    best = np.full(n, -np.inf)
-    edges = [cands[0, 1] - cands[0, 0], cands[0, 2] - cands[0, 1]]
-    edges += [poly[(i + 1) % len(poly)] - poly[i] for i in range(len(poly))]
-    for e in edges:
-        length = math.hypot(e[0], e[1])
-        if length < 1e-12:
-            continue
-        normal = np.array([-e[1], e[0]]) / length
-        pa = cands @ normal
-        pb = poly @ normal
-        sep = np.maximum(pb.min() - pa.max(axis=1), pa.min(axis=1) - pb.max())
-        best = np.maximum(best, sep)
-    return np.clip(best, 0.0, None)
-
-
-def _in_convex(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
-    """Which points (... x 2) lie inside a convex counter-clockwise polygon."""
-    inside = np.ones(points.shape[:-1], bool)
-    for i in range(len(poly)):
-        a, b = poly[i], poly[(i + 1) % len(poly)]
-        cross = (b[0] - a[0]) * (points[..., 1] - a[1]) - (b[1] - a[1]) * (points[..., 0] - a[0])
-        inside &= cross >= -1e-9
-    return inside
-
-
 # --- the free-space test of one pose (kept for callers that test a single pose) -------------
 
 
@@ -322,23 +184,6 @@ class FreeSpace:
             elif overlaps(obj, o):
                 return False
         return True
-
-
-def yaw_options(yaw: float) -> list[float]:
-    """Yaws to try, in order: the kept one, a quarter turn, the table axes, the diagonals."""
-    out: list[float] = []
-    for a in (yaw, yaw + math.pi / 2, 0.0, math.pi / 2, yaw + math.pi / 4, yaw - math.pi / 4):
-        # A footprint is the same turned by half a turn.
-        a = wrap_angle(a)
-        if all(abs(math.sin(a - b)) > 1e-6 for b in out):
-            out.append(a)
-    return out
-
-
-def _turn(a: float, b: float) -> float:
-    """Smallest angle between two footprint yaws (a footprint repeats every half turn)."""
-    d = abs(wrap_angle(a - b))
-    return min(d, math.pi - d)
 
 
 # --- the ranked search ------------------------------------------------------------------------
