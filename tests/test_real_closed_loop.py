@@ -221,3 +221,31 @@ def test_execute_without_a_camera_refuses_before_planning(capsys, tmp_path, monk
     err = capsys.readouterr().err.strip().splitlines()
     assert rc == 4 and len(err) == 1
     assert "refusing to move the arm without a look: no camera" in err[0]
+
+
+def test_a_dry_run_at_the_look_pose_plans_on_the_live_capture(capsys, tmp_path, monkeypatch):
+    import json
+
+    import twin.commands.real_run
+    from twin.cell import load_cell_config
+    from twin.cli import main
+
+    cell = load_cell_config()
+    scene = load_scene(SCENE)
+    camera = ScriptedTable(cell, [scene])
+    camera.close = lambda: None
+    monkeypatch.setattr(twin.commands.real_run, "open_camera", lambda args: (camera, None))
+    monkeypatch.chdir(tmp_path)
+    with RTDEEmulator(q0=np.asarray(cell.look_q, float)) as emu:
+        rc = main(
+            ["run", "--real", "--robot-ip", emu.host, "--scene", str(SCENE)]
+            + ["--instruction", "put the eggplant on the right of the plate", "--json"]
+            + ["--experiences", str(ROOT / "experiences"), "--no-remember"]
+        )
+        assert emu.moving is False
+    captured = capsys.readouterr()
+    assert rc == 0, captured.err
+    out = json.loads(captured.out[: captured.out.rindex("}") + 1])
+    assert out["perceived"] is True and camera.captures == 1
+    assert not any("file's" in note for note in out["notes"])
+    assert "dry run: nothing was sent" in captured.err
