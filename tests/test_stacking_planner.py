@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 
 from twin.pipeline import plan_instruction
@@ -184,3 +186,12 @@ def test_a_round_container_has_round_walls():
     square = box("square", -0.2, 0.15, (0.07, 0.07, 0.03))
     p = propose(blocks(bowl, square), ("on", "square", "bowl"))
     assert isinstance(p, Refusal) and "does not fit inside bowl's rim" in p.reason
+
+
+def test_a_stacked_yaw_stays_within_a_half_turn():
+    s = blocks()
+    s = s.replaced(s.get("red").moved(Pose2(-0.15, -0.05, math.radians(170.0))))
+    s = s.replaced(s.get("green").moved(Pose2(0.0, -0.10, math.radians(-100.0))))
+    p = propose(s, ("on", "green", "red"))
+    assert not isinstance(p, Refusal), p
+    assert -math.pi < p.placements[0].pose.yaw <= math.pi

@@ -128,7 +128,7 @@ def _square_yaws(target: ObjectState, base: ObjectState, turn: int = 0) -> list[
     """Yaws square with base's, the one nearest target's own first; after a rejected
     proposal (``turn`` of them) a quarter turn more each time, so the fingers close along
     the other axis."""
-    yaws = [base.pose.yaw + k * math.pi / 2 for k in range(4)]
+    yaws = [wrap_angle(base.pose.yaw + k * math.pi / 2) for k in range(4)]
     yaws = sorted(yaws, key=lambda y: abs(wrap_angle(y - target.pose.yaw)))
     k = turn % len(yaws)
     return yaws[k:] + yaws[:k]
