@@ -60,9 +60,7 @@ def sanity_check(
     return CheckOutcome("sanity", True, f"{len(seen)} placement(s) with known ids, in metres")
 
 
-def aside_problem(
-    before: Scene, proposal: StepProposal, *, concerned: Sequence[str]
-) -> str | None:
+def aside_problem(before: Scene, proposal: StepProposal, *, concerned: Sequence[str]) -> str | None:
     """What is wrong with the reply's moved-aside bystanders (SPEC "Making room"), or None.
 
     Each must exist, be a bystander (not one of the clause's own objects), move once, to
