@@ -359,7 +359,7 @@ def summary_rows(outcomes: list[Outcome]) -> list[dict]:
         for k in keys:
             groups.setdefault(k, []).append(o)
     order = (
-        [f"situation: {s}" for s in SITUATIONS]
+        [f"situation: {s}" for s in SITUATIONS + TIGHT]
         + [f"domain: {d}" for d in FAMILIES]
         + ["flat (< 15 mm)", "all"]
     )
