@@ -80,6 +80,7 @@ def _plan_clause(
     verifier: Verifier,
     max_rounds: int,
     make_room: bool = True,
+    placed_earlier: tuple[str, ...] = (),
 ) -> StepResult | _ClauseRefused:
     """Propose, verify and repair one clause for up to max_rounds rounds."""
     # An object that no grasp can hold (too thin, too wide) is refused before any round
@@ -99,6 +100,7 @@ def _plan_clause(
             reference=reference,
             feedback=tuple(feedback),
             make_room=make_room,
+            placed_earlier=placed_earlier,
         )
         proposal = planner.propose(request)
         if isinstance(proposal, Refusal):
@@ -117,6 +119,17 @@ def _plan_clause(
         checks = tuple(
             verifier.verify(before=current, after=after, proposal=proposal, parsed=clause)
         )
+        undone = [a.id for a in proposal.moved_aside if a.id in placed_earlier]
+        if undone:
+            # Moving aside what an earlier step placed undoes the user's request.
+            checks += (
+                CheckOutcome(
+                    "sanity",
+                    False,
+                    f"{', '.join(undone)} must stay: an earlier step of this instruction "
+                    "placed it; do not move it aside",
+                ),
+            )
         failures = tuple(c for c in checks if not c.ok)
         moves = tuple(Move(p.id, p.pose, p.on) for p in proposal.placements)
         if not failures:
@@ -195,6 +208,8 @@ def plan_instruction(
     if not instruction or not instruction.strip():
         return finish(refused, "the instruction is empty: say what to put where")
     steps: list[StepResult] = []
+    # What earlier clauses placed is part of the request: later clauses never move it aside.
+    placed: list[str] = []
     try:
         current = scene
         for clause in parse(instruction, scene).clauses:
@@ -207,6 +222,7 @@ def plan_instruction(
                 verifier=verifier,
                 max_rounds=max_rounds,
                 make_room=make_room,
+                placed_earlier=tuple(placed),
             )
             if isinstance(step, _ClauseRefused):
                 if step.rejected is None:
@@ -218,6 +234,7 @@ def plan_instruction(
                 }
                 return finish(refused, step.reason, extra={"rejected": rejected})
             steps.append(step)
+            placed += [m.id for m in step.moves if m.id not in placed]
             current = step.state
     except TwinError as e:
         return finish(failed, str(e))

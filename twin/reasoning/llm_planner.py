@@ -217,19 +217,14 @@ def in_the_way(request: StepRequest) -> tuple[tuple[str, str], ...]:
     Neighbours in the RG2's way at a moved object's pick (the fingers' and housing's
     footprints), what already rests on a support the step puts something on, and any
     neighbour the verifier reported hit at a pick. Never the step's own objects or
-    references, nor what the RG2 cannot hold.
+    references, what earlier steps of the instruction placed, nor what the RG2 cannot hold.
     """
     from twin.reasoning import make_room
     from twin.reasoning.make_room_step import feedback_blockers
-    from twin.relations import resolve
 
     scene = request.scene
     parsed = request.parsed
-    fixed = set(parsed.moved)
-    for r in parsed.relations:
-        for a in r.args:
-            fixed |= {o.id for o in resolve(scene, a)}
-    can = make_room.movable(scene, fixed=fixed)
+    can = make_room.movable(scene, fixed=make_room.fixed_ids(request))
     out: dict[str, str] = {}
     forced = feedback_blockers(request.feedback)
     for oid in parsed.moved:

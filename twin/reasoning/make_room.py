@@ -12,8 +12,8 @@ Two things block a step on a crowded table (SPEC "Making room"):
 ``clear_pick`` takes the objects in the fingers' way. Each blocker then goes to the
 nearest free spot that keeps the state valid and stays out of the way: clear of the
 object's pick and goal footprints and of the fingers' room at both, and with its own pick
-free. The objects an instruction concerns, its references, objects that carry others and
-objects the RG2 cannot hold are never moved aside. Where no blocker set can be cleared the
+free. The objects an instruction concerns, its references, the objects its earlier steps
+placed, objects that carry others and objects the RG2 cannot hold are never moved aside. Where no blocker set can be cleared the
 result says what is in the way.
 """
 
@@ -26,7 +26,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from twin.reasoning import freespace
-from twin.reasoning.types import AsideMove, StepProposal
+from twin.reasoning.types import AsideMove, StepProposal, StepRequest
+from twin.relations import resolve
 from twin.scene import ObjectState, Pose2, Scene
 
 # The TCP sits this far above the fingertips (the RG2 pads' lower ends).
@@ -104,6 +105,20 @@ def finger_blockers(
     return tuple(out)
 
 
+def fixed_ids(request: StepRequest) -> set[str]:
+    """Objects a step must never move aside: the user's request names or placed them.
+
+    The clause's own objects, its references, and what earlier steps of the same
+    instruction placed (moving those would undo what the user asked a moment ago).
+    """
+    scene = request.scene
+    fixed = set(request.parsed.moved) | {i for i in request.placed_earlier if scene.has(i)}
+    for r in request.parsed.relations:
+        for a in r.args:
+            fixed |= {o.id for o in resolve(scene, a)}
+    return fixed
+
+
 def movable(scene: Scene, *, fixed: Iterable[str]) -> set[str]:
     """Bystanders that may be moved aside: not fixed, graspable, carrying nothing."""
     fixed = set(fixed)
@@ -115,8 +130,10 @@ def movable(scene: Scene, *, fixed: Iterable[str]) -> set[str]:
     }
 
 
-def _why_not(scene: Scene, oid: str, fixed: set[str]) -> str:
+def _why_not(scene: Scene, oid: str, fixed: set[str], earlier: Iterable[str] = ()) -> str:
     o = scene.get(oid)
+    if oid in set(earlier):
+        return f"{oid} was placed by an earlier step of this instruction and stays"
     if oid in fixed:
         return f"{oid} is part of the instruction"
     riders = [r.id for r in scene.objects if r.on == oid]
@@ -214,6 +231,7 @@ def clear_pick(
     fixed: Iterable[str],
     protect: Sequence[ObjectState] = (),
     keep_out_margin: float = KEEP_OUT_MARGINS[0],
+    earlier: Iterable[str] = (),
 ) -> RoomMade | NoRoom:
     """Move aside the objects in the fingers' way of picking ``target_id``."""
     fixed = set(fixed) | {target_id}
@@ -223,7 +241,7 @@ def clear_pick(
     if stuck:
         return NoRoom(
             f"{target_id} is boxed in: "
-            + "; ".join(_why_not(scene, b, fixed) for b in stuck)
+            + "; ".join(_why_not(scene, b, fixed, earlier) for b in stuck)
             + f", so the RG2's fingers cannot reach down beside {target_id}",
             tuple(blockers),
         )
@@ -255,6 +273,7 @@ def room_for_goal(
     what: str,
     protect: Sequence[ObjectState] = (),
     keep_out_margin: float = KEEP_OUT_MARGINS[0],
+    earlier: Iterable[str] = (),
 ) -> tuple[RoomMade, ObjectState] | NoRoom:
     """The fewest bystanders to move aside so that ``target_id`` has a goal pose.
 
@@ -262,10 +281,11 @@ def room_for_goal(
         scene: The scene before the step.
         target_id: The object to place.
         search: ``freespace.rank`` keyword arguments of the relation's search.
-        fixed: Ids that must not move aside (the instruction's objects).
+        fixed: Ids that must not move aside (the instruction's objects, see ``fixed_ids``).
         what: The relation in words, for the reasons.
         protect: Footprints the moved-aside objects must also clear.
         keep_out_margin: How far they keep from the fingers' pads at the pick and the goal.
+        earlier: Of ``fixed``, the ids earlier steps placed (named so in the reasons).
 
     Returns:
         The moves and the goal pose, or NoRoom naming what is in the way.
@@ -286,7 +306,7 @@ def room_for_goal(
             )
         return NoRoom(
             f"no free place where {what} holds, and making room is impossible: "
-            + "; ".join(_why_not(scene, b, fixed) for b in stuck),
+            + "; ".join(_why_not(scene, b, fixed, earlier) for b in stuck),
             tuple(stuck),
         )
     target = scene.get(target_id)

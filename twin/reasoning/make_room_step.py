@@ -15,7 +15,6 @@ from dataclasses import replace
 
 from twin.reasoning import make_room
 from twin.reasoning.types import AsideMove, Refusal, StepProposal, StepRequest
-from twin.relations import resolve
 from twin.scene import ObjectState, Scene
 
 # The reachability check's words when the open fingers hit a neighbour at a pick.
@@ -44,11 +43,10 @@ class RoomMaker:
         scene = request.scene
         parsed = request.parsed
         self.allowed = request.make_room
-        # The instruction's objects and references never move aside.
-        self.fixed = set(parsed.moved)
-        for r in parsed.relations:
-            for a in r.args:
-                self.fixed |= {o.id for o in resolve(scene, a)}
+        # The instruction's objects and references, and what its earlier steps placed,
+        # never move aside.
+        self.fixed = make_room.fixed_ids(request)
+        self.earlier = tuple(i for i in request.placed_earlier if i in self.fixed)
         # Where the clause's objects stand now: a moved-aside object keeps clear of them
         # (the aside moves happen before any of the clause's own moves).
         self.protect: list[ObjectState] = [scene.get(m) for m in parsed.moved if scene.has(m)]
@@ -82,6 +80,7 @@ class RoomMaker:
             fixed=self.fixed,
             protect=self.protect,
             keep_out_margin=self.keep_out_margin,
+            earlier=self.earlier,
         )
         if isinstance(room, make_room.NoRoom):
             return Refusal(room.reason)
@@ -101,6 +100,7 @@ class RoomMaker:
             what=what,
             protect=self.protect,
             keep_out_margin=self.keep_out_margin,
+            earlier=self.earlier,
         )
         if isinstance(room, make_room.NoRoom):
             return Refusal(room.reason)
@@ -139,7 +139,12 @@ def room_on_supports(
         why = f"it already took {support.id}, where {target.id} goes ({r})"
         for ids in subsets:
             room = make_room.clear_pick(
-                scene, target.id, ids, fixed=maker.fixed, protect=maker.protect
+                scene,
+                target.id,
+                ids,
+                fixed=maker.fixed,
+                protect=maker.protect,
+                earlier=maker.earlier,
             )
             if isinstance(room, make_room.NoRoom):
                 continue
@@ -148,3 +153,24 @@ def room_on_supports(
             if isinstance(result, StepProposal):
                 return replace(result, moved_aside=moves + result.moved_aside)
     return None
+
+
+def kept_on_supports(request: StepRequest) -> str | None:
+    """Why what rests where the clause puts something stays, when earlier steps put it there.
+
+    Names, per support of the clause's ``on`` relations, the objects an earlier step of the
+    same instruction placed on it (those are never moved aside); None when there are none.
+    """
+    scene, earlier = request.scene, set(request.placed_earlier)
+    parts = []
+    for r in request.parsed.relations:
+        if r.name != "on" or len(r.args) < 2 or not scene.has(r.args[1]):
+            continue
+        kept = [o.id for o in scene.resting_on(r.args[1]) if o.id in earlier]
+        if kept:
+            verb = "was" if len(kept) == 1 else "were"
+            parts.append(
+                f"{', '.join(kept)} {verb} placed on {r.args[1]} by an earlier step of this "
+                "instruction and stays"
+            )
+    return "; ".join(parts) or None

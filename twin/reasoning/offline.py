@@ -23,7 +23,7 @@ import numpy as np
 
 from twin.geometry import wrap_angle
 from twin.reasoning import freespace, stacking
-from twin.reasoning.make_room_step import RoomMaker, room_on_supports
+from twin.reasoning.make_room_step import RoomMaker, kept_on_supports, room_on_supports
 from twin.reasoning.types import Placement, Refusal, StepProposal, StepRequest
 from twin.relations import (
     BESIDE_MAX_GAP,
@@ -284,6 +284,10 @@ class OfflinePlanner:
             if isinstance(result, Refusal) and request.make_room:
                 # A container or stack already holding something: make room in it first.
                 result = room_on_supports(cleared, planner.propose) or result
+            kept = kept_on_supports(cleared) if isinstance(result, Refusal) else None
+            if kept is not None:
+                # What an earlier step placed there is the user's request: say it stays.
+                result = Refusal(f"{result.reason}; {kept}")
             if isinstance(result, StepProposal) and maker.moves:
                 result = replace(result, moved_aside=(*maker.moves, *result.moved_aside))
             return result

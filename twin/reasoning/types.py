@@ -105,6 +105,9 @@ class StepRequest:
     feedback: Sequence[str] = field(default_factory=tuple)
     # Whether bystanders may be moved aside to make room (False: refuse, naming them).
     make_room: bool = True
+    # Objects earlier steps of the same instruction placed: part of the user's request
+    # like the clause's own objects, so never moved aside to make room.
+    placed_earlier: Sequence[str] = field(default_factory=tuple)
 
 
 class StepPlanner(Protocol):
