@@ -23,6 +23,7 @@ from twin.perception.camera import (
     pose_to_matrix,
     workspace_coverage,
 )
+from twin.perception.hidden import hidden_under, hidden_warning, tall_warning
 from twin.perception.label import Assignment, Labelling, TwinLabeller
 from twin.perception.measure import (
     PerceptionError,
@@ -71,6 +72,8 @@ class ObservedObject:
     cut_by_border: bool
     # Height of its bottom above the table, metres (the top of what it rests on).
     z: float = 0.0
+    # Not seen because it is hidden under this seen object (the twin's `on` chain).
+    hidden_under: str | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -190,6 +193,10 @@ def observe_images(
         else [Rest(None, 0.0)] * len(segments)
     )
     occluded = occluded_by(segments, assignments, rests)
+    # Objects of a tower under the seen top are hidden, not missing: kept from the twin.
+    hidden = hidden_under(segments, assignments, prior, list(labelling.missing) + lost)
+    warnings = [w for w in warnings if w.split(" ")[0] not in hidden or "not seen" not in w]
+    warnings += [hidden_warning(oid, top) for oid, top in hidden.items()]
     objects, observed = _objects(
         segments,
         assignments,
@@ -200,8 +207,12 @@ def observe_images(
         partial=partial_views(segments, ignore),
         occluded=occluded,
         rests=rests,
+        hidden=hidden,
     )
-    missing = list(labelling.missing) + lost
+    for oid, top in hidden.items():
+        objects.append(prior.get(oid))
+        observed.append(ObservedObject(oid, None, True, None, False, prior.get(oid).z, top))
+    missing = [oid for oid in list(labelling.missing) + lost if oid not in hidden]
     if keep_missing and prior is not None:
         for oid in missing:
             objects.append(prior.get(oid))
@@ -281,13 +292,16 @@ def _ordered_scene(
     return scene, ranked
 
 
-def _resting(a, fp, p, rests, by_segment, segments) -> tuple[str | None, float]:
+def _resting(a, fp, p, rests, by_segment, segments, prior, hidden) -> tuple[str | None, float]:
     # What the object rests on and its bottom's height. A block on the end of another
     # shows too little of the lower one's top to tell from the images alone; when the twin
     # had it there and its known height puts its bottom on that one's top, it still is.
     rest = rests[a.segment]
     if rest.on is not None:
         return by_segment[rest.on], rest.base
+    if p is not None and p.on in hidden:
+        # On a hidden object of its tower: the twin's chain gives its bottom.
+        return p.on, prior.base_height(p)
     if p is not None and p.on is not None:
         for k, oid in by_segment.items():
             top = segments[k].footprint.top
@@ -307,6 +321,7 @@ def _objects(
     partial: dict[int, str],
     occluded: dict[int, str],
     rests: Sequence[Rest],
+    hidden: dict[str, str] | None = None,
 ) -> tuple[list[ObjectState], list[ObservedObject]]:
     ids = [a.id for a in assignments]
     by_segment = {a.segment: a.id for a in assignments}
@@ -315,7 +330,7 @@ def _objects(
         s = segments[a.segment]
         fp = s.footprint
         p = prior.get(a.id) if (a.known and prior is not None) else None
-        on, base = _resting(a, fp, p, rests, by_segment, segments)
+        on, base = _resting(a, fp, p, rests, by_segment, segments, prior, hidden or {})
         height = max(fp.top - base, 0.005)
         shape_est = estimate_shape(fp.fill, fp.flat)
         prior_yaw = p.pose.yaw if p is not None else fp.yaw
@@ -354,6 +369,11 @@ def _objects(
             elif truncated or a.segment in partial:
                 warnings.append(f"{a.id} is {why}; its size and pose are partial")
         z = base if on is not None else 0.0
+        if on is None:
+            tall = tall_warning(
+                a.id, height=height, length=length, width=width, flat_top=fp.flat > 0.6, known=p
+            )
+            warnings.extend([tall] if tall else [])
         if keep:
             obj = replace(p, on=on, z=z)
         elif p is not None:

@@ -1,0 +1,109 @@
+"""Objects hidden under what rests on them: a tower seen from above shows only its top.
+
+From the top-down wrist camera a block fully under another block of about its footprint
+leaves no pixel of its own. When the twin (the prior) has it resting under a seen object
+(an `on` chain), the seen object's footprint covers it and the seen top stands as high as
+the chain puts it, the object is occluded, not gone: it keeps the twin's pose, size and z.
+Without a prior nothing below can be inferred; a seen object standing far taller than its
+footprint on nothing visible is then only reported.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import numpy as np
+
+from twin.geometry import point_in_polygon, rectangle
+from twin.perception.measure import Segment
+from twin.scene import ObjectState, Scene
+
+# The hidden object's footprint may stick out this far past the one covering it (a thin
+# rim the camera cannot resolve), metres per side.
+COVER_MARGIN_M = 0.01
+# The seen top agrees with the chain within this, metres.
+CHAIN_TOLERANCE_M = 0.012
+# A flat-topped object seen this many times taller than its longer side, standing on
+# nothing visible, may be a stack whose lower objects are hidden.
+TALL_RATIO = 1.5
+
+
+def _covers(fp: Any, below: ObjectState) -> bool:
+    # Whether the measured footprint fp (grown by the margin) holds below's corners.
+    grown = rectangle(
+        fp.x, fp.y, fp.length + 2 * COVER_MARGIN_M, fp.width + 2 * COVER_MARGIN_M, fp.yaw
+    )
+    return all(point_in_polygon(np.asarray(c), grown) for c in below.footprint())
+
+
+def hidden_under(
+    segments: Sequence[Segment],
+    assignments: Sequence[Any],
+    prior: Scene | None,
+    missing: Sequence[str],
+) -> dict[str, str]:
+    """Known objects not seen because a seen object resting on them (in the twin) hides them.
+
+    Args:
+        segments: The segments the assignments index.
+        assignments: The labeller's assignments (known ones name the twin's objects).
+        prior: The twin's scene before the observation (None: nothing can be inferred).
+        missing: Ids of the twin's objects that no segment was matched to.
+
+    Returns:
+        Hidden object id -> id of the seen object it is under (the top of its chain).
+    """
+    if prior is None or not missing:
+        return {}
+    lost = set(missing)
+    out: dict[str, str] = {}
+    for a in assignments:
+        fp = segments[a.segment].footprint
+        if not a.known or fp is None or not prior.has(a.id):
+            continue
+        seen = prior.get(a.id)
+        if abs(fp.top - (prior.base_height(seen) + seen.height)) > CHAIN_TOLERANCE_M:
+            continue  # the seen top is not where the chain puts it: what was under is gone
+        chain, cur = [], seen
+        while cur.on is not None and cur.on in lost and prior.has(cur.on):
+            below = prior.get(cur.on)
+            if below.id in chain or below.id in out or not _covers(fp, below):
+                break
+            chain.append(below.id)
+            cur = below
+        out.update({oid: a.id for oid in chain})
+    return out
+
+
+def hidden_warning(oid: str, top_id: str) -> str:
+    """The warning for an object kept because it is hidden under top_id."""
+    return f"{oid} occluded under {top_id}: not visible from above, kept at the twin's pose"
+
+
+def tall_warning(
+    oid: str, *, height: float, length: float, width: float, flat_top: bool, known: Any
+) -> str | None:
+    """A warning when an object on nothing visible stands taller than it should.
+
+    Args:
+        oid: The object's id.
+        height: Its measured height (top above the table), metres.
+        length, width: Its measured footprint, metres.
+        flat_top: Whether its top is flat (something could rest under it as a stack).
+        known: The twin's object (None: not known, so the prior cannot tell).
+    """
+    if known is not None:
+        if height <= known.height + CHAIN_TOLERANCE_M:
+            return None
+        return (
+            f"{oid} stands {height * 1000:.0f} mm high on nothing visible but the twin knows it "
+            f"{known.height * 1000:.0f} mm tall: what it rests on is hidden and not in the twin"
+        )
+    if not flat_top or height <= TALL_RATIO * max(length, width):
+        return None
+    return (
+        f"{oid} stands {height * 1000:.0f} mm high on a {max(length, width) * 1000:.0f} mm "
+        "footprint with nothing visible under it: it may be a stack whose lower objects are "
+        "hidden; without a prior scene they cannot be inferred"
+    )
