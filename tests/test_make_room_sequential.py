@@ -125,3 +125,19 @@ def test_the_pipeline_rejects_a_proposal_that_moves_an_earlier_placed_object_asi
     assert result.status == "refused"
     assert "doll must stay" in result.reason
     assert not any("doll" in {a.id for a in s.moved_aside} for s in result.steps)
+
+
+def test_through_the_llm_path_the_first_steps_doll_also_stays():
+    from twin.llm.ollama_llm import OllamaLLM
+    from twin.reasoning.llm_planner import LLMPlanner
+    from twin.testing.llm_servers import FakeOllama
+    from twin.testing.prompt_oracle import PromptOracle
+
+    with FakeOllama(reply=PromptOracle()) as srv:
+        planner = LLMPlanner(OllamaLLM("oracle", host=srv.url, max_retries=0))
+        result = _plan(_toys(), planner=planner)
+    assert not srv.errors
+    assert result.status == "refused"
+    # The model was told what the first step placed, so it refused itself, no round wasted.
+    assert "no proposal passed verification" not in result.reason
+    assert "doll was placed on basket by an earlier step" in result.reason

@@ -166,6 +166,9 @@ class PromptOracle:
         if step is not None:
             wanted = step.group(1).strip()
             clause = next((c for c in parsed.clauses if c.text == wanted), clause)
+        # What the earlier clauses placed stays (the prompt lists those steps as done).
+        earlier = parsed.clauses[: parsed.clauses.index(clause)]
+        placed_earlier = tuple(dict.fromkeys(m for c in earlier for m in c.moved))
         feedback = tuple(
             m.group(1) for m in (_FEEDBACK.match(t) for t in later_turns) if m is not None
         )
@@ -177,6 +180,7 @@ class PromptOracle:
                 parsed=clause,
                 reference=self.reference_of(text),
                 feedback=feedback,
+                placed_earlier=placed_earlier,
             )
         )
         if isinstance(proposal, Refusal):
