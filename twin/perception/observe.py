@@ -38,6 +38,7 @@ from twin.perception.support import (
     Rest,
     find_rests,
     join_supports,
+    return_walls,
     split_stacks,
     with_hidden_parts,
 )
@@ -180,6 +181,7 @@ def observe_images(
     segments = _on_tabletop(seg.segments, workspace, warnings)
     if seg.heights is not None and segments:
         segments = split_stacks(segments, depth=depth, points=seg.points, heights=seg.heights)
+        segments = return_walls(segments, depth=depth, points=seg.points, heights=seg.heights)
         segments, rests = join_supports(
             segments, depth=depth, points=seg.points, heights=seg.heights
         )

@@ -140,6 +140,16 @@ def split_stacks(
     return out
 
 
+def _flat_top(xy: np.ndarray, h: np.ndarray, options: SupportOptions) -> bool:
+    # Whether the points near the top cover most of the area of the upper band of heights.
+    top = float(np.percentile(h, 98))
+    cap, upper = h > top - options.flat_m, h > top - 3 * options.flat_m
+    if cap.sum() < 3 or upper.sum() < 3:
+        return False
+    upper_area = cv2.contourArea(_hull_mm(xy[upper]))
+    return cv2.contourArea(_hull_mm(xy[cap])) >= options.flat_share * max(upper_area, 1e-9)
+
+
 def _split_stack(s, *, depth, points, heights, options) -> list[Segment]:
     fp = s.footprint
     if fp is None:
@@ -171,6 +181,81 @@ def _split_stack(s, *, depth, points, heights, options) -> list[Segment]:
         for m in (upper_mask, lower)
     ]
     return [m for m in made if m.footprint is not None] or [s]
+
+
+def return_walls(
+    segments: Sequence[Segment],
+    *,
+    depth: np.ndarray | None,
+    points: np.ndarray,
+    heights: np.ndarray,
+    options: SupportOptions | None = None,
+) -> list[Segment]:
+    """Give the wall of an object back from the lower region it stands on or beside.
+
+    Region growing climbs a cylinder's wall from the foot where it meets a saucer or a
+    plate (the wall rises smoothly there), so the lower region takes a band of the upper
+    object's wall and measures its top far too high. Nothing of the lower object is seen
+    inside the upper one's outline above the lower one's own top: those points are the
+    upper object's wall, and the lower object is cut at its own top.
+    """
+    options = options or SupportOptions()
+    out = list(segments)
+    order = sorted(
+        (k for k, s in enumerate(out) if s.footprint is not None),
+        key=lambda k: -out[k].footprint.top,
+    )
+    for b in order:
+        for a in range(len(out)):
+            if a == b or out[a] is None or out[b] is None or out[a].footprint is None:
+                continue
+            moved = _wall_of(out[b], out[a], points=points, heights=heights, options=options)
+            if moved is None:
+                continue
+            lower = out[a].mask & ~moved
+            upper = make_segment(
+                out[b].mask | moved, depth=depth, points=points, heights=heights, score=out[b].score
+            )
+            if upper.footprint is None:
+                continue
+            if not lower.any():
+                out[b], out[a] = upper, None
+                continue
+            rest = make_segment(
+                lower, depth=depth, points=points, heights=heights, score=out[a].score
+            )
+            if rest.footprint is not None:
+                out[b], out[a] = upper, rest
+    return [s for s in out if s is not None]
+
+
+def _wall_of(upper: Segment, lower: Segment, *, points, heights, options) -> np.ndarray | None:
+    # The pixels of lower that are upper's wall (None: none): inside upper's outline and
+    # higher than lower's own top, measured away from upper.
+    if upper.footprint.top < lower.footprint.top + options.step_m:
+        return None
+    uv, uu = np.nonzero(upper.mask & np.isfinite(heights))
+    lv, lu = np.nonzero(lower.mask & np.isfinite(heights))
+    if len(uv) < 30 or len(lv) < 30:
+        return None
+    hull = _hull_mm(points[uv, uu, :2].astype(np.float64))
+    xy = points[lv, lu, :2].astype(np.float64)
+    h = heights[lv, lu]
+    outside = _outside_hull(xy, hull, options.outline_m)
+    if outside.all():
+        return None
+    if int(outside.sum()) < 30:
+        # All of it under upper's outline: a band of upper's wall cut off on its own, unless
+        # it is a flat top (a block peeking out just around the one on it).
+        hugs = not _outside_hull(xy, hull, 2 * options.edge_m).any()
+        return lower.mask.copy() if hugs and not _flat_top(xy, h, options) else None
+    own_top = float(np.percentile(h[outside], 98))
+    wall = ~outside & (h > own_top + options.flat_m)
+    if int(wall.sum()) < 10:
+        return None
+    moved = np.zeros_like(lower.mask)
+    moved[lv[wall], lu[wall]] = True
+    return moved
 
 
 def _peeks_out(lower: Segment, upper: Segment, margin_m: float) -> bool:
