@@ -142,3 +142,17 @@ def test_the_renderer_draws_that_solid(scene):
     area = 0.5 * ELLIPSE_SIDES * a * b * np.sin(2 * np.pi / ELLIPSE_SIDES)
     pixels = area * (300.0 / (height - top)) ** 2
     assert mask.sum() == pytest.approx(pixels, rel=0.03)
+
+
+def test_x_to_stands_an_object_on_its_support_or_at_its_own_z(scene):
+    from dataclasses import replace
+
+    dish, tray = scene.get("dish"), scene.get("tray")
+    # On the tray: its bottom at the tray's top, whatever z it was given.
+    X = object_pose(scene, replace(dish, z=0.5))
+    assert X.translation()[2] == pytest.approx(tray.height + dish.height / 2)
+    # On nothing: at its own z (a measured height above the table).
+    free = replace(scene.get("phone"), z=0.03)
+    X = object_pose(scene.replaced(free), free)
+    assert X.translation()[2] == pytest.approx(0.03 + free.height / 2)
+    assert X.rotation().matrix()[1, 0] == pytest.approx(np.sin(free.pose.yaw))
