@@ -11,6 +11,7 @@ footprint on nothing visible is then only reported.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -37,12 +38,54 @@ def _covers(fp: Any, below: ObjectState) -> bool:
     return all(point_in_polygon(np.asarray(c), grown) for c in below.footprint())
 
 
+@dataclass(frozen=True)
+class Hidden:
+    """The labelling with the objects hidden under a tower's seen top accounted for."""
+
+    # The assignments, a tower's seen top named after the top object of its chain.
+    assignments: tuple[Any, ...]
+    # Hidden object id -> id of the seen object it is under.
+    under: dict[str, str]
+    # The twin's objects neither seen nor hidden.
+    missing: tuple[str, ...]
+
+
+def _chain_top(prior: Scene, obj: ObjectState) -> float:
+    return prior.base_height(obj) + obj.height
+
+
+def _below(prior: Scene, obj: ObjectState) -> list[str]:
+    # The ids under obj along its `on` chain, nearest first.
+    out, cur = [], obj
+    while cur.on is not None and cur.on not in out and cur.on != obj.id and prior.has(cur.on):
+        out.append(cur.on)
+        cur = prior.get(cur.on)
+    return out
+
+
+def _topmost(fp: Any, named: ObjectState, prior: Scene, lost: set[str]) -> ObjectState:
+    # The object a seen top is: the one it was named after, or, when that one's chain
+    # ends lower than the seen top, a lost object resting on it (equal blocks stacked
+    # look alike: the labeller cannot tell which of the two the top is).
+    if abs(fp.top - _chain_top(prior, named)) <= CHAIN_TOLERANCE_M:
+        return named
+    for oid in sorted(lost):
+        up = prior.get(oid)
+        if (
+            named.id in _below(prior, up)
+            and abs(fp.top - _chain_top(prior, up)) <= CHAIN_TOLERANCE_M
+            and _covers(fp, up)
+        ):
+            return up
+    return named
+
+
 def hidden_under(
     segments: Sequence[Segment],
     assignments: Sequence[Any],
     prior: Scene | None,
     missing: Sequence[str],
-) -> dict[str, str]:
+) -> Hidden:
     """Known objects not seen because a seen object resting on them (in the twin) hides them.
 
     Args:
@@ -50,30 +93,34 @@ def hidden_under(
         assignments: The labeller's assignments (known ones name the twin's objects).
         prior: The twin's scene before the observation (None: nothing can be inferred).
         missing: Ids of the twin's objects that no segment was matched to.
-
-    Returns:
-        Hidden object id -> id of the seen object it is under (the top of its chain).
     """
     if prior is None or not missing:
-        return {}
+        return Hidden(tuple(assignments), {}, tuple(missing))
     lost = set(missing)
-    out: dict[str, str] = {}
+    named = []
     for a in assignments:
+        fp = segments[a.segment].footprint
+        if a.known and fp is not None and prior.has(a.id) and lost <= set(prior.ids):
+            top = _topmost(fp, prior.get(a.id), prior, lost)
+            if top.id != a.id:
+                lost = (lost - {top.id}) | {a.id}
+                a = replace(a, id=top.id, label=top.label)
+        named.append(a)
+    under: dict[str, str] = {}
+    for a in named:
         fp = segments[a.segment].footprint
         if not a.known or fp is None or not prior.has(a.id):
             continue
         seen = prior.get(a.id)
-        if abs(fp.top - (prior.base_height(seen) + seen.height)) > CHAIN_TOLERANCE_M:
+        if abs(fp.top - _chain_top(prior, seen)) > CHAIN_TOLERANCE_M:
             continue  # the seen top is not where the chain puts it: what was under is gone
-        chain, cur = [], seen
-        while cur.on is not None and cur.on in lost and prior.has(cur.on):
-            below = prior.get(cur.on)
-            if below.id in chain or below.id in out or not _covers(fp, below):
+        for oid in _below(prior, seen):
+            if oid not in lost or oid in under or not _covers(fp, prior.get(oid)):
                 break
-            chain.append(below.id)
-            cur = below
-        out.update({oid: a.id for oid in chain})
-    return out
+            under[oid] = a.id
+    gone = [m for m in missing if m in lost and m not in under]
+    gone += [m for m in sorted(lost) if m not in missing and m not in under]
+    return Hidden(tuple(named), under, tuple(gone))
 
 
 def hidden_warning(oid: str, top_id: str) -> str:

@@ -194,11 +194,13 @@ def observe_images(
         if seg.heights is not None
         else [Rest(None, 0.0)] * len(segments)
     )
-    occluded = occluded_by(segments, assignments, rests)
     # Objects of a tower under the seen top are hidden, not missing: kept from the twin.
-    hidden = hidden_under(segments, assignments, prior, list(labelling.missing) + lost)
-    warnings = [w for w in warnings if w.split(" ")[0] not in hidden or "not seen" not in w]
+    tower = hidden_under(segments, assignments, prior, list(labelling.missing) + lost)
+    assignments, hidden = list(tower.assignments), tower.under
+    found = set(hidden) | {a.id for a in assignments if a.known}
+    warnings = [w for w in warnings if "not seen" not in w or w.split(" ")[0] not in found]
     warnings += [hidden_warning(oid, top) for oid, top in hidden.items()]
+    occluded = occluded_by(segments, assignments, rests)
     objects, observed = _objects(
         segments,
         assignments,
@@ -214,7 +216,7 @@ def observe_images(
     for oid, top in hidden.items():
         objects.append(prior.get(oid))
         observed.append(ObservedObject(oid, None, True, None, False, prior.get(oid).z, top))
-    missing = [oid for oid in list(labelling.missing) + lost if oid not in hidden]
+    missing = list(tower.missing)
     if keep_missing and prior is not None:
         for oid in missing:
             objects.append(prior.get(oid))
