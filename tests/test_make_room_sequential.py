@@ -141,3 +141,10 @@ def test_through_the_llm_path_the_first_steps_doll_also_stays():
     # The model was told what the first step placed, so it refused itself, no round wasted.
     assert "no proposal passed verification" not in result.reason
     assert "doll was placed on basket by an earlier step" in result.reason
+
+
+def test_the_reason_names_the_kept_object_once_when_the_clause_repeats_the_support():
+    # "... then put the ball there too": the clause keeps the doll's relation as well.
+    result = _plan(_toys(), "put the doll in the basket, then put the ball there too")
+    assert result.status == "refused"
+    assert result.reason.count("doll was placed on basket by an earlier step") == 1

@@ -162,15 +162,18 @@ def kept_on_supports(request: StepRequest) -> str | None:
     same instruction placed on it (those are never moved aside); None when there are none.
     """
     scene, earlier = request.scene, set(request.placed_earlier)
+    supports = dict.fromkeys(
+        r.args[1]
+        for r in request.parsed.relations
+        if r.name == "on" and len(r.args) > 1 and scene.has(r.args[1])
+    )
     parts = []
-    for r in request.parsed.relations:
-        if r.name != "on" or len(r.args) < 2 or not scene.has(r.args[1]):
-            continue
-        kept = [o.id for o in scene.resting_on(r.args[1]) if o.id in earlier]
+    for support in supports:
+        kept = [o.id for o in scene.resting_on(support) if o.id in earlier]
         if kept:
             verb = "was" if len(kept) == 1 else "were"
             parts.append(
-                f"{', '.join(kept)} {verb} placed on {r.args[1]} by an earlier step of this "
+                f"{', '.join(kept)} {verb} placed on {support} by an earlier step of this "
                 "instruction and stays"
             )
     return "; ".join(parts) or None
