@@ -175,3 +175,20 @@ def test_simulated_run_takes_the_cup_off_the_saucer_where_planned(tmp_path, caps
     assert executed["completed"] and executed["loop"] == "done", executed["reason"]
     cup = next(d for d in executed["difference"] if d["id"] == "cup")
     assert not cup["vanished"] and cup["distance_m"] < 0.005, cup
+
+
+def test_a_known_object_measured_far_off_its_size_is_reported():
+    # The twin (the scene file) has the cup 5 cm tall; the table has it 9 cm tall.
+    short = Scene(
+        "short cup",
+        Workspace(),
+        tuple(
+            replace(o, size=(0.08, 0.08, 0.05)) if o.id == "cup" else o
+            for o in CUP_ON_SAUCER.objects
+        ),
+    )
+    obs = _observe(CUP_ON_SAUCER, prior=short)
+    said = [w for w in obs.warnings if w.startswith("cup measures")]
+    assert len(said) == 1 and "the twin has 0.080 x 0.080 x 0.050 m" in said[0], obs.warnings
+    assert not [w for w in obs.warnings if w.startswith(("saucer measures", "salt measures"))]
+    assert abs(obs.scene.get("cup").size[2] - 0.09) <= 0.010

@@ -55,6 +55,8 @@ OUTSIDE_MARGIN_M = 0.05
 # An object the twin had on another is still on it when its top is its known height
 # above the other's top, within this.
 STACK_TOLERANCE_M = 0.01
+# A known object measured this much off the twin's size (any side or the height) is reported.
+SIZE_CHANGE_M = 0.02
 
 
 @dataclass(frozen=True)
@@ -314,6 +316,23 @@ def _resting(a, fp, p, rests, by_segment, segments, prior, hidden) -> tuple[str 
     return None, 0.0
 
 
+def _size_change(oid: str, known: Sequence[float], seen: Sequence[float]) -> list[str]:
+    # A known object measured much larger or smaller than the twin has it: the plan is made
+    # for what was seen, so say so (a wrong split of a stack, or the wrong scene file).
+    sides_k, sides_s = sorted(known[:2]), sorted(seen[:2])
+    off = max(abs(sides_k[0] - sides_s[0]), abs(sides_k[1] - sides_s[1]), abs(known[2] - seen[2]))
+    if off <= SIZE_CHANGE_M:
+        return []
+
+    def dims(size: Sequence[float]) -> str:
+        return " x ".join(f"{v:.3f}" for v in size)
+
+    return [
+        f"{oid} measures {dims(seen)} m, the twin has {dims(known)} m; "
+        "the plan uses what was seen (check the scene file and the view)"
+    ]
+
+
 def _objects(
     segments: Sequence[Segment],
     assignments: Sequence[Assignment],
@@ -382,6 +401,8 @@ def _objects(
             obj = replace(p, on=on, z=z)
         elif p is not None:
             obj = replace(p, size=(length, width, height), pose=Pose2(x, y, yaw), on=on, z=z)
+            if why is None:
+                warnings.extend(_size_change(a.id, p.size, obj.size))
         else:
             color = None
             if rgb is not None:
