@@ -248,6 +248,7 @@ def _print_observation(args, observation) -> None:
                     "shape_estimate": o.shape_estimate,
                     "cut_by_border": o.cut_by_border,
                     "z": round(o.z, 4),
+                    "hidden_under": o.hidden_under,
                 }
                 for o in observation.objects
             ],
@@ -257,10 +258,13 @@ def _print_observation(args, observation) -> None:
         return
     else:
         z = {o.id: o.z for o in observation.objects}
+        under = {o.id: o.hidden_under for o in observation.objects if o.hidden_under}
         for o in observation.scene.objects:
             x, y, yaw = o.pose.to_list()
             where = f" on {o.on} (bottom {z.get(o.id, 0.0) * 1000:.0f} mm up)" if o.on else ""
             seen = "" if o.id not in observation.missing else "  (not seen: kept from the twin)"
+            if o.id in under:
+                seen = f"  (hidden under {under[o.id]}: kept from the twin)"
             print(
                 f"{o.id:14s} {o.label:12s} {o.shape:9s} "
                 f"{o.size[0] * 1000:5.0f} x {o.size[1] * 1000:4.0f} x {o.size[2] * 1000:4.0f} mm "
