@@ -192,3 +192,22 @@ def test_a_known_object_measured_far_off_its_size_is_reported():
     assert len(said) == 1 and "the twin has 0.080 x 0.080 x 0.050 m" in said[0], obs.warnings
     assert not [w for w in obs.warnings if w.startswith(("saucer measures", "salt measures"))]
     assert abs(obs.scene.get("cup").size[2] - 0.09) <= 0.010
+
+
+def test_an_open_loop_run_that_ends_off_the_plan_says_so(tmp_path, capsys, monkeypatch):
+    # Perception without giving walls back (the old split) plans the cup 5 cm tall; nobody
+    # looks (--no-look), but the plant's end state shows the cup was not set where planned.
+    import twin.perception.observe as observe
+    from twin.cli import main
+
+    monkeypatch.setattr(observe, "return_walls", lambda segments, **_: list(segments))
+    path = tmp_path / "small.yaml"
+    path.write_text(SMALL)
+    main(
+        ["run", "--sim", "--scene", str(path), "--instruction", "take the cup off the saucer"]
+        + ["--json", "--no-look"]
+    )
+    captured = capsys.readouterr()
+    off = json.loads(captured.out)["executed"]["off_plan"]
+    assert [d["id"] for d in off] == ["cup"], off
+    assert "the simulated table ended off the plan: cup is" in captured.err

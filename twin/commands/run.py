@@ -343,7 +343,26 @@ def _run_sim(args, cell, truth, result, motion_plan, reasoning, extra, *, meshca
         execution = world.execute(motion_plan, scene=result.initial)
         extra["executed"] = execution.to_json()
         extra["disturbances"] = [d.to_json() for d in world.applied]
-        from twin.execution.closed_loop import final_relations, relations_hold
+        from twin.execution.closed_loop import LoopConfig, compare, final_relations, relations_hold
+
+        if result.final_state is not None:
+            # Nobody looks, but the plant's end state is known: say where it left the plan
+            # (an object planned on a misperceived height is thrown, not set down).
+            # Positions and supports only: the plant's box may be the perceived one with its
+            # sides swapped and turned a quarter turn (the same box).
+            config = LoopConfig()
+            off = [
+                d
+                for d in compare(result.final_state, execution.final, config)
+                if d.vanished or d.distance_m > config.tolerance_m or d.expected_on != d.observed_on
+            ]
+            extra["executed"]["off_plan"] = [d.to_json() for d in off]
+            if off:
+                print(
+                    "twin run: the simulated table ended off the plan: "
+                    + "; ".join(d.describe() for d in off[:3]),
+                    file=sys.stderr,
+                )
 
         # Nobody looked: the plant's own final state decides what is remembered.
         holds = relations_hold(execution.final, final_relations(result))
