@@ -2,6 +2,7 @@
 whose scene already holds a stack (an `on` chain), and what perception made of each scene.
 
     python benchmarks/stacking/perceived.py [--no-run] [--tasks benchmarks/stacking]
+    python benchmarks/stacking/perceived.py --only dev-tower3,test-tower4  (towers built)
 
 Per scene: the twin's D435 at the look pose, the scene as the prior; every object kept,
 with its `on` and `z` (within 5 mm). Per task: the run's status, the closed loop's outcome,
@@ -24,14 +25,14 @@ import yaml
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _tasks(folder: Path) -> list[tuple[str, Path, str]]:
+def _tasks(folder: Path, only: set[str]) -> list[tuple[str, Path, str]]:
     from twin.scene import load_scene
 
     out = []
     for f in sorted(folder.glob("*.yaml")):
         task = yaml.safe_load(f.read_text())
         scene = (f.parent / task["scene"]).resolve()
-        if any(o.on for o in load_scene(scene).objects):
+        if task["id"] in only or (not only and any(o.on for o in load_scene(scene).objects)):
             out.append((task["id"], scene, task["instruction"]))
     return out
 
@@ -81,8 +82,9 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", default=str(ROOT / "benchmarks" / "stacking"))
     parser.add_argument("--no-run", action="store_true", help="perception per scene only")
+    parser.add_argument("--only", default="", help="comma list of task ids (any scene)")
     args = parser.parse_args()
-    tasks = _tasks(Path(args.tasks))
+    tasks = _tasks(Path(args.tasks), {t for t in args.only.split(",") if t})
     print("| scene | objects | on and z right | missing | hidden under a seen one |")
     print("|---|---|---|---|---|")
     for scene in sorted({s for _, s, _ in tasks}):
