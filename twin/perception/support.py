@@ -200,7 +200,20 @@ def return_walls(
     upper object's wall, and the lower object is cut at its own top.
     """
     options = options or SupportOptions()
-    out = list(segments)
+    out: list[Segment | None] = list(segments)
+    cache: dict[int, tuple] = {}
+
+    def pixels(s: Segment) -> tuple:
+        # Its finite pixels, their points, heights and convex hull (mm), once per segment.
+        if id(s) not in cache:
+            box = _box(s.mask, 0)
+            vs, us = np.nonzero(s.mask[box] & np.isfinite(heights[box]))
+            vs, us = vs + box[0].start, us + box[1].start
+            xy = points[vs, us, :2].astype(np.float64)
+            hull = _hull_mm(xy) if len(vs) >= 30 else None
+            cache[id(s)] = (s, vs, us, xy, heights[vs, us], hull)
+        return cache[id(s)]
+
     order = sorted(
         (k for k, s in enumerate(out) if s.footprint is not None),
         key=lambda k: -out[k].footprint.top,
@@ -209,7 +222,7 @@ def return_walls(
         for a in range(len(out)):
             if a == b or out[a] is None or out[b] is None or out[a].footprint is None:
                 continue
-            moved = _wall_of(out[b], out[a], points=points, heights=heights, options=options)
+            moved = _wall_of(pixels(out[b]), pixels(out[a]), out[b], out[a], options)
             if moved is None:
                 continue
             lower = out[a].mask & ~moved
@@ -229,18 +242,17 @@ def return_walls(
     return [s for s in out if s is not None]
 
 
-def _wall_of(upper: Segment, lower: Segment, *, points, heights, options) -> np.ndarray | None:
+def _wall_of(up: tuple, low: tuple, upper: Segment, lower: Segment, options) -> np.ndarray | None:
     # The pixels of lower that are upper's wall (None: none): inside upper's outline and
     # higher than lower's own top, measured away from upper.
     if upper.footprint.top < lower.footprint.top + options.step_m:
         return None
-    uv, uu = np.nonzero(upper.mask & np.isfinite(heights))
-    lv, lu = np.nonzero(lower.mask & np.isfinite(heights))
-    if len(uv) < 30 or len(lv) < 30:
+    hull, (_, lv, lu, xy, h, low_hull) = up[5], low
+    if hull is None or low_hull is None:
         return None
-    hull = _hull_mm(points[uv, uu, :2].astype(np.float64))
-    xy = points[lv, lu, :2].astype(np.float64)
-    h = heights[lv, lu]
+    grow = 1000.0 * options.outline_m
+    if (low_hull.min(0) > hull.max(0) + grow).any() or (low_hull.max(0) < hull.min(0) - grow).any():
+        return None  # apart on the table
     outside = _outside_hull(xy, hull, options.outline_m)
     if outside.all():
         return None
