@@ -103,12 +103,19 @@ class _Motion:
         self.moves, self.start_q = moves, start_q
 
 
-def test_the_closed_loop_building_a_tower_of_equal_blocks_does_not_see_them_vanish(view):
-    # Each block placed hides the one under it completely (the same footprint).
+@pytest.mark.parametrize("sides", [(0.05, 0.05, 0.05), (0.05, 0.045, 0.04)])
+def test_the_closed_loop_building_a_tower_does_not_see_its_blocks_vanish(view, sides):
+    # Each block placed hides the one under it completely (the same footprint) or but
+    # for a rim of 2.5 mm.
+    a, b, c = sides
     scene = Scene(
-        "equal_blocks",
+        "tower_blocks",
         Workspace(),
-        (_block("a", 0.0, -0.05), _block("b", 0.12, 0.0), _block("c", -0.12, 0.05)),
+        (
+            _block("a", 0.0, -0.05, side=a),
+            _block("b", 0.12, 0.0, side=b),
+            _block("c", -0.12, 0.05, side=c),
+        ),
     )
     state, steps = scene, []
     for oid, on in (("b", "a"), ("c", "b")):
@@ -130,5 +137,6 @@ def test_the_closed_loop_building_a_tower_of_equal_blocks_does_not_see_them_vani
     assert [d for look in out.looks for d in look.deviations] == []
     assert out.observed.get("a").z == 0.0
     assert out.observed.get("c").on == "b"
-    assert out.observed.get("c").z == pytest.approx(0.10, abs=0.005)
-    assert math.isclose(out.observed.get("b").z, 0.05, abs_tol=0.005)
+    assert out.observed.get("c").z == pytest.approx(a + b, abs=0.005)
+    assert math.isclose(out.observed.get("b").z, a, abs_tol=0.005)
+    assert out.observed.get("a").size[2] == pytest.approx(a, abs=0.005)

@@ -154,3 +154,55 @@ def tall_warning(
         "footprint with nothing visible under it: it may be a stack whose lower objects are "
         "hidden; without a prior scene they cannot be inferred"
     )
+
+
+def chain_rest(
+    fp: Any, known: ObjectState | None, prior: Scene | None, seen: dict[str, Any], rest_on: Any
+) -> tuple[str, float] | None:
+    """What a seen object rests on by the twin's chain, when its top is where the chain ends.
+
+    A tower of slightly smaller blocks shows only thin rims of the lower ones, which the
+    segmenter may give to the wrong block; when the seen top is the chain's top, the seen
+    object's centre lies on its support and what it was seen on is down that chain, the
+    twin's `on` and `z` hold.
+
+    Args:
+        fp: The seen footprint. known: The twin's object (None: not known).
+        prior: The twin's scene. seen: Seen object id -> its footprint.
+        rest_on: The id it was seen resting on (None: nothing seen under it).
+    """
+    if known is None or prior is None or known.on is None or not prior.has(known.on):
+        return None
+    below = _below(prior, known)
+    if rest_on is not None and rest_on not in below:
+        return None
+    if abs(fp.top - _chain_top(prior, known)) > CHAIN_TOLERANCE_M:
+        return None
+    support = seen.get(known.on)
+    poly = (
+        rectangle(support.x, support.y, support.length, support.width, support.yaw)
+        if support is not None
+        else prior.get(known.on).footprint()
+    )
+    if not point_in_polygon(np.array([fp.x, fp.y]), poly):
+        return None
+    return known.on, prior.base_height(known)
+
+
+def capped_supports(objects: Sequence[ObjectState]) -> list[ObjectState]:
+    """Supports no taller than where what rests on them stands.
+
+    The rim of a block under a slightly smaller one comes with the upper block's lower
+    wall, so the lower block measures too tall; what rests on it shows where its top is.
+    """
+    bases: dict[str, float] = {}
+    for o in objects:
+        if o.on is not None:
+            bases[o.on] = min(bases.get(o.on, o.z), o.z)
+    out = []
+    for o in objects:
+        top = bases.get(o.id)
+        if top is not None and not o.support and o.top > top + 0.003 and top - o.z > 0.005:
+            o = replace(o, size=(o.size[0], o.size[1], top - o.z))
+        out.append(o)
+    return out

@@ -23,7 +23,13 @@ from twin.perception.camera import (
     pose_to_matrix,
     workspace_coverage,
 )
-from twin.perception.hidden import hidden_under, hidden_warning, tall_warning
+from twin.perception.hidden import (
+    capped_supports,
+    chain_rest,
+    hidden_under,
+    hidden_warning,
+    tall_warning,
+)
 from twin.perception.label import Assignment, Labelling, TwinLabeller
 from twin.perception.measure import (
     PerceptionError,
@@ -223,7 +229,7 @@ def observe_images(
         for oid in missing:
             objects.append(prior.get(oid))
             observed.append(ObservedObject(oid, None, True, None, False))
-    scene, order = _ordered_scene(objects, prior, workspace, name)
+    scene, order = _ordered_scene(capped_supports(objects), prior, workspace, name)
     return Observation(
         scene=scene,
         segments=tuple(segments),
@@ -303,11 +309,16 @@ def _resting(a, fp, p, rests, by_segment, segments, prior, hidden) -> tuple[str 
     # shows too little of the lower one's top to tell from the images alone; when the twin
     # had it there and its known height puts its bottom on that one's top, it still is.
     rest = rests[a.segment]
+    if p is not None and p.on in hidden:
+        # On a hidden object of its tower (what shows around it, a rim lower down the
+        # chain, is not what it stands on): the twin's chain gives its bottom.
+        return p.on, prior.base_height(p)
+    seen = {oid: segments[k].footprint for k, oid in by_segment.items()}
+    by_chain = chain_rest(fp, p, prior, seen, by_segment.get(rest.on))
+    if by_chain is not None:
+        return by_chain
     if rest.on is not None:
         return by_segment[rest.on], rest.base
-    if p is not None and p.on in hidden:
-        # On a hidden object of its tower: the twin's chain gives its bottom.
-        return p.on, prior.base_height(p)
     if p is not None and p.on is not None:
         for k, oid in by_segment.items():
             top = segments[k].footprint.top
