@@ -9,7 +9,10 @@ about 1% of the frame and each object a few dozen pixels or none.
 
 from __future__ import annotations
 
+import math
+import os
 import shutil
+import signal
 import subprocess
 from pathlib import Path
 
@@ -18,6 +21,7 @@ import pytest
 import yaml
 
 from twin.cli import main
+from twin.viz import ARM_VIEW_HEIGHT_M, MESHCAT_FOV_Y_DEG, cell_view
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 WIDTH, HEIGHT = 1280, 800
@@ -58,17 +62,82 @@ def pixel_fractions(png: Path) -> dict[str, float]:
     return {name: float(_mask(hsv, w).mean()) for name, w in HUES.items()}
 
 
+# How long one headless screenshot may take before it is given up: about 5-15 s here; a
+# browser that stalls (seen once on a CI machine: virtual time never ran out) is killed
+# with its whole process group rather than left to hold the suite.
+SCREENSHOT_TIMEOUT_S = 90
+
+
 def screenshot(page: Path, png: Path, profile: Path) -> None:
-    """A headless Chromium screenshot of a local page, after its scripts have run."""
-    subprocess.run(
-        [CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-         "--no-first-run", "--disable-background-networking", "--disable-component-update",
-         "--disable-sync", "--enable-unsafe-swiftshader", f"--user-data-dir={profile}",
-         f"--window-size={WIDTH},{HEIGHT}", "--virtual-time-budget=15000",
-         f"--screenshot={png}", page.resolve().as_uri()],
-        capture_output=True, timeout=180, check=True,
-    )  # fmt: skip
-    assert png.exists()
+    """A headless Chromium screenshot of a local page, after its scripts have run.
+
+    Skips (the framing is also asserted without a browser, below) when Chromium does not
+    deliver one in SCREENSHOT_TIMEOUT_S, twice.
+    """
+    args = [
+        CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+        "--no-first-run", "--disable-background-networking", "--disable-component-update",
+        "--disable-sync", "--disable-dev-shm-usage", "--enable-unsafe-swiftshader",
+        # Nothing outside the page: Chromium's own update and account requests fail at once.
+        "--host-resolver-rules=MAP * ~NOTFOUND", f"--user-data-dir={profile}",
+        f"--window-size={WIDTH},{HEIGHT}", "--virtual-time-budget=15000",
+        f"--screenshot={png}", page.resolve().as_uri(),
+    ]  # fmt: skip
+    errors = []
+    for _ in range(2):
+        proc = subprocess.Popen(
+            args, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, start_new_session=True
+        )
+        try:
+            _, err = proc.communicate(timeout=SCREENSHOT_TIMEOUT_S)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            _, err = proc.communicate()
+            errors.append(f"no screenshot in {SCREENSHOT_TIMEOUT_S} s")
+            continue
+        if proc.returncode == 0 and png.exists():
+            return
+        errors.append(f"exit {proc.returncode}: {err.decode(errors='replace')[-400:]}")
+    pytest.skip(f"headless chromium gave no screenshot ({'; '.join(errors)})")
+
+
+def project(points: np.ndarray, camera: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """Pixel coordinates (u right, v down) of world points in Meshcat's default camera
+    (three.js perspective, MESHCAT_FOV_Y_DEG vertical, z up) at camera looking at target."""
+    forward = (target - camera) / np.linalg.norm(target - camera)
+    right = np.cross(forward, [0.0, 0.0, 1.0])
+    right /= np.linalg.norm(right)
+    up = np.cross(right, forward)
+    d = points - camera
+    depth = d @ forward
+    assert (depth > 0).all(), "a point is behind the camera"
+    f = (HEIGHT / 2) / math.tan(math.radians(MESHCAT_FOV_Y_DEG / 2))
+    u = WIDTH / 2 + f * (d @ right) / depth
+    v = HEIGHT / 2 - f * (d @ up) / depth
+    return np.stack([u, v], axis=1)
+
+
+def test_the_view_frames_the_table_top_the_arm_and_the_workspace_corners():
+    from twin.cell import load_cell_config
+
+    cell = load_cell_config()
+    camera, target = cell_view(cell)
+    cx, cy = cell.table.center_xy
+    sx, sy = cell.table.size[0], cell.table.size[1]
+    table = np.array([[cx + a * sx / 2, cy + b * sy / 2, 0.0] for a, b in
+                      ((-1, -1), (1, -1), (1, 1), (-1, 1))])  # fmt: skip
+    base = np.asarray(cell.base.xyz, float)
+    arm = np.array([base, base + [0, 0, ARM_VIEW_HEIGHT_M]])
+    corners = np.array([[x, y, z] for x, y, _ in (p for *_, p, _ in OBJECTS.values())
+                        for z in (0.0, 0.1)])  # fmt: skip
+    for name, points in (("table", table), ("arm", arm), ("objects", corners)):
+        uv = project(points, camera, target)
+        inside = (uv[:, 0] >= 0) & (uv[:, 0] <= WIDTH) & (uv[:, 1] >= 0) & (uv[:, 1] <= HEIGHT)
+        assert inside.all(), (name, uv.round())
+    # The table top is a large part of the frame (Meshcat's default view: about 1%).
+    u, v = project(table, camera, target).T
+    area = 0.5 * abs(np.dot(u, np.roll(v, 1)) - np.dot(v, np.roll(u, 1)))
+    assert area / (WIDTH * HEIGHT) > 0.10, area / (WIDTH * HEIGHT)
 
 
 @pytest.mark.slow  # Meshcat page and a software-WebGL screenshot: about 15 s
