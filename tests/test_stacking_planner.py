@@ -195,3 +195,29 @@ def test_a_stacked_yaw_stays_within_a_half_turn():
     p = propose(s, ("on", "green", "red"))
     assert not isinstance(p, Refusal), p
     assert -math.pi < p.placements[0].pose.yaw <= math.pi
+
+
+def test_an_upright_pear_stands_where_the_scene_has_it_on_the_table_and_in_a_basket():
+    from twin.verification.stability_sim import settle_stacks
+
+    pear = ObjectState("pear", "pear", "ellipsoid", (0.07, 0.065, 0.09), Pose2(0.1, 0.0))
+    basket = ObjectState(
+        "basket", "basket", "box", (0.20, 0.15, 0.06), Pose2(-0.1, 0.0), container=True
+    )
+    on_table = Scene("t", Workspace(0.7, 0.5), (pear, basket))
+    in_basket = on_table.replaced(pear.moved(Pose2(-0.1, 0.0), on="basket"))
+    for scene in (on_table, in_basket):
+        drift = settle_stacks(scene, ["basket", "pear"]).drift
+        moved, turned = drift["pear"]
+        assert moved < 0.005 and turned < 2.0, (scene.get("pear").on, drift)
+
+
+def test_an_ellipsoid_rests_on_a_small_base_not_a_flat_bottom():
+    from twin.objects import rest_points
+
+    pear = ObjectState("pear", "pear", "ellipsoid", (0.07, 0.065, 0.09), Pose2(0.0, 0.0))
+    ring = rest_points(pear)
+    assert len(ring) >= 3
+    # Well inside the outline (a tilted pear still falls), at its lowest point.
+    assert max(math.hypot(x, y) for x, y, _ in ring) < 0.5 * 0.035
+    assert all(z == pytest.approx(-0.045, abs=0.002) for *_, z in ring)

@@ -36,10 +36,18 @@ REST_SPHERE_RADIUS = 0.0015
 REST_SPHERE_DROP = -2e-5
 # Spheres around a cylinder's bottom rim.
 REST_RIM_POINTS = 8
+# An ellipsoid standing in a scene (a pear, an egg on its side, a lemon) rests on a small
+# patch, as the real thing does, not on the single point of an ideal ellipsoid's bottom:
+# upright and taller than wide, that point is an unstable balance the simulation would
+# tip over at once, on the table as much as in a basket. Its rest spheres stand on a ring
+# of this fraction of its half-length and half-width, level with its lowest point.
+ELLIPSOID_BASE_FRACTION = 0.35
+ELLIPSOID_BASE_POINTS = 6
 
 
 def rest_points(obj: ObjectState) -> list[tuple[float, float, float]]:
-    """p_OS of the rest spheres of a flat-bottomed object (none for an ellipsoid)."""
+    """p_OS of the rest spheres of an object: the corners or rim of a flat bottom, or an
+    ellipsoid's base ring (see ELLIPSOID_BASE_FRACTION)."""
     length, width, height = obj.size
     r = REST_SPHERE_RADIUS
     z = -height / 2.0 + r - REST_SPHERE_DROP
@@ -55,6 +63,16 @@ def rest_points(obj: ObjectState) -> list[tuple[float, float, float]]:
                 z,
             )
             for k in range(REST_RIM_POINTS)
+        ]
+    if obj.shape == "ellipsoid":
+        a, b = ELLIPSOID_BASE_FRACTION * length / 2.0, ELLIPSOID_BASE_FRACTION * width / 2.0
+        return [
+            (
+                a * math.cos(2 * math.pi * k / ELLIPSOID_BASE_POINTS),
+                b * math.sin(2 * math.pi * k / ELLIPSOID_BASE_POINTS),
+                z,
+            )
+            for k in range(ELLIPSOID_BASE_POINTS)
         ]
     return []
 
