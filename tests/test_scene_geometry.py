@@ -8,11 +8,15 @@ import numpy as np
 import pytest
 
 from twin.geometry import (
+    box_gaps,
+    in_convex,
     intersection_area,
     point_in_polygon,
     polygon_area,
     polygon_gap,
+    rect_gaps,
     rectangle,
+    rectangles,
     wrap_angle,
 )
 
@@ -85,3 +89,26 @@ def test_a_footprint_with_a_non_finite_corner_is_empty():
     assert not point_in_polygon(np.array([float("nan"), 0.0]), sq, margin=0.01)
     # Finite footprints are unaffected by the cache of polygons.
     assert polygon_gap(sq, rectangle(1.5, 0, 1, 1, 0)) == pytest.approx(0.5)
+
+
+def test_vectorised_gaps_agree_with_each_other_and_never_exceed_the_exact_gap():
+    rng = np.random.default_rng(3)
+    cx, cy = rng.uniform(-0.4, 0.4, 500), rng.uniform(-0.3, 0.3, 500)
+    obstacle = rectangle(0.05, -0.02, 0.2, 0.1, 0.7)
+    cands = rectangles(cx, cy, 0.12, 0.07, 0.4)
+    assert np.allclose(cands[7], rectangle(cx[7], cy[7], 0.12, 0.07, 0.4))
+    from_centres = box_gaps(cx, cy, 0.12, 0.07, 0.4, obstacle)
+    assert np.allclose(from_centres, rect_gaps(cands, obstacle), atol=1e-12)
+    exact = np.array([polygon_gap(c, obstacle) for c in cands])
+    assert (from_centres <= exact + 1e-12).all()
+    assert ((from_centres == 0.0) == (exact == 0.0)).all()
+    # Edges facing each other: the exact gap.
+    a = rectangle(0.0, 0.0, 1.0, 1.0, 0.0)
+    assert rect_gaps(rectangle(1.5, 0.2, 1.0, 1.0, 0.0)[None], a)[0] == pytest.approx(0.5)
+    assert len(rect_gaps(np.zeros((0, 4, 2)), a)) == 0
+
+
+def test_in_convex_tests_points_of_any_batch_shape():
+    square = rectangle(0.0, 0.0, 1.0, 1.0, 0.0)
+    pts = np.array([[[0.0, 0.0], [0.5, 0.5], [0.6, 0.0]], [[0.0, -0.49], [2.0, 2.0], [-0.5, 0.1]]])
+    assert in_convex(pts, square).tolist() == [[True, True, False], [True, False, True]]

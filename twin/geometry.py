@@ -1,8 +1,17 @@
 """Planar geometry of object footprints (rectangles turned by yaw), in the table frame.
 
-Areas, intersections and distances are Shapely's (GEOS); no Drake. Everything that
-scores or checks the SPEC relations stands on it. Polygons are (n x 2) arrays of
+Areas, intersections and distances of one pair are Shapely's (GEOS); no Drake. Everything
+that scores or checks the SPEC relations stands on it. Polygons are (n x 2) arrays of
 corners, counter-clockwise.
+
+The free-space search asks the same question of thousands of equal candidate rectangles
+at once (``rectangles``, ``box_gaps``, ``rect_gaps``, ``in_convex``): NumPy on separating
+axes. ``box_gaps``, from the candidates' centres alone, is 10 to 20 times faster on the
+search's 1 cm grid than making the candidates Shapely polygons and asking
+``shapely.distance`` (``benchmarks/footprint_gaps.py``); ``rect_gaps`` is the same gap
+from the corners, for quads that are not one rectangle moved. The separating-axis gap is
+Shapely's distance where edges face each other and a little less at a corner (never
+more), so a clearance it grants is there.
 """
 
 from __future__ import annotations
@@ -76,6 +85,73 @@ def point_in_polygon(p: np.ndarray, poly: np.ndarray, *, margin: float = 0.0) ->
     if margin <= 0.0:
         return bool(shapely.intersects_xy(_polygon(poly), x, y))
     return bool(shapely.dwithin(_polygon(poly), shapely.Point(x, y), margin))
+
+
+# --- many equal rectangles at once (the free-space search) ---------------------------------
+
+
+def rectangles(cx: np.ndarray, cy: np.ndarray, length: float, width: float, yaw: float):
+    """Corners (N x 4 x 2) of N equal rectangles at centres (cx, cy)."""
+    base = rectangle(0.0, 0.0, length, width, yaw)
+    return base[None, :, :] + np.stack([cx, cy], axis=1)[:, None, :]
+
+
+def box_gaps(
+    cx: np.ndarray, cy: np.ndarray, length: float, width: float, yaw: float, poly: np.ndarray
+) -> np.ndarray:
+    """``rect_gaps`` of N equal rectangles centred at (cx, cy), from their centres alone
+    (a rectangle's projection on an axis is its centre's, plus or minus a fixed radius)."""
+    best = np.full(np.shape(cx), -np.inf)
+    c, s = math.cos(yaw), math.sin(yaw)
+    normals = [(c, s), (-s, c)]
+    for i in range(len(poly)):
+        e = poly[(i + 1) % len(poly)] - poly[i]
+        length_e = math.hypot(e[0], e[1])
+        if length_e > 1e-12:
+            normals.append((-e[1] / length_e, e[0] / length_e))
+    for nx, ny in normals:
+        radius = length / 2 * abs(c * nx + s * ny) + width / 2 * abs(-s * nx + c * ny)
+        centre = cx * nx + cy * ny
+        pb = poly @ np.array([nx, ny])
+        sep = np.maximum(pb.min() - (centre + radius), (centre - radius) - pb.max())
+        best = np.maximum(best, sep)
+    return np.clip(best, 0.0, None)
+
+
+def rect_gaps(cands: np.ndarray, poly: np.ndarray) -> np.ndarray:
+    """The separation (N,) of each of N convex quads (N x 4 x 2, all with the same edge
+    directions) from one convex polygon (M x 2): 0 where they touch or overlap, else the
+    largest gap along a separating axis (the exact gap when edges face each other, a
+    little less at a corner: never more, so a clearance it grants is there)."""
+    n = len(cands)
+    if n == 0:
+        return np.zeros(0)
+    best = np.full(n, -np.inf)
+    edges = [cands[0, 1] - cands[0, 0], cands[0, 2] - cands[0, 1]]
+    edges += [poly[(i + 1) % len(poly)] - poly[i] for i in range(len(poly))]
+    for e in edges:
+        length = math.hypot(e[0], e[1])
+        if length < 1e-12:
+            continue
+        normal = np.array([-e[1], e[0]]) / length
+        pa = cands @ normal
+        pb = poly @ normal
+        sep = np.maximum(pb.min() - pa.max(axis=1), pa.min(axis=1) - pb.max())
+        best = np.maximum(best, sep)
+    return np.clip(best, 0.0, None)
+
+
+def in_convex(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
+    """Which points (... x 2) lie inside a convex counter-clockwise polygon."""
+    inside = np.ones(points.shape[:-1], bool)
+    for i in range(len(poly)):
+        a, b = poly[i], poly[(i + 1) % len(poly)]
+        cross = (b[0] - a[0]) * (points[..., 1] - a[1]) - (b[1] - a[1]) * (points[..., 0] - a[0])
+        inside &= cross >= -1e-9
+    return inside
+
+
+# --- angles ----------------------------------------------------------------------------------
 
 
 def wrap_angle(a: float) -> float:

@@ -28,7 +28,13 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from twin.geometry import polygon_gap
+from twin.geometry import (  # noqa: F401  (rect_gaps: the search's public names)
+    box_gaps,
+    in_convex,
+    polygon_gap,
+    rect_gaps,
+    rectangles,
+)
 from twin.reasoning.footprints import (  # noqa: F401  (the search's public names)
     FINGER_MARGIN,
     FINGER_OFFSET,
@@ -38,17 +44,13 @@ from twin.reasoning.footprints import (  # noqa: F401  (the search's public name
     HOUSING_ABOVE_TCP,
     HOUSING_ACROSS,
     HOUSING_ALONG,
-    _in_convex,
-    _rects,
     _turn,
-    box_gaps,
     centre_on,
     closing_along_y,
     finger_rects,
     fits_on,
     graspable,
     housing_rect,
-    rect_gaps,
     wholly_on,
     yaw_options,
 )
@@ -387,7 +389,7 @@ def _rank(
         n_block = np.array([len(b) for b in blocked_by])
         cost = cost + ranking.blocker * n_block
         if support_fp is not None:
-            whole = _in_convex(_rects(x, y, obj.length, obj.width, yaw), support_fp).all(axis=1)
+            whole = in_convex(rectangles(x, y, obj.length, obj.width, yaw), support_fp).all(axis=1)
             cost = cost + ranking.overhang * ~whole
         sel = np.nonzero(ok)[0]
         batches.append(
