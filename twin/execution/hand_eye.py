@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from twin.errors import ConfigError
+from twin.poses import quaternion_rotation, rpy_deg_rotation
 
 
 def load_hand_eye(path: str | Path):
@@ -23,8 +24,7 @@ def load_hand_eye(path: str | Path):
         ConfigError: the file is missing or malformed.
     """
     import yaml
-    from pydrake.common.eigen_geometry import Quaternion
-    from pydrake.math import RigidTransform, RollPitchYaw, RotationMatrix
+    from pydrake.math import RigidTransform, RotationMatrix
 
     p = Path(path)
     if not p.is_file():
@@ -47,13 +47,12 @@ def load_hand_eye(path: str | Path):
         n = math.sqrt(w * w + qx * qx + qy * qy + qz * qz)
         if abs(n - 1.0) > 1e-3:
             raise ConfigError(f"hand-eye file {p}: quaternion_wxyz has norm {n:.4f}, not 1")
-        R = RotationMatrix(Quaternion(w / n, qx / n, qy / n, qz / n))
+        R = quaternion_rotation([w, qx, qy, qz])
     elif "rotation_rpy_deg" in x:
-        rpy = np.radians(_floats(x["rotation_rpy_deg"], 3, p, "X_FC.rotation_rpy_deg"))
-        R = RotationMatrix(RollPitchYaw(rpy))
+        R = rpy_deg_rotation(_floats(x["rotation_rpy_deg"], 3, p, "X_FC.rotation_rpy_deg"))
     else:
         raise ConfigError(f"hand-eye file {p}: give X_FC.rotation_rpy_deg or X_FC.quaternion_wxyz")
-    return RigidTransform(R, t)
+    return RigidTransform(RotationMatrix(R), t)
 
 
 def _floats(v: Any, n: int, path: Path, name: str) -> np.ndarray:

@@ -16,6 +16,7 @@ import numpy as np
 import yaml
 
 from twin.errors import ConfigError
+from twin.poses import pose_matrix, quaternion_rotation, rpy_deg_rotation
 from twin.scene import read_yaml
 
 
@@ -178,21 +179,10 @@ def camera_pose_from_dict(d: Any, *, source: str = "camera pose") -> np.ndarray:
         else:
             t = np.asarray(d["translation"], float).reshape(3)
             if "quaternion_wxyz" in d:
-                w, x, y, z = np.asarray(d["quaternion_wxyz"], float).reshape(4)
-                n = math.sqrt(w * w + x * x + y * y + z * z)
-                w, x, y, z = w / n, x / n, y / n, z / n
-                R = np.array(
-                    [
-                        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-                        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-                        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-                    ]
-                )
+                R = quaternion_rotation(d["quaternion_wxyz"])
             else:
-                r, p, yw = np.radians(np.asarray(d.get("rpy_deg", [0, 0, 0]), float).reshape(3))
-                R = _rpy_matrix(r, p, yw)
-            M = np.eye(4)
-            M[:3, :3], M[:3, 3] = R, t
+                R = rpy_deg_rotation(d.get("rpy_deg", [0, 0, 0]))
+            M = pose_matrix(R, t)
     except (KeyError, ValueError, TypeError) as e:
         raise ConfigError(
             f"{source}: expected 'matrix' (4x4) or 'translation' [x,y,z] with 'rpy_deg' "
@@ -207,25 +197,6 @@ def camera_pose_to_dict(X_TC: Any) -> dict[str, Any]:
     """The YAML form of a camera pose (4x4 matrix rows)."""
     M = pose_to_matrix(X_TC)
     return {"X_TC": {"matrix": [[round(float(v), 9) for v in row] for row in M]}}
-
-
-def _rpy_matrix(r: float, p: float, y: float) -> np.ndarray:
-    # Drake's RollPitchYaw convention: R = Rz(y) Ry(p) Rx(r).
-    cr, sr, cp, sp, cy, sy = (
-        math.cos(r),
-        math.sin(r),
-        math.cos(p),
-        math.sin(p),
-        math.cos(y),
-        math.sin(y),
-    )
-    return np.array(
-        [
-            [cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
-            [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
-            [-sp, cp * sr, cp * cr],
-        ]
-    )
 
 
 def look_camera_pose(*, cell: Any = None, q: Any = None, station: Any = None) -> np.ndarray:
