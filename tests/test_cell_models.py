@@ -12,7 +12,8 @@ from pydrake.systems.framework import DiagramBuilder
 
 from twin.cell import load_cell_config
 from twin.cell_check import empty_scene
-from twin.station import ARM_JOINTS, build_station, make_camera_models, make_parser
+from twin.perception.render import make_camera_models
+from twin.station import ARM_JOINTS, build_station, make_parser
 
 # UR5e DH parameters as Universal Robots publishes them.
 DH_D = [0.1625, 0.0, 0.0, 0.1333, 0.0997, 0.0996]

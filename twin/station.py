@@ -8,6 +8,7 @@ diagram is built (controllers, trajectory sources), pass ``extend=fn``: it gets 
 
 ``add_cell_models`` puts the same cell into any plant (motion's collision checker builds
 its own); every object goes in through ``twin.objects``, the one scene-object mapping.
+The wrist D435's sensor and render cameras are perception's (``twin.perception.render``).
 
 Frames: the Drake world frame is the table frame T. Every object is a free body whose
 body and model instance are named by the object id.
@@ -36,6 +37,7 @@ from twin.objects import (
     rest_points,
     set_object_poses,
 )
+from twin.perception.render import add_wrist_camera
 from twin.scene import ObjectState, Scene
 
 ARM_JOINTS = (
@@ -158,77 +160,6 @@ def _camera_transform(cell: CellConfig):
 
     rpy = RollPitchYaw(*(math.radians(a) for a in cell.camera.mount_rpy_deg))
     return RigidTransform(rpy, list(cell.camera.mount_xyz))
-
-
-def _render_params():
-    # A headlight alone leaves vertical sides black: light from the camera (a point
-    # light), a ceiling light, and two dim low lights from the front corners shade them.
-    from pydrake.geometry import LightParameter, RenderEngineVtkParams, Rgba
-
-    white = Rgba(1, 1, 1)
-    params = RenderEngineVtkParams()
-    params.lights = [
-        LightParameter(
-            type="point", color=white, intensity=0.45, position=[0, 0, 0], frame="camera"
-        ),
-        LightParameter(
-            type="directional", color=white, intensity=0.45, direction=[0, 0, -1], frame="world"
-        ),
-        LightParameter(
-            type="directional", color=white, intensity=0.2, direction=[1, 1, -0.5], frame="world"
-        ),
-        LightParameter(
-            type="directional", color=white, intensity=0.2, direction=[-1, 1, -0.5], frame="world"
-        ),
-    ]
-    return params
-
-
-def render_camera_models(
-    *,
-    width: int,
-    height: int,
-    fx: float,
-    fy: float,
-    cx: float,
-    cy: float,
-    clipping: tuple[float, float],
-    depth_range: tuple[float, float],
-    renderer: str = "vtk",
-):
-    """Drake ColorRenderCamera and DepthRenderCamera of a pinhole camera (pixels, metres)."""
-    from pydrake.geometry import (
-        ClippingRange,
-        ColorRenderCamera,
-        DepthRange,
-        DepthRenderCamera,
-        RenderCameraCore,
-    )
-    from pydrake.math import RigidTransform
-    from pydrake.systems.sensors import CameraInfo
-
-    info = CameraInfo(width=width, height=height, focal_x=fx, focal_y=fy, center_x=cx, center_y=cy)
-    core = RenderCameraCore(renderer, info, ClippingRange(*clipping), RigidTransform())
-    return (
-        ColorRenderCamera(core, show_window=False),
-        DepthRenderCamera(core, DepthRange(*depth_range)),
-    )
-
-
-def make_camera_models(cell: CellConfig, *, renderer: str = "vtk"):
-    """Drake ColorRenderCamera and DepthRenderCamera from the cell's D435 settings."""
-    c = cell.camera
-    return render_camera_models(
-        width=c.width,
-        height=c.height,
-        fx=c.fx,
-        fy=c.fy,
-        cx=c.cx,
-        cy=c.cy,
-        clipping=(c.clipping_near_m, c.clipping_far_m),
-        depth_range=(c.depth_min_m, c.depth_max_m),
-        renderer=renderer,
-    )
 
 
 @dataclass(frozen=True)
@@ -540,28 +471,6 @@ def set_actuator_gains(plant, models: CellModels) -> None:
             actuator.set_controller_gains(PdControllerGains(p=g.kp, d=g.kd))
 
 
-def _add_camera(builder, plant, scene_graph, cell: CellConfig, camera_instance):
-    from pydrake.geometry import MakeRenderEngineVtk
-    from pydrake.systems.sensors import RgbdSensor
-
-    if not scene_graph.HasRenderer("vtk"):
-        scene_graph.AddRenderer("vtk", MakeRenderEngineVtk(_render_params()))
-    color, depth = make_camera_models(cell)
-    body = plant.GetBodyByName("d435", camera_instance)
-    X_BC = plant.GetFrameByName("color_optical", camera_instance).GetFixedPoseInBodyFrame()
-    sensor = builder.AddSystem(
-        RgbdSensor(
-            parent_id=plant.GetBodyFrameIdOrThrow(body.index()),
-            X_PB=X_BC,
-            color_camera=color,
-            depth_camera=depth,
-        )
-    )
-    sensor.set_name("d435_sensor")
-    builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
-    return sensor
-
-
 def _add_visualizers(builder, scene_graph, meshcat):
     from pydrake.geometry import MeshcatVisualizer, MeshcatVisualizerParams, Role
 
@@ -639,7 +548,7 @@ def build_station(
         models=models,
         cell=cell,
         scene=scene,
-        rgbd_sensor=_add_camera(builder, plant, scene_graph, cell, models.camera)
+        rgbd_sensor=add_wrist_camera(builder, plant, scene_graph, cell, models.camera)
         if camera
         else None,
         visualizer=_add_visualizers(builder, scene_graph, meshcat) if meshcat is not None else None,
