@@ -14,12 +14,14 @@ from twin.errors import ConfigError
 from twin.pipeline import Retriever
 from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.types import StepPlanner
+from twin.verification import VERIFIERS as VERIFIER_NAMES
 from twin.verification import Verifier, make_verifier
 
 METHODS = ("random", "geometric", "no-reference", "reference")
 BASELINES = ("random", "geometric")
-# The --verifier names of the planner methods (auto: the twin's, the older name).
-VERIFIERS = ("auto", "relations", "twin")
+# The --verifier names of the planner methods: the verification package's, less "none"
+# (a benchmark's unverified run is --no-verify, scored as such); sorted, as listed so far.
+VERIFIERS = tuple(sorted(name for name in VERIFIER_NAMES if name != "none"))
 
 
 @dataclass(frozen=True)
