@@ -221,3 +221,46 @@ def test_an_ellipsoid_rests_on_a_small_base_not_a_flat_bottom():
     # Well inside the outline (a tilted pear still falls), at its lowest point.
     assert max(math.hypot(x, y) for x, y, _ in ring) < 0.5 * 0.035
     assert all(z == pytest.approx(-0.045, abs=0.002) for *_, z in ring)
+
+
+def test_a_tower_whose_top_block_sits_on_its_base_takes_it_off_first():
+    # blue rests on red; the tower red, green, blue needs red's top free for green.
+    s = blocks()
+    s = s.replaced(s.get("blue").moved(Pose2(-0.15, -0.05), on="red"))
+    parsed = clause(("on", "green", "red"), ("on", "blue", "green"), text="tower")
+    result = plan_instruction(
+        s,
+        "tower",
+        planner=OfflinePlanner(),
+        parse=lambda text, scene: ParsedInstruction(text, (parsed,)),
+        verifier=make_verifier("twin"),
+    )
+    assert result.status == "ok", result.reason
+    (step,) = result.steps
+    assert [a.id for a in step.moved_aside] == ["blue"]
+    assert step.moved_aside[0].on is None
+    assert "its own place after" in step.moved_aside[0].why
+    assert [m.id for m in step.moves] == ["green", "blue"]
+    state = {e["id"]: e for e in step.state.to_state()}
+    assert state["blue"]["on"] == "green" and state["green"]["on"] == "red"
+
+
+def test_an_own_object_is_moved_aside_only_when_it_must_come_off_first():
+    from twin.reasoning.types import AsideMove, Placement, StepProposal
+    from twin.verification.sanity import aside_problem
+
+    s = blocks()
+    # green's goal is on red; blue (also the clause's own) stands on the table: no reason
+    # to move it aside before its own placement.
+    proposal = StepProposal(
+        clause="c",
+        placements=(
+            Placement("green", Pose2(-0.15, -0.05), "red"),
+            Placement("blue", Pose2(-0.15, -0.05), "green"),
+        ),
+        moved_aside=(AsideMove(id="blue", pose=Pose2(0.2, 0.15), on=None, why="w"),),
+    )
+    problem = aside_problem(s, proposal, concerned=["green", "blue"])
+    assert problem and "one of the instruction's objects" in problem
+    on_red = s.replaced(s.get("blue").moved(Pose2(-0.15, -0.05), on="red"))
+    assert aside_problem(on_red, proposal, concerned=["green", "blue"]) is None

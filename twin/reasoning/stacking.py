@@ -310,10 +310,20 @@ class StackPlanner:
         placements: list[Placement] = []
         notes: list[str] = []
 
-        def clear_top(oid: str, why_word: str) -> Refusal | None:
+        # Where each of the clause's stacked objects comes in the order (plain ones first).
+        turn = {_rel_ids(scene, r)[0]: i for i, r in enumerate(order) if r in stack}
+
+        def clear_top(oid: str, why_word: str, now: int) -> Refusal | None:
             nonlocal working
-            # Top-down: the highest first, each to the table beside the stack.
-            riders = [o for o in above(working, oid) if o.id not in moved]
+            # What rests on oid must come off first: a bystander, or one of the clause's own
+            # objects whose own placement comes later (a tower's top block sitting on its
+            # base), which then goes to its goal from the table. Top-down, the highest first.
+            riders = [
+                o
+                for o in above(working, oid)
+                if o.id not in moved or turn.get(o.id, -1) > now
+                if o.id not in {a.id for a in aside}
+            ]
             riders.sort(key=lambda o: -o.z)
             for o in riders:
                 spot = _to_table(working, working.get(o.id))
@@ -321,19 +331,21 @@ class StackPlanner:
                     return Refusal(f"no free spot on the table to put {o.id} while {why_word}")
                 under = working.get(o.id).on
                 why = f"{o.id} was on {under}: it is moved out of the way so that {why_word}"
+                if o.id in moved:
+                    why += "; it goes to its own place after"
                 aside.append(AsideMove(id=o.id, pose=spot.pose, on=None, why=why))
                 working = working.replaced(spot)
             return None
 
         # Everything that must move out of the way, from the scene as it stands (the
         # aside moves happen before any of the clause's own).
-        for r in order:
+        for i, r in enumerate(order):
             t, b = _rel_ids(scene, r)
-            refused = clear_top(t, f"{t} can be picked up")
+            refused = clear_top(t, f"{t} can be picked up", i)
             if refused:
                 return refused
             if r in stack and r.name == "on" and not working.get(b).support:
-                refused = clear_top(b, f"{t} can go on {b}")
+                refused = clear_top(b, f"{t} can go on {b}", i)
                 if refused:
                     return refused
         if plain:

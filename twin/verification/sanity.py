@@ -60,11 +60,29 @@ def sanity_check(
     return CheckOutcome("sanity", True, f"{len(seen)} placement(s) with known ids, in metres")
 
 
+def comes_off_first(before: Scene, proposal: StepProposal, oid: str) -> bool:
+    """Whether one of the clause's own objects must come off its stack before the clause's
+    other placements: it rests (through its `on` chain) on an object another placement
+    picks, or on a stackable top another placement goes on (a tower whose top block sits
+    on its base). It is then moved aside first and to its own goal later.
+    """
+    below = {o.id for o in before.chain_below(before.get(oid))}
+    for p in proposal.placements:
+        if p.id == oid:
+            continue
+        if p.id in below:
+            return True
+        if p.on in below and before.has(p.on) and not before.get(p.on).support:
+            return True
+    return False
+
+
 def aside_problem(before: Scene, proposal: StepProposal, *, concerned: Sequence[str]) -> str | None:
     """What is wrong with the reply's moved-aside bystanders (SPEC "Making room"), or None.
 
-    Each must exist, be a bystander (not one of the clause's own objects), move once, to
-    finite metres, and have been in the way of the step (a goal or the fingers' room).
+    Each must exist, be a bystander (not one of the clause's own objects, unless it must
+    come off its stack first: ``comes_off_first``), move aside once, to finite metres, and
+    have been in the way of the step (a goal or the fingers' room).
     """
     from twin.reasoning.make_room import not_in_the_way
 
@@ -72,10 +90,11 @@ def aside_problem(before: Scene, proposal: StepProposal, *, concerned: Sequence[
     for a in proposal.moved_aside:
         if not before.has(a.id):
             return f"moved-aside '{a.id}' is not an object in the scene ({', '.join(before.ids)})"
-        if a.id in seen or a.id in {p.id for p in proposal.placements}:
+        if a.id in seen:
             return f"{a.id} is moved twice in one step"
         seen.add(a.id)
-        if a.id in concerned:
+        own = a.id in concerned or a.id in {p.id for p in proposal.placements}
+        if own and not comes_off_first(before, proposal, a.id):
             return f"{a.id} is one of the instruction's objects, not a bystander to move aside"
         values = (a.pose.x, a.pose.y, a.pose.yaw)
         if not all(isinstance(v, int | float) and math.isfinite(v) for v in values):
