@@ -3,7 +3,7 @@
     twin bench benchmarks/stacking --out /tmp/st --methods reference --execute sim
     python benchmarks/stacking/summary.py /tmp/st
 
-Per split (dev: tuned on; test: held out) and in all: tasks satisfied (scored by the SPEC
+Per split (dev: tuned on; test: held out; fresh: held out, written later, run once) and in all: tasks satisfied (scored by the SPEC
 relations on the simulated end state), wrong executions, impossible tasks refused, towers
 (stacks on a non-support) standing after the 2 s hold, and how far every placed object
 settled from its planned pose (the targets: 5 mm and 2 deg).
@@ -75,7 +75,7 @@ def main(argv: list[str] | None = None) -> int:
     here = Path(__file__).parent
     tasks = {t.id: t for t in load_tasks([here])}
     rows = []
-    for split in ("dev", "test", "all"):
+    for split in ("dev", "test", "fresh", "all"):
         chosen = [r for r in runs if split == "all" or _split(r["task"]["id"]) == split]
         if not chosen:
             continue
