@@ -161,6 +161,23 @@ def render_scene(
     builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
     diagram = builder.Build()
     context = diagram.CreateDefaultContext()
+    rgb, depth, label = _sensor_images(sensor, context)
+    if depth_noise_m > 0:
+        rng = np.random.default_rng(seed)
+        ok = depth > 0
+        depth[ok] += rng.normal(0.0, depth_noise_m, int(ok.sum())).astype(np.float32)
+    return RenderedImages(
+        rgb=rgb,
+        depth=depth,
+        label=label,
+        label_ids=label_ids,
+        intrinsics=intrinsics,
+        X_TC=pose_to_matrix(X_TC),
+    )
+
+
+def _sensor_images(sensor: Any, context: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """An RgbdSensor's colour (HxWx3 uint8), depth (HxW float32 m) and label (HxW int32)."""
     sensor_context = sensor.GetMyContextFromRoot(context)
     rgba = np.array(sensor.color_image_output_port().Eval(sensor_context).data, copy=True)
     depth = np.array(sensor.depth_image_32F_output_port().Eval(sensor_context).data, copy=True)
@@ -168,18 +185,7 @@ def render_scene(
     depth = depth[..., 0].astype(np.float32)
     # Drake marks too-near/too-far as 0 / inf; a D435 reports both as "no reading" (0).
     depth[~np.isfinite(depth)] = 0.0
-    if depth_noise_m > 0:
-        rng = np.random.default_rng(seed)
-        ok = depth > 0
-        depth[ok] += rng.normal(0.0, depth_noise_m, int(ok.sum())).astype(np.float32)
-    return RenderedImages(
-        rgb=rgba[..., :3].astype(np.uint8),
-        depth=depth,
-        label=label[..., 0].astype(np.int32),
-        label_ids=label_ids,
-        intrinsics=intrinsics,
-        X_TC=pose_to_matrix(X_TC),
-    )
+    return rgba[..., :3].astype(np.uint8), depth, label[..., 0].astype(np.int32)
 
 
 def save_images(images: RenderedImages, folder: str | os.PathLike) -> dict[str, Path]:
@@ -263,17 +269,12 @@ def render_station(station: Any, context: Any) -> RenderedImages:
         raise ConfigError(
             "the station has no camera; build it with build_station(..., camera=True)"
         )
-    sensor_context = sensor.GetMyContextFromRoot(context)
-    rgba = np.array(sensor.color_image_output_port().Eval(sensor_context).data, copy=True)
-    depth = np.array(sensor.depth_image_32F_output_port().Eval(sensor_context).data, copy=True)
-    label = np.array(sensor.label_image_output_port().Eval(sensor_context).data, copy=True)
-    depth = depth[..., 0].astype(np.float32)
-    depth[~np.isfinite(depth)] = 0.0
+    rgb, depth, label = _sensor_images(sensor, context)
     label_ids = {station.render_label(oid): oid for oid in station.objects}
     return RenderedImages(
-        rgb=rgba[..., :3].astype(np.uint8),
+        rgb=rgb,
         depth=depth,
-        label=label[..., 0].astype(np.int32),
+        label=label,
         label_ids=label_ids,
         intrinsics=intrinsics_from_cell(station.cell),
         X_TC=pose_to_matrix(station.camera_pose(context)),
