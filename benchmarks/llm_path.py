@@ -78,7 +78,10 @@ def main(argv: list[str] | None = None) -> int:
                     row[f"s_{mode}"] = seconds
                     if mode == "embedding":
                         row["status"] = result.status
-                        row["satisfied"] = score_plan(task, result).satisfied
+                        score = score_plan(task, result)
+                        row["satisfied"] = score.satisfied
+                        row["outcome"] = score.outcome
+                        row["why"] = score.reason or ""
                         row["prompt_chars"] = max((_prompt_chars(r) for r in placement), default=0)
                         plans[task.id] = result
         finally:
@@ -128,20 +131,28 @@ def main(argv: list[str] | None = None) -> int:
             replay_s = time.perf_counter() - t0
             lines = len(cassette.read_text().splitlines())
 
+    w = max(14, 2 + max(len(t.id) for t in tasks))
     print(
-        f"{'task':<14}{'status':<9}{'sat':<5}{'prompt chars':>13}{'~tokens':>9}"
+        f"{'task':<{w}}{'status':<9}{'sat':<5}{'prompt chars':>13}{'~tokens':>9}"
         f"{'calls emb':>10}{'calls batch':>12}{'calls llm':>10}{'s emb':>8}"
     )
     for task in tasks:
         r = rows[task.id]
         print(
-            f"{task.id:<14}{r['status']:<9}{'yes' if r['satisfied'] else 'no':<5}"
+            f"{task.id:<{w}}{r['status']:<9}{'yes' if r['satisfied'] else 'no':<5}"
             f"{r['prompt_chars']:>13}{r['prompt_chars'] // 4:>9}{r['calls_embedding']:>10}"
             f"{r['calls_llm-batched']:>12}{r['calls_llm']:>10}{r['s_embedding']:>8.2f}"
         )
     n = len(tasks)
     sat = sum(bool(rows[t.id]["satisfied"]) for t in tasks)
-    print(f"\nsatisfied with the oracle model: {sat}/{n} (verifier: {args.verifier})")
+    wrong = sum(rows[t.id]["outcome"] == "wrong" for t in tasks)
+    print(
+        f"\nsatisfied with the oracle model: {sat}/{n}, wrong executions: {wrong} "
+        f"(verifier: {args.verifier})"
+    )
+    for task in tasks:
+        if not rows[task.id]["satisfied"]:
+            print(f"  miss {task.id} ({rows[task.id]['outcome']}): {rows[task.id]['why']}")
     for mode in modes:
         calls = sum(int(rows[t.id][f"calls_{mode}"]) for t in tasks)
         secs = sum(float(rows[t.id][f"s_{mode}"]) for t in tasks)

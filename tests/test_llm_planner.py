@@ -121,7 +121,9 @@ def test_objects_and_similarity_prompts_use_the_papers_questions(scene):
     assert (
         "List the objects that are directly involved in the interaction" in p1.messages[0].content
     )
-    assert "- eggplant (a eggplant)" in p1.messages[0].content and "others" in p1.schema["required"]
+    # What it is: the reader's colour word, then the label.
+    assert "- eggplant (a purple eggplant)" in p1.messages[0].content
+    assert "others" in p1.schema["required"]
     p2 = similarity_prompt("put the cup left of the plate", "place the spoon left of the bowl")
     assert (
         "Give a similarity score between two instructions on a scale from 0 to 100"

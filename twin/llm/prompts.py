@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from twin.llm.base import Message
+from twin.reasoning.language.lexicon import color_name
 from twin.relations import ARITY
 from twin.scene import ObjectState, Scene, Workspace
 
@@ -54,7 +55,11 @@ def _r(v: float) -> float:
 
 
 def object_representation(obj: ObjectState) -> dict[str, Any]:
-    """The paper's object representation: label, centroid, box (x, y, w, h, theta), rotation."""
+    """The paper's object representation, and what words may pick an object out by.
+
+    The paper's fields are label, centroid, box (x, y, w, h, theta) and rotation; an
+    instruction may also name an object by its colour, height, shape or what it rests on.
+    """
     d: dict[str, Any] = {
         "id": obj.id,
         "label": obj.label,
@@ -70,15 +75,26 @@ def object_representation(obj: ObjectState) -> dict[str, Any]:
         "height": _r(obj.size[2]),
         "shape": obj.shape,
     }
+    if obj.color is not None:
+        # The reader's own colour word, so "the blue block" names the object it names offline.
+        d["color"] = color_name(obj.color)
     if obj.support:
         d["support"] = True
     if obj.container:
         d["container"] = True
+    if obj.stackable is False:
+        # Marked in the scene: nothing may rest on it, although its top is flat.
+        d["stackable"] = False
     if obj.on is not None:
         d["on"] = obj.on
         # A stack is a chain: the height of its bottom above the table, metres.
         d["z"] = _r(obj.z)
     return d
+
+
+def _described(obj: ObjectState) -> str:
+    """An object as words: its colour word (where it has a colour), then its label."""
+    return obj.label if obj.color is None else f"{color_name(obj.color)} {obj.label}"
 
 
 def objects_block(objects: Sequence[ObjectState]) -> str:
@@ -109,7 +125,7 @@ OBJECTS_SCHEMA: dict[str, Any] = {
 
 def objects_involved_prompt(instruction: str, scene: Scene) -> Prompt:
     """Prompt 1: the objects the instruction directly involves (and which of them move)."""
-    listing = "\n".join(f"- {o.id} (a {o.label})" for o in scene.objects)
+    listing = "\n".join(f"- {o.id} (a {_described(o)})" for o in scene.objects)
     user = (
         "List the objects that are directly involved in the interaction described in the "
         'instruction, and list every other object under "others".\n'

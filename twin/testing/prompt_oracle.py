@@ -16,6 +16,7 @@ import math
 import re
 from typing import Any
 
+from twin.reasoning.language.lexicon import COLORS
 from twin.reasoning.types import Refusal, StepRequest
 from twin.relations import Relation
 from twin.scene import ObjectState, Pose2, Scene, Workspace
@@ -42,6 +43,9 @@ def _objects(lines: list[str]) -> tuple[ObjectState, ...]:
     for line in lines:
         d = json.loads(line)
         x, y, w, h, theta = d["box"]
+        # The prompt shows a colour as the reader's word; that word's own RGB reads back
+        # as the same word, which is all the planner compares.
+        color = COLORS[d["color"]] if "color" in d else None
         out.append(
             ObjectState(
                 id=d["id"],
@@ -51,7 +55,10 @@ def _objects(lines: list[str]) -> tuple[ObjectState, ...]:
                 pose=Pose2(x, y, math.radians(theta)),
                 support=bool(d.get("support", False)),
                 on=d.get("on"),
+                z=float(d.get("z", 0.0)),
                 container=bool(d.get("container", False)),
+                color=color,
+                stackable=d.get("stackable"),
             )
         )
     return tuple(out)
@@ -115,7 +122,16 @@ class PromptOracle:
         instruction = re.search(r"^Instruction: (.*)$", text, re.M).group(1)
         listed = re.findall(r"^- ([a-z0-9_]+) \(a (.*)\)$", text, re.M)
         words = _words(instruction)
-        involved = [oid for oid, label in listed if oid in words or label in instruction]
+        involved = []
+        for oid, described in listed:
+            # "blue block": a colour word, then the label. An instruction that names colours
+            # involves only the objects of those colours; one that names none, any.
+            color, _, label = described.partition(" ")
+            if color not in COLORS or not label:
+                color, label = "", described
+            by_color = not color or color in words or not words & set(COLORS)
+            if oid in words or (label in instruction and by_color):
+                involved.append(oid)
         return {
             "objects": involved,
             "moved": involved[:1],
