@@ -12,6 +12,7 @@ import random
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from twin.reasoning.language.phrases import CANONICAL
 from twin.relations import Relation, check, gap, validity_violations
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 
@@ -53,16 +54,10 @@ _SUPPORTS = (
     ("bowl", "cylinder", (0.16, 0.16, 0.06)),
     ("tray", "box", (0.26, 0.18, 0.02)),
 )
-# How an instruction says each relation.
+# How an instruction says each two-object relation the cases sample (the reader's phrasing).
 PHRASES = {
-    "left_of": "to the left of",
-    "right_of": "to the right of",
-    "in_front_of": "in front of",
-    "behind": "behind",
-    "on": "on",
-    "beside": "next to",
-    "near": "near",
-    "far_from": "far from",
+    name: CANONICAL[name]
+    for name in ("left_of", "right_of", "in_front_of", "behind", "on", "beside", "near", "far_from")
 }
 
 
