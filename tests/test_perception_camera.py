@@ -87,3 +87,23 @@ def test_look_pose_camera_from_forward_kinematics():
     assert X_TC[2, 2] < -0.9  # looking down
     intr = intrinsics_from_cell(cell)
     assert workspace_coverage(intr, X_TC, size_x=0.7, size_y=0.5) >= 0.98
+
+
+def test_a_hand_eye_file_in_its_documented_form_is_read_with_its_rotation(tmp_path):
+    import yaml
+
+    from twin.execution.hand_eye import load_hand_eye
+    from twin.perception.camera import load_camera_pose
+
+    path = tmp_path / "hand_eye.yaml"
+    path.write_text(
+        yaml.safe_dump(
+            {"X_FC": {"translation": [0.0, -0.08, 0.04], "rotation_rpy_deg": [10.0, 0.0, 90.0]}}
+        )
+    )
+    X_FC = load_camera_pose(path)
+    assert np.allclose(X_FC, load_hand_eye(path).GetAsMatrix4(), atol=1e-12)
+    assert not np.allclose(X_FC[:3, :3], np.eye(3))
+    path.write_text(yaml.safe_dump({"X_FC": {"translation": [0, 0, 0], "rotation_rpy": [0, 0, 1]}}))
+    with pytest.raises(ConfigError, match="rotation_rpy"):
+        load_camera_pose(path)

@@ -155,6 +155,10 @@ def pose_to_matrix(X: Any) -> np.ndarray:
     return M
 
 
+# The keys of a pose in YAML: a camera pose file's and a hand-eye file's spellings.
+POSE_KEYS = frozenset({"matrix", "translation", "rpy_deg", "rotation_rpy_deg", "quaternion_wxyz"})
+
+
 def load_camera_pose(path: str | os.PathLike) -> np.ndarray:
     """X_TC from a YAML file: ``matrix`` (4x4 rows) or ``translation`` + ``rpy_deg``/``quaternion_wxyz``.
 
@@ -171,6 +175,14 @@ def camera_pose_from_dict(d: Any, *, source: str = "camera pose") -> np.ndarray:
         d = next(iter(d.values()))  # {X_TC: {...}} or {X_FC: {...}} (hand-eye)
     if not isinstance(d, dict):
         raise ConfigError(f"{source}: must be a mapping with 'matrix' or 'translation'")
+    unknown = sorted(set(d) - POSE_KEYS)
+    if unknown:
+        # A misspelt rotation key must not be read as no rotation.
+        raise ConfigError(
+            f"{source}: unknown key(s) {', '.join(map(repr, unknown))}; expected 'matrix' or "
+            "'translation' with 'rpy_deg' (or the hand-eye file's 'rotation_rpy_deg') or "
+            "'quaternion_wxyz'"
+        )
     try:
         if "matrix" in d:
             M = np.asarray(d["matrix"], float)
@@ -181,7 +193,7 @@ def camera_pose_from_dict(d: Any, *, source: str = "camera pose") -> np.ndarray:
             if "quaternion_wxyz" in d:
                 R = quaternion_rotation(d["quaternion_wxyz"])
             else:
-                R = rpy_deg_rotation(d.get("rpy_deg", [0, 0, 0]))
+                R = rpy_deg_rotation(d.get("rpy_deg", d.get("rotation_rpy_deg", [0, 0, 0])))
             M = pose_matrix(R, t)
     except (KeyError, ValueError, TypeError) as e:
         raise ConfigError(
