@@ -140,3 +140,22 @@ def test_the_closed_loop_building_a_tower_does_not_see_its_blocks_vanish(view, s
     assert out.observed.get("c").z == pytest.approx(a + b, abs=0.005)
     assert math.isclose(out.observed.get("b").z, a, abs_tol=0.005)
     assert out.observed.get("a").size[2] == pytest.approx(a, abs=0.005)
+
+
+@pytest.mark.parametrize("height", [2, 3, 4])
+def test_a_tower_of_near_equal_blocks_seen_by_the_wrist_camera_keeps_every_name_and_rest(height):
+    # Four cubes of 60, 50, 45 and 40 mm at 45 deg, built up one by one as the closed loop
+    # sees them from the look pose: each lower block shows only a slanted side or a
+    # 2-5 mm rim, which the labeller alone names after the wrong block of the tower.
+    from twin.perception.observe import observe_scene
+
+    scene = load_scene("benchmarks/stacking/scenes/four_blocks_tray.yaml")
+    order = ["big_cube", "purple_cube", "white_cube", "black_cube"][:height]
+    at = Pose2(-0.221, -0.100, math.radians(45))
+    for below, top in zip(order, order[1:], strict=False):
+        scene = scene.replaced(scene.get(top).moved(at, on=below))
+    seen = observe_scene(scene).scene
+    for below, top in zip(order, order[1:], strict=False):
+        obj = seen.get(top)
+        assert obj.on == below, (top, obj.on)
+        assert obj.z == pytest.approx(scene.get(top).z, abs=0.005), top

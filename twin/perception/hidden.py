@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
+from itertools import permutations
 from typing import Any
 
 import numpy as np
@@ -80,6 +81,47 @@ def _topmost(fp: Any, named: ObjectState, prior: Scene, lost: set[str]) -> Objec
     return named
 
 
+def _root(prior: Scene, obj: ObjectState) -> str:
+    chain = _below(prior, obj)
+    return chain[-1] if chain else obj.id
+
+
+def _named_by_height(
+    segments: Sequence[Segment], assignments: Sequence[Any], prior: Scene
+) -> list[Any]:
+    # A tower's seen parts named by height: stacked blocks of about one size look alike to
+    # the labeller, which may name the top after a block under it and a lower block's
+    # visible side after the top. Where the twin has a chain and some part's seen top is
+    # not where the chain puts the object it was named after, the chain's objects are
+    # matched to its parts by top height (each within CHAIN_TOLERANCE_M, the fewest
+    # names changed), as long as every one of them fits.
+    out = list(assignments)
+    towers: dict[str, list[int]] = {}
+    for k, a in enumerate(out):
+        if a.known and prior.has(a.id) and segments[a.segment].footprint is not None:
+            towers.setdefault(_root(prior, prior.get(a.id)), []).append(k)
+    for members in towers.values():
+        if len(members) < 2 or len(members) > 6:
+            continue
+        ids = [out[k].id for k in members]
+        tops = [segments[out[k].segment].footprint.top for k in members]
+        chain = [_chain_top(prior, prior.get(oid)) for oid in ids]
+        if all(abs(t - c) <= CHAIN_TOLERANCE_M for t, c in zip(tops, chain, strict=True)):
+            continue
+        best = None
+        for perm in permutations(range(len(ids))):
+            err = max(abs(tops[i] - chain[perm[i]]) for i in range(len(ids)))
+            changed = sum(perm[i] != i for i in range(len(ids)))
+            if err <= CHAIN_TOLERANCE_M and (best is None or (changed, err) < best[:2]):
+                best = (changed, err, perm)
+        if best is None:
+            continue
+        for i, k in enumerate(members):
+            obj = prior.get(ids[best[2][i]])
+            out[k] = replace(out[k], id=obj.id, label=obj.label)
+    return out
+
+
 def hidden_under(
     segments: Sequence[Segment],
     assignments: Sequence[Any],
@@ -94,7 +136,10 @@ def hidden_under(
         prior: The twin's scene before the observation (None: nothing can be inferred).
         missing: Ids of the twin's objects that no segment was matched to.
     """
-    if prior is None or not missing:
+    if prior is None:
+        return Hidden(tuple(assignments), {}, tuple(missing))
+    assignments = _named_by_height(segments, assignments, prior)
+    if not missing:
         return Hidden(tuple(assignments), {}, tuple(missing))
     lost = set(missing)
     named = []
@@ -178,13 +223,14 @@ def chain_rest(
         return None
     if abs(fp.top - _chain_top(prior, known)) > CHAIN_TOLERANCE_M:
         return None
+    # Over its support as seen, or as the twin has it: a support seen only in part (its
+    # side past the top block, at the image's slant) measures a sliver beside the centre.
+    centre = np.array([fp.x, fp.y])
     support = seen.get(known.on)
-    poly = (
-        rectangle(support.x, support.y, support.length, support.width, support.yaw)
-        if support is not None
-        else prior.get(known.on).footprint()
-    )
-    if not point_in_polygon(np.array([fp.x, fp.y]), poly):
+    polys = [prior.get(known.on).footprint()]
+    if support is not None:
+        polys.append(rectangle(support.x, support.y, support.length, support.width, support.yaw))
+    if not any(point_in_polygon(centre, poly) for poly in polys):
         return None
     return known.on, prior.base_height(known)
 
