@@ -222,6 +222,22 @@ def test_stacking_words(office):
     assert "is not on" in _error("take the phone off the tray", office)
 
 
+def test_taking_off_knows_what_an_earlier_clause_put_it_on(office):
+    # The reference may be left out or named; either way it is what the object rests on
+    # once the earlier clauses are done, not in the scene as it stands.
+    first = [["on", "phone", "box_b"]]
+    for text in (
+        "put the phone on the green box, then take it off",
+        "put the phone on the green box, then take it off the green box",
+        "stack the phone on the green box and then take it off again",
+    ):
+        assert _rels(text, office) == [first, [["off", "phone", "box_b"]]], text
+    assert _rels("take the green box off", office) == [[["off", "box_b", "box_a"]]]
+    error = _error("put the phone on the tray, then take it off the red box", office)
+    assert "phone is not on the red box" in error
+    assert "not on anything" in _error("take the phone off", office)
+
+
 def test_embedding_fallback_for_a_category_the_taxonomy_lacks(office):
     # "teacup" is in no list: the embedding files it with the dishes, clear of the rest.
     assert _rels("put the dishes on the tray", office) == [

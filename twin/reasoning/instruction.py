@@ -123,7 +123,12 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
             refs = tuple(
                 dict.fromkeys(a for r in clause.relations for a in r.args[1:] if scene.has(a))
             )
+            resting = dict(ctx.resting)
+            for r in clause.relations:
+                if r.args and scene.has(r.args[0]):
+                    resting[r.args[0]] = r.args[1] if r.name == "on" else None
             ctx = Context(
+                resting=tuple(resting.items()),
                 targets=clause.moved,
                 references=tuple(r for r in refs if r not in clause.moved),
                 relations=clause.relations,

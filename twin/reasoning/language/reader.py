@@ -43,6 +43,9 @@ class Context:
     mentioned: tuple[str, ...] = ()
     # Groups an indefinite mention picked from ("one of the blocks").
     groups: list[tuple[str, ...]] = field(default_factory=list)
+    # What each object earlier clauses moved rests on after them (None: the table), so
+    # that "..., then take it off" knows what it is on by then.
+    resting: tuple[tuple[str, str | None], ...] = ()
 
 
 @dataclass
@@ -384,7 +387,11 @@ class _Reader:
                 )
             kind = "on"
         if kind == "table":
-            out = [Relation("off", (t.id, t.on)) for t in targets if t.on is not None]
+            out = [
+                Relation("off", (t.id, self._rests_on(t)))
+                for t in targets
+                if self._rests_on(t) is not None
+            ]
             if len(out) != len(targets):
                 raise ClauseError(
                     "already on the table: say where on the table, relative to an object"
@@ -409,6 +416,20 @@ class _Reader:
             if len(members) < 2:
                 raise ClauseError("'together' needs at least two objects")
             return [Relation("together", tuple(o.id for o in members))], refs, targets
+        if not refs and kind == "off":
+            # "take it off": off what it rests on by then.
+            under = [self._rests_on(t) for t in targets]
+            for t, u in zip(targets, under, strict=True):
+                if u is None:
+                    raise ClauseError(
+                        f"the {self._name(t)} is not on anything to take it off: it is on the table"
+                    )
+            self._last_refs = [self.scene.get(u) for u in under]
+            return (
+                [Relation("off", (t.id, u)) for t, u in zip(targets, under, strict=True)],
+                list(self._last_refs),
+                targets,
+            )
         if not refs:
             raise ClauseError(f"'{phrase.text}' what? name the reference object in '{_text(ws)}'")
         out = []
@@ -431,11 +452,31 @@ class _Reader:
         for t in targets:
             if t.id == ref.id:
                 raise ClauseError(f"the {label_text(t)} cannot be placed relative to itself")
-            if kind == "off" and t.on != ref.id:
-                raise ClauseError(f"the {label_text(t)} is not on the {label_text(ref)}")
+            if kind == "off" and self._rests_on(t) != ref.id:
+                raise ClauseError(f"the {self._name(t)} is not on the {self._name(ref)}")
             out.append(Relation(kind, (t.id, ref.id)))
         self._last_refs = refs
         return out, refs, targets
+
+    def _rests_on(self, obj: ObjectState) -> str | None:
+        # What obj rests on once the earlier clauses are done (the scene's `on` otherwise).
+        after = dict(self.ctx.resting)
+        return after[obj.id] if obj.id in after else obj.on
+
+    def _name(self, obj: ObjectState) -> str:
+        # The object's label; where another object shares it, with the colour that tells
+        # them apart ("red box"), else its id.
+        same = [o for o in self.scene.objects if o.label == obj.label]
+        if len(same) == 1:
+            return label_text(obj)
+        if obj.color is not None:
+            colour = lexicon.color_name(obj.color)
+            if (
+                sum(o.color is not None and lexicon.color_name(o.color) == colour for o in same)
+                == 1
+            ):
+                return f"{colour} {label_text(obj)}"
+        return obj.id.replace("_", " ")
 
     def _group(self, kind: str, targets: list[ObjectState], refs, ws) -> list[Relation]:
         if len(targets) < 2:
