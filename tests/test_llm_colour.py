@@ -8,6 +8,7 @@ so the word a person says and the word the prompt shows come from one vocabulary
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
@@ -112,3 +113,24 @@ def test_the_oracles_objects_involved_reading_follows_the_colour(two_blocks):
         "block_1",
         "block_2",
     ]
+
+
+def test_look_alikes_told_apart_by_position_follow_the_prompts_moved_ids():
+    # "The left tomato" goes on the board; the other tomato is then the left one, so
+    # re-reading the instruction after the first step would swap the two look-alikes.
+    from twin.bench.scoring import score_plan
+    from twin.bench.tasks import load_task
+
+    root = Path(__file__).resolve().parents[1] / "benchmarks" / "language" / "test"
+    task = load_task(root / "garden-left-tomato-board-then-other-beside-1.yaml")
+    oracle = PromptOracle()
+    with FakeOllama(reply=oracle) as srv:
+        planner = LLMPlanner(OllamaLLM("oracle", host=srv.url, max_retries=0))
+        result = plan_instruction(
+            task.scene, task.instruction, planner=planner, parse=parse_instruction
+        )
+    assert not srv.errors
+    assert result.status == "ok", result.reason
+    assert score_plan(task, result).satisfied
+    assert [[m.id for m in s.moves] for s in result.steps] == [["tomato_1"], ["tomato_2"]]
+    assert oracle.answered["placement"] == 2

@@ -14,6 +14,7 @@ from __future__ import annotations
 import json
 import math
 import re
+from dataclasses import replace
 from typing import Any
 
 from twin.reasoning.language.lexicon import COLORS
@@ -62,6 +63,33 @@ def _objects(lines: list[str]) -> tuple[ObjectState, ...]:
             )
         )
     return tuple(out)
+
+
+def _look_alike_swap(
+    scene: Scene, parsed: tuple[str, ...], stated: tuple[str, ...]
+) -> dict[str, str]:
+    """Ids to exchange so that the step moves the objects the prompt says it moves.
+
+    The oracle re-reads the whole instruction on the scene after the earlier steps, where a
+    position word ("the left tomato") may now pick the other of two look-alikes (same label,
+    colour and size); the prompt's list of the objects this step moves says which is meant.
+    Empty when the readings agree or differ by more than look-alikes.
+    """
+    extra = sorted(set(parsed) - set(stated))
+    missing = sorted(set(stated) - set(parsed))
+    if not extra or len(extra) != len(missing) or not all(map(scene.has, missing)):
+        return {}
+
+    def look(oid: str) -> tuple[object, ...]:
+        o = scene.get(oid)
+        return (o.label, o.color, o.size, o.shape)
+
+    swap: dict[str, str] = {}
+    for a, b in zip(extra, missing, strict=True):
+        if look(a) != look(b):
+            return {}
+        swap[a], swap[b] = b, a
+    return swap
 
 
 def _json_lines_after(text: str, header: str) -> list[str]:
@@ -185,6 +213,18 @@ class PromptOracle:
         # What the earlier clauses placed stays (the prompt lists those steps as done).
         earlier = parsed.clauses[: parsed.clauses.index(clause)]
         placed_earlier = tuple(dict.fromkeys(m for c in earlier for m in c.moved))
+        hint = re.search(r"^The objects this step moves: (.*)$", text, re.M)
+        if hint is not None:
+            swap = _look_alike_swap(scene, clause.moved, tuple(hint.group(1).split(", ")))
+            clause = replace(
+                clause,
+                moved=tuple(swap.get(i, i) for i in clause.moved),
+                relations=tuple(
+                    Relation(r.name, tuple(swap.get(a, a) for a in r.args))
+                    for r in clause.relations
+                ),
+            )
+            placed_earlier = tuple(swap.get(i, i) for i in placed_earlier)
         feedback = tuple(
             m.group(1) for m in (_FEEDBACK.match(t) for t in later_turns) if m is not None
         )
