@@ -264,3 +264,19 @@ def test_an_own_object_is_moved_aside_only_when_it_must_come_off_first():
     assert problem and "one of the instruction's objects" in problem
     on_red = s.replaced(s.get("blue").moved(Pose2(-0.15, -0.05), on="red"))
     assert aside_problem(on_red, proposal, concerned=["green", "blue"]) is None
+
+
+def test_a_tower_built_part_way_is_finished_without_moving_what_already_stands():
+    # As a closed-loop re-plan sees it: green already on red, blue still on the table.
+    s = blocks()
+    s = s.replaced(s.get("green").moved(Pose2(-0.15, -0.05), on="red"))
+    p = propose(s, ("on", "green", "red"), ("on", "blue", "green"))
+    assert not isinstance(p, Refusal), p
+    assert [x.id for x in p.placements] == ["blue"] and not p.moved_aside
+    # Green on red and blue on green already: the order is not circular, only blue moves.
+    s2 = s.replaced(s.get("blue").moved(Pose2(-0.15, -0.05), on="green"))
+    white = box("white", 0.15, 0.15, (0.035, 0.035, 0.035))
+    s2 = s2.replaced(white) if s2.has("white") else Scene("t", s2.workspace, (*s2.objects, white))
+    p = propose(s2, ("on", "green", "red"), ("on", "blue", "green"), ("on", "white", "blue"))
+    assert not isinstance(p, Refusal), p
+    assert [x.id for x in p.placements] == ["white"]

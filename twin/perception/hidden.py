@@ -26,6 +26,9 @@ from twin.scene import ObjectState, Scene
 COVER_MARGIN_M = 0.01
 # The seen top agrees with the chain within this, metres.
 CHAIN_TOLERANCE_M = 0.012
+# The most a tower part's seen top may be off its chain's top for the part to be named
+# after it by height (see _named_by_height), metres.
+NAMING_TOLERANCE_M = 0.02
 # A flat-topped object seen this many times taller than its longer side, standing on
 # nothing visible, may be a stack whose lower objects are hidden.
 TALL_RATIO = 1.5
@@ -108,11 +111,17 @@ def _named_by_height(
         chain = [_chain_top(prior, prior.get(oid)) for oid in ids]
         if all(abs(t - c) <= CHAIN_TOLERANCE_M for t, c in zip(tops, chain, strict=True)):
             continue
+        # A lower block's visible side also catches the foot of the wall above it, so its
+        # seen top may stand higher than the block's; any error under half the smallest
+        # step between the chain's tops still names each part unambiguously.
+        steps = sorted(chain)
+        gap = min((b - a for a, b in zip(steps, steps[1:], strict=False)), default=0.0)
+        tolerance = max(CHAIN_TOLERANCE_M, min(NAMING_TOLERANCE_M, gap / 2))
         best = None
         for perm in permutations(range(len(ids))):
             err = max(abs(tops[i] - chain[perm[i]]) for i in range(len(ids)))
             changed = sum(perm[i] != i for i in range(len(ids)))
-            if err <= CHAIN_TOLERANCE_M and (best is None or (changed, err) < best[:2]):
+            if err < tolerance and (best is None or (changed, err) < best[:2]):
                 best = (changed, err, perm)
         if best is None:
             continue
@@ -221,7 +230,10 @@ def chain_rest(
     below = _below(prior, known)
     if rest_on is not None and rest_on not in below:
         return None
-    if abs(fp.top - _chain_top(prior, known)) > CHAIN_TOLERANCE_M:
+    # A part with another resting on it shows its side with the foot of that one's wall,
+    # which reads higher than its own top, never lower.
+    above = NAMING_TOLERANCE_M if prior.resting_on(known.id) else CHAIN_TOLERANCE_M
+    if not -CHAIN_TOLERANCE_M <= fp.top - _chain_top(prior, known) <= above:
         return None
     # Over its support as seen, or as the twin has it: a support seen only in part (its
     # side past the top block, at the image's slant) measures a sliver beside the centre.

@@ -301,10 +301,15 @@ class StackPlanner:
                 f"{plain[0]} cannot be planned together with stacking in one clause; "
                 "say it as a separate clause ('..., then ...')"
             )
+        # A stacking that already holds (a tower built part way, seen again after a
+        # re-plan) costs nothing: its object stays where it is, while the rest is built.
+        standing = [r for r in stack if r.name == "on" and holds(scene, r)]
+        if standing and (plain or len(standing) < len(stack)):
+            stack = [r for r in stack if r not in standing]
         order = _order(scene, [*plain, *stack])
         if isinstance(order, Refusal):
             return order
-        moved = {_rel_ids(scene, r)[0] for r in relations}
+        moved = {_rel_ids(scene, r)[0] for r in [*plain, *stack]}
         working = scene
         aside: list[AsideMove] = []
         placements: list[Placement] = []
