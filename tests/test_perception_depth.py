@@ -162,3 +162,22 @@ def test_partly_hidden_object_keeps_the_twins_pose_when_consistent(view):
     obs = observe_images(images.rgb, images.depth, intr, X_TC, prior=wrong, ignore=ignore)
     assert any("eggplant is partly hidden" in w and "partial" in w for w in obs.warnings)
     assert obs.scene.get("eggplant").pose != wrong.get("eggplant").pose
+
+
+@pytest.mark.parametrize("thickness", [0.007, 0.008])
+def test_a_coaster_a_few_millimetres_thick_is_seen(view, thickness):
+    # A coaster, a phone, a notebook: 7-8 mm above the table, with 1.5 mm depth noise.
+    from twin.scene import ObjectState, Scene, Workspace
+
+    coaster = ObjectState(
+        "coaster", "coaster", "cylinder", (0.10, 0.10, thickness), Pose2(0.12, -0.05), support=True
+    )
+    cup = ObjectState("cup", "cup", "cylinder", (0.07, 0.07, 0.09), Pose2(-0.15, 0.05))
+    truth = Scene("coaster", Workspace(0.7, 0.5), (coaster, cup))
+    intr, X_TC = view
+    images = render_scene(truth, intrinsics=intr, X_TC=X_TC, depth_noise_m=0.0015, seed=1)
+    obs = observe_images(images.rgb, images.depth, intr, X_TC, prior=truth)
+    assert "coaster" not in obs.missing
+    seen = obs.scene.get("coaster")
+    assert math.hypot(seen.pose.x - 0.12, seen.pose.y + 0.05) < 0.005
+    assert len(obs.scene.objects) == 2, [o.id for o in obs.scene.objects]

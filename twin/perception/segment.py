@@ -60,7 +60,7 @@ class DepthSegmenter:
     def __init__(
         self,
         *,
-        min_height_m: float = 0.008,
+        min_height_m: float = 0.005,
         max_height_m: float = 0.45,
         edge_jump_m: float = 0.010,
         edge_reach_px: int = 3,
