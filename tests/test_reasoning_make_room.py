@@ -172,6 +172,21 @@ def test_a_boxed_in_pick_moves_the_neighbour_in_the_fingers_way():
     assert "box" not in finger_blockers(scene.replaced(step.state.get("box")), scene.get("pen"))
 
 
+def test_a_jar_about_as_wide_as_long_is_boxed_in_only_when_both_axes_are():
+    # Measured 73 x 74 mm, the jar is taken across either side; a bowl 2 cm to its left
+    # blocks only the fingers closing along x (1 cm from the jar).
+    jar = _obj("jar", "cylinder", (0.073, 0.074, 0.09), 0.0, 0.0)
+    bowl = _obj("bowl", "cylinder", (0.16, 0.16, 0.06), -0.1265, 0.0)
+    assert finger_blockers(_scene(jar, bowl), jar) == ()
+    # A second bowl 2 cm in front blocks the other axis: now the fewest in the way count.
+    front = _obj("front", "cylinder", (0.16, 0.16, 0.06), 0.0, -0.1265)
+    assert finger_blockers(_scene(jar, bowl, front), jar) in (("bowl",), ("front",))
+    # A box 150 mm long is taken only across its width: one axis, as before.
+    box = _obj("box", "box", (0.15, 0.05, 0.05), 0.0, 0.0)
+    side = _obj("side", "box", (0.05, 0.05, 0.05), 0.0, 0.05)
+    assert finger_blockers(_scene(box, side), box) == ("side",)
+
+
 def test_no_make_room_refuses_and_names_the_object_in_the_way():
     scene = saucer_taken()
     taken = _plan(scene, "put the pear on the saucer", make_room=False)

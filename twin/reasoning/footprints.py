@@ -47,10 +47,26 @@ def graspable(obj: ObjectState) -> bool:
     return min(obj.length, obj.width) <= GRASP_MAX_WIDTH
 
 
-def finger_rects(obj: ObjectState, pose: Pose2 | None = None, *, margin: float = 0.0):
-    """The two finger pads' footprints (2x4x2) around the object open for the grasp."""
+def grasp_axes(obj: ObjectState) -> list[bool]:
+    """The closing axes (True: along the object's y) whose width fits the stroke, the one
+    motion tries first first; the preferred one alone when neither fits."""
+    first = closing_along_y(obj)
+    other = not first
+    fits = (obj.width if other else obj.length) <= GRASP_MAX_WIDTH
+    return [first, other] if fits else [first]
+
+
+def finger_rects(
+    obj: ObjectState,
+    pose: Pose2 | None = None,
+    *,
+    margin: float = 0.0,
+    along_y: bool | None = None,
+):
+    """The two finger pads' footprints (2x4x2) around the object open for the grasp
+    (closing along its y or x; None: the axis motion tries first)."""
     pose = pose or obj.pose
-    along_y = closing_along_y(obj)
+    along_y = closing_along_y(obj) if along_y is None else along_y
     half = (obj.width if along_y else obj.length) / 2
     d = half + FINGER_OFFSET + FINGER_THICKNESS / 2
     axis = pose.yaw + (math.pi / 2 if along_y else 0.0)
@@ -106,10 +122,17 @@ def fits_on(obj: ObjectState, support: ObjectState) -> bool:
     )
 
 
-def housing_rect(obj: ObjectState, pose: Pose2 | None = None, *, margin: float = 0.0):
+def housing_rect(
+    obj: ObjectState,
+    pose: Pose2 | None = None,
+    *,
+    margin: float = 0.0,
+    along_y: bool | None = None,
+):
     """The RG2 housing's footprint (4x2) above the object grasped at its centre."""
     pose = pose or obj.pose
-    axis = pose.yaw + (math.pi / 2 if closing_along_y(obj) else 0.0)
+    along_y = closing_along_y(obj) if along_y is None else along_y
+    axis = pose.yaw + (math.pi / 2 if along_y else 0.0)
     return rectangle(pose.x, pose.y, HOUSING_ALONG + 2 * margin, HOUSING_ACROSS + 2 * margin, axis)
 
 

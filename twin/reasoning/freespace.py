@@ -49,6 +49,7 @@ from twin.reasoning.footprints import (  # noqa: F401  (the search's public name
     closing_along_y,
     finger_rects,
     fits_on,
+    grasp_axes,
     graspable,
     housing_rect,
     wholly_on,

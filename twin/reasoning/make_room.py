@@ -82,27 +82,49 @@ def _exempt(scene: Scene, obj: ObjectState) -> set[str]:
 
 
 def finger_blockers(
-    scene: Scene, obj: ObjectState, pose: Pose2 | None = None, *, on: str | None = None
+    scene: Scene,
+    obj: ObjectState,
+    pose: Pose2 | None = None,
+    *,
+    on: str | None = None,
+    any_axis: bool = False,
 ) -> tuple[str, ...]:
-    """Objects standing where the open fingers go down beside ``obj`` (at ``pose``)."""
+    """Objects standing where the open fingers go down beside ``obj`` (at ``pose``).
+
+    Each closing axis that fits the stroke is tried (an object about as wide as long is
+    taken either way, as motion's grasp candidates do); the fewest in the way are named,
+    none when one axis is free. any_axis: every object in the way of any of them instead
+    (what may be moved aside when the twin finds the free axis's grasp blocked too).
+    """
     placed = obj if pose is None else obj.moved(pose, on=on)
     probe = scene.replaced(placed) if scene.has(obj.id) else scene
-    rects = freespace.finger_rects(placed, margin=freespace.FINGER_MARGIN)
-    housing = freespace.housing_rect(placed, margin=freespace.FINGER_MARGIN)[None]
     tips = fingertip_height(probe, probe.get(obj.id))
     housing_z = tips + TCP_ABOVE_TIPS + freespace.HOUSING_ABOVE_TCP - HOUSING_SLACK
     exempt = _exempt(probe, probe.get(obj.id))
-    out = []
-    for o in probe.objects:
-        top = probe.base_height(o) + o.height
-        if o.id in exempt or top <= tips:
+    best: tuple[str, ...] | None = None
+    for along_y in freespace.grasp_axes(placed):
+        rects = freespace.finger_rects(placed, margin=freespace.FINGER_MARGIN, along_y=along_y)
+        housing = freespace.housing_rect(placed, margin=freespace.FINGER_MARGIN, along_y=along_y)[
+            None
+        ]
+        out = []
+        for o in probe.objects:
+            top = probe.base_height(o) + o.height
+            if o.id in exempt or top <= tips:
+                continue
+            fp = o.footprint()
+            if (freespace.rect_gaps(rects, fp) <= 0.0).any() or (
+                top > housing_z and (freespace.rect_gaps(housing, fp) <= 0.0).any()
+            ):
+                out.append(o.id)
+        if any_axis:
+            best = tuple(dict.fromkeys((*(best or ()), *out)))
             continue
-        fp = o.footprint()
-        if (freespace.rect_gaps(rects, fp) <= 0.0).any() or (
-            top > housing_z and (freespace.rect_gaps(housing, fp) <= 0.0).any()
-        ):
-            out.append(o.id)
-    return tuple(out)
+        if best is None or len(out) < len(best):
+            best = tuple(out)
+        if not best:
+            break
+    return best or ()
 
 
 def fixed_ids(request: StepRequest) -> set[str]:
@@ -384,7 +406,9 @@ def not_in_the_way(before: Scene, proposal: StepProposal) -> list[str]:
                 gap = float(freespace.rect_gaps(goal.footprint()[None], b.footprint())[0])
                 if gap < freespace.PREFERRED_CLEARANCE:
                     needed = True
-            if a.id in finger_blockers(before, obj) or a.id in _goal_fingers(before, obj, p):
+            if a.id in finger_blockers(before, obj, any_axis=True) or a.id in _goal_fingers(
+                before, obj, p
+            ):
                 needed = True
         # A stack: what rests on an object to pick, or on the top another goes on (a
         # stackable object, not a plate), comes off first.
@@ -403,7 +427,7 @@ def not_in_the_way(before: Scene, proposal: StepProposal) -> list[str]:
 
 def _goal_fingers(before: Scene, obj: ObjectState, p) -> tuple[str, ...]:
     try:
-        return finger_blockers(before, obj, p.pose, on=p.on)
+        return finger_blockers(before, obj, p.pose, on=p.on, any_axis=True)
     except Exception:  # an unknown support: the sanity check names it
         return ()
 
