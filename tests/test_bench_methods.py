@@ -26,6 +26,10 @@ def test_the_bench_command_offers_the_same_names():
     bench = parser._subparsers._group_actions[0].choices["bench"]
     (action,) = [a for a in bench._actions if "--verifier" in a.option_strings]
     assert tuple(action.choices) == VERIFIERS
+    # `twin plan` offers the verifying ones only, by the same names.
+    plan = parser._subparsers._group_actions[0].choices["plan"]
+    (action,) = [a for a in plan._actions if "--verifier" in a.option_strings]
+    assert set(action.choices) <= set(VERIFIERS) - {"auto"}
 
 
 def test_a_verified_planner_method_gets_the_named_verifier():

@@ -141,13 +141,14 @@ def rect_gaps(cands: np.ndarray, poly: np.ndarray) -> np.ndarray:
     return np.clip(best, 0.0, None)
 
 
-def in_convex(points: np.ndarray, poly: np.ndarray) -> np.ndarray:
-    """Which points (... x 2) lie inside a convex counter-clockwise polygon."""
+def in_convex(points: np.ndarray, poly: np.ndarray, *, tol: float = 1e-9) -> np.ndarray:
+    """Which points (... x 2) lie inside a convex counter-clockwise polygon (on its edge
+    within tol, in square metres of the edge's cross product)."""
     inside = np.ones(points.shape[:-1], bool)
     for i in range(len(poly)):
         a, b = poly[i], poly[(i + 1) % len(poly)]
         cross = (b[0] - a[0]) * (points[..., 1] - a[1]) - (b[1] - a[1]) * (points[..., 0] - a[0])
-        inside &= cross >= -1e-9
+        inside &= cross >= -tol
     return inside
 
 

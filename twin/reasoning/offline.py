@@ -21,7 +21,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from twin.geometry import wrap_angle
+from twin.geometry import in_convex, wrap_angle
 from twin.reasoning import freespace, stacking
 from twin.reasoning.make_room_step import RoomMaker, kept_on_supports, room_on_supports
 from twin.reasoning.types import Placement, Refusal, StepProposal, StepRequest
@@ -190,15 +190,6 @@ def _with_margin(scene: Scene, relation: Relation) -> bool:
     return g <= DIRECTIONAL_MAX_GAP - GAP_MARGIN and math.degrees(angle) <= (
         DIRECTION_TOLERANCE_DEG - ANGLE_MARGIN_DEG
     )
-
-
-def _in_convex(x: np.ndarray, y: np.ndarray, poly: np.ndarray) -> np.ndarray:
-    """Vectorised: which points lie inside a convex counter-clockwise polygon."""
-    inside = np.ones(np.shape(x), bool)
-    for i in range(len(poly)):
-        a, b = poly[i], poly[(i + 1) % len(poly)]
-        inside &= (b[0] - a[0]) * (y - a[1]) - (b[1] - a[1]) * (x - a[0]) >= -1e-12
-    return inside
 
 
 def _radius(o: ObjectState) -> float:
@@ -465,7 +456,7 @@ class OfflinePlanner:
             sup_fp = support.footprint()
 
             def region(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-                return _in_convex(x, y, sup_fp)
+                return in_convex(np.stack(np.broadcast_arrays(x, y), axis=-1), sup_fp, tol=1e-12)
 
             max_distance = math.hypot(support.length, support.width) / 2
             if freespace.fits_on(target, support):
