@@ -159,3 +159,36 @@ def test_a_tower_of_near_equal_blocks_seen_by_the_wrist_camera_keeps_every_name_
         obj = seen.get(top)
         assert obj.on == below, (top, obj.on)
         assert obj.z == pytest.approx(scene.get(top).z, abs=0.005), top
+
+
+def _recorded_look(k):
+    # A closed-loop look recorded from `twin run --sim` building a tower of four blocks
+    # (60, 55, 45, 40 mm) on benchmarks/stacking/scenes/toy_corner.yaml: the wrist D435's
+    # capture after the k-th pick-and-place (depth in 0.1 mm steps) and the expected scene.
+    data = np.load(f"tests/data/tower4_look{k}.npz")
+    capture = Capture(
+        data["rgb"],
+        data["depth_01mm"].astype(np.float32) / 10000.0,
+        intrinsics_from_cell(load_cell_config()),
+        data["X_TC"],
+        data["ignore"],
+    )
+    return capture, load_scene(f"tests/data/tower4_look{k}_expected.yaml")
+
+
+def test_recorded_looks_at_a_four_block_tower_keep_every_block_where_it_stands():
+    # After the third block the second shows only a slanted side (it was measured from
+    # that sliver, 17 mm off); after the fourth the first shows no pixel of its own (it was
+    # reported gone and the run stopped).
+    from twin.execution.closed_loop import LoopConfig, compare
+    from twin.execution.look_labeller import observe_look
+
+    for k, tower in ((3, 3), (4, 4)):
+        capture, expected = _recorded_look(k)
+        seen = observe_look(capture, expected).scene
+        order = ["yellow_block", "orange_block", "purple_block", "white_block"][:tower]
+        assert all(seen.has(o) for o in order), k
+        for below, top in zip(order, order[1:], strict=False):
+            assert seen.get(top).on == below, (k, top, seen.get(top).on)
+            assert seen.get(top).z == pytest.approx(expected.get(top).z, abs=0.005), (k, top)
+        assert compare(expected, seen, LoopConfig()) == [], k

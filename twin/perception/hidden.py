@@ -42,6 +42,22 @@ def _covers(fp: Any, below: ObjectState) -> bool:
     return all(point_in_polygon(np.asarray(c), grown) for c in below.footprint())
 
 
+def _covers_as_known(fp: Any, seen: ObjectState, below: ObjectState) -> bool:
+    # A tower's lower part is often seen only in part (a side at the camera's slant, a
+    # rim): then its footprint as the twin has it covers what is under it, as long as what
+    # is seen lies over that footprint.
+    known = rectangle(
+        seen.pose.x,
+        seen.pose.y,
+        seen.length + 2 * COVER_MARGIN_M,
+        seen.width + 2 * COVER_MARGIN_M,
+        seen.pose.yaw,
+    )
+    if not point_in_polygon(np.array([fp.x, fp.y]), known):
+        return False
+    return all(point_in_polygon(np.asarray(c), known) for c in below.footprint())
+
+
 @dataclass(frozen=True)
 class Hidden:
     """The labelling with the objects hidden under a tower's seen top accounted for."""
@@ -169,7 +185,10 @@ def hidden_under(
         if abs(fp.top - _chain_top(prior, seen)) > CHAIN_TOLERANCE_M:
             continue  # the seen top is not where the chain puts it: what was under is gone
         for oid in _below(prior, seen):
-            if oid not in lost or oid in under or not _covers(fp, prior.get(oid)):
+            below = prior.get(oid)
+            if oid not in lost or oid in under:
+                break
+            if not (_covers(fp, below) or _covers_as_known(fp, seen, below)):
                 break
             under[oid] = a.id
     gone = [m for m in missing if m in lost and m not in under]

@@ -389,6 +389,12 @@ def _objects(
         why = partial.get(a.segment)
         if why is None and a.segment in occluded:
             why = f"partly hidden by {occluded[a.segment]}"
+        if why is None and p is not None and prior.resting_on(p.id):
+            # A tower's lower part: what rests on it covers its middle, and what shows (a
+            # rim, a side at the camera's slant) may not span its footprint.
+            upper = [b.id for b in assignments if b.known and rests[b.segment].on == a.segment]
+            if upper:
+                why = f"partly hidden by {upper[0]}, which rests on it"
         keep = False
         if why is not None:
             truncated = p is None or (
