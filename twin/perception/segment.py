@@ -101,10 +101,13 @@ class DepthSegmenter:
         fg = (h > self.min_height_m) & (h < self.max_height_m)
         labels = self._regions(h, fg)
         segments = []
-        for k in range(1, int(labels.max()) + 1):
-            mask = labels == k
-            if int(mask.sum()) < self.min_area_px:
+        # Region sizes first: depth noise near the height threshold leaves many specks,
+        # and a full-image mask per speck would cost more than the rest of the frame.
+        areas = np.bincount(labels.ravel())
+        for k in np.flatnonzero(areas >= self.min_area_px):
+            if k == 0:
                 continue
+            mask = labels == k
             segments.append(make_segment(mask, depth=depth, points=points, heights=heights))
         warnings = [] if segments else ["empty table: nothing stands above the table plane"]
         return Segmentation(
@@ -142,6 +145,11 @@ def grow_labels(
     is closest to its own, when that step is below max_step_m.
     """
     labels = labels.astype(np.int32, copy=True)
+    # Only pixels within `passes` steps of a region can be reached: leaving out the rest
+    # (depth-noise specks far out on the table) changes nothing but the work.
+    size = 2 * passes + 1
+    near = cv2.dilate((labels > 0).astype(np.uint8), np.ones((size, size), np.uint8))
+    fg = fg & near.astype(bool)
     if not fg.any():
         return labels
     # Work inside the foreground's bounding box: the rest of the frame is table.
