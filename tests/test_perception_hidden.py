@@ -165,7 +165,11 @@ def _recorded_look(k):
     # A closed-loop look recorded from `twin run --sim` building a tower of four blocks
     # (60, 55, 45, 40 mm) on benchmarks/stacking/scenes/toy_corner.yaml: the wrist D435's
     # capture after the k-th pick-and-place (depth in 0.1 mm steps) and the expected scene.
-    data = np.load(f"tests/data/tower4_look{k}.npz")
+    return _recording(f"tower4_look{k}")
+
+
+def _recording(name):
+    data = np.load(f"tests/data/{name}.npz")
     capture = Capture(
         data["rgb"],
         data["depth_01mm"].astype(np.float32) / 10000.0,
@@ -173,7 +177,7 @@ def _recorded_look(k):
         data["X_TC"],
         data["ignore"],
     )
-    return capture, load_scene(f"tests/data/tower4_look{k}_expected.yaml")
+    return capture, load_scene(f"tests/data/{name}_expected.yaml")
 
 
 def test_recorded_looks_at_a_four_block_tower_keep_every_block_where_it_stands():
@@ -192,3 +196,17 @@ def test_recorded_looks_at_a_four_block_tower_keep_every_block_where_it_stands()
             assert seen.get(top).on == below, (k, top, seen.get(top).on)
             assert seen.get(top).z == pytest.approx(expected.get(top).z, abs=0.005), (k, top)
         assert compare(expected, seen, LoopConfig()) == [], k
+
+
+def test_a_block_on_a_thin_coaster_shows_its_wall_band_as_part_of_itself():
+    # Recorded after "put the yellow block on the coaster" (toy_corner): the 60 mm block on
+    # the 8 mm coaster, seen at the camera's slant; the lower band of its wall was cut off
+    # at the coaster and reported as a new object, which stopped the run.
+    from twin.execution.closed_loop import LoopConfig, compare
+    from twin.execution.look_labeller import observe_look
+
+    capture, expected = _recording("coaster_look")
+    obs = observe_look(capture, expected)
+    assert [o.id for o in obs.scene.objects if not expected.has(o.id)] == []
+    assert obs.scene.get("yellow_block").on == "coaster"
+    assert compare(expected, obs.scene, LoopConfig()) == []

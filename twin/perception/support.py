@@ -38,6 +38,8 @@ class SupportOptions:
     # those within 3 flat_m (a rounded top grows gradually instead).
     flat_m: float = 0.004
     flat_share: float = 0.75
+    # ... and those points are at least this share of the ones within 3 flat_m.
+    flat_point_share: float = 0.5
     # Points this far outside a flat top's outline, and lower, belong to what it stands on.
     outline_m: float = 0.005
     # That many of them make a second object.
@@ -141,10 +143,14 @@ def split_stacks(
 
 
 def _flat_top(xy: np.ndarray, h: np.ndarray, options: SupportOptions) -> bool:
-    # Whether the points near the top cover most of the area of the upper band of heights.
+    # Whether the points near the top cover most of the area of the upper band of heights,
+    # and hold a good share of its points: a wall seen at a slant spreads its points evenly
+    # over its heights, and from above its top band covers the same thin strip as the rest.
     top = float(np.percentile(h, 98))
     cap, upper = h > top - options.flat_m, h > top - 3 * options.flat_m
     if cap.sum() < 3 or upper.sum() < 3:
+        return False
+    if cap.sum() < options.flat_point_share * upper.sum():
         return False
     upper_area = cv2.contourArea(_hull_mm(xy[upper]))
     return cv2.contourArea(_hull_mm(xy[cap])) >= options.flat_share * max(upper_area, 1e-9)
