@@ -163,15 +163,20 @@ def test_the_stability_verifier_simulates_the_stack():
     assert not bad.ok
 
 
-def test_a_tower_plan_passes_the_twin_verifier():
+def plan_tower(scene):
+    # "red, green, blue" as a tower, through the pipeline and the twin's verifier.
     parsed = clause(("on", "green", "red"), ("on", "blue", "green"), text="tower")
-    result = plan_instruction(
-        blocks(),
+    return plan_instruction(
+        scene,
         "tower",
         planner=OfflinePlanner(),
         parse=lambda text, scene: ParsedInstruction(text, (parsed,)),
         verifier=make_verifier("twin"),
     )
+
+
+def test_a_tower_plan_passes_the_twin_verifier():
+    result = plan_tower(blocks())
     assert result.status == "ok", result.reason
     (step,) = result.steps
     assert {c.name for c in step.checks} >= {"stability", "reachability", "geometry"}
@@ -227,14 +232,7 @@ def test_a_tower_whose_top_block_sits_on_its_base_takes_it_off_first():
     # blue rests on red; the tower red, green, blue needs red's top free for green.
     s = blocks()
     s = s.replaced(s.get("blue").moved(Pose2(-0.15, -0.05), on="red"))
-    parsed = clause(("on", "green", "red"), ("on", "blue", "green"), text="tower")
-    result = plan_instruction(
-        s,
-        "tower",
-        planner=OfflinePlanner(),
-        parse=lambda text, scene: ParsedInstruction(text, (parsed,)),
-        verifier=make_verifier("twin"),
-    )
+    result = plan_tower(s)
     assert result.status == "ok", result.reason
     (step,) = result.steps
     assert [a.id for a in step.moved_aside] == ["blue"]
