@@ -48,8 +48,8 @@ def graspable(obj: ObjectState) -> bool:
 
 
 def grasp_axes(obj: ObjectState) -> list[bool]:
-    """The closing axes (True: along the object's y) whose width fits the stroke, the one
-    motion tries first first; the preferred one alone when neither fits."""
+    """The closing axes (True: along the object's y) to try: the one motion tries first,
+    then the other where the width across it fits the stroke."""
     first = closing_along_y(obj)
     other = not first
     fits = (obj.width if other else obj.length) <= GRASP_MAX_WIDTH

@@ -101,30 +101,29 @@ def finger_blockers(
     tips = fingertip_height(probe, probe.get(obj.id))
     housing_z = tips + TCP_ABOVE_TIPS + freespace.HOUSING_ABOVE_TCP - HOUSING_SLACK
     exempt = _exempt(probe, probe.get(obj.id))
-    best: tuple[str, ...] | None = None
+    tops = {o.id: probe.base_height(o) + o.height for o in probe.objects}
+    # What stands above the fingertips, with its footprint.
+    near = [
+        (o.id, tops[o.id], o.footprint())
+        for o in probe.objects
+        if o.id not in exempt and tops[o.id] > tips
+    ]
+    per_axis = []
     for along_y in freespace.grasp_axes(placed):
         rects = freespace.finger_rects(placed, margin=freespace.FINGER_MARGIN, along_y=along_y)
-        housing = freespace.housing_rect(placed, margin=freespace.FINGER_MARGIN, along_y=along_y)[
-            None
-        ]
-        out = []
-        for o in probe.objects:
-            top = probe.base_height(o) + o.height
-            if o.id in exempt or top <= tips:
-                continue
-            fp = o.footprint()
-            if (freespace.rect_gaps(rects, fp) <= 0.0).any() or (
-                top > housing_z and (freespace.rect_gaps(housing, fp) <= 0.0).any()
-            ):
-                out.append(o.id)
-        if any_axis:
-            best = tuple(dict.fromkeys((*(best or ()), *out)))
-            continue
-        if best is None or len(out) < len(best):
-            best = tuple(out)
-        if not best:
-            break
-    return best or ()
+        housing = freespace.housing_rect(placed, margin=freespace.FINGER_MARGIN, along_y=along_y)
+        per_axis.append(
+            tuple(
+                oid
+                for oid, top, fp in near
+                if (freespace.rect_gaps(rects, fp) <= 0.0).any()
+                or (top > housing_z and (freespace.rect_gaps(housing[None], fp) <= 0.0).any())
+            )
+        )
+    if any_axis:
+        return tuple(dict.fromkeys(oid for ids in per_axis for oid in ids))
+    # The fewest; on a tie the axis motion tries first.
+    return min(per_axis, key=len)
 
 
 def fixed_ids(request: StepRequest) -> set[str]:
@@ -382,6 +381,23 @@ def _only_needed(
 # --- checking a proposal's moved-aside objects ------------------------------------------------
 
 
+def comes_off_first(before: Scene, proposal: StepProposal, oid: str) -> bool:
+    """Whether oid must come off its stack before the step's placements: it rests (through
+    its `on` chain) on an object another placement picks, or on a stackable top (not a
+    plate) another placement goes on. A bystander then moves aside; one of the clause's own
+    objects (a tower's top block sitting on its base) moves aside first and to its goal later.
+    """
+    below = {o.id for o in before.chain_below(before.get(oid))}
+    for p in proposal.placements:
+        if p.id == oid:
+            continue
+        if p.id in below:
+            return True
+        if p.on in below and before.has(p.on) and not before.get(p.on).support:
+            return True
+    return False
+
+
 def not_in_the_way(before: Scene, proposal: StepProposal) -> list[str]:
     """Moved-aside objects that were in nobody's way (they must not move), with the reason.
 
@@ -410,13 +426,8 @@ def not_in_the_way(before: Scene, proposal: StepProposal) -> list[str]:
                 before, obj, p
             ):
                 needed = True
-        # A stack: what rests on an object to pick, or on the top another goes on (a
-        # stackable object, not a plate), comes off first.
-        below = {o.id for o in before.chain_below(b)}
-        for obj, p in placed:
-            top_taken = p.on in below and before.has(p.on) and not before.get(p.on).support
-            if obj.id in below or top_taken:
-                needed = True
+        if comes_off_first(before, proposal, a.id):
+            needed = True
         if not needed:
             out.append(
                 f"{a.id} is moved aside but it is in no one's way (neither at the goal of "

@@ -60,23 +60,6 @@ def sanity_check(
     return CheckOutcome("sanity", True, f"{len(seen)} placement(s) with known ids, in metres")
 
 
-def comes_off_first(before: Scene, proposal: StepProposal, oid: str) -> bool:
-    """Whether one of the clause's own objects must come off its stack before the clause's
-    other placements: it rests (through its `on` chain) on an object another placement
-    picks, or on a stackable top another placement goes on (a tower whose top block sits
-    on its base). It is then moved aside first and to its own goal later.
-    """
-    below = {o.id for o in before.chain_below(before.get(oid))}
-    for p in proposal.placements:
-        if p.id == oid:
-            continue
-        if p.id in below:
-            return True
-        if p.on in below and before.has(p.on) and not before.get(p.on).support:
-            return True
-    return False
-
-
 def aside_problem(before: Scene, proposal: StepProposal, *, concerned: Sequence[str]) -> str | None:
     """What is wrong with the reply's moved-aside bystanders (SPEC "Making room"), or None.
 
@@ -84,7 +67,7 @@ def aside_problem(before: Scene, proposal: StepProposal, *, concerned: Sequence[
     come off its stack first: ``comes_off_first``), move aside once, to finite metres, and
     have been in the way of the step (a goal or the fingers' room).
     """
-    from twin.reasoning.make_room import not_in_the_way
+    from twin.reasoning.make_room import comes_off_first, not_in_the_way
 
     seen: set[str] = set()
     for a in proposal.moved_aside:
