@@ -34,28 +34,26 @@ NAMING_TOLERANCE_M = 0.02
 TALL_RATIO = 1.5
 
 
+def _grown(x: float, y: float, length: float, width: float, yaw: float) -> np.ndarray:
+    # A footprint rectangle grown by the cover margin on every side.
+    return rectangle(x, y, length + 2 * COVER_MARGIN_M, width + 2 * COVER_MARGIN_M, yaw)
+
+
+def _holds(outline: np.ndarray, below: ObjectState) -> bool:
+    return all(point_in_polygon(np.asarray(c), outline) for c in below.footprint())
+
+
 def _covers(fp: Any, below: ObjectState) -> bool:
     # Whether the measured footprint fp (grown by the margin) holds below's corners.
-    grown = rectangle(
-        fp.x, fp.y, fp.length + 2 * COVER_MARGIN_M, fp.width + 2 * COVER_MARGIN_M, fp.yaw
-    )
-    return all(point_in_polygon(np.asarray(c), grown) for c in below.footprint())
+    return _holds(_grown(fp.x, fp.y, fp.length, fp.width, fp.yaw), below)
 
 
 def _covers_as_known(fp: Any, seen: ObjectState, below: ObjectState) -> bool:
     # A tower's lower part is often seen only in part (a side at the camera's slant, a
     # rim): then its footprint as the twin has it covers what is under it, as long as what
     # is seen lies over that footprint.
-    known = rectangle(
-        seen.pose.x,
-        seen.pose.y,
-        seen.length + 2 * COVER_MARGIN_M,
-        seen.width + 2 * COVER_MARGIN_M,
-        seen.pose.yaw,
-    )
-    if not point_in_polygon(np.array([fp.x, fp.y]), known):
-        return False
-    return all(point_in_polygon(np.asarray(c), known) for c in below.footprint())
+    known = _grown(seen.pose.x, seen.pose.y, seen.length, seen.width, seen.pose.yaw)
+    return point_in_polygon(np.array([fp.x, fp.y]), known) and _holds(known, below)
 
 
 @dataclass(frozen=True)
@@ -112,7 +110,7 @@ def _named_by_height(
     # the labeller, which may name the top after a block under it and a lower block's
     # visible side after the top. Where the twin has a chain and some part's seen top is
     # not where the chain puts the object it was named after, the chain's objects are
-    # matched to its parts by top height (each within CHAIN_TOLERANCE_M, the fewest
+    # matched to its parts by top height (each within the tolerance below, the fewest
     # names changed), as long as every one of them fits.
     out = list(assignments)
     towers: dict[str, list[int]] = {}

@@ -101,8 +101,8 @@ class DepthSegmenter:
         fg = (h > self.min_height_m) & (h < self.max_height_m)
         labels = self._regions(h, fg)
         segments = []
-        # Region sizes first: depth noise near the height threshold leaves many specks,
-        # and a full-image mask per speck would cost more than the rest of the frame.
+        # Only the labels that survived: `_regions` zeroes the specks but keeps their
+        # numbers, so a full-image mask per label number would be built for nothing.
         areas = np.bincount(labels.ravel())
         for k in np.flatnonzero(areas >= self.min_area_px):
             if k == 0:
