@@ -18,8 +18,9 @@ from pathlib import Path
 import numpy as np
 
 from twin.errors import ConfigError
+from twin.package_data import MODELS, data_dir
 
-MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
+MODELS_DIR = data_dir(MODELS)
 DEFAULT_CELL_FILE = MODELS_DIR / "cell.yaml"
 
 

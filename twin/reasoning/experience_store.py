@@ -27,6 +27,7 @@ from typing import Any
 import yaml
 
 from twin.errors import ConfigError
+from twin.package_data import EXPERIENCES, data_dir
 from twin.reasoning.experience import (
     Experience,
     experience_from_dict,
@@ -53,8 +54,9 @@ def shipped_experiences_dir() -> Path:
     return REPOSITORY_EXPERIENCES
 
 
-# The project's own folder of shipped experiences, next to the ``twin`` package.
-REPOSITORY_EXPERIENCES = Path(__file__).resolve().parents[2] / "experiences"
+# The project's own folder of shipped experiences: ``experiences/`` beside the ``twin``
+# package in the source tree, package data in a wheel.
+REPOSITORY_EXPERIENCES = data_dir(EXPERIENCES)
 
 
 def user_data_dir() -> Path:
