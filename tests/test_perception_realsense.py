@@ -11,8 +11,14 @@ import numpy as np
 import pytest
 
 from twin.errors import CameraError
+from twin.perception.realsense import realsense_missing
 
-rs = pytest.importorskip("pyrealsense2", reason="pyrealsense2 (and libusb-1.0) not installed")
+# Not pytest.importorskip: it lets an ImportError that is not ModuleNotFoundError through,
+# and pyrealsense2 raises one on a machine without libusb (a fresh one).
+try:
+    import pyrealsense2  # noqa: F401
+except ImportError as e:
+    pytest.skip(realsense_missing(e), allow_module_level=True)
 
 from twin.perception.realsense import (  # noqa: E402
     CameraBusyError,

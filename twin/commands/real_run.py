@@ -12,6 +12,23 @@ from __future__ import annotations
 import sys
 
 
+def check_camera_library(args) -> None:
+    """A camera asked for by serial needs pyrealsense2: say what to install before anything.
+
+    Raises:
+        ConfigError: pyrealsense2 cannot be loaded (one line naming what to install).
+    """
+    if args.no_look or not args.camera_serial:
+        return
+    from twin.errors import ConfigError
+    from twin.perception.realsense import realsense_missing
+
+    try:
+        import pyrealsense2  # noqa: F401
+    except ImportError as e:
+        raise ConfigError(f"--camera-serial {args.camera_serial}: {realsense_missing(e)}") from None
+
+
 def open_camera(args):
     """The opened live D435, or (None, why not) when there is none to use."""
     if args.no_look:

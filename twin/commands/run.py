@@ -183,6 +183,10 @@ def _run(args: argparse.Namespace) -> int:
         raise ConfigError("--disturb disturbs the simulated table: use it with --sim")
     # Said before anything is planned: the real run cannot start without its options.
     options = real_options(args) if args.real else None
+    if args.real:
+        from twin.commands.real_run import check_camera_library
+
+        check_camera_library(args)
     cell = load_cell_config()
     truth = load_scene(args.scene)
     start_q, camera, notes = None, None, []

@@ -78,14 +78,29 @@ class CapturedFrames:
     frame_number: int
 
 
+def realsense_missing(error: ImportError) -> str:
+    """One line: why pyrealsense2 did not load and what to install (from its ImportError)."""
+    if isinstance(error, ModuleNotFoundError) and error.name == "pyrealsense2":
+        return "pyrealsense2 is not installed: pip install pyrealsense2"
+    text = " ".join(str(error).split())
+    if "libusb" in text:
+        return (
+            "pyrealsense2 cannot be loaded: the USB library it needs (libusb-1.0.so.0) is "
+            "missing: apt-get install libusb-1.0-0"
+        )
+    if len(text) > 120:
+        text = text[:117] + "..."
+    return (
+        f"pyrealsense2 cannot be loaded ({text}): apt-get install libusb-1.0-0, "
+        "then pip install --force-reinstall pyrealsense2"
+    )
+
+
 def _rs() -> Any:
     try:
         import pyrealsense2 as rs
     except ImportError as e:
-        raise CameraError(
-            f"pyrealsense2 cannot be loaded ({e}); install it (pip install pyrealsense2) and "
-            "the USB library it needs (apt-get install libusb-1.0-0)"
-        ) from None
+        raise CameraError(realsense_missing(e)) from None
     return rs
 
 
