@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import base64
+import os
 import re
+import stat
 import urllib.request
 from pathlib import Path
 
@@ -78,9 +80,17 @@ def test_publish_without_meshcat_is_a_clear_error():
 
 def test_twin_show_no_wait_saves_html(tmp_path, capsys):
     page = tmp_path / "show.html"
-    assert main(["show", "--scene", str(SCENE), "--no-wait", "--html", str(page)]) == 0
+    old = os.umask(0o022)
+    try:
+        assert main(["show", "--scene", str(SCENE), "--no-wait", "--html", str(page)]) == 0
+    finally:
+        os.umask(old)
     out = capsys.readouterr().out
-    assert "http://localhost:" in out and str(page) in out
+    # The server is gone when the command returns: no URL that is dead when read.
+    assert "http://localhost:" not in out and str(page) in out
+    assert "the Meshcat server closed as twin show returned: open the saved page" in out
+    # The page is readable by others, as a plain open() under this umask makes it.
+    assert stat.S_IMODE(page.stat().st_mode) == 0o644
     payloads = _meshcat_payloads(page.read_text())
     assert any(b"eggplant" in p for p in payloads)
     assert any(b"camera_view" in p for p in payloads)
@@ -89,4 +99,6 @@ def test_twin_show_no_wait_saves_html(tmp_path, capsys):
 
 def test_twin_show_wait_zero_returns(capsys):
     assert main(["show", "--scene", str(SCENE), "--wait", "0"]) == 0
-    assert "eggplant_and_plate" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "eggplant_and_plate" in out and "http://localhost:" not in out
+    assert "--html FILE saves a page that plays without it" in out

@@ -18,6 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from twin.errors import ConfigError
+from twin.input_limits import check_yaml_bounds, read_text_file
 from twin.package_data import MODELS, data_dir
 
 MODELS_DIR = data_dir(MODELS)
@@ -237,10 +238,9 @@ def load_cell_config(path: str | os.PathLike | None = None) -> CellConfig:
     from pydrake.common.yaml import yaml_load_typed
 
     path = Path(path) if path is not None else DEFAULT_CELL_FILE
-    try:
-        text = path.read_text()
-    except OSError as e:
-        raise ConfigError(f"{path}: cannot read cell config ({e.strerror or e})") from None
+    text = read_text_file(path, what="cell config")
+    # Drake's parser has no bounds of its own (aliases, depth).
+    check_yaml_bounds(text, source=str(path))
     schema = _mutable_schema(CellConfig)
     try:
         loaded = yaml_load_typed(schema=schema, data=text)

@@ -14,6 +14,7 @@ import sys
 from twin import __version__
 from twin.commands import COMMANDS
 from twin.errors import TwinError
+from twin.input_limits import one_line
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -38,7 +39,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.func(args) or 0)
     except TwinError as e:
-        print(f"twin {args.command}: {e}", file=sys.stderr)
+        print(one_line(f"twin {args.command}: {e}"), file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"twin {args.command}: interrupted", file=sys.stderr)
@@ -47,8 +48,8 @@ def main(argv: list[str] | None = None) -> int:
         if os.environ.get("TWIN_DEBUG"):
             raise
         print(
-            f"twin {args.command}: unexpected error: {type(e).__name__}: {e} "
-            "(set TWIN_DEBUG=1 for the traceback)",
+            one_line(f"twin {args.command}: unexpected error: {type(e).__name__}: {e}", 300)
+            + " (set TWIN_DEBUG=1 for the traceback)",
             file=sys.stderr,
         )
         return 1

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from twin.errors import TwinError
+from twin.input_limits import MAX_STEPS, instruction_too_long
 from twin.reasoning.types import (
     ParsedClause,
     ParsedInstruction,
@@ -207,12 +208,21 @@ def plan_instruction(
 
     if not instruction or not instruction.strip():
         return finish(refused, "the instruction is empty: say what to put where")
+    if (too_long := instruction_too_long(instruction)) is not None:
+        return finish(refused, too_long)
     steps: list[StepResult] = []
     # What earlier clauses placed is part of the request: later clauses never move it aside.
     placed: list[str] = []
     try:
         current = scene
-        for clause in parse(instruction, scene).clauses:
+        clauses = parse(instruction, scene).clauses
+        if len(clauses) > MAX_STEPS:
+            return finish(
+                refused,
+                f"the instruction has {len(clauses)} steps; twin plans at most {MAX_STEPS} "
+                "at once: split it into several instructions",
+            )
+        for clause in clauses:
             step = _plan_clause(
                 current,
                 clause,

@@ -19,6 +19,7 @@ import yaml
 
 from twin.errors import SceneError
 from twin.geometry import intersection_area, polygon_area, rectangle
+from twin.input_limits import quote, read_yaml_file
 
 SHAPES = ("box", "cylinder", "ellipsoid")
 _ID_RE = re.compile(r"^[a-z0-9_]+$")
@@ -335,11 +336,11 @@ def _where(source: str, obj_id: str | None, fld: str | None) -> str:
 
 def _numbers(value: Any, n: int, where: str, what: str) -> list[float]:
     if not isinstance(value, list | tuple) or len(value) != n:
-        raise SceneError(f"{where}: must be {what} ({n} numbers), got {value!r}")
+        raise SceneError(f"{where}: must be {what} ({n} numbers), got {quote(value)}")
     out = []
     for v in value:
         if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
-            raise SceneError(f"{where}: must be {what} ({n} finite numbers), got {value!r}")
+            raise SceneError(f"{where}: must be {what} ({n} finite numbers), got {quote(value)}")
         out.append(float(v))
     return out
 
@@ -384,7 +385,7 @@ def _normalised_yaw_deg(yaw_deg: float, where: str) -> float:
 def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> ObjectState:
     """An ObjectState from a SPEC scene-file entry; SceneError naming the field otherwise."""
     if not isinstance(d, Mapping):
-        raise SceneError(f"{source}: objects[{index}] must be a mapping, got {d!r}")
+        raise SceneError(f"{source}: objects[{index}] must be a mapping, got {quote(d)}")
     # YAML 1.1 (PyYAML) reads a bare `on:` key as the boolean True.
     d = {("on" if k is True else k): v for k, v in d.items()}
     oid = d.get("id")
@@ -392,11 +393,11 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
         kind = "number" if isinstance(oid, int | float) else type(oid).__name__
         raise SceneError(
             f"{_where(source, None, 'id')}: objects[{index}] id must be a string of [a-z0-9_]+, "
-            f'got {oid!r}, which YAML reads as a {kind}; quote it: id: "{oid}"'
+            f'got {quote(oid)}, which YAML reads as a {kind}; quote it: id: "{oid}"'
         )
     if not isinstance(oid, str) or not _ID_RE.match(oid):
         raise SceneError(
-            f"{_where(source, None, 'id')}: objects[{index}] needs an id of [a-z0-9_]+, got {oid!r}"
+            f"{_where(source, None, 'id')}: objects[{index}] needs an id of [a-z0-9_]+, got {quote(oid)}"
         )
     known = {"id", "label", "shape", "size", "pose", "support", "on", "color", "mass", "model"}
     known |= {"z", "stackable", "container"}
@@ -412,7 +413,7 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
     shape = d.get("shape")
     if shape not in SHAPES:
         raise SceneError(
-            f"{_where(source, oid, 'shape')}: unknown shape {shape!r}; use one of {', '.join(SHAPES)}"
+            f"{_where(source, oid, 'shape')}: unknown shape {quote(shape)}; use one of {', '.join(SHAPES)}"
         )
     size = _numbers(d.get("size"), 3, _where(source, oid, "size"), "[length, width, height]")
     if any(s <= 0 for s in size):
@@ -442,7 +443,9 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
         raise SceneError(f"{_where(source, oid, 'model')}: must be a catalog name")
     z = d.get("z", 0.0)
     if isinstance(z, bool) or not isinstance(z, int | float) or not math.isfinite(z) or z < 0:
-        raise SceneError(f"{_where(source, oid, 'z')}: must be a height >= 0 in metres, got {z!r}")
+        raise SceneError(
+            f"{_where(source, oid, 'z')}: must be a height >= 0 in metres, got {quote(z)}"
+        )
     stackable = d.get("stackable")
     if stackable is not None and not isinstance(stackable, bool):
         raise SceneError(f"{_where(source, oid, 'stackable')}: must be true or false")
@@ -523,7 +526,9 @@ def validate_scene(scene: Scene, *, source: str = "scene") -> None:
 def scene_from_dict(data: Any, *, source: str = "scene", validate: bool = True) -> Scene:
     """A Scene from the SPEC YAML structure; SceneError naming file, object and field."""
     if not isinstance(data, Mapping):
-        raise SceneError(f"{source}: a scene file must be a mapping with 'objects', got {data!r}")
+        raise SceneError(
+            f"{source}: a scene file must be a mapping with 'objects', got {quote(data)}"
+        )
     name = data.get("name", Path(source).stem)
     ws = data.get("workspace", {"size": [0.70, 0.50]})
     if not isinstance(ws, Mapping):
@@ -553,18 +558,8 @@ def scene_from_dict(data: Any, *, source: str = "scene", validate: bool = True) 
 
 def read_yaml(path: str | os.PathLike, *, what: str, error: type[Exception] = SceneError) -> Any:
     """A YAML file's data; ``error`` naming the file (and ``what`` it is) when it cannot be
-    read or parsed."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise error(f"{path}: cannot read {what} ({e.strerror or e})") from None
-    except UnicodeDecodeError:
-        raise error(f"{path}: not a text file; a {what} is YAML text (UTF-8)") from None
-    try:
-        return yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        raise error(f"{path}: not valid YAML ({e})") from None
+    read or parsed, or breaks the bounds of ``twin.input_limits`` (size, depth, aliases)."""
+    return read_yaml_file(path, what=what, error=error)
 
 
 def load_scene(path: str | os.PathLike, *, validate: bool = True) -> Scene:
@@ -583,12 +578,23 @@ def dump_scene(scene: Scene) -> str:
     return yaml.safe_dump(scene.to_yaml(), sort_keys=False, default_flow_style=None)
 
 
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
 def write_atomically(path: str | os.PathLike, text: str) -> None:
-    """Write text to path so that a crash leaves either the old or the new file."""
+    """Write text to path so that a crash leaves either the old or the new file.
+
+    The file gets the permissions a plain ``open`` would give it (0666 less the umask), not
+    the temporary file's 0600.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
+        os.fchmod(fd, 0o666 & ~_umask())
         with os.fdopen(fd, "w") as f:
             f.write(text)
             f.flush()

@@ -80,10 +80,14 @@ def add_reasoning_arguments(parser: argparse.ArgumentParser) -> None:
 def reasoning_from_args(args: argparse.Namespace):
     """The planner, retriever and parser that the reasoning options ask for."""
     from twin.errors import ConfigError
+    from twin.input_limits import instruction_too_long
     from twin.reasoning.setup import build_reasoning
 
     if args.max_rounds < 1:
         raise ConfigError("--max-rounds must be at least 1")
+    # Before the models load: said within a second.
+    if (too_long := instruction_too_long(args.instruction)) is not None:
+        raise ConfigError(f"--instruction: {too_long}")
     reasoning = build_reasoning(
         args.llm,
         record=args.record,

@@ -181,6 +181,10 @@ def _run(args: argparse.Namespace) -> int:
         raise ConfigError("--html records the simulation: use it with --sim")
     if args.disturb and not args.sim:
         raise ConfigError("--disturb disturbs the simulated table: use it with --sim")
+    if args.html:
+        from twin.input_limits import check_output_file
+
+        check_output_file(args.html, option="--html")
     # Said before anything is planned: the real run cannot start without its options.
     options = real_options(args) if args.real else None
     if args.real:

@@ -37,6 +37,7 @@ def run(args: argparse.Namespace) -> int:
 
     from twin.cell import load_cell_config
     from twin.errors import ConfigError
+    from twin.input_limits import check_output_file
     from twin.scene import load_scene
     from twin.station import build_station
     from twin.viz import (
@@ -53,6 +54,8 @@ def run(args: argparse.Namespace) -> int:
 
     if args.wait is not None and args.wait < 0:
         raise ConfigError("--wait must be 0 or more seconds")
+    if args.html:
+        check_output_file(args.html, option="--html")
     scene = load_scene(args.scene)
     cell = load_cell_config(args.cell)
     meshcat = start_meshcat(port=args.port)
@@ -71,11 +74,22 @@ def run(args: argparse.Namespace) -> int:
     draw_camera_view(station, context)
     publish(station, context)
 
-    print(f"twin show: {scene.name} ({len(scene.objects)} objects) at {meshcat.web_url()}")
+    seconds = 0.0 if args.no_wait else args.wait
+    drawn = f"twin show: {scene.name} ({len(scene.objects)} objects)"
+    if seconds == 0.0:
+        # The server stops as the command returns: its URL would be dead when read.
+        print(f"{drawn}; the Meshcat server closed as twin show returned", end="")
+        print(
+            ": open the saved page"
+            if args.html
+            else ": --html FILE saves a page that "
+            "plays without it, --wait SECONDS keeps the server up"
+        )
+    else:
+        print(f"{drawn} at {meshcat.web_url()}")
     if args.html:
         save_static_html(meshcat, args.html)
         print(f"twin show: saved {args.html}")
-    seconds = 0.0 if args.no_wait else args.wait
     try:
         if seconds is None:
             print("twin show: serving; Ctrl-C to stop")

@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from twin.errors import ConfigError
+from twin.input_limits import read_yaml_file
 from twin.poses import quaternion_rotation, rpy_deg_rotation
 
 
@@ -23,16 +24,12 @@ def load_hand_eye(path: str | Path):
     Raises:
         ConfigError: the file is missing or malformed.
     """
-    import yaml
     from pydrake.math import RigidTransform, RotationMatrix
 
     p = Path(path)
     if not p.is_file():
         raise ConfigError(f"hand-eye file {p} does not exist; see docs/real_cell.md for its format")
-    try:
-        data = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as e:
-        raise ConfigError(f"hand-eye file {p} is not valid YAML: {e}") from None
+    data = read_yaml_file(p, what="hand-eye file")
     x = data.get("X_FC") if isinstance(data, dict) else None
     if not isinstance(x, dict) or "translation" not in x:
         raise ConfigError(f"hand-eye file {p}: expected a mapping 'X_FC' with 'translation'")

@@ -22,6 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from twin.errors import LLMError
+from twin.input_limits import MAX_LOG_BYTES, read_text_file
 from twin.llm.base import LLM, Message
 
 
@@ -67,10 +68,9 @@ def read_lines(path: Path) -> list[dict[str, Any]]:
     if not path.exists():
         return []
     out = []
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise LLMError(f"cannot read LLM cassette {path} ({e.strerror or e})") from None
+    text = read_text_file(
+        path, what="LLM cassette (JSON lines)", error=LLMError, limit=MAX_LOG_BYTES
+    )
     for number, line in enumerate(text.splitlines(), start=1):
         if not line.strip():
             continue
@@ -79,6 +79,10 @@ def read_lines(path: Path) -> list[dict[str, Any]]:
         except json.JSONDecodeError as e:
             raise LLMError(
                 f"{path} line {number} is not JSON ({e.msg}); fix or delete it"
+            ) from None
+        except RecursionError:
+            raise LLMError(
+                f"{path} line {number} is nested too deeply to be a cassette entry; fix or delete it"
             ) from None
         if not isinstance(item, dict) or "messages" not in item:
             raise LLMError(

@@ -27,6 +27,7 @@ from typing import Any
 import yaml
 
 from twin.errors import ConfigError
+from twin.input_limits import parse_yaml, read_text_file
 from twin.package_data import EXPERIENCES, data_dir
 from twin.reasoning.experience import (
     Experience,
@@ -222,7 +223,8 @@ def _load_folder(store: ExperienceStore, directory: Path, *, shipped: bool = Fal
             )
             continue
         try:
-            data = yaml.safe_load(path.read_text())
+            text = read_text_file(path, what="experience file", name=path.name)
+            data = parse_yaml(text, source=path.name)
             exp = experience_from_dict(data, source=path.name)
             if any(e.id == exp.id for e in store.experiences):
                 raise ConfigError(f"{path.name}: id '{exp.id}' is used by another file")

@@ -9,6 +9,7 @@ the bowl" stays one clause: its first half places nothing.
 from __future__ import annotations
 
 import re
+import unicodedata
 
 from twin.reasoning.language import lexicon, phrases
 
@@ -22,9 +23,26 @@ _CONTRACTIONS = {
 _HAND = re.compile(r"\b(left|right)[\s-]*hand(ed)?\b")
 
 
+# Emoji and other pictographs say nothing about where things go: "... plate 🍆" or "👍".
+# (Symbols, modifiers, format characters such as the zero-width joiner, unassigned code
+# points; also the variation selectors and the keycap mark that dress emoji.)
+_SYMBOL_CATEGORIES = frozenset({"So", "Sk", "Cf", "Cs", "Co", "Cn"})
+_EMOJI_MARKS = frozenset("\ufe0e\ufe0f\u20e3")
+
+
+def _drop_symbols(text: str) -> str:
+    if text.isascii():
+        return text
+    return "".join(
+        " " if unicodedata.category(c) in _SYMBOL_CATEGORIES or c in _EMOJI_MARKS else c
+        for c in text
+    )
+
+
 def normalise(text: str) -> str:
-    """Lower case, plain quotes and spaces, contractions spelled out, "left-hand" -> "left"."""
-    t = text.lower().replace("’", "'").replace("‘", "'").replace("-", " ")
+    """Lower case, plain quotes and spaces, contractions spelled out, "left-hand" -> "left";
+    emoji and other symbols dropped."""
+    t = _drop_symbols(text).lower().replace("’", "'").replace("‘", "'").replace("-", " ")
     t = re.sub(r"[!?\"()]+", " ", t)
     for short, long in _CONTRACTIONS.items():
         t = re.sub(rf"\b{re.escape(short)}\b", long, t)
