@@ -39,3 +39,13 @@ look_q: [-0.40387, -1.49484, 0.51534, -0.59187, -1.57032, 1.16626]
 velocity_limits: [3.1416, 3.1416, 3.1416, 3.1416, 3.1416, 3.1416]
 acceleration_limits: [3.0, 3.0, 3.0, 3.0, 3.0, 3.0]
 friction: 0.8
+# The ChArUco board of `twin calibrate hand-eye` (twin/cell.py BoardConfig): 7 x 5 squares
+# of 40 mm with 30 mm markers (a 280 x 200 mm print), lying at T's origin, below the look pose.
+calibration_board:
+  squares_x: 7
+  squares_y: 5
+  square_m: 0.040
+  marker_m: 0.030
+  dictionary: DICT_5X5_100
+  center_xy: [0.0, 0.0]
+  yaw_deg: 0.0

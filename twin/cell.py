@@ -114,6 +114,28 @@ class CameraConfig:
 
 
 @dataclass(frozen=True)
+class BoardConfig:
+    """The ChArUco board of the hand-eye calibration (``twin calibrate hand-eye``).
+
+    Printed flat (OpenCV's ``CharucoBoard.generateImage``, no legacy pattern) and laid on
+    the table; the calibration first finds it from the look pose, then circles it.
+    """
+
+    # Chessboard squares along the board's x (long side) and y.
+    squares_x: int = 7
+    squares_y: int = 5
+    # Side of one chessboard square and of one ArUco marker, metres (as printed).
+    square_m: float = 0.040
+    marker_m: float = 0.030
+    # The ArUco dictionary, by its OpenCV name (cv2.aruco.DICT_...).
+    dictionary: str = "DICT_5X5_100"
+    # Where it lies on the table: its centre in T (x, y) and the turn of its x about T's
+    # +z, degrees. The twin draws it there; on the real cell it is where to put it.
+    center_xy: tuple[float, ...] = (0.0, 0.0)
+    yaw_deg: float = 0.0
+
+
+@dataclass(frozen=True)
 class CellConfig:
     """Everything about the physical cell that is not the scene."""
 
@@ -125,6 +147,8 @@ class CellConfig:
     gripper: GripperConfig = field(default_factory=GripperConfig)
     # The wrist camera.
     camera: CameraConfig = field(default_factory=CameraConfig)
+    # The ChArUco board of the hand-eye calibration.
+    calibration_board: BoardConfig = field(default_factory=BoardConfig)
     # Arm joint angles (rad) where the arm rests, clear of the workspace (tool down, TCP
     # 0.45 m above the workspace's back edge; see models/choose_cell.py).
     home_q: tuple[float, ...] = (-0.72710, -2.22923, 1.56818, -0.91041, -1.57156, -0.72811)
@@ -221,6 +245,13 @@ def _validate(cell: CellConfig, source: str) -> None:
         )
     if len(cam.mount_xyz) != 3 or len(cam.mount_rpy_deg) != 3:
         raise ConfigError(f"{source}: camera mount_xyz and mount_rpy_deg need 3 numbers each")
+    b = cell.calibration_board
+    if b.squares_x < 3 or b.squares_y < 3 or not 0 < b.marker_m < b.square_m:
+        raise ConfigError(
+            f"{source}: calibration_board needs at least 3 x 3 squares and 0 < marker_m < square_m"
+        )
+    if len(b.center_xy) != 2:
+        raise ConfigError(f"{source}: calibration_board.center_xy must be [x, y]")
     g = cell.gripper
     if not 0 <= g.min_opening_m < g.max_opening_m:
         raise ConfigError(f"{source}: gripper openings must satisfy 0 <= min < max")

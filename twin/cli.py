@@ -1,4 +1,4 @@
-"""The `twin` command line: show | perceive | plan | run | bench | experiences.
+"""The `twin` command line: show | perceive | plan | run | bench | experiences | calibrate.
 
 Errors a user can act on (``TwinError``) print as one line on stderr and exit 2;
 anything unexpected prints one line too (set TWIN_DEBUG=1 for the traceback).

@@ -30,3 +30,7 @@ class ExecutionError(TwinError):
 
 class CameraError(TwinError):
     """The camera could not deliver images (not attached, busy, frames dropped)."""
+
+
+class CalibrationError(TwinError):
+    """A calibration could not be solved from its views (too few, too alike, a poor fit)."""

@@ -65,3 +65,34 @@ def _floats(v: Any, n: int, path: Path, name: str) -> np.ndarray:
     if not np.all(np.isfinite(out)):
         raise ConfigError(f"hand-eye file {path}: {name} must be finite, got {v!r}")
     return out
+
+
+def save_hand_eye(path: str | Path, X_FC: Any, *, notes: tuple[str, ...] = ()) -> None:
+    """Write X_FC (RigidTransform or 4x4) as a hand-eye file that load_hand_eye reads.
+
+    The rotation is written as ``quaternion_wxyz`` (exact to 1e-9); ``notes`` become
+    comment lines at the top (how it was measured).
+    """
+    import yaml
+
+    from twin.scene import write_atomically
+
+    M = np.asarray(X_FC.GetAsMatrix4() if hasattr(X_FC, "GetAsMatrix4") else X_FC, float)
+    from pydrake.math import RotationMatrix
+
+    q = RotationMatrix(M[:3, :3]).ToQuaternion()
+    wxyz = [q.w(), q.x(), q.y(), q.z()]
+    if wxyz[0] < 0:
+        wxyz = [-v for v in wxyz]
+    data = {
+        "X_FC": {
+            "translation": [round(float(v), 9) for v in M[:3, 3]],
+            "quaternion_wxyz": [round(float(v), 9) for v in wxyz],
+        }
+    }
+    header = "".join(f"# {line}\n" for line in notes)
+    header = (
+        "# D435 colour optical frame C in the UR5e flange frame F (tool0); see "
+        "docs/real_cell.md\n" + header
+    )
+    write_atomically(path, header + yaml.safe_dump(data, sort_keys=False))
