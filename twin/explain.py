@@ -51,6 +51,33 @@ def _readings(step) -> list[str]:
     ]
 
 
+def _memory_lines(section) -> list[str]:
+    """A restore / put-away reading: the arrangement used, its rules and unknown objects."""
+    if not section:
+        return []
+    lines = []
+    if section.get("arrangement"):
+        name = f" '{section['name']}'" if section.get("name") else ""
+        lines.append(
+            f"  memory: arrangement {section['arrangement']}{name} of "
+            f"{section.get('recorded') or 'an unknown day'} ({section.get('said', '')}); "
+            f"anchor {section.get('anchor') or 'none'}, shifted by "
+            f"({section['shift'][0]:+.3f}, {section['shift'][1]:+.3f}) m"
+        )
+    if section.get("reading"):
+        lines.append(f"  reading: {section['reading']}")
+    for rule in section.get("rules", ()):
+        lines.append(
+            f"  rule ({rule['source']}): {rule['object']} {rule['relation']} "
+            f"{', '.join(rule['target'])}: {rule['because']}"
+        )
+    for u in section.get("unknown", ()):
+        lines.append(f"  {u['said']}: it stays where it is")
+    if section.get("refused"):
+        lines.append(f"  refused: {section['refused']}")
+    return lines
+
+
 def format_checks(plan_result: PlanResult) -> str:
     """The plan's verification in words: per step, each round's checks and their outcome.
 
@@ -67,6 +94,7 @@ def format_checks(plan_result: PlanResult) -> str:
         head += f", {r.llm_calls} LLM call(s)" if r.llm_calls else ""
         head += f", {r.planning_s:.2f} s)"
     lines = [head + (f": {r.reason}" if r.reason else "")]
+    lines.extend(_memory_lines(r.extra.get("memory") if isinstance(r.extra, dict) else None))
     for i, step in enumerate(r.steps, 1):
         rounds = f"accepted in round {step.rounds}" + (
             f" after {len(step.repairs)} repair(s)" if step.repairs else ""

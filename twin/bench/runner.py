@@ -110,15 +110,34 @@ def run_task(
     kw = {} if max_rounds is None else {"max_rounds": max_rounds}
     if not make_room:
         kw["make_room"] = False
-    result = plan_instruction(
-        task.scene,
-        task.instruction,
-        planner=method.planner,
-        parse=method.parse,
-        retriever=method.retriever,
-        verifier=method.verifier,
-        **kw,
-    )
+    if task.memory:
+        # SPEC: the task's memory, recorded oldest first in a memory of its own.
+        from twin.reasoning.preferences.memory import memory_from_scene_files, plan_with_memory
+
+        memory = memory_from_scene_files(task.memory, today=task.today)
+        rules = getattr(method, "preference_rules", None)
+        if rules is not None:
+            memory.rule_source = rules
+        result = plan_with_memory(
+            task.scene,
+            task.instruction,
+            memory=memory,
+            planner=method.planner,
+            parse=method.parse,
+            retriever=method.retriever,
+            verifier=method.verifier,
+            **kw,
+        )
+    else:
+        result = plan_instruction(
+            task.scene,
+            task.instruction,
+            planner=method.planner,
+            parse=method.parse,
+            retriever=method.retriever,
+            verifier=method.verifier,
+            **kw,
+        )
     executed = None
     final = None
     if execute is not None and result.ok:

@@ -59,6 +59,11 @@ class Task:
     # Bystanders a correct plan may move aside to make room (SPEC "Making room"); moving
     # any other bystander is a wrong execution.
     may_move: tuple[str, ...] = ()
+    # Scene files recorded as remembered arrangements, oldest first, before planning
+    # (SPEC: a task's optional ``memory``), resolved.
+    memory: tuple[Path, ...] = ()
+    # The day "yesterday" counts from (SPEC: a task's optional ``today``), YYYY-MM-DD.
+    today: str | None = None
 
 
 def _relation(item: Any, *, where: str, scene: Scene) -> Relation:
@@ -156,6 +161,23 @@ def task_from_dict(data: Any, *, path: Path) -> Task:
             f"{path}: field 'may_move': no object {', '.join(unknown)} in scene "
             f"'{scene.name}' (ids: {', '.join(scene.ids)})"
         )
+    memory = data.get("memory", [])
+    if not isinstance(memory, list) or not all(isinstance(m, str) for m in memory):
+        raise ConfigError(f"{path}: field 'memory' must be a list of scene files (relative)")
+    memory_paths = tuple((path.parent / m).resolve() for m in memory)
+    missing = [str(m) for m, p in zip(memory, memory_paths, strict=True) if not p.is_file()]
+    if missing:
+        raise ConfigError(f"{path}: field 'memory': no scene file {', '.join(missing)}")
+    today = data.get("today")
+    if today is not None:
+        import datetime as _dt
+
+        if isinstance(today, _dt.date):
+            today = today.isoformat()
+        try:
+            today = _dt.date.fromisoformat(str(today)).isoformat()
+        except ValueError:
+            raise ConfigError(f"{path}: field 'today' must be a day YYYY-MM-DD") from None
     return Task(
         id=tid.strip(),
         path=path,
@@ -169,6 +191,8 @@ def task_from_dict(data: Any, *, path: Path) -> Task:
         tags=tuple(tags),
         expect_refusal=expect_refusal,
         may_move=tuple(may_move),
+        memory=memory_paths,
+        today=today,
     )
 
 

@@ -35,11 +35,23 @@ def register(subparsers) -> None:
     search = sub.add_parser("search", help="the experiences nearest to a text, with scores")
     search.add_argument("text")
     search.add_argument("-k", type=int, default=5, help="how many (default 5)")
-    add = sub.add_parser("add", help="record a verified arrangement as a human experience")
-    add.add_argument("--scene", required=True, help="scene YAML before the instruction")
-    add.add_argument(
-        "--instruction", required=True, help="one clause, e.g. 'put the cup on the saucer'"
+    add = sub.add_parser(
+        "add",
+        help="record a verified arrangement as a human experience, or a whole table "
+        "(--arrangement) that 'tidy up' and 'like last time' restore",
     )
+    add.add_argument("--scene", default=None, help="scene YAML before the instruction")
+    add.add_argument(
+        "--instruction", default=None, help="one clause, e.g. 'put the cup on the saucer'"
+    )
+    add.add_argument(
+        "--arrangement",
+        default=None,
+        metavar="SCENE_FILE",
+        help="record this scene file as a remembered arrangement (where things belong); "
+        "its optional 'recorded: YYYY-MM-DD' is the day (default today)",
+    )
+    add.add_argument("--name", default=None, help="what you call the arrangement ('work mode')")
     add.add_argument("--after", default=None, help="scene YAML after it (default: plan it offline)")
     add.add_argument(
         "--verifier",
@@ -51,14 +63,46 @@ def register(subparsers) -> None:
 
 
 def _list(store) -> int:
-    if not store.experiences:
+    if not store.experiences and not store.arrangements:
         print(f"no experiences in {store.where()}")
+    for a in store.arrangements:
+        name = f"'{a.name}' " if a.name else ""
+        print(
+            f"{a.id:40s} {store.origin(a):7s} {a.source:5s} {'arrangement':11s} "
+            f"{name}{a.recorded} ({len(a.objects)} objects)"
+        )
     for e in store.experiences:
         print(
             f"{e.id:40s} {store.origin(e):7s} {e.source:5s} {e.relation.name:11s} {e.instruction}"
         )
     if store.shipped_directory is not None:
         print(f"shipped: {store.shipped_directory} (read-only); learned: {store.directory}")
+    return 0
+
+
+def _add_arrangement(store, args) -> int:
+    from twin.errors import ConfigError
+    from twin.reasoning.preferences.arrangement import scene_file_arrangement
+
+    if args.scene is not None or args.instruction is not None:
+        raise ConfigError("--arrangement records a whole table: leave out --scene and --instruction")
+    if args.name is not None and not args.name.strip():
+        raise ConfigError("--name must not be empty")
+    from pathlib import Path
+
+    stem = args.name or Path(args.arrangement).stem
+    taken = {a.id for a in store.arrangements}
+    arrangement = scene_file_arrangement(
+        args.arrangement, arrangement_id=store.unique_id(f"table_{stem}"), name=args.name
+    )
+    if arrangement.id in taken:  # pragma: no cover - unique_id avoids it
+        raise ConfigError(f"memory id '{arrangement.id}' is already taken")
+    path = store.add_arrangement(arrangement)
+    what = f"'{arrangement.name}'" if arrangement.name else "arrangement"
+    print(
+        f"recorded {what} {arrangement.id} of {arrangement.recorded} "
+        f"({len(arrangement.objects)} objects) -> {path}"
+    )
     return 0
 
 
@@ -139,6 +183,15 @@ def run(args: argparse.Namespace) -> int:
             print(f"{score:6.3f}  {exp.id:40s} {exp.instruction}")
         return 0
     # add
+    if args.arrangement is not None:
+        return _add_arrangement(store, args)
+    if args.name is not None:
+        raise ConfigError("--name names an arrangement: give --arrangement SCENE_FILE")
+    if args.scene is None or args.instruction is None:
+        raise ConfigError(
+            "experiences add needs --scene and --instruction (an experience), or "
+            "--arrangement SCENE_FILE (a remembered table)"
+        )
     from twin.scene import load_scene
 
     scene = load_scene(args.scene)

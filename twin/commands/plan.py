@@ -106,9 +106,7 @@ def plan_scene(args: argparse.Namespace, scene, reasoning):
     from twin.pipeline import plan_instruction
     from twin.verification import make_verifier
 
-    return plan_instruction(
-        scene,
-        args.instruction,
+    kw = dict(
         planner=reasoning.planner,
         parse=reasoning.parse,
         retriever=reasoning.retriever,
@@ -116,6 +114,17 @@ def plan_scene(args: argparse.Namespace, scene, reasoning):
         max_rounds=args.max_rounds,
         make_room=not getattr(args, "no_make_room", False),
     )
+    store = reasoning.store
+    if store is not None and store.arrangements:
+        # Remembered tables: "tidy up", "put it back", "like last time" read as their goals.
+        from twin.reasoning.preferences.memory import PreferenceMemory, plan_with_memory
+
+        memory = PreferenceMemory(arrangements=list(store.arrangements))
+        rules = getattr(reasoning, "preference_rules", None)
+        if rules is not None:
+            memory.rule_source = rules
+        return plan_with_memory(scene, args.instruction, memory=memory, **kw)
+    return plan_instruction(scene, args.instruction, **kw)
 
 
 def plan_from_args(args: argparse.Namespace):
@@ -130,6 +139,9 @@ def plan_from_args(args: argparse.Namespace):
 def summary(result) -> str:
     """A plan in words: status, each step's moves, the reason."""
     lines = [f"plan {result.status}" + (f": {result.reason}" if result.reason else "")]
+    section = result.extra.get("memory") if isinstance(result.extra, dict) else None
+    if section and section.get("reading"):
+        lines.append(f"  {section['reading']}")
     for i, step in enumerate(result.steps, 1):
         ref = f" (like experience {step.reference})" if step.reference else ""
         lines.append(f"  step {i}: {step.instruction}{ref}")

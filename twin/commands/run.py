@@ -423,6 +423,16 @@ def _remember(args, reasoning, result, *, out=None) -> list[str]:
     from twin.reasoning.memory import record_success
 
     added = [exp.id for exp in record_success(reasoning.store, result, source="robot")]
+    if result.ok and result.final_state is not None:
+        # The executed success's final table is a remembered arrangement too ("like last
+        # time"): the verified state the run carried out.
+        from twin.reasoning.experience_store import record_arrangement
+
+        arrangement = record_arrangement(
+            reasoning.store, result.final_state, origin=f"twin run: {result.instruction}"
+        )
+        if arrangement is not None:
+            added.append(arrangement.id)
     if out is not None and added:
         print(f"remembered: {', '.join(added)}", file=out)
     return added

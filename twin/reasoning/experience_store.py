@@ -113,6 +113,8 @@ class ExperienceStore:
     shipped_ids: set[str] = field(default_factory=set)
     # The file each loaded or saved experience lives in.
     files: dict[str, Path] = field(default_factory=dict)
+    # Remembered whole tables (``kind: arrangement`` files), oldest first as loaded.
+    arrangements: list[Any] = field(default_factory=list)
 
     def __len__(self) -> int:
         return len(self.experiences)
@@ -159,11 +161,32 @@ class ExperienceStore:
     def unique_id(self, stem: str) -> str:
         """An id from ``stem`` that no stored experience (or file) uses yet."""
         base = re.sub(r"[^a-z0-9]+", "_", stem.lower()).strip("_")[:48] or "experience"
-        taken = {e.id for e in self.experiences}
+        taken = {e.id for e in self.experiences} | {a.id for a in self.arrangements}
         candidate, n = base, 2
         while candidate in taken or (self.directory / f"{candidate}.yaml").exists():
             candidate, n = f"{base}_{n}", n + 1
         return candidate
+
+    def add_arrangement(self, arrangement: Any, *, save: bool = True) -> Path | None:
+        """Add a remembered arrangement (``twin.reasoning.preferences``); its file when saved."""
+        taken = {e.id for e in self.experiences} | {a.id for a in self.arrangements}
+        if arrangement.id in taken:
+            raise ConfigError(f"memory id '{arrangement.id}' is already taken in {self.where()}")
+        self.arrangements.append(arrangement)
+        if not save:
+            return None
+        if is_shipped_folder(self.directory):
+            raise ConfigError(
+                f"{self.directory} holds the shipped experiences and is read-only; "
+                f"learned ones go to {learned_experiences_dir()} (set TWIN_HOME to move it)"
+            )
+        path = self.directory / f"{arrangement.id}.yaml"
+        text = yaml.safe_dump(
+            arrangement.to_yaml(), sort_keys=False, default_flow_style=None, width=100
+        )
+        write_atomically(path, text)
+        self.files[arrangement.id] = path
+        return path
 
     def path_of(self, exp: Experience) -> Path:
         """The file of an experience (where it was loaded from, else where it is saved)."""
@@ -192,6 +215,16 @@ class ExperienceStore:
         Raises:
             ConfigError: no such experience, or a shipped one (those are read-only).
         """
+        arrangement = next((a for a in self.arrangements if a.id == experience_id), None)
+        if arrangement is not None and experience_id not in self.shipped_ids:
+            path = self.files.get(experience_id, self.directory / f"{experience_id}.yaml")
+            try:
+                path.unlink(missing_ok=True)
+            except OSError as e:
+                raise ConfigError(f"cannot remove {path}: {e.strerror}") from None
+            self.arrangements = [a for a in self.arrangements if a.id != experience_id]
+            self.files.pop(experience_id, None)
+            return path
         exp = self.get(experience_id)
         if self.origin(exp) == SHIPPED:
             raise ConfigError(
@@ -205,6 +238,7 @@ class ExperienceStore:
         except OSError as e:
             raise ConfigError(f"cannot remove {path}: {e.strerror}") from None
         self.experiences = [e for e in self.experiences if e.id != experience_id]
+        self.arrangements = [a for a in self.arrangements if a.id != experience_id]
         self.files.pop(experience_id, None)
         return path
 
@@ -225,6 +259,20 @@ def _load_folder(store: ExperienceStore, directory: Path, *, shipped: bool = Fal
         try:
             text = read_text_file(path, what="experience file", name=path.name)
             data = parse_yaml(text, source=path.name)
+            from twin.reasoning.preferences.arrangement import (
+                arrangement_from_dict,
+                is_arrangement_data,
+            )
+
+            if is_arrangement_data(data):
+                arrangement = arrangement_from_dict(data, source=path.name)
+                if any(a.id == arrangement.id for a in store.arrangements):
+                    raise ConfigError(f"{path.name}: id '{arrangement.id}' is used by another file")
+                store.arrangements.append(arrangement)
+                store.files[arrangement.id] = path
+                if shipped:
+                    store.shipped_ids.add(arrangement.id)
+                continue
             exp = experience_from_dict(data, source=path.name)
             if any(e.id == exp.id for e in store.experiences):
                 raise ConfigError(f"{path.name}: id '{exp.id}' is used by another file")
@@ -357,3 +405,26 @@ def record_success(
                     store.save(exp)
         before = step.state
     return added
+
+
+def record_arrangement(store: ExperienceStore, scene: Any, *, origin: str, save: bool = True):
+    """Record a table (an executed success's final state) as a remembered arrangement,
+    unless the newest one already shows the same poses; the arrangement, or None."""
+    from twin.reasoning.preferences.arrangement import arrangement_from_scene
+
+    last = store.arrangements[-1] if store.arrangements else None
+    if last is not None and sorted(last.ids) == sorted(scene.ids):
+        same = all(
+            abs(o.pose.x - last.get(o.id).pose.x) < 0.002
+            and abs(o.pose.y - last.get(o.id).pose.y) < 0.002
+            and o.on == last.get(o.id).on
+            for o in scene.objects
+        )
+        if same:
+            return None
+    arrangement = arrangement_from_scene(
+        scene, arrangement_id=store.unique_id(f"robot_table_{scene.name}"), source="robot",
+        origin=origin,
+    )
+    store.add_arrangement(arrangement, save=save)
+    return arrangement

@@ -1,0 +1,455 @@
+"""A restore / put-away goal: the remembered arrangement carried over to the table as it is.
+
+The chosen arrangement (``choose``) says, for each object it holds, where it stood: on or in
+which support, and beside which others. The table today differs: the laptop was pushed right,
+the blue marker is gone, a pen is new. The goal keeps the relations, not the coordinates:
+
+- the *anchor* is the largest remembered object that the gripper cannot move (a laptop, a
+  kettle): the remembered table is shifted by how far it moved;
+- an object on the table goes to its remembered pose, shifted; an object in a container goes
+  to its remembered place in the container, wherever the container now stands;
+- the relations it stood in (left / right / in front / behind of its remembered neighbours
+  within reach of the SPEC's thresholds, with margin; on / in its support; together with its
+  kind for a rule) are the goal's relations, which the verifier checks;
+- where that pose is taken (a new object, another position), the nearest free pose where
+  its relations hold is searched (``twin.reasoning.freespace``);
+- an object the memory has not seen follows a rule by its kind (``rules``), or stays where it
+  is and is named ("I don't know where the stapler belongs"); a remembered object that is
+  gone simply drops out of the goal.
+
+The moves are ordered so that none lands where an object still stands.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from twin.geometry import wrap_angle
+from twin.reasoning import freespace
+from twin.reasoning.preferences.arrangement import Arrangement
+from twin.reasoning.preferences.rules import Rule, rule_for
+from twin.reasoning.types import Placement, Refusal
+from twin.relations import DIRECTIONS, Relation, direction_deg, gap, holds
+from twin.scene import ObjectState, Pose2, Scene, overlaps, rests_on
+
+# An object within these of its remembered place (shifted) is left where it is.
+KEEP_DISTANCE = 0.015
+KEEP_TURN_DEG = 20.0
+# A remembered neighbour relation is part of the goal only with this margin to the SPEC's
+# thresholds (45 deg, 0.15 m), so that the relation the memory shows is the one meant.
+NEIGHBOUR_MAX_GAP = 0.11
+NEIGHBOUR_MAX_ANGLE_DEG = 32.0
+# Remembered objects this close stood together (SPEC together: 0.06).
+TOGETHER_GAP = 0.055
+# Remembered neighbours whose relations an object keeps: the nearest few (and the anchor).
+NEIGHBOURS = 2
+# How far from its remembered place a taken spot may send an object.
+SEARCH_DISTANCE = 0.25
+_AXIS = {name: math.degrees(math.atan2(v[1], v[0])) for name, v in DIRECTIONS.items()}
+
+
+@dataclass(frozen=True)
+class Unknown:
+    """An object with no place in the memory: left where it is."""
+
+    object_id: str
+    label: str
+    why: str
+
+    def sentence(self) -> str:
+        return f"I don't know where the {self.label} belongs ({self.why})"
+
+
+@dataclass(frozen=True)
+class RestoreGoal:
+    """The goal of a restore / put-away instruction, ready to verify."""
+
+    # The arrangement restored (for a put-away, the newest one that holds the object).
+    arrangement: Arrangement
+    # Every arrangement used, newest first.
+    used: tuple[Arrangement, ...]
+    # Goal poses, in execution order.
+    placements: tuple[Placement, ...]
+    # The relations that must hold after the step (verified).
+    relations: tuple[Relation, ...]
+    # Objects left where they are because the memory gives them no place.
+    unknown: tuple[Unknown, ...] = ()
+    # Rules that placed unseen objects.
+    rules: tuple[Rule, ...] = ()
+    # Remembered places carried over (the ghosts shown in Meshcat), one per object placed.
+    ghosts: tuple[ObjectState, ...] = ()
+    # The anchor and its shift (dx, dy) from the remembered table.
+    anchor: str | None = None
+    shift: tuple[float, float] = (0.0, 0.0)
+    # Objects already where they belong (not moved).
+    kept: tuple[str, ...] = field(default_factory=tuple)
+
+    @property
+    def moved(self) -> tuple[str, ...]:
+        return tuple(p.id for p in self.placements)
+
+
+def graspable(o: ObjectState) -> bool:
+    from twin.motion.grasp import fit_problem
+
+    return fit_problem(o) is None
+
+
+def _rotate(dx: float, dy: float, angle: float) -> tuple[float, float]:
+    c, s = math.cos(angle), math.sin(angle)
+    return c * dx - s * dy, s * dx + c * dy
+
+
+def choose_anchor(scene: Scene, memory: Arrangement) -> str | None:
+    """The largest remembered object on the table that the gripper cannot move."""
+    cands = [
+        o
+        for o in scene.objects
+        if memory.has(o.id) and o.on is None and memory.get(o.id).on is None and not graspable(o)
+    ]
+    if not cands:
+        return None
+    return max(cands, key=lambda o: o.footprint_area).id
+
+
+def _directional(a: ObjectState, b: ObjectState) -> str | None:
+    """The direction relation a stands in to b with margin, or None."""
+    if gap(a, b) > NEIGHBOUR_MAX_GAP:
+        return None
+    ang = direction_deg(a, b)
+    for name, axis in _AXIS.items():
+        if abs(wrap_angle(math.radians(ang - axis))) <= math.radians(NEIGHBOUR_MAX_ANGLE_DEG):
+            return name
+    return None
+
+
+def _depth(memory: Arrangement, oid: str) -> int:
+    d, seen = 0, set()
+    o = memory.get(oid)
+    while o.on is not None and memory.has(o.on) and o.on not in seen:
+        seen.add(o.on)
+        o = memory.get(o.on)
+        d += 1
+    return d
+
+
+@dataclass
+class _Plan:
+    scene: Scene
+    final: dict[str, ObjectState] = field(default_factory=dict)
+    moving: list[str] = field(default_factory=list)
+
+
+def build_goal(
+    scene: Scene,
+    memory: Arrangement,
+    scope: tuple[str, ...] | None,
+    *,
+    older: tuple[Arrangement, ...] = (),
+    clearance: float = freespace.MIN_CLEARANCE,
+    extra_rules: dict[str, Rule] | None = None,
+) -> RestoreGoal | Refusal:
+    """The goal that restores ``memory`` on ``scene`` for the objects in ``scope``.
+
+    Args:
+        scene: The table now.
+        memory: The arrangement restored.
+        scope: Ids to put back (None: every object on the table).
+        older: Older arrangements of the table, newest first: an object ``memory`` lacks is
+            put where the newest of them had it.
+        clearance: Least gap to other objects of a searched pose.
+        extra_rules: Rules for unseen objects from elsewhere (an LLM's summary), by id;
+            used where the memory's own placements teach none.
+    """
+    ids = list(scene.ids) if scope is None else list(scope)
+    present = set(scene.ids)
+    source: dict[str, Arrangement] = {}
+    rules: dict[str, Rule] = {}
+    unknown: list[Unknown] = []
+    for oid in ids:
+        if memory.has(oid):
+            source[oid] = memory
+            continue
+        if scope is not None:
+            # Put away: the newest arrangement that holds it.
+            for a in older:
+                if a.has(oid):
+                    source[oid] = a
+                    break
+            if oid in source:
+                continue
+        obj = scene.get(oid)
+        rule, why = rule_for(obj, memory.objects, present)
+        if rule is None and extra_rules and oid in extra_rules:
+            rule = extra_rules[oid]
+        if rule is not None and graspable(obj):
+            rules[oid] = rule
+        elif scope is not None or graspable(obj):
+            unknown.append(Unknown(oid, obj.label, why or "it cannot be picked up"))
+    anchor = choose_anchor(scene, memory)
+    shift = (0.0, 0.0)
+    if anchor is not None:
+        now, then = scene.get(anchor).pose, memory.get(anchor).pose
+        shift = (now.x - then.x, now.y - then.y)
+
+    def remembered(oid: str) -> ObjectState:
+        return source[oid].get(oid)
+
+    # What stays put: unknown objects, what is out of scope, what cannot be picked.
+    concerned = [i for i in ids if i in source or i in rules]
+    carried_blocked: set[str] = set()
+    for oid in list(concerned):
+        o = scene.get(oid)
+        if not graspable(o):
+            concerned.remove(oid)
+    # A support that carries something staying on it stays (nothing is carried along).
+    for oid in list(concerned):
+        if any(r.on == oid for r in scene.objects):
+            # Nothing is carried along, and what rests on it has nowhere to wait.
+            carried_blocked.add(oid)
+    final: dict[str, ObjectState] = {}
+    ghosts: list[ObjectState] = []
+    kept: list[str] = []
+    moving: list[str] = []
+    order = sorted(
+        (i for i in concerned if i in source),
+        key=lambda i: (_depth(source[i], i), -scene.get(i).footprint_area),
+    )
+
+    def final_pose(oid: str) -> ObjectState:
+        return final.get(oid, scene.get(oid))
+
+    def desired(oid: str) -> tuple[Pose2, str | None] | None:
+        rec = remembered(oid)
+        mem = source[oid]
+        if rec.on is None:
+            return Pose2(rec.pose.x + shift[0], rec.pose.y + shift[1], rec.pose.yaw), None
+        if rec.on not in present:
+            return None
+        sup_then = mem.get(rec.on) if mem.has(rec.on) else None
+        sup_now = final_pose(rec.on)
+        if sup_then is None:
+            return None
+        turn = sup_now.pose.yaw - sup_then.pose.yaw
+        dx, dy = _rotate(rec.pose.x - sup_then.pose.x, rec.pose.y - sup_then.pose.y, turn)
+        return Pose2(sup_now.pose.x + dx, sup_now.pose.y + dy, rec.pose.yaw + turn), rec.on
+
+    # The goal's relations, per object: its support, and its remembered neighbours.
+    relations: list[Relation] = []
+
+    def neighbour_relations(oid: str) -> list[Relation]:
+        rec = remembered(oid)
+        mem = source[oid]
+        out = []
+        if rec.on is not None:
+            if rec.on in present:
+                out.append(Relation("on", (oid, rec.on)))
+            return out
+        others = sorted(
+            (o for o in mem.objects if o.id != oid and o.id in present and o.on is None),
+            key=lambda o: gap(rec, o),
+        )
+        keep = {o.id for o in others[:NEIGHBOURS]} | {anchor}
+        for other in others:
+            if other.id not in keep and not (
+                gap(rec, other) <= TOGETHER_GAP and graspable(other)
+            ):
+                continue
+            if other.id not in concerned and other.id != anchor:
+                # A bystander that stays: only if it stands where the memory had it.
+                now = scene.get(other.id)
+                if math.hypot(
+                    now.pose.x - other.pose.x - shift[0], now.pose.y - other.pose.y - shift[1]
+                ) > KEEP_DISTANCE:
+                    continue
+            if other.id in concerned and source.get(other.id) is not mem:
+                continue
+            name = _directional(rec, other)
+            if name is not None:
+                out.append(Relation(name, (oid, other.id)))
+            if gap(rec, other) <= TOGETHER_GAP and graspable(other) and oid < other.id:
+                out.append(Relation("together", (oid, other.id)))
+        return out
+
+    for oid in order:
+        want = desired(oid)
+        if want is None:
+            concerned.remove(oid)
+            continue
+        pose, on = want
+        cur = scene.get(oid)
+        ghost = cur.moved(pose, on=on)
+        ghosts.append(ghost)
+        rels = neighbour_relations(oid)
+        relations += rels
+        near = math.hypot(cur.pose.x - pose.x, cur.pose.y - pose.y) <= KEEP_DISTANCE
+        turn = abs(math.degrees(wrap_angle(cur.pose.yaw - pose.yaw))) % 180.0
+        turn = min(turn, 180.0 - turn)
+        same_support = cur.on == on
+        support_kept = on is None or on not in final
+        if oid in carried_blocked or (same_support and support_kept and on is not None):
+            kept.append(oid)
+            continue
+        if same_support and near and turn <= KEEP_TURN_DEG:
+            kept.append(oid)
+            continue
+        if same_support and on is None and rels and all(holds(scene, r) for r in rels):
+            # Already standing in every remembered relation: no need to move it.
+            kept.append(oid)
+            continue
+        moving.append(oid)
+        final[oid] = ghost
+    # Rules: unseen objects on their kind's support or with their kind.
+    for oid, rule in rules.items():
+        if oid not in concerned:
+            continue
+        cur = scene.get(oid)
+        if rule.relation == "on":
+            sup = final_pose(rule.target[0])
+            relations.append(Relation("on", (oid, sup.id)))
+            if cur.on == sup.id and sup.id not in final:
+                kept.append(oid)
+                continue
+            final[oid] = cur.moved(Pose2(sup.pose.x, sup.pose.y, sup.pose.yaw), on=sup.id)
+        else:
+            peer = final_pose(rule.target[0])
+            relations.append(Relation("together", (oid, *rule.target)))
+            trial_scene = scene.replaced(*(final.values()))
+            if holds(trial_scene, Relation("together", (oid, *rule.target))):
+                kept.append(oid)
+                continue
+            final[oid] = cur.moved(peer.pose)
+        moving.append(oid)
+        ghosts.append(final[oid])
+    # Place each moving object: its goal pose, else the nearest free one where its relations
+    # hold, among the objects that stay and those placed before it.
+    placed: dict[str, ObjectState] = {}
+    staying = [o for o in scene.objects if o.id not in moving]
+    for oid in moving:
+        goal = final[oid]
+        settled = [*staying, *placed.values()]
+        work = Scene(scene.name, scene.workspace, (*settled, scene.get(oid)))
+        settled_ids = {o.id for o in settled} | {oid}
+        mine = [
+            r
+            for r in relations
+            if oid in r.args and all(a in settled_ids for a in r.args)
+        ]
+
+        def accept(cand: ObjectState, mine=mine, work=work) -> bool:
+            trial = work.replaced(cand)
+            if any(
+                o.id != cand.id and overlaps(cand, o) and not rests_on(trial, cand, o)
+                and not rests_on(trial, o, cand)
+                for o in trial.objects
+            ):
+                return False
+            return all(holds(trial, r) for r in mine)
+
+        found = freespace.rank(
+            work,
+            oid,
+            ideals=[goal.pose],
+            accept=accept,
+            on=goal.on,
+            max_distance=SEARCH_DISTANCE,
+            min_clearance=clearance,
+        )
+        if not found:
+            what = " and ".join(str(r) for r in mine) or "its remembered place"
+            return Refusal(
+                f"no free place for {oid} where {what} holds on the table as it is now"
+            )
+        placed[oid] = found[0].obj
+    # Relations the goal keeps: those over objects on the table now.
+    goal_relations = tuple(
+        dict.fromkeys(r for r in relations if all(a in present for a in r.args))
+    )
+    final_scene = scene.replaced(*placed.values())
+    broken = [r for r in goal_relations if not holds(final_scene, r)]
+    # Relations between objects that both stay (neither moved) and do not hold are not the
+    # plan's to make: the goal drops them only where nothing it moves takes part.
+    goal_relations = tuple(
+        r for r in goal_relations if r not in broken or any(a in placed for a in r.args)
+    )
+    for r in goal_relations:
+        if r in broken:
+            continue
+    stuck = _stuck(scene, final_scene, source, present, anchor, placed)
+    if stuck is not None:
+        return Refusal(stuck)
+    execution = _execution_order(scene, placed)
+    return RestoreGoal(
+        arrangement=memory,
+        used=tuple(dict.fromkeys([memory, *source.values()])),
+        placements=tuple(Placement(o.id, o.pose, o.on) for o in execution),
+        relations=goal_relations,
+        unknown=tuple(unknown),
+        rules=tuple(rules[i] for i in rules if i in concerned),
+        ghosts=tuple(ghosts),
+        anchor=anchor,
+        shift=shift,
+        kept=tuple(kept),
+    )
+
+
+def _execution_order(scene: Scene, placed: dict[str, ObjectState]) -> list[ObjectState]:
+    """Moves in an order where none lands on a spot another still occupies, supports first."""
+    from twin.scene import overlaps
+
+    left = dict(placed)
+    current = {o.id: o for o in scene.objects}
+    out: list[ObjectState] = []
+    while left:
+        ready = None
+        for oid, goal in left.items():
+            if goal.on is not None and goal.on in left:
+                continue  # its support moves first
+            if any(r.on == oid for r in current.values() if r.id in left):
+                continue  # what rests on it leaves first
+            blocked = any(
+                other != oid and other in left and overlaps(goal, current[other])
+                and current[other].id != goal.on
+                for other in left
+            )
+            if not blocked:
+                ready = oid
+                break
+        if ready is None:
+            ready = next(iter(left))
+        out.append(left.pop(ready))
+        current[ready] = out[-1]
+    return out
+
+
+def _stuck(scene, final_scene, source, present, anchor, placed) -> str | None:
+    """Why the goal cannot be reached because an object out of its remembered relations
+    cannot be picked up (None: nothing of the kind)."""
+    from twin.motion.grasp import fit_problem
+
+    for oid, mem in source.items():
+        if oid == anchor or oid in placed:
+            continue
+        obj = scene.get(oid)
+        problem = fit_problem(obj)
+        if problem is None:
+            continue
+        rec = mem.get(oid)
+        if rec.on != obj.on and (rec.on is None or rec.on in present):
+            where = f"on {rec.on}" if rec.on else "on the table"
+            return f"{oid} is not where it belongs ({where}) and cannot be moved: {problem}"
+        for other in mem.objects:
+            if other.id == oid or other.id not in present or other.on is not None or rec.on:
+                continue
+            if other.id not in placed and other.id != anchor:
+                continue
+            name = _directional(rec, other)
+            if name is None:
+                continue
+            if not holds(final_scene, Relation(name, (oid, other.id))):
+                return (
+                    f"{oid} is not where it belongs ({name.replace('_', ' ')} {other.id}) "
+                    f"and cannot be moved: {problem}"
+                )
+    return None

@@ -1,0 +1,324 @@
+"""Restore / put-away through the pipeline: the reading, the chosen arrangement, the goal.
+
+``PreferenceMemory`` holds the remembered arrangements (and "today"); ``with_memory`` wraps a
+parser so that an instruction with no relation ("tidy up the desk") becomes one clause whose
+relations are the goal's, and ``MemoryPlanner`` wraps a planner so that such a clause is
+proposed from the goal; every other clause goes to the wrapped ones unchanged. The proposal is
+then verified like any other (the twin's verifier: relations, validity, geometry, reach).
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
+
+from twin.reasoning import freespace
+from twin.reasoning.preferences.arrangement import Arrangement
+from twin.reasoning.preferences.goal import RestoreGoal, build_goal
+from twin.reasoning.preferences.reading import DAY, LATEST, NAME, RestoreAsk, read_restore
+from twin.reasoning.preferences.rules import Rule
+from twin.reasoning.types import (
+    ParsedClause,
+    ParsedInstruction,
+    Refusal,
+    StepProposal,
+    StepRequest,
+)
+from twin.scene import Scene
+
+# An arrangement is of this table when it holds at least this share of today's objects.
+MIN_SHARED = 0.4
+# Least clearances of a searched pose, per proposal round (the RG2's open fingers need room).
+ROUND_CLEARANCES = (0.0, freespace.MIN_CLEARANCE, 0.015)
+
+
+@dataclass(frozen=True)
+class RestoreClause(ParsedClause):
+    """A clause read as a restore / put-away goal."""
+
+    ask: RestoreAsk | None = None
+    goal: RestoreGoal | None = None
+
+
+@dataclass
+class PreferenceMemory:
+    """The remembered arrangements a restore instruction draws on."""
+
+    # Oldest first.
+    arrangements: list[Arrangement] = field(default_factory=list)
+    # The day "yesterday" counts from (None: the real today).
+    today: _dt.date | None = None
+    # Rules for unseen objects from a language model, by scene id (None: none asked).
+    rule_source: Callable[[Scene, Sequence[Arrangement], Sequence[str]], dict[str, Rule]] | None = (
+        None
+    )
+    # The restore clause of the last instruction read (for the result's memory section).
+    last_clause: ParsedClause | None = None
+
+    def day(self) -> _dt.date:
+        return self.today or _dt.date.today()
+
+    def of_table(self, scene: Scene) -> list[Arrangement]:
+        """The arrangements of this table (sharing most of its objects), oldest first."""
+        ids = set(scene.ids)
+        out = []
+        for a in self.arrangements:
+            shared = len(ids & set(a.ids))
+            if shared >= 2 and shared >= MIN_SHARED * min(len(ids), len(a.ids)):
+                out.append(a)
+        return sorted(out, key=lambda a: (a.recorded or "", a.created or ""))
+
+
+def _days(arrs: Sequence[Arrangement]) -> str:
+    return ", ".join(dict.fromkeys(a.recorded or "an unknown day" for a in arrs))
+
+
+def choose(ask: RestoreAsk, table: Sequence[Arrangement]) -> Arrangement | Refusal:
+    """The arrangement the words pick among this table's (oldest first)."""
+    if ask.select == LATEST:
+        return table[-1]
+    if ask.select == NAME:
+        hits = [a for a in table if a.name == ask.value]
+        if hits:
+            return hits[-1]
+        return Refusal(f"no remembered arrangement of this table is called '{ask.value}'")
+    hits = [a for a in table if a.recorded == ask.value]
+    if hits:
+        return hits[-1]
+    return Refusal(
+        f"nothing was remembered of this table on {ask.value} ({ask.said}); it was "
+        f"remembered on {_days(table)}"
+    )
+
+
+def out_of_place(scene: Scene, table: Sequence[Arrangement]) -> list[str]:
+    """Ids not where the newest arrangement had them (rough: another support or > 3 cm)."""
+    if not table:
+        return list(scene.ids)
+    last = table[-1]
+    out = []
+    for o in scene.objects:
+        if not last.has(o.id):
+            out.append(o.id)
+            continue
+        r = last.get(o.id)
+        if r.on != o.on or (
+            o.on is None and abs(r.pose.x - o.pose.x) + abs(r.pose.y - o.pose.y) > 0.03
+        ):
+            out.append(o.id)
+    return out
+
+
+def reading_words(goal: RestoreGoal, scene: Scene, ask: RestoreAsk) -> str:
+    """The reading in words: "restoring 'work mode' of 2026-12-14: mug right of laptop, ..."."""
+    verb = "restoring" if ask.kind == "restore" else "putting back as in"
+    parts = []
+    shown = 0
+    for r in goal.relations:
+        if shown >= 8:
+            parts.append("...")
+            break
+        a = r.args
+        word = {"on": "in" if getattr(scene.get(a[1]), "container", False) else "on"}.get(
+            r.name, r.name.replace("_", " ")
+        )
+        if r.name == "together":
+            parts.append(f"{' and '.join(a)} together")
+        else:
+            parts.append(f"{a[0]} {word} {a[1]}")
+        shown += 1
+    text = f"{verb} {goal.arrangement.title()}"
+    if parts:
+        text += ": " + ", ".join(parts)
+    for rule in goal.rules:
+        text += f"; {rule.object_id} goes with its kind ({rule.because})"
+    for u in goal.unknown:
+        text += f"; {u.sentence()}, so it stays where it is"
+    if not goal.placements:
+        text += "; everything is already where it belongs"
+    return text
+
+
+def memory_json(goal: RestoreGoal, ask: RestoreAsk, reading: str) -> dict:
+    """The JSON result's ``memory`` section: which arrangement, the reading, rules, unknowns."""
+    return {
+        "kind": ask.kind,
+        "select": ask.select,
+        "said": ask.said,
+        "arrangement": goal.arrangement.id,
+        "name": goal.arrangement.name,
+        "recorded": goal.arrangement.recorded,
+        "origin": goal.arrangement.origin,
+        "used": [a.id for a in goal.used],
+        "anchor": goal.anchor,
+        "shift": [round(goal.shift[0], 4), round(goal.shift[1], 4)],
+        "reading": reading,
+        "rules": [r.to_json() for r in goal.rules],
+        "unknown": [
+            {"id": u.object_id, "label": u.label, "why": u.why, "said": u.sentence()}
+            for u in goal.unknown
+        ],
+        "kept": list(goal.kept),
+        "ghosts": [{"id": g.id, "pose": g.pose.to_list(), "on": g.on} for g in goal.ghosts],
+    }
+
+
+def restore_clause(
+    text: str, scene: Scene, memory: PreferenceMemory, *, clearance: float | None = None
+) -> RestoreClause | ParsedClause | None:
+    """The restore clause of an instruction (a refusal's clause carries ``error``), or None
+    when the instruction is no restore request."""
+    table = memory.of_table(scene)
+    names = [a.name for a in table if a.name]
+    ask = read_restore(
+        text, scene, names=names, today=memory.day(), out_of_place=out_of_place(scene, table)
+    )
+    if ask is None:
+        return None
+    if ask.error:
+        return RestoreClause(text=text, error=ask.error, ask=ask)
+    if not table:
+        return RestoreClause(
+            text=text,
+            error="nothing about this table is remembered, so there is no place things "
+            "belong yet (record one: twin experiences add --arrangement SCENE_FILE)",
+            ask=ask,
+        )
+    chosen = choose(ask, table)
+    if isinstance(chosen, Refusal):
+        return RestoreClause(text=text, error=chosen.reason, ask=ask)
+    older = tuple(reversed(table)) if ask.select == LATEST else (chosen,)
+    extra = None
+    if memory.rule_source is not None:
+        unseen = [o.id for o in scene.objects if not any(a.has(o.id) for a in table)]
+        if ask.objects is not None:
+            unseen = [i for i in unseen if i in ask.objects]
+        if unseen:
+            extra = memory.rule_source(scene, [chosen], unseen)
+    goal = build_goal(
+        scene,
+        chosen,
+        ask.objects,
+        older=older,
+        clearance=clearance if clearance is not None else ROUND_CLEARANCES[0],
+        extra_rules=extra,
+    )
+    if isinstance(goal, Refusal):
+        return RestoreClause(text=text, error=goal.reason, ask=ask)
+    if ask.kind == "put-away":
+        unknown = [u for u in goal.unknown if u.object_id in (ask.objects or ())]
+        if unknown:
+            return RestoreClause(
+                text=text, error="; ".join(u.sentence() for u in unknown), ask=ask, goal=goal
+            )
+    if not goal.placements:
+        return RestoreClause(
+            text=text,
+            error=f"nothing to do: {reading_words(goal, scene, ask)}",
+            ask=ask,
+            goal=goal,
+        )
+    return RestoreClause(
+        text=text, relations=goal.relations, moved=goal.moved, ask=ask, goal=goal
+    )
+
+
+def with_memory(
+    parse: Callable[[str, Scene], ParsedInstruction], memory: PreferenceMemory
+) -> Callable[[str, Scene], ParsedInstruction]:
+    """A parser that reads an instruction with no relation as a restore / put-away goal."""
+
+    def parse_with_memory(text: str, scene: Scene) -> ParsedInstruction:
+        parsed = parse(text, scene)
+        if parsed.clauses and all(c.relations and not c.error for c in parsed.clauses):
+            return parsed
+        clause = restore_clause(text, scene, memory)
+        memory.last_clause = clause
+        if clause is None:
+            return parsed
+        return ParsedInstruction(text=text, clauses=(clause,))
+
+    parse_with_memory.memory = memory  # type: ignore[attr-defined]
+    return parse_with_memory
+
+
+class MemoryPlanner:
+    """A planner that proposes a restore clause from its goal; the wrapped one otherwise."""
+
+    def __init__(self, inner, memory: PreferenceMemory) -> None:
+        self.inner = inner
+        self.memory = memory
+        self.name = inner.name
+
+    @property
+    def llm_calls(self) -> int:
+        return int(getattr(self.inner, "llm_calls", 0) or 0)
+
+    def __getattr__(self, item):
+        return getattr(self.inner, item)
+
+    def propose(self, request: StepRequest) -> StepProposal | Refusal:
+        parsed = request.parsed
+        if not isinstance(parsed, RestoreClause):
+            return self.inner.propose(request)
+        if parsed.error or parsed.goal is None:
+            return Refusal(parsed.error or f"no placement was understood in '{request.clause}'")
+        goal = parsed.goal
+        rounds = len(request.feedback)
+        if rounds:
+            # A rejected proposal: the same goal with more room around each searched pose.
+            clearance = ROUND_CLEARANCES[min(rounds, len(ROUND_CLEARANCES) - 1)]
+            again = restore_clause(request.clause, request.scene, self.memory, clearance=clearance)
+            if isinstance(again, RestoreClause) and again.goal is not None and not again.error:
+                if set(again.goal.moved) <= set(parsed.moved):
+                    goal = again.goal
+        return StepProposal(
+            clause=request.clause,
+            placements=goal.placements,
+            relations=parsed.relations,
+            reference=goal.arrangement.id,
+            notes=reading_words(goal, request.scene, parsed.ask),
+        )
+
+
+def plan_with_memory(scene: Scene, instruction: str, *, memory: PreferenceMemory, planner, parse, **kw):
+    """``plan_instruction`` with the memory's restore reading; the result's JSON gains a
+    ``memory`` section (which arrangement, the reading, rules, unknown objects) when used."""
+    from twin.pipeline import plan_instruction
+
+    memory.last_clause = None
+    wrapped_parse = with_memory(parse, memory)
+    result = plan_instruction(
+        scene, instruction, planner=MemoryPlanner(planner, memory), parse=wrapped_parse, **kw
+    )
+    clause = memory.last_clause
+    if isinstance(clause, RestoreClause) and clause.ask is not None:
+        section: dict = {"kind": clause.ask.kind, "said": clause.ask.said}
+        if clause.goal is not None:
+            reading = reading_words(clause.goal, scene, clause.ask)
+            section = memory_json(clause.goal, clause.ask, reading)
+        if clause.error:
+            section["refused"] = clause.error
+        result = replace(result, extra={**result.extra, "memory": section})
+    return result
+
+
+def memory_from_scene_files(paths: Sequence, *, today: str | None = None) -> PreferenceMemory:
+    """A temporary memory of scene files recorded oldest first (a benchmark task's
+    ``memory``): held in this process only, the user's memory is never read or written."""
+    from twin.reasoning.preferences.arrangement import scene_file_arrangement
+
+    arrangements = [
+        scene_file_arrangement(p, arrangement_id=f"memory_{i + 1}_{_stem(p)}")
+        for i, p in enumerate(paths)
+    ]
+    day = _dt.date.fromisoformat(today) if today else None
+    return PreferenceMemory(arrangements=arrangements, today=day)
+
+
+def _stem(path) -> str:
+    import re
+    from pathlib import Path
+
+    return re.sub(r"[^a-z0-9]+", "_", Path(path).stem.lower()).strip("_")[:40] or "scene"

@@ -1,0 +1,315 @@
+"""Instructions that name no relation, read as restore / put-away goals.
+
+"tidy up the desk", "put everything back", "like last time", "like yesterday", "like on
+2026-12-17", "work mode please", "put the mug where it belongs", "put the markers away",
+"clear the table": the words say WHICH objects (all of them, or those named) and WHICH
+remembered arrangement (the most recent, one of a day, one of a name); the place itself
+comes from the memory (``twin.reasoning.preferences.goal``).
+
+The reading is pure words and dates: ``read_restore`` returns None when the text is no
+restore request, a ``RestoreAsk`` otherwise (with ``error`` set when it must be refused:
+a day or name that no arrangement has, an ambiguous "the apple", "put it back" with no
+referent).
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+import re
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from twin.reasoning.language.lexicon import COLOR_ALIASES, TAXONOMY, color_name
+from twin.reasoning.language.mentions import singular_forms
+from twin.scene import ObjectState, Scene
+
+# Which arrangement: the most recent, the last of a day, the one of a name.
+LATEST, DAY, NAME = "latest", "day", "name"
+
+# Words that make an instruction with no relation a restore / put-away request.
+_RESTORE = re.compile(
+    r"\b(tidy|tidied|tidying|clean(ed|ing)? up|clear(ed|ing)? (up|away|off)|clear the"
+    r"|declutter|straighten(ed|ing)? up|put (things|everything|stuff|it all)"
+    r"|back|away|belongs?|where (it|they|this|these|that|those) (go|goes|lives?|live|was|were)"
+    r"|like (last time|yesterday|before|it was|they were|on|the|for|that|this|we)"
+    r"|(set|make|arrange|lay|get)\b[\w\s]*\b(like|as it was|as before|up for|for the))\b"
+)
+_WEEKDAYS = ("monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday")
+_MONTHS = (
+    "january february march april may june july august september october november december"
+).split()
+_HOLIDAYS = {"christmas": (12, 25), "xmas": (12, 25), "new year": (1, 1), "halloween": (10, 31)}
+# Words of the whole table (a scope of everything), and fillers.
+_TABLE_WORDS = frozenset(
+    """table desk counter countertop bench workbench surface room kitchen bathroom office
+    place area top sink everything things stuff all it them mess""".split()
+)
+_FILLER = frozenset(
+    """a an the my our your his her their this that these those please could would can you
+    we i me us put place set make get arrange lay move bring tidy tidied clean up clear away
+    off back where belong belongs belonged go goes went was were is are be been it its it's
+    like last time yesterday before and to for of on in into onto at again how with what
+    look looks did do does day today morning afternoon evening tonight had have has just
+    so kindly now everything things stuff all them mess ones one always usually they there
+    thing which when after as same way declutter straighten sort out nice neat setup
+    """.split()
+)
+
+
+@dataclass(frozen=True)
+class RestoreAsk:
+    """What a restore / put-away instruction asks, in words and dates."""
+
+    # The instruction's text.
+    text: str
+    # "restore" (the whole table) or "put-away" (the objects named).
+    kind: str
+    # Ids of the objects named (None: everything on the table).
+    objects: tuple[str, ...] | None
+    # Which arrangement: LATEST, DAY or NAME.
+    select: str = LATEST
+    # The day (YYYY-MM-DD) of DAY, the name of NAME.
+    value: str = ""
+    # How the words said it ("yesterday", "on friday"), for the reading.
+    said: str = ""
+    # Why it must be refused (None: it can be planned).
+    error: str | None = None
+
+
+def _words(text: str) -> list[str]:
+    return re.findall(r"[a-z0-9]+(?:-[0-9]+)*", text.lower().replace("'s", ""))
+
+
+def _label_words(o: ObjectState) -> tuple[str, ...]:
+    return tuple(o.label.lower().replace("_", " ").split())
+
+
+def _forms(word: str) -> set[str]:
+    return {word, *singular_forms(word)}
+
+
+def _past_weekday(today: _dt.date, name: str) -> _dt.date:
+    back = (today.weekday() - _WEEKDAYS.index(name)) % 7 or 7
+    return today - _dt.timedelta(days=back)
+
+
+def _day_said(text: str, words: list[str], today: _dt.date | None) -> tuple[str, str] | None:
+    """(YYYY-MM-DD, how it was said) of a day the words name, or None."""
+    if m := re.search(r"\b(\d{4}-\d{2}-\d{2})\b", text):
+        try:
+            return _dt.date.fromisoformat(m.group(1)).isoformat(), m.group(1)
+        except ValueError:
+            return None
+    if today is None:
+        return None
+    low = " ".join(words)
+    if "day before yesterday" in low:
+        return (today - _dt.timedelta(days=2)).isoformat(), "the day before yesterday"
+    if "yesterday" in words:
+        return (today - _dt.timedelta(days=1)).isoformat(), "yesterday"
+    for w in ("today", "morning", "afternoon", "tonight", "evening"):
+        if w in words and (w == "today" or "this" in words):
+            return today.isoformat(), "today" if w == "today" else f"this {w}"
+    for holiday, (mo, d) in _HOLIDAYS.items():
+        if re.search(rf"\b{holiday}\b", low):
+            day = _dt.date(today.year, mo, d)
+            if day > today:
+                day = _dt.date(today.year - 1, mo, d)
+            return day.isoformat(), holiday
+    for name in _WEEKDAYS:
+        if name in words:
+            return _past_weekday(today, name).isoformat(), name
+    if m := re.search(r"\b(\d{1,2})(?:st|nd|rd|th)\b(?:\s+of\s+([a-z]+))?", low):
+        d = int(m.group(1))
+        month = m.group(2)
+        mo = _MONTHS.index(month) + 1 if month in _MONTHS else today.month
+        year = today.year
+        try:
+            day = _dt.date(year, mo, d)
+            if day > today:
+                day = _dt.date(year - 1, mo, d) if month else _prev_month(today, d)
+        except ValueError:
+            return None
+        return day.isoformat(), f"the {m.group(0)}"
+    return None
+
+
+def _prev_month(today: _dt.date, d: int) -> _dt.date:
+    y, m = (today.year, today.month - 1) if today.month > 1 else (today.year - 1, 12)
+    return _dt.date(y, m, d)
+
+
+def _content(word: str) -> bool:
+    return len(word) >= 4 and word not in _FILLER and word not in _TABLE_WORDS
+
+
+def _name_matches(words: list[str], names: Sequence[str]) -> list[str]:
+    """The remembered names the words say (a content word of the name said)."""
+    said = {f for w in words for f in _forms(w)}
+    out = []
+    for name in names:
+        parts = [p for p in _words(name) if _content(p) and p not in _WEEKDAYS]
+        if parts and any(_forms(p) & said for p in parts):
+            out.append(name)
+    return out
+
+
+def _colour_of(o: ObjectState) -> str | None:
+    return color_name(o.color) if getattr(o, "color", None) is not None else None
+
+
+_COLOURS = frozenset(
+    "red green blue yellow orange purple pink brown white black grey gray violet silver "
+    "golden".split()
+)
+
+
+def _mentions(words: list[str], scene: Scene) -> tuple[list[list[ObjectState]], list[str]]:
+    """Groups of objects the words name (one group per noun phrase), and singular nouns.
+
+    A label is matched longest first ("pen tray" before "pen"); a colour word before it
+    keeps the objects of that colour; a plural keeps them all. Returns the groups and, per
+    group, whether the noun was singular ("s" / "p").
+    """
+    labels: dict[tuple[str, ...], list[ObjectState]] = {}
+    for o in scene.objects:
+        for key in dict.fromkeys((_label_words(o), (o.id,))):
+            labels.setdefault(key, []).append(o)
+    # Category words ("the toys", "the fruit") name the objects of that category.
+    groups: list[list[ObjectState]] = []
+    numbers: list[str] = []
+    i = 0
+    used = [False] * len(words)
+    keys = sorted(labels, key=len, reverse=True)
+    while i < len(words):
+        hit = None
+        for key in keys:
+            n = len(key)
+            seg = words[i : i + n]
+            if len(seg) < n:
+                continue
+            ok = all(a == b for a, b in zip(seg[:-1], key[:-1], strict=True)) and (
+                key[-1] in _forms(seg[-1])
+            )
+            if ok:
+                hit = (key, n)
+                break
+        if hit is None:
+            i += 1
+            continue
+        key, n = hit
+        objs = list(labels[key])
+        plural = words[i + n - 1] != key[-1]
+        colour = words[i - 1] if i > 0 and words[i - 1] in _COLOURS else None
+        if colour is not None:
+            colour = COLOR_ALIASES.get(colour, colour)
+            objs = [o for o in objs if _colour_of(o) == colour] or objs
+        for k in range(i, i + n):
+            used[k] = True
+        groups.append(objs)
+        numbers.append("p" if plural or words[i - 1 : i] in (["all"], ["both"]) else "s")
+        i += n
+    return groups, numbers
+
+
+def _category_objects(words: list[str], scene: Scene) -> list[ObjectState] | None:
+    from twin.reasoning.language.lexicon import CATEGORY_WORDS
+
+    for w in words:
+        key = CATEGORY_WORDS.get(w)
+        if key is not None:
+            members = TAXONOMY.get(key, frozenset())
+            objs = [
+                o
+                for o in scene.objects
+                if o.label.replace(" ", "_") in members or o.label.split()[-1] in members
+            ]
+            return objs
+    return None
+
+
+def read_restore(
+    text: str,
+    scene: Scene,
+    *,
+    names: Sequence[str] = (),
+    today: _dt.date | None = None,
+    out_of_place: Sequence[str] | None = None,
+) -> RestoreAsk | None:
+    """The restore / put-away request of an instruction with no relation, or None.
+
+    Args:
+        text: The instruction.
+        scene: The table as it is now.
+        names: The names of the remembered arrangements ("work mode").
+        today: The day "yesterday" and "on friday" count from (None: no relative days).
+        out_of_place: Ids not where the memory has them (a singular "the apple" that fits
+            two objects is still clear when only one of them is out of place).
+    """
+    low = text.lower()
+    words = _words(text)
+    named = _name_matches(words, names)
+    if not named and not _RESTORE.search(low):
+        return None
+    day = _day_said(text, words, today)
+    select, value, said = LATEST, "", "the most recent"
+    error = None
+    if len(named) > 1:
+        error = (
+            f"'{text}' fits several remembered arrangements ({', '.join(repr(n) for n in named)})"
+            ": say which one"
+        )
+    elif named:
+        select, value, said = NAME, named[0], f"'{named[0]}'"
+    elif day is not None:
+        select, value, said = DAY, day[0], day[1]
+    elif re.search(r"\b(that|one|some|other) time\b", low) and "last time" not in low:
+        error = (
+            f"'{text}': which time? name the day or the arrangement "
+            + (f"({', '.join(repr(n) for n in names)} or a day)" if names else "(a day)")
+        )
+    # The objects: the nouns said, else the whole table.
+    groups, numbers = _mentions(words, scene)
+    objects: tuple[str, ...] | None = None
+    kind = "restore"
+    if groups:
+        ids: list[str] = []
+        for objs, number in zip(groups, numbers, strict=True):
+            if number == "s" and len(objs) > 1:
+                away = [o for o in objs if out_of_place is None or o.id in out_of_place]
+                if len(away) == 1:
+                    objs = away
+                elif error is None:
+                    cands = ", ".join(o.id for o in (away or objs))
+                    error = (
+                        f"'the {objs[0].label}' could be any of {cands}: say which one "
+                        "(by colour or position)"
+                    )
+            ids += [o.id for o in objs if o.id not in ids]
+        objects = tuple(ids)
+        kind = "put-away"
+    else:
+        cat = _category_objects(words, scene)
+        if cat is not None and cat and "table" not in words:
+            # "clean up the toys": the whole table's toys are what is tidied.
+            objects, kind = None, "restore"
+        elif re.search(r"\b(put|place|move|bring) (it|them|this|that|these|those) (back|away)", low):
+            if error is None:
+                error = (
+                    f"'{text}': '{re.search(r'(it|them|this|that|these|those) (back|away)', low).group(1)}'"
+                    " names no object here: say which object to put back"
+                )
+    # Words after "like" that name no arrangement, day or object: an unknown name.
+    if error is None and select == LATEST and (m := re.search(r"\blike (?:on |for |the |a )*(.+)$", low)):
+        rest = [w for w in _words(m.group(1)) if _content(w)]
+        known_objects = {w for o in scene.objects for w in _label_words(o)}
+        unknown = [w for w in rest if not (_forms(w) & known_objects) and w not in ("last",)]
+        if unknown:
+            said_name = " ".join(_words(m.group(1)))
+            error = (
+                f"no remembered arrangement is called '{said_name}'"
+                + (f" (the named ones: {', '.join(repr(n) for n in names)})" if names else "")
+            )
+    return RestoreAsk(
+        text=text, kind=kind, objects=objects, select=select, value=value, said=said, error=error
+    )
