@@ -1,15 +1,19 @@
 """The offline reader on the language benchmark: read correctly, refused, read wrongly.
 
-For every task of benchmarks/language/{dev,test} the instruction is read by
+For every task of benchmarks/language/{dev,test,fresh,blind} the instruction is read by
 ``twin.reasoning.instruction.parse_instruction`` and compared with the task's ``expect``:
 *correct* when it has one clause per expected step and each clause's relations are exactly
 one alternative of that step (objects and relations alike; labels in ``expect`` stand for
 every object of the label; beside/near/far_from/together ignore argument order), *refused*
 when a clause was not understood (its error is the reason), *wrong* otherwise. A task that
-must be refused (``expect_refusal: true``) is correct when refused and wrong when read.
+must be refused (``expect_refusal: true``) is correct when refused and wrong when read,
+except one tagged ``impossible`` (a basket into a smaller tin): reading it is the reader's
+job, refusing it the planner's, so a reading of it counts as ``physical`` (``twin bench``
+scores the refusal).
 Parse time is the wall time of parse_instruction per instruction.
 
-    .venv/bin/python benchmarks/language.py            # both parts
+    .venv/bin/python benchmarks/language.py            # every part
+    .venv/bin/python benchmarks/language.py --part blind  # written blind (issue 22)
     .venv/bin/python benchmarks/language.py --part dev --show   # list what is not correct
 
 End to end (read, planned, verified and scored by the SPEC): ``twin bench
@@ -66,7 +70,7 @@ def judge(task) -> tuple[str, str, float]:
         if errors:
             return "correct", errors[0], dt
         return (
-            "wrong",
+            "physical" if "impossible" in task.tags else "wrong",
             "read as " + "; ".join(str(r) for c in parsed.clauses for r in c.relations),
             dt,
         )
@@ -102,6 +106,7 @@ def run_part(part: str) -> dict:
         "must_refuse": n - placing,
         "refused_correctly": count("correct", True),
         "must_refuse_read": count("wrong", True),
+        "left_to_the_planner": count("physical", True),
         "parse_p50_ms": 1000 * statistics.median(times),
         "parse_p95_ms": 1000 * times[min(n - 1, int(0.95 * n))],
         "rows": [
@@ -113,23 +118,24 @@ def run_part(part: str) -> dict:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--part", choices=("dev", "test", "fresh", "both", "all"), default="all")
+    p.add_argument("--part", choices=("dev", "test", "fresh", "blind", "both", "all"), default="all")
     p.add_argument("--show", action="store_true", help="list the tasks not read correctly")
     p.add_argument("--json", type=Path, help="write the figures (and every row) here")
     args = p.parse_args(argv)
-    parts = {"both": ("dev", "test"), "all": ("dev", "test", "fresh")}.get(args.part, (args.part,))
+    parts = {"both": ("dev", "test"), "all": ("dev", "test", "fresh", "blind")}.get(args.part, (args.part,))
     results = [run_part(part) for part in parts]
     for r in results:
         pct = 100.0 * r["read_correctly"] / max(r["placements"], 1)
         print(
             f"{r['part']}: {r['read_correctly']}/{r['placements']} read correctly ({pct:.1f}%), "
             f"{r['refused']} refused, {r['read_wrongly']} read wrongly; must-refuse "
-            f"{r['refused_correctly']}/{r['must_refuse']} refused, {r['must_refuse_read']} read; "
+            f"{r['refused_correctly']}/{r['must_refuse']} refused, {r['must_refuse_read']} read, "
+            f"{r['left_to_the_planner']} impossible ones read for the planner to refuse; "
             f"parse p50 {r['parse_p50_ms']:.1f} ms, p95 {r['parse_p95_ms']:.1f} ms"
         )
         if args.show:
             for row in r["rows"]:
-                if row["outcome"] != "correct":
+                if row["outcome"] not in ("correct", "physical"):
                     print(
                         f"  [{row['outcome']}] {row['id']}: {row['instruction']}\n      {row['detail']}"
                     )

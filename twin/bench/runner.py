@@ -14,7 +14,7 @@ from twin.bench.scoring import TaskScore, score_plan
 from twin.bench.tasks import Task
 from twin.errors import TwinError
 from twin.pipeline import plan_instruction
-from twin.result import PlanResult
+from twin.result import PlanResult, failed
 from twin.scene import Scene, write_atomically
 
 EXECUTE_MODES = ("sim",)
@@ -110,15 +110,20 @@ def run_task(
     kw = {} if max_rounds is None else {"max_rounds": max_rounds}
     if not make_room:
         kw["make_room"] = False
-    result = plan_instruction(
-        task.scene,
-        task.instruction,
-        planner=method.planner,
-        parse=method.parse,
-        retriever=method.retriever,
-        verifier=method.verifier,
-        **kw,
-    )
+    try:
+        result = plan_instruction(
+            task.scene,
+            task.instruction,
+            planner=method.planner,
+            parse=method.parse,
+            retriever=method.retriever,
+            verifier=method.verifier,
+            **kw,
+        )
+    except Exception as e:  # a bug in one task is that task's failure; the run goes on
+        result = failed(
+            task.instruction, f"unexpected error: {type(e).__name__}: {e}", initial=task.scene
+        )
     executed = None
     final = None
     if execute is not None and result.ok:
@@ -126,6 +131,8 @@ def run_task(
             final, executed = execute(task.scene, result)
         except TwinError as e:
             executed = {"error": str(e)}
+        except Exception as e:  # likewise for a crash while executing
+            executed = {"error": f"unexpected error: {type(e).__name__}: {e}"}
     wall = time.perf_counter() - t0
     if executed is not None and "error" in executed:
         score = TaskScore("failed", (), f"execution: {executed['error']}")

@@ -128,7 +128,10 @@ def aspect_problem(scene: Scene, obj: ObjectState) -> str | None:
         return None
     bottom = chain[-1]
     height = obj.z + obj.height - bottom.z
-    narrow = min(min(o.length, o.width) for o in [obj, *chain] if not o.support)
+    # The narrowest part that is not a support (a plate under a tower is wide); a stack of
+    # supports only ("stack the coasters") is judged on all of its parts.
+    parts = [o for o in [obj, *chain] if not o.support] or [obj, *chain]
+    narrow = min(min(o.length, o.width) for o in parts)
     if height > MAX_ASPECT * narrow:
         return (
             f"the stack from {bottom.id} up to {obj.id} would be {height * 100:.0f} cm tall on "
