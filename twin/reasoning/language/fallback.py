@@ -66,8 +66,9 @@ def similar_label(noun: str, labels: list[str]) -> str | None:
     return labels[i] if sim >= NOUN_MIN and margin >= NOUN_MARGIN else None
 
 
-def category_of(label: str, taxonomy: dict[str, frozenset[str]]) -> str | None:
-    """The taxonomy category of a label the taxonomy lacks, when the model is sure enough.
+def category_of(label: str, taxonomy: dict[str, frozenset[str]]) -> tuple[str | None, bool]:
+    """(the nearest taxonomy category of a label the taxonomy lacks, whether the model is
+    sure enough); (None, False) without the model.
 
     A category's score is the mean similarity of the label to its three most similar
     members (prototypes), which the small model judges far better than the bare word.
@@ -76,7 +77,7 @@ def category_of(label: str, taxonomy: dict[str, frozenset[str]]) -> str | None:
     members = [sorted(n.replace("_", " ") for n in taxonomy[k]) for k in keys]
     vs = _vectors([label, *(m for ms in members for m in ms)])
     if vs is None:
-        return None
+        return None, False
     q, rest = vs[0], vs[1:]
     scores, at = [], 0
     for ms in members:
@@ -86,7 +87,8 @@ def category_of(label: str, taxonomy: dict[str, frozenset[str]]) -> str | None:
     order = np.argsort(scores)[::-1]
     best, second = scores[order[0]], scores[order[1]]
     ok = best >= CATEGORY_MIN and best - second >= CATEGORY_MARGIN
-    return keys[order[0]] if ok else None
+    # Below the threshold it is no member of any; above it without the margin, unsure.
+    return (keys[order[0]] if best >= CATEGORY_MIN else None), ok
 
 
 _RELATION_KINDS = ("left_of", "right_of", "in_front_of", "behind", "on", "beside", "near")

@@ -80,6 +80,8 @@ PLACE_VERBS = _inflect(
     "make",
     "build",
     "form",
+    "tidy",
+    "line",
 ) | {"laid", "brought", "kept", "went", "gone", "came", "sat", "stood", "lying", "lies", "got"}
 # Verbs of picking up: "pick up X and put it ...", "take X off Y".
 TAKE_VERBS = _inflect("take", "pick", "grab", "lift", "remove", "fetch", "unstack") | {
@@ -95,6 +97,7 @@ FILLER = frozenset(
     ok okay hey thanks thank love so that which who such sure try let us lets me for also
     well go ahead really maybe perhaps somewhere exactly precisely directly immediately
     if possible right away here again instead rather actually there's whilst while
+    pls plz please ta cheers
     """.replace("?", "").split()
 ) - {"across"}
 # Determiners and quantifiers of a noun phrase.
@@ -103,10 +106,10 @@ UNIVERSAL = frozenset({"all", "every", "each", "both"})
 NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "both": 2}
 EVERYTHING = frozenset({"everything", "anything"})
 GENERIC = frozenset("one ones thing things object objects item items stuff piece pieces".split())
-PRONOUNS_SINGULAR = frozenset({"it"})
+PRONOUNS_SINGULAR = frozenset({"it", "him"})
 PRONOUNS_PLURAL = frozenset({"them", "they"})
 # "a pair of pliers", "the slice of toast": the noun after "of" is the object.
-MEASURES = frozenset("pair slice piece roll bit bunch box packet bag stick sheet".split())
+MEASURES = frozenset("pair slice piece roll bit bunch box packet bag stick sheet bar".split())
 # Words before a noun that never pick one object out ("the coffee mug", "the fruit bowl").
 COMPOUND = frozenset(
     """
@@ -169,7 +172,10 @@ COLORS: dict[str, tuple[float, float, float]] = {
     "black": (0.08, 0.08, 0.08),
     "grey": (0.50, 0.50, 0.50),
 }
-COLOR_ALIASES = {"gray": "grey", "violet": "purple", "silver": "grey", "golden": "yellow"}
+COLOR_ALIASES = {
+    "gray": "grey", "violet": "purple", "silver": "grey", "golden": "yellow", "clear": "white",
+    "transparent": "white",
+}  # fmt: skip
 
 
 def color_name(rgb: tuple[float, float, float]) -> str:
@@ -272,16 +278,40 @@ TAXONOMY: dict[str, frozenset[str]] = {
     "toy": frozenset(
         """
         toy_car teddy_bear ball block doll robot puzzle rattle yoyo top lego train truck
-        dinosaur figure
+        dinosaur figure rubber_duck duck
         """.split()
     ),
     "stationery": frozenset(
         """
         pen pencil marker eraser stapler tape ruler scissors notebook sharpener crayon
-        paper_clip glue_stick
+        paper_clip glue_stick highlighter sticky_notes sticky_note post_it tape_dispenser
+        hole_punch envelope notepad
         """.split()
     ),
     "dish": frozenset("plate bowl cup mug glass saucer".split()),
+    # Glasses of every kind (a tumbler is a glass).
+    "glass": frozenset("glass tumbler wine_glass pint_glass shot_glass beaker goblet".split()),
+    "drink": frozenset(
+        """
+        bottle can beer soda tonic juice juice_box juice_carton sippy_cup milk water_bottle
+        wine soda_can beer_bottle tonic_can cola lemonade carton drink
+        """.split()
+    ),
+    "sharp": frozenset(
+        "knife scissors craft_knife bread_knife razor blade cutter scalpel needle pin".split()
+    ),
+    "painting": frozenset(
+        "paint paint_pot paintbrush brush palette easel canvas paint_tube watercolour".split()
+    ),
+    "writing": frozenset(
+        "pen pencil marker highlighter crayon chalk felt_tip fountain_pen biro".split()
+    ),
+    "electronics": frozenset(
+        """
+        phone laptop tablet mouse keyboard charger cable headphones earbuds camera remote
+        speaker calculator
+        """.split()
+    ),
 }
 # Category words (singular and plural forms people use) -> taxonomy key.
 CATEGORY_WORDS = {
@@ -295,10 +325,30 @@ CATEGORY_WORDS = {
     "toy": "toy", "toys": "toy",
     "stationery": "stationery", "office supplies": "stationery",
     "dish": "dish", "dishes": "dish", "crockery": "dish", "tableware": "dish",
+    "glass": "glass", "glasses": "glass",
+    "drink": "drink", "drinks": "drink", "beverage": "drink", "beverages": "drink",
+    "sharp things": "sharp", "sharp objects": "sharp", "sharp stuff": "sharp",
+    "anything sharp": "sharp", "everything sharp": "sharp", "sharp ones": "sharp",
+    "sharp items": "sharp",
+    "painting stuff": "painting", "painting things": "painting", "painting supplies": "painting",
+    "paints": "painting", "art supplies": "painting", "painting gear": "painting",
+    "writing things": "writing", "drawing things": "writing", "writing stuff": "writing",
+    "writing tools": "writing",
+    "electronics": "electronics", "gadgets": "electronics", "devices": "electronics",
 }  # fmt: skip
 # Category words that are mass nouns: "the fruit" means all of it.
 MASS_CATEGORIES = frozenset(
-    {"fruit", "cutlery", "silverware", "flatware", "veg", "stationery", "crockery", "tableware"}
+    {
+        "fruit", "cutlery", "silverware", "flatware", "veg", "stationery", "crockery",
+        "tableware", "anything sharp", "everything sharp", "painting stuff", "writing stuff",
+        "sharp stuff", "electronics",
+    }
+)  # fmt: skip
+# Words that mark a sentence as a remark, not a step ("careful with the eggs!", "ugh my desk
+# is a mess"): such a sentence, with no placement phrase and no negation, is not a step;
+# the objects it names are what a later "them" or "him" may mean.
+REMARK_WORDS = frozenset(
+    "careful ugh oops mess messy gonna guests hmm argh yikes whoa phew sigh hurry".split()
 )
 # Other tabletop nouns the reader knows: said of an object the scene lacks, they are
 # refused at once ("there is no cup on the table") instead of matched by meaning.

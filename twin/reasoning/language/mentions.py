@@ -61,7 +61,21 @@ class _Words:
 
 
 def label_text(o: ObjectState) -> str:
-    return o.label.replace("_", " ").lower()
+    """The label as words ("play-doh" -> "play doh", as the instruction's words are)."""
+    return " ".join(o.label.replace("_", " ").replace("-", " ").lower().split())
+
+
+def _key(o: ObjectState) -> str:
+    # The label as a taxonomy key ("sticky notes" -> sticky_notes).
+    return label_text(o).replace(" ", "_")
+
+
+def _plural(word: str) -> str:
+    if word.endswith(("s", "x", "ch", "sh")):
+        return word + "es"
+    if word.endswith("y") and word[-2:-1] not in tuple("aeiou"):
+        return word[:-1] + "ies"
+    return word + "s"
 
 
 def seen(scene: Scene) -> str:
@@ -97,6 +111,15 @@ class Nouns:
         for head, labs in heads.items():
             if head not in table and len(labs) == 1:
                 table[head] = ("label", next(iter(labs)))
+        # "ball of yarn": "balls of yarn" is its plural, "yarn" names it.
+        self.plurals: set[str] = set()
+        for lab in self.labels:
+            if " of " in lab:
+                first, rest = lab.split(" of ", 1)
+                many = f"{_plural(first)} of {rest}"
+                if many not in table:
+                    table[many] = ("label", lab)
+                    self.plurals.add(many)
         for word, canonical in lexicon.SYNONYMS.items():
             c = canonical.replace("_", " ")
             if word not in table and c in table:
@@ -107,10 +130,46 @@ class Nouns:
             for t in (o.id, o.id.replace("_", " ")):
                 if t not in table or t != label_text(o):
                     table.setdefault(t, ("id", o.id))
+        # A word that only one object's label or id has, before its noun ("the beer" for
+        # beer_bottle, "the eggs" for the egg box, "the teddy"): that object.
+        owners: dict[str, set[str]] = {}
+        for o in scene.objects:
+            lab = label_text(o).split()
+            # Not the container word of "box of crayons", "jar of jam".
+            before = [] if "of" in lab else lab[:-1]
+            words = set(before) | set(o.id.split("_")) - set(lab)
+            for x in words:
+                if not x.isdigit() and x not in ("of", "the", "a"):
+                    owners.setdefault(x, set()).add(o.id)
+        for x, ids in owners.items():
+            if (
+                len(ids) == 1
+                and x not in table
+                and x not in heads
+                and x not in lexicon.MEASURES
+                and x not in lexicon.COMPOUND
+                and x not in lexicon.SIZES
+                and x not in lexicon.POSITIONS
+                and lexicon.COLOR_ALIASES.get(x, x) not in lexicon.COLORS
+                and x not in lexicon.FILLER
+                and x not in lexicon.PLACE_VERBS
+                and x not in lexicon.TAKE_VERBS
+            ):
+                (oid,) = ids
+                table[x] = ("id", oid)
+                if _plural(x) not in table:
+                    table[_plural(x)] = ("id", oid)
+                    self.plurals.add(_plural(x))
         self.table = table
         self.longest = max((len(k.split()) for k in table), default=1)
         # Words of multi-word names ("cutting" of "cutting board").
-        self.parts = {w for k in table if " " in k for w in k.split()}
+        self.parts = {
+            w
+            for k in table
+            if " " in k
+            for w in k.split()
+            if w not in lexicon.FILLER and w not in ("to", "with")
+        }
 
     def knows(self, word: str) -> bool:
         return (
@@ -127,8 +186,10 @@ class Nouns:
             text = " ".join(tail)
             if text in self.table:
                 kind, value = self.table[text]
-                plural = kind == "category" and (
-                    text in lexicon.MASS_CATEGORIES or text.endswith("s")
+                plural = (
+                    kind == "category"
+                    and (text in lexicon.MASS_CATEGORIES or text.endswith("s"))
+                    or (text in self.plurals and kind == "label")
                 )
                 return len(words) - n, kind, value, plural
             for s in singular_forms(tail[-1]):
@@ -144,8 +205,9 @@ class Nouns:
         """The scene objects of a taxonomy category (the embedding classifies unknown labels)."""
         names = lexicon.TAXONOMY[key]
         out = []
+        unsure = []
         for o in self.scene.objects:
-            lab = o.label.lower()
+            lab = _key(o)
             canonical = lexicon.SYNONYMS.get(label_text(o), lab)
             if lab in names or canonical in names or lab.split("_")[-1] in names:
                 out.append(o)
@@ -155,8 +217,18 @@ class Nouns:
                 and lab.split("_")[-1] not in lexicon.KNOWN_NOUNS
                 and canonical not in lexicon.KNOWN_NOUNS
             ):
-                if fallback.category_of(label_text(o), lexicon.TAXONOMY) == key:
+                found, sure = fallback.category_of(label_text(o), lexicon.TAXONOMY)
+                if found == key and sure:
                     out.append(o)
+                elif found == key:
+                    unsure.append(o)
+        if unsure:
+            # Never narrower than a person means: an object the model half places in the
+            # category makes the reading ask rather than leave it out.
+            raise ClauseError(
+                f"does '{key}' include the {', the '.join(label_text(o) for o in unsure)}? "
+                "name the objects"
+            )
         return out
 
 
@@ -279,6 +351,9 @@ def ground(
                 f"there is no {' '.join(noun_words)} on the table (I see: {seen(scene)})"
             )
         found = (0, "label", label, False)
+    # Words before the noun that the lexicon lacks ("the ikea mug"): ignored only where the
+    # rest picks exactly one object, else not understood.
+    unknown: list[str] = []
     if found is not None:
         start, kind, value, plural = found
         for x in noun_words[:start]:
@@ -289,7 +364,8 @@ def ground(
                 and x not in lexicon.SIZES
                 and x not in lexicon.POSITIONS
             ):
-                raise ClauseError(f"I did not understand '{x}' in '{text}'")
+                unknown.append(x)
+                continue
             if lexicon.COLOR_ALIASES.get(x, x) in lexicon.COLORS:
                 w.colors.append(lexicon.COLOR_ALIASES.get(x, x))
             elif x in lexicon.SIZES:
@@ -347,6 +423,8 @@ def ground(
     if not objs:
         raise ClauseError(f"there is no {text} on the table (I see: {seen(scene)})")
     many = (plural or w.universal or w.both or (w.quantity or 0) > 1) and not w.indefinite
+    if unknown and (many or len(objs) != 1 or w.indefinite or w.other):
+        raise ClauseError(f"I did not understand '{unknown[0]}' in '{text}'")
     if w.quantity is not None and w.quantity != len(objs):
         raise ClauseError(f"there are {len(objs)} of {noun} on the table, not {w.quantity}")
     if w.both and len(objs) == 1 and not plural:

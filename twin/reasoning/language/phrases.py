@@ -143,8 +143,8 @@ UNSUPPORTED_VERBS = frozenset(
     spin spinning flip flipping twist cut cutting chop chopping peel peeling slice wash
     open pour eat fill empty clean hide hang hanging sort shake squeeze throw
     juggle break fold press hold give hand show point count find look mix stir spread
-    cook bake drink kick hit smash crush tidy clear sweep replace reverse shuffle
-    line invert tilt balance hang lean
+    cook bake drink kick hit smash crush clear sweep replace reverse shuffle
+    invert tilt balance hang lean
     """.split()
 )
 UNITS = frozenset(

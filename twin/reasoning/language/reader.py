@@ -117,7 +117,10 @@ class _Reader:
         ("put the cup near the bowl and the pen near the tray, then ... next to it"): a
         refusal that lists them."""
         placed = {o.id for o in targets}
-        layers = [([o.id for o in t], [o.id for o in r]) for t, r in reversed(earlier)]
+        # In this clause a parallel placement's reference comes first ("one play-doh in
+        # front of the plate and the other behind it", "the juice box left of the plate and
+        # the sippy cup on its right": the plate); after an earlier clause, what it placed.
+        layers = [([o.id for o in r], [o.id for o in t]) for t, r in reversed(earlier)]
         layers.append((list(self.ctx.targets), list(self.ctx.references)))
         singular = m.pronoun in lexicon.PRONOUNS_SINGULAR
         for t_ids, r_ids in layers:
@@ -304,7 +307,9 @@ class _Reader:
             u.mention = m
             # A group ("all the vegetables", "everything") never includes its own reference.
             everything = everything or m.everything or (m.plural and mode == "add")
-            if m.pronoun:
+            if m.pronoun and not objs and prev_targets:
+                found = list(prev_targets)  # "take X out of Y and put it beside Z"
+            elif m.pronoun:
                 found = self._bind_target(m, objs)
             else:
                 found = list(m.objects)
@@ -403,6 +408,9 @@ class _Reader:
                     f"I did not understand 'from' in '{_text(ws)}': did you mean 'off'?"
                 )
             kind = "off"
+        if self._everything and kind == "off" and len(refs) == 1:
+            # "clear everything off the mat": what rests on it.
+            targets = [t for t in targets if self._rests_on(t) == refs[0].id]
         if self._everything:
             targets = [t for t in targets if t not in refs]
             if not targets:

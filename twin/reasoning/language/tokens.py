@@ -22,10 +22,24 @@ _CONTRACTIONS = {
 _HAND = re.compile(r"\b(left|right)[\s-]*hand(ed)?\b")
 
 
+# Pictographs (emoji) and dashes between words: a break between sentences.
+_PICTURES = re.compile("[\u2600-\u27bf\U0001f000-\U0001faff\ufe0f\u200d]+")
+# "in 10 min": a time, not a placement.
+_TIME = re.compile(r"\bin (?:\d+|a few|a couple of) (?:min|mins|minutes|hours?|hrs?|sec|secs|seconds)\b")
+# "everything you can write with": the things for writing (a category of the taxonomy).
+_WRITE = re.compile(
+    r"\b(?:everything|anything|all the things|the things|things|stuff|all the stuff) "
+    r"(?:that )?(?:you|i|we|one) (?:can|could) (write|draw) with\b"
+)
+
+
 def normalise(text: str) -> str:
     """Lower case, plain quotes and spaces, contractions spelled out, "left-hand" -> "left"."""
     t = text.lower().replace("’", "'").replace("‘", "'").replace("-", " ")
-    t = re.sub(r"[!?\"()]+", " ", t)
+    t = _PICTURES.sub(" . ", t)
+    t = re.sub(r"\s[\u2013\u2014]+\s|[\u2013\u2014]", " , ", t)
+    t = re.sub(r"[!?]+", " . ", t)
+    t = re.sub(r"[\"()]+", " ", t)
     for short, long in _CONTRACTIONS.items():
         t = re.sub(rf"\b{re.escape(short)}\b", long, t)
     t = re.sub(r"\b(\w+)n't\b", r"\1 not", t)
@@ -36,6 +50,9 @@ def normalise(text: str) -> str:
     t = re.sub(
         r"\b(?:would|will|is|could) it be (?:possible|ok|okay|alright) (?:for you )?to\b", "", t
     )
+    t = _TIME.sub(" ", t)
+    t = _WRITE.sub(lambda m: f"all the {m.group(1)[:-1]}ing things", t)
+    t = re.sub(r"\b(?:gonna|going to)\b", " gonna ", t)
     t = re.sub(r"(\d)\s*(cm|mm|m|in)\b", r"\1 \2", t)
     t = re.sub(r"\s*([,;:])\s*", r" \1 ", t)
     t = re.sub(r"(?<!\d)\.|\.(?!\d)", " . ", t)  # a full stop, not a decimal point
@@ -76,6 +93,24 @@ def _is_verb(w: str) -> bool:
     return w in lexicon.PLACE_VERBS or w in lexicon.TAKE_VERBS
 
 
+def _takes_out(current: list[str], ws: list[str], k: int) -> bool:
+    """ "take the highlighter out of the tray and put it beside the notes": one move, one
+    step (what is taken out is "it" of the next verb)."""
+    if not set(current) & lexicon.TAKE_VERBS:
+        return False
+    kinds = set()
+    i = 0
+    while i < len(current):
+        m = phrases.match(current, i)
+        if m is not None:
+            kinds.add(m[0].kind)
+        i = m[1] if m is not None else i + 1
+    rest = ws[k + 1 : k + 4]
+    return kinds <= {"off", "from", "position"} and bool(
+        set(rest) & (lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL)
+    )
+
+
 def split_words(text: str) -> list[list[str]]:
     """The clauses of an instruction, as word lists."""
     ws = words(text)
@@ -102,7 +137,7 @@ def split_words(text: str) -> list[list[str]]:
             k = i + 1
             while k < len(ws) and ws[k] in ("also", "please", "just", "now", "carefully"):
                 k += 1
-            if k < len(ws) and _is_verb(ws[k]) and _places(current):
+            if k < len(ws) and _is_verb(ws[k]) and _places(current) and not _takes_out(current, ws, k):
                 clauses.append(current)
                 current = []
                 i = k
