@@ -203,11 +203,14 @@ def test_unsupported_placements_are_refused_as_such(kitchen):
     assert "of what" in _error("move the carrot to the left", kitchen)
 
 
-def test_unknown_words_are_named_with_a_suggestion(kitchen):
+def test_unknown_words_are_named_with_a_suggestion(kitchen, potatoes):
     error = _error("put the carrot zorbly the plate", kitchen)
     assert "zorbly" in error and "did you mean" in error
     assert "there is no banana on the table" in _error("put the banana on the plate", kitchen)
-    assert "'gizmo'" in _error("put the gizmo carrot on the plate", kitchen)
+    # An unknown modifier is read past only where the rest picks one object, and said.
+    (clause,) = parse_instruction("put the gizmo carrot on the plate", kitchen).clauses
+    assert clause.error is None and clause.ignored == ("gizmo",)
+    assert "'gizmo'" in _error("put the gizmo potato on the plate", potatoes)
 
 
 def test_stacking_words(office):

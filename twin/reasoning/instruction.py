@@ -80,7 +80,10 @@ def _clause(
     if not reading.relations:
         why = f"I did not understand where to put things in '{text}'"
         return ParsedClause(text=text, error=why), None
-    return ParsedClause(text=text, relations=reading.relations, moved=reading.moved), reading
+    clause = ParsedClause(
+        text=text, relations=reading.relations, moved=reading.moved, ignored=reading.ignored
+    )
+    return clause, reading
 
 
 def parse_clause(

@@ -42,6 +42,8 @@ class ParsedClause:
     moved: tuple[str, ...] = ()
     # Why the clause could not be understood, or None.
     error: str | None = None
+    # Words read past, for the reading said back ("ikea" of "the ikea mug": one mug).
+    ignored: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)

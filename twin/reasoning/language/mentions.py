@@ -44,6 +44,8 @@ class Mention:
     other: bool = False
     # "everything", "all the things": every object but supports and the references.
     everything: bool = False
+    # Unknown words before the noun, ignored because the rest picks one object.
+    ignored: tuple[str, ...] = ()
 
 
 @dataclass
@@ -163,6 +165,10 @@ class Nouns:
         self.table = table
         self.longest = max((len(k.split()) for k in table), default=1)
         # Words of multi-word names ("cutting" of "cutting board").
+        # "ball of yarn": the words either side of an "of" inside a name.
+        self.of_joins = {
+            (a, b) for k in table for a, o, b in zip(k.split(), k.split()[1:], k.split()[2:]) if o == "of"
+        }
         self.parts = {
             w
             for k in table
@@ -442,4 +448,4 @@ def ground(
             f"there are {len(objs)} objects called {noun} ({', '.join(o.id for o in objs)}): "
             "say which one"
         )
-    return Mention(text, (objs[0],))
+    return Mention(text, (objs[0],), ignored=tuple(unknown))

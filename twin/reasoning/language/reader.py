@@ -57,6 +57,8 @@ class Reading:
     references: tuple[str, ...]
     # Groups that "one of the ..." picked from, for "the other one" in a later clause.
     groups: tuple[tuple[str, ...], ...] = ()
+    # Words read past (unknown modifiers where one object was left).
+    ignored: tuple[str, ...] = ()
 
 
 class _Reader:
@@ -72,6 +74,7 @@ class _Reader:
         self.others: list[Mention] = []
         self._last_refs: list[ObjectState] = []
         self._everything = False
+        self.ignored: list[str] = []
 
     # --- mentions ---------------------------------------------------------------------
 
@@ -85,8 +88,12 @@ class _Reader:
             groups=tuple(g.group for g in self.indefinite) + tuple(self.ctx.groups),
         )
         if m.objects:
-            self.last_label = label_text(m.objects[-1])
+            # "the red one": one of the last label named that several objects share.
+            lab = label_text(m.objects[-1])
+            if self.last_label is None or sum(label_text(o) == lab for o in self.scene.objects) > 1:
+                self.last_label = lab
             self.mentioned += [o.id for o in m.objects]
+        self.ignored += list(m.ignored)
         if m.group:
             self.indefinite.append(m)
         if m.other:
@@ -206,6 +213,7 @@ class _Reader:
             tuple(moved),
             tuple(dict.fromkeys(refs_all)),
             tuple(m.group for m in self.indefinite),
+            tuple(dict.fromkeys(self.ignored)),
         )
 
     def _attach_positions(self, units: list[Unit]) -> list[Unit]:

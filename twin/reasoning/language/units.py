@@ -154,7 +154,13 @@ def _in_np(ws: list[str], j: int, nouns: Nouns | None = None) -> bool:
     if w in lexicon.CONJUNCTIONS or w in lexicon.NEGATIONS or w in ("too", "also"):
         return False
     if w == "of":
-        return prev in lexicon.MEASURES or prev in lexicon.UNIVERSAL or prev in ("one", "two")
+        nxt = ws[j + 1] if j + 1 < len(ws) else ""
+        return (
+            prev in lexicon.MEASURES
+            or prev in lexicon.UNIVERSAL
+            or prev in ("one", "two")
+            or (prev, nxt) in nouns.of_joins
+        )
     if w in lexicon.DETERMINERS:
         return prev == "of" or prev in lexicon.UNIVERSAL
     if w in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL or _except_at(ws, j):
