@@ -9,6 +9,7 @@ the bowl" stays one clause: its first half places nothing.
 from __future__ import annotations
 
 import re
+import unicodedata
 
 from twin.reasoning.language import lexicon, phrases
 
@@ -22,21 +23,39 @@ _CONTRACTIONS = {
 _HAND = re.compile(r"\b(left|right)[\s-]*hand(ed)?\b")
 
 
-# Pictographs (emoji) and dashes between words: a break between sentences.
-_PICTURES = re.compile("[\u2600-\u27bf\U0001f000-\U0001faff\ufe0f\u200d]+")
 # "in 10 min": a time, not a placement.
-_TIME = re.compile(r"\bin (?:\d+|a few|a couple of) (?:min|mins|minutes|hours?|hrs?|sec|secs|seconds)\b")
+_TIME = re.compile(
+    r"\bin (?:\d+|a few|a couple of) (?:min|mins|minutes|hours?|hrs?|sec|secs|seconds)\b"
+)
 # "everything you can write with": the things for writing (a category of the taxonomy).
 _WRITE = re.compile(
     r"\b(?:everything|anything|all the things|the things|things|stuff|all the stuff) "
     r"(?:that )?(?:you|i|we|one) (?:can|could) (write|draw) with\b"
 )
+# Where emoji stood: a break between sentences when a command follows ("... all over him 😅
+# keep the juice box away from him"), else nothing.
+PICTURE = "\u2042"
+# Emoji and other pictographs say nothing about where things go: "... plate 🍆" or "👍".
+# (Symbols, modifiers, format characters such as the zero-width joiner, unassigned code
+# points; also the variation selectors and the keycap mark that dress emoji.)
+_SYMBOL_CATEGORIES = frozenset({"So", "Sk", "Cf", "Cs", "Co", "Cn"})
+_EMOJI_MARKS = frozenset("\ufe0e\ufe0f\u20e3")
+
+
+def _drop_symbols(text: str) -> str:
+    if text.isascii():
+        return text
+    return "".join(
+        f" {PICTURE} " if unicodedata.category(c) in _SYMBOL_CATEGORIES or c in _EMOJI_MARKS else c
+        for c in text
+    )
 
 
 def normalise(text: str) -> str:
-    """Lower case, plain quotes and spaces, contractions spelled out, "left-hand" -> "left"."""
-    t = text.lower().replace("’", "'").replace("‘", "'").replace("-", " ")
-    t = _PICTURES.sub(" . ", t)
+    """Lower case, plain quotes and spaces, contractions spelled out, "left-hand" -> "left";
+    emoji and other symbols dropped."""
+    t = _drop_symbols(text).lower().replace("’", "'").replace("‘", "'").replace("-", " ")
+    t = re.sub(rf"(?:\s*{PICTURE}\s*)+", f" {PICTURE} ", t)
     t = re.sub(r"\s[\u2013\u2014]+\s|[\u2013\u2014]", " , ", t)
     t = re.sub(r"[!?]+", " . ", t)
     t = re.sub(r"[\"()]+", " ", t)
@@ -61,7 +80,7 @@ def normalise(text: str) -> str:
 
 def words(text: str) -> list[str]:
     """The words and punctuation marks of a normalised text."""
-    return normalise(text).split()
+    return [w for w in normalise(text).split() if w != PICTURE]
 
 
 def join(ws: list[str]) -> str:
@@ -113,12 +132,18 @@ def _takes_out(current: list[str], ws: list[str], k: int) -> bool:
 
 def split_words(text: str) -> list[list[str]]:
     """The clauses of an instruction, as word lists."""
-    ws = words(text)
+    ws = normalise(text).split()
     clauses: list[list[str]] = []
     current: list[str] = []
     i = 0
     while i < len(ws):
         w = ws[i]
+        if w == PICTURE:
+            if current and i + 1 < len(ws) and _is_verb(ws[i + 1]):
+                clauses.append(current)
+                current = []
+            i += 1
+            continue
         if w in (";", ".", ":"):
             clauses.append(current)
             current = []
