@@ -118,11 +118,15 @@ def run_part(part: str) -> dict:
 
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    p.add_argument("--part", choices=("dev", "test", "fresh", "blind", "both", "all"), default="all")
+    p.add_argument(
+        "--part", choices=("dev", "test", "fresh", "blind", "both", "all"), default="all"
+    )
     p.add_argument("--show", action="store_true", help="list the tasks not read correctly")
     p.add_argument("--json", type=Path, help="write the figures (and every row) here")
     args = p.parse_args(argv)
-    parts = {"both": ("dev", "test"), "all": ("dev", "test", "fresh", "blind")}.get(args.part, (args.part,))
+    parts = {"both": ("dev", "test"), "all": ("dev", "test", "fresh", "blind")}.get(
+        args.part, (args.part,)
+    )
     results = [run_part(part) for part in parts]
     for r in results:
         pct = 100.0 * r["read_correctly"] / max(r["placements"], 1)

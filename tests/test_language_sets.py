@@ -17,7 +17,9 @@ FLOORS = {"dev": 160, "test": 142, "fresh": 44, "blind": 48}
 
 @pytest.fixture(scope="module")
 def language():
-    spec = importlib.util.spec_from_file_location("language_bench", ROOT / "benchmarks" / "language.py")
+    spec = importlib.util.spec_from_file_location(
+        "language_bench", ROOT / "benchmarks" / "language.py"
+    )
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod

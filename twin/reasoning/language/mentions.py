@@ -167,7 +167,10 @@ class Nouns:
         # Words of multi-word names ("cutting" of "cutting board").
         # "ball of yarn": the words either side of an "of" inside a name.
         self.of_joins = {
-            (a, b) for k in table for a, o, b in zip(k.split(), k.split()[1:], k.split()[2:]) if o == "of"
+            (k.split()[n - 1], k.split()[n + 1])
+            for k in table
+            for n in range(1, len(k.split()) - 1)
+            if k.split()[n] == "of"
         }
         self.parts = {
             w

@@ -162,7 +162,12 @@ def split_words(text: str) -> list[list[str]]:
             k = i + 1
             while k < len(ws) and ws[k] in ("also", "please", "just", "now", "carefully"):
                 k += 1
-            if k < len(ws) and _is_verb(ws[k]) and _places(current) and not _takes_out(current, ws, k):
+            if (
+                k < len(ws)
+                and _is_verb(ws[k])
+                and _places(current)
+                and not _takes_out(current, ws, k)
+            ):
                 clauses.append(current)
                 current = []
                 i = k

@@ -90,9 +90,11 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
             units.append(Unit("verb", ["remove"]))  # "clear everything off the mat"
             i += 1
             continue
-        if w in phrases.UNSUPPORTED_VERBS and not (
-            units and units[-1].kind == "np" and nouns.knows(w)
-        ) and not (prev in lexicon.DETERMINERS and w in lexicon.COLOR_ALIASES):
+        if (
+            w in phrases.UNSUPPORTED_VERBS
+            and not (units and units[-1].kind == "np" and nouns.knows(w))
+            and not (prev in lexicon.DETERMINERS and w in lexicon.COLOR_ALIASES)
+        ):
             raise ClauseError(
                 f"'{w}' is not a placement the twin supports: it only moves objects so that "
                 f"a relation holds ({SUPPORTED})"
