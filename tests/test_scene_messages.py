@@ -39,8 +39,8 @@ def test_a_binary_scene_file_is_named_not_a_decode_error(tmp_path, capsys):
 
 @pytest.mark.parametrize(
     "size",
-    [[5.0, 0.07, 0.06], [200, 70, 60], [0.2, 0.07, 0.0005]],
-    ids=["5 m long", "millimetres", "half a millimetre"],
+    [[5.0, 0.07, 0.06], [200, 70, 60], [20, 0.07, 0.06], [0.2, 0.0007, 0.06], [0.2, 0.07, 1e-6]],
+    ids=["5 m long", "millimetres", "one size in mm", "under a millimetre across", "a micron"],
 )
 def test_an_implausible_size_blames_size_in_metres(size):
     with pytest.raises(SceneError) as e:

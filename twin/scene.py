@@ -348,6 +348,11 @@ def _numbers(value: Any, n: int, where: str, what: str) -> list[float]:
 # What a tabletop object can measure, in metres: beyond these a size is in the wrong unit
 # (millimetres read as metres) or not an object the cell can handle.
 MIN_OBJECT_SIZE_M = 0.002
+# A real object may be thinner than that in height when it lies flat: a sheet of paper
+# (0.1 mm), a placemat, a drawing under the crayons. It cannot be picked (the RG2's
+# fingertips need a side to grip: motion.grasp.fit_problem says so) but it is a support or
+# an obstacle like any other object.
+MIN_SHEET_THICKNESS_M = 0.00005
 MAX_OBJECT_FOOTPRINT_M = 1.0
 MAX_OBJECT_HEIGHT_M = 1.0
 # A yaw beyond this many degrees is garbage, not an angle to normalise.
@@ -356,10 +361,16 @@ MAX_YAW_DEG = 3600.0
 
 def _check_size(size: list[float], where: str) -> None:
     length, width, height = size
-    if min(size) < MIN_OBJECT_SIZE_M:
+    if min(length, width) < MIN_OBJECT_SIZE_M:
         raise SceneError(
-            f"{where}: {min(size):g} m is smaller than {MIN_OBJECT_SIZE_M * 1000:g} mm; "
-            f"sizes are in metres [length, width, height], got {size}"
+            f"{where}: {min(length, width):g} m is smaller than {MIN_OBJECT_SIZE_M * 1000:g} mm "
+            f"across; sizes are in metres [length, width, height], got {size}"
+        )
+    if height < MIN_SHEET_THICKNESS_M:
+        raise SceneError(
+            f"{where}: {height:g} m is thinner than a sheet of paper "
+            f"({MIN_SHEET_THICKNESS_M * 1000:g} mm); sizes are in metres "
+            f"[length, width, height], got {size}"
         )
     if max(length, width) > MAX_OBJECT_FOOTPRINT_M:
         raise SceneError(

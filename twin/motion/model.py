@@ -136,10 +136,13 @@ class CollisionModel:
         q[self.gripper_indices] = opening / 2.0
         wanted: list = []
         if carry is not None and resting_on is not None:
-            if resting_on == "table":
-                wanted = [self.plant.get_body(i) for i in self.plant.GetBodyIndices(self.table)]
-            else:
-                wanted = [self.plant.GetBodyByName(resting_on, self.objects[resting_on])]
+            for below in self._under_the_carried(scene, resting_on):
+                if below == "table":
+                    wanted += [
+                        self.plant.get_body(i) for i in self.plant.GetBodyIndices(self.table)
+                    ]
+                else:
+                    wanted.append(self.plant.GetBodyByName(below, self.objects[below]))
         # Only the filters that change are set (each call updates every checker context).
         now = {b.index(): b for b in self._housing_ignored}
         want = {b.index(): b for b in wanted}
@@ -158,6 +161,19 @@ class CollisionModel:
             self._remove_carried()
             if carry is not None:
                 self._add_carried(*carry)
+
+    def _under_the_carried(self, scene, resting_on: str) -> list[str]:
+        """The support the carried object touches, and what lies within the padding under it:
+        an object lifted off a sheet of paper (1 mm) is that close to the table too."""
+        out = [resting_on]
+        depth = 0.0
+        while out[-1] != "table" and scene.has(out[-1]):
+            support = scene.get(out[-1])
+            depth += support.height
+            if depth > self.padding_m + 1e-9:
+                break
+            out.append(support.on or "table")
+        return out
 
     def _remove_carried(self) -> None:
         self.checker.RemoveAllAddedCollisionShapes(_CARRIED_GROUP)

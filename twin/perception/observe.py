@@ -54,6 +54,8 @@ from twin.scene import ObjectState, Pose2, Scene, Workspace
 ELONGATED = 1.15
 # Nouns of things other objects may be put on or in (SPEC `support`).
 SUPPORT_WORDS = frozenset({"plate", "bowl", "tray", "box", "basket", "dish"})
+# What the default depth segmenter cannot tell from the table (see DepthSegmenter).
+FLAT_HEIGHT_M = 0.005
 # A partial view whose footprint is this much smaller than the twin's is truncated.
 TRUNCATED_M = 0.006
 # A region whose centre is further than this outside the workspace is not on the tabletop.
@@ -225,6 +227,19 @@ def observe_images(
         objects.append(prior.get(oid))
         observed.append(ObservedObject(oid, None, True, None, False, prior.get(oid).z, top))
     missing = list(tower.missing)
+    if prior is not None:
+        # A sheet lying flat (paper, a placemat) is no higher above the table than depth can
+        # tell: not seeing it says nothing, so it stays where the twin has it.
+        flat = getattr(segmenter, "min_height_m", FLAT_HEIGHT_M)
+        for oid in [o for o in missing if prior.get(o).height <= flat]:
+            missing.remove(oid)
+            objects.append(prior.get(oid))
+            observed.append(ObservedObject(oid, None, True, None, False))
+            warnings = [w for w in warnings if not w.startswith(f"{oid} not seen")]
+            warnings.append(
+                f"{oid} is {prior.get(oid).height * 1000:g} mm thin, too flat for the depth "
+                f"camera to tell from the table ({flat * 1000:g} mm): kept where the twin has it"
+            )
     if keep_missing and prior is not None:
         for oid in missing:
             objects.append(prior.get(oid))
