@@ -53,13 +53,24 @@ def register(subparsers) -> None:
 def _list(store) -> int:
     if not store.experiences:
         print(f"no experiences in {store.where()}")
-    for e in store.experiences:
-        print(
-            f"{e.id:40s} {store.origin(e):7s} {e.source:5s} {e.relation.name:11s} {e.instruction}"
-        )
+    rows = [
+        (e.id, store.origin(e), e.source, e.relation.name, e.instruction) for e in store.experiences
+    ]
+    for line in _columns(rows):
+        print(line)
     if store.shipped_directory is not None:
         print(f"shipped: {store.shipped_directory} (read-only); learned: {store.directory}")
     return 0
+
+
+def _columns(rows: list[tuple[str, ...]]) -> list[str]:
+    """Rows as aligned columns (each as wide as its widest cell; the last one left ragged)."""
+    if not rows:
+        return []
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]) - 1)]
+    return [
+        " ".join(c.ljust(w) for c, w in zip(r, widths, strict=False)) + " " + r[-1] for r in rows
+    ]
 
 
 def _forget(store, ids: list[str]) -> int:
@@ -132,11 +143,15 @@ def run(args: argparse.Namespace) -> int:
     if args.action == "search":
         if args.k < 1:
             raise ConfigError("-k must be at least 1")
+        if not args.text.strip():
+            raise ConfigError(
+                "search needs some words, e.g. twin experiences search 'cup on saucer'"
+            )
         hits = EmbeddingRetriever(store).top_k(args.text, args.k)
         if not hits:
             print(f"no experiences in {store.where()}")
-        for exp, score in hits:
-            print(f"{score:6.3f}  {exp.id:40s} {exp.instruction}")
+        for line in _columns([(f"{score:6.3f}", exp.id, exp.instruction) for exp, score in hits]):
+            print(line)
         return 0
     # add
     from twin.scene import load_scene

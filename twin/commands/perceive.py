@@ -115,6 +115,11 @@ def _check_args(args: argparse.Namespace) -> str:
     # Which source the command observes: "render", "files" or "live".
     from twin.errors import ConfigError
 
+    if args.details and not args.json:
+        raise ConfigError(
+            "--details adds to the JSON output: use --json --details (the text form already "
+            "marks what was not seen, and prints the warnings)"
+        )
     files = args.image is not None or args.depth is not None or args.intrinsics is not None
     if args.live and files:
         raise ConfigError("--live captures from the camera; leave out --image/--depth/--intrinsics")

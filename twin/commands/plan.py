@@ -88,6 +88,9 @@ def reasoning_from_args(args: argparse.Namespace):
     # Before the models load: said within a second.
     if (too_long := instruction_too_long(args.instruction)) is not None:
         raise ConfigError(f"--instruction: {too_long}")
+    from twin.llm.factory import check_llm_spec
+
+    check_llm_spec(args.llm, record=args.record)
     reasoning = build_reasoning(
         args.llm,
         record=args.record,

@@ -67,10 +67,9 @@ class AnthropicLLM:
             raise LLMError("anthropic: name a model, e.g. anthropic:claude-sonnet-4-5")
         key = api_key if api_key is not None else os.environ.get("ANTHROPIC_API_KEY")
         if not key:
-            raise LLMError(
-                "set ANTHROPIC_API_KEY to use anthropic:" + model + " (or replay a recorded "
-                "cassette with --llm cassette:FILE)"
-            )
+            from twin.llm.factory import anthropic_key_missing
+
+            raise LLMError(anthropic_key_missing(model))
         self.name = f"anthropic:{model}"
         self.model = model
         self.calls = 0

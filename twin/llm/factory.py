@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 
-from twin.errors import ConfigError
+from twin.errors import ConfigError, LLMError
 from twin.llm.base import LLM
 
 # The backends a spec can name, and the live ones a cassette can record from.
@@ -47,6 +48,45 @@ def parse_llm_spec(spec: str) -> LLMSpec:
     return LLMSpec(kind, rest.strip())
 
 
+def check_llm_spec(spec: str, *, record: bool = False, files: bool = True) -> None:
+    """What a spec needs that is missing, said before anything heavy loads (a key, a file).
+
+    ``files``: also check that a replayed cassette exists (the CLI; a program may make one
+    to record into through its own code).
+
+    Raises:
+        ConfigError: the spec is malformed, or names a cassette file that does not exist
+            when it is not recording a new one.
+        LLMError: ANTHROPIC_API_KEY is unset for a backend that would call Anthropic.
+    """
+    if (spec or "offline").strip() == "offline":
+        return
+    parsed = parse_llm_spec(spec)
+    live = spec
+    if parsed.kind == "cassette":
+        path, _, live = parsed.argument.partition("=")
+        live = live.strip()
+        records = record and bool(live)
+        if files and path.strip() and not records and not os.path.exists(path.strip()):
+            raise ConfigError(
+                f"--llm {spec}: the cassette {path.strip()} does not exist; check the path, or "
+                "record a new one with --llm cassette:FILE=anthropic:MODEL --record"
+            )
+        if not records:
+            return
+    kind, _, model = live.partition(":")
+    if kind.strip().lower() == "anthropic" and not os.environ.get("ANTHROPIC_API_KEY"):
+        raise LLMError(anthropic_key_missing(model.strip()))
+
+
+def anthropic_key_missing(model: str) -> str:
+    """The one line for an Anthropic backend without its key."""
+    return (
+        f"set ANTHROPIC_API_KEY to use anthropic:{model} (or replay a recorded cassette "
+        "with --llm cassette:FILE)"
+    )
+
+
 def make_llm(spec: str, *, record: bool = False) -> LLM:
     """The backend a spec names.
 
@@ -60,6 +100,7 @@ def make_llm(spec: str, *, record: bool = False) -> LLM:
         ConfigError: the spec is malformed, or record is asked without a live backend.
         LLMError: the backend cannot be set up (e.g. ANTHROPIC_API_KEY unset).
     """
+    check_llm_spec(spec, record=record, files=False)
     parsed = parse_llm_spec(spec)
     kind, rest = parsed.kind, parsed.argument
     if kind == "anthropic":

@@ -27,7 +27,7 @@ from typing import Any
 import yaml
 
 from twin.errors import ConfigError
-from twin.input_limits import parse_yaml, read_text_file
+from twin.input_limits import parse_yaml, quote, read_text_file
 from twin.package_data import EXPERIENCES, data_dir
 from twin.reasoning.experience import (
     Experience,
@@ -134,8 +134,21 @@ class ExperienceStore:
         for e in self.experiences:
             if e.id == experience_id:
                 return e
-        known = ", ".join(e.id for e in self.experiences) or "none"
-        raise ConfigError(f"no experience '{experience_id}' in {self.where()} (known: {known})")
+        raise ConfigError(
+            f"no experience {quote(experience_id)} in {self.where()} ({self._known(experience_id)}; "
+            "twin experiences list shows them all)"
+        )
+
+    def _known(self, wanted: str, shown: int = 3) -> str:
+        """A few ids, nearest in spelling to ``wanted`` first, and how many there are."""
+        import difflib
+
+        ids = [e.id for e in self.experiences]
+        if not ids:
+            return "it holds none"
+        near = difflib.get_close_matches(wanted, ids, n=shown, cutoff=0.0)
+        more = f" and {len(ids) - len(near)} more" if len(ids) > len(near) else ""
+        return f"{len(ids)} known: {', '.join(near)}{more}"
 
     def where(self) -> str:
         """The store's folders, for messages."""
