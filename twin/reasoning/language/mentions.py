@@ -321,6 +321,7 @@ def ground(
     mentioned: tuple[str, ...] = (),
     extra_positions: tuple[str, ...] = (),
     groups: tuple[tuple[str, ...], ...] = (),
+    candidates: bool = False,
 ) -> Mention:
     """The objects a noun phrase names.
 
@@ -434,6 +435,9 @@ def ground(
     many = (plural or w.universal or w.both or (w.quantity or 0) > 1) and not w.indefinite
     if unknown and (many or len(objs) != 1 or w.indefinite or w.other):
         raise ClauseError(f"I did not understand '{unknown[0]}' in '{text}'")
+    if candidates and not many and not w.indefinite:
+        # Every object the words fit, for a relation that picks one ("the can next to ...").
+        return Mention(text, tuple(objs))
     if w.quantity is not None and w.quantity != len(objs):
         raise ClauseError(f"there are {len(objs)} of {noun} on the table, not {w.quantity}")
     if w.both and len(objs) == 1 and not plural:

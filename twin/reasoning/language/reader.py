@@ -26,8 +26,13 @@ from twin.reasoning.language.mentions import (
     label_text,
 )
 from twin.reasoning.language.units import SUPPORTED, Unit, cut, drop_from, except_first
-from twin.relations import DIRECTIONS, Relation
+from twin.relations import DIRECTIONS, Relation, gap, holds
 from twin.scene import ObjectState, Scene
+
+# Relations that can pick an object ("the cup next to the teapot").
+_PICKING = frozenset("on beside near far_from left_of right_of in_front_of behind between".split())
+# "closest to": the nearest must be nearer than the next by this much (m), else ambiguous.
+PICK_MARGIN = 0.02
 
 
 @dataclass
@@ -146,8 +151,137 @@ class _Reader:
 
     # --- the clause -------------------------------------------------------------------
 
+    def _restrict(self, units: list[Unit]) -> list[Unit]:
+        """Relations that pick an object rather than place it: "the can that's next to the
+        bottle", "the block closest to the duck", "the pen that's between the other two", and
+        "the play-doh next to the car (on the plate)" where the noun alone fits several and a
+        placement follows. Evaluated on the scene by the SPEC's definitions; refused when
+        none or several fit."""
+        out: list[Unit] = []
+        k = 0
+        while k < len(units):
+            u = units[k]
+            if u.kind == "that":
+                k += 1
+                continue
+            j = k + 1
+            marked = j < len(units) and units[j].kind == "that"
+            j += marked
+            rel = units[j] if j < len(units) else None
+            if (
+                u.kind != "np"
+                or rel is None
+                or rel.kind != "rel"
+                or rel.phrase.kind not in _PICKING
+                or u.words[0] in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL
+            ):
+                out.append(u)
+                k += 1
+                continue
+            want = 2 if rel.phrase.kind == "between" else 1
+            r, ref_units = j + 1, []
+            while r < len(units) and len(ref_units) < want:
+                if units[r].kind == "np":
+                    ref_units.append(units[r])
+                    if want == 2 and ("two" in units[r].words or units[r].words[-1].endswith("s")):
+                        r += 1
+                        break  # "between the two mugs", "between the other two"
+                elif units[r].kind != "conj":
+                    break
+                r += 1
+            later = any(
+                v.kind == "rel" and v.phrase.kind not in ("position", "to", "table")
+                for v in units[r:]
+            )
+            if set(rel.phrase.text.split()) & {"closer", "nearer", "closest", "nearest"}:
+                rel.phrase = phrases.Phrase(rel.phrase.kind, rel.phrase.text, "most")
+            cands = self._candidates(u)
+            restrictive = marked or rel.phrase.detail == "most" or (later and len(cands) > 1)
+            if not restrictive or not ref_units:
+                out.append(u)
+                k += 1
+                continue
+            chosen = self._pick_by(u, cands, rel.phrase, ref_units)
+            u.mention = Mention(" ".join(u.words), (chosen,))
+            self.mentioned.append(chosen.id)
+            self.last_label = label_text(chosen)
+            out.append(u)
+            k = r
+        return out
+
+    def _candidates(self, u: Unit) -> list[ObjectState]:
+        try:
+            m = ground(
+                u.words,
+                self.nouns,
+                antecedent=self.last_label,
+                mentioned=tuple(self.mentioned),
+                extra_positions=tuple(u.positions),
+                candidates=True,
+            )
+        except ClauseError:
+            return []
+        return list(m.objects)
+
+    def _pick_by(
+        self, u: Unit, cands: list[ObjectState], phrase: phrases.Phrase, ref_units: list[Unit]
+    ) -> ObjectState:
+        text = " ".join(u.words)
+        if not cands:
+            self._ground(u)  # says what is wrong with the words
+            raise ClauseError(f"there is no {text} on the table")
+        others = any("other" in v.words for v in ref_units)
+        fixed: list[ObjectState] = []
+        if not others:
+            for v in ref_units:
+                m = self._ground(v)
+                if m.pronoun:
+                    raise ClauseError(f"'{m.text}' in '{text} {phrase.text}': name the object")
+                fixed += [o for o in m.objects if o not in fixed]
+
+        def refs_for(c: ObjectState) -> list[ObjectState]:
+            return [o for o in cands if o.id != c.id] if others else fixed
+
+        kind = phrase.kind
+        if phrase.detail == "most":
+            scored = sorted(
+                (min(gap(c, o) for o in refs_for(c)), c.id) for c in cands if refs_for(c)
+            )
+            if kind == "far_from":
+                scored.reverse()
+            if not scored:
+                raise ClauseError(f"'{text} {phrase.text}' what? name the reference object")
+            if len(scored) > 1 and abs(scored[0][0] - scored[1][0]) < PICK_MARGIN:
+                raise ClauseError(
+                    f"'{text} {phrase.text}' could mean {_or([scored[0][1], scored[1][1]])}: "
+                    "they are about as close; say which"
+                )
+            return self.scene.get(scored[0][1])
+
+        def fits(c: ObjectState) -> bool:
+            refs = refs_for(c)
+            if c in refs or not refs:
+                return False
+            if kind == "on":
+                return len(refs) == 1 and self._rests_on(c) == refs[0].id
+            if kind == "between":
+                return len(refs) == 2 and holds(
+                    self.scene, Relation("between", (c.id, refs[0].id, refs[1].id))
+                )
+            return all(holds(self.scene, Relation(kind, (c.id, o.id))) for o in refs)
+
+        found = [c for c in cands if fits(c)]
+        said = f"{text} {phrase.text} {' and '.join(' '.join(v.words) for v in ref_units)}"
+        if len(found) == 1:
+            return found[0]
+        if not found:
+            raise ClauseError(
+                f"no {label_text(cands[0])} here is {said.split(' ', 2)[-1]}: say which"
+            )
+        raise ClauseError(f"'{said}' could mean {_or([o.id for o in found])}: say which")
+
     def read(self, ws: list[str]) -> Reading:
-        units = self._fallback_relation(cut(ws, self.nouns), ws)
+        units = self._restrict(self._fallback_relation(cut(ws, self.nouns), ws))
         kinds = {u.phrase.kind for u in units if u.kind == "rel"}
         if kinds - {"to", "from", "table"}:
             # A real placement is said: "to" was a plain preposition, "on the table" and

@@ -102,7 +102,9 @@ def _places(ws: list[str]) -> bool:
     i = 0
     while i < len(ws):
         m = phrases.match(ws, i)
-        if m is not None and m[0].kind not in ("position", "from"):
+        # Not one that picks an object: "take the block that is on the plate and ...".
+        picks = i > 0 and ws[i - 1] in ("that", "which", "is", "are") and "that" in ws[:i]
+        if m is not None and m[0].kind not in ("position", "from") and not picks:
             return True
         i = m[1] if m is not None else i + 1
     return False

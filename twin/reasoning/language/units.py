@@ -21,6 +21,13 @@ SUPPORTED = (
 )
 
 
+# "closest to", "furthest from" after a noun: the relation that picks one of its objects.
+SUPERLATIVES = {
+    **{(w, "to"): "near" for w in ("closest", "nearest", "closer", "nearer")},
+    **{(w, "from"): "far_from" for w in ("furthest", "farthest", "further", "farther")},
+}
+
+
 @dataclass
 class Unit:
     """One piece of a clause."""
@@ -104,6 +111,20 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
             units.append(Unit("except", ws[i : i + n]))
             i += n
             continue
+        nxt = ws[i + 1] if i + 1 < len(ws) else ""
+        if units and units[-1].kind == "np" and (w, nxt) in SUPERLATIVES:
+            # "the block closest to the duck": a relation that picks the object.
+            kind = SUPERLATIVES[(w, nxt)]
+            units.append(Unit("that", [w]))
+            units.append(
+                Unit("rel", ws[i : i + 2], phrase=phrases.Phrase(kind, f"{w} {nxt}", "most"))
+            )
+            i += 2
+            continue
+        if w in ("that", "which", "whose") and units and units[-1].kind == "np":
+            units.append(Unit("that", [w]))  # "the can that's next to the bottle"
+            i += 1
+            continue
         if w in lexicon.CONJUNCTIONS:
             units.append(Unit("conj", [w]))
         elif w in ("too", "also") or ws[i : i + 2] == ["as", "well"]:
@@ -154,6 +175,8 @@ def _in_np(ws: list[str], j: int, nouns: Nouns | None = None) -> bool:
     if nouns is None:
         return False
     if w in lexicon.CONJUNCTIONS or w in lexicon.NEGATIONS or w in ("too", "also"):
+        return False
+    if (w, ws[j + 1] if j + 1 < len(ws) else "") in SUPERLATIVES:
         return False
     if w == "of":
         nxt = ws[j + 1] if j + 1 < len(ws) else ""
