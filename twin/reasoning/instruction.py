@@ -14,8 +14,9 @@ which says what was not understood.
 from __future__ import annotations
 
 from twin.reasoning.language import lexicon, phrases, tokens
-from twin.reasoning.language.mentions import ClauseError, Nouns, singular_forms
+from twin.reasoning.language.mentions import ClauseError, Nouns, ground, singular_forms
 from twin.reasoning.language.reader import Context, Reading, read_clause
+from twin.reasoning.language.units import cut
 from twin.reasoning.types import ParsedClause, ParsedInstruction
 from twin.scene import Scene
 
@@ -101,6 +102,52 @@ def parse_clause(
     return _clause(text, tokens.words(text), scene, ctx, Nouns(scene))[0]
 
 
+def _filler(ws: list[str]) -> bool:
+    """A clause of politeness only ("thanks")."""
+    return all(w in lexicon.FILLER or w in (",", "thanks", "thank", "cheers") for w in ws)
+
+
+def _remark(ws: list[str]) -> bool:
+    """A remark, not a step: a word of remark ("careful", "ugh", "gonna"), no placement
+    phrase, no negation, no "too"."""
+    return (
+        bool(set(ws) & lexicon.REMARK_WORDS)
+        and not tokens.places(ws)
+        and not set(ws) & lexicon.NEGATIONS
+        and not set(ws) & {"too", "also"}
+    )
+
+
+def _remarks_apart(pieces: list[list[str]]) -> list[list[str]]:
+    """ "ok so guests are coming, could you ...": the remark before the comma apart."""
+    out = []
+    for ws in pieces:
+        if "," in ws:
+            k = ws.index(",")
+            if _remark(ws[:k]) and not _remark(ws[k + 1 :]):
+                out += [ws[:k], ws[k + 1 :]]
+                continue
+        out.append(ws)
+    return out
+
+
+def _named(ws: list[str], scene: Scene, nouns: Nouns) -> tuple[str, ...]:
+    """The first object a remark names (its subject), if any."""
+    try:
+        units = cut(ws, nouns)
+    except ClauseError:
+        return ()
+    for u in units:
+        if u.kind == "np" and u.words[0] not in lexicon.PRONOUNS_SINGULAR:
+            try:
+                m = ground(u.words, nouns)
+            except ClauseError:
+                continue
+            if m.objects:
+                return tuple(o.id for o in m.objects)
+    return ()
+
+
 def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
     """Split an instruction into clauses and read each one's SPEC relations.
 
@@ -119,7 +166,24 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
     nouns = Nouns(scene)
     ctx = Context()
     clauses = []
+    pieces = _remarks_apart(pieces)
+    steps = [ws for ws in pieces if not _remark(ws) and not _filler(ws)]
     for ws in pieces:
+        if steps and (_remark(ws) or _filler(ws)):
+            # "careful with the eggs!": no step; what it names first is what a later
+            # "them" or "him" may mean.
+            said = _named(ws, scene, nouns)
+            if said:
+                ctx = Context(
+                    resting=ctx.resting,
+                    targets=ctx.targets,
+                    references=said,
+                    relations=ctx.relations,
+                    mentioned=tuple(dict.fromkeys((*ctx.mentioned, *said))),
+                    groups=ctx.groups,
+                    remarked=said,
+                )
+            continue
         clause, reading = _clause(tokens.join(ws), ws, scene, ctx, nouns)
         clauses.append(clause)
         if reading is not None:

@@ -156,6 +156,10 @@ POSITIONS = {
     "backmost": (1, 1),
     "furthest": (1, 1),
     "farthest": (1, 1),
+    # The one between the others (sign 0).
+    "middle": (0, 0),
+    "centre": (0, 0),
+    "center": (0, 0),
 }
 
 # Named colours and how a colour word is read.

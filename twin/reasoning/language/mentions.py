@@ -302,6 +302,27 @@ def _pick(objs: list[ObjectState], word: str, noun: str) -> list[ObjectState]:
     def coord(o: ObjectState) -> float:
         return o.pose.x if axis == 0 else o.pose.y
 
+    if sign == 0:
+        # "the middle block": the median one along the row (x, or y where they spread
+        # more front to back), clearly apart from its neighbours; an odd count of 3 or more.
+        xs = [o.pose.x for o in objs]
+        ys = [o.pose.y for o in objs]
+        if max(ys) - min(ys) > max(xs) - min(xs):
+            axis = 1
+        ranked = sorted(objs, key=coord)
+        mid = len(ranked) // 2
+        if (
+            len(ranked) < 3
+            or len(ranked) % 2 == 0
+            or min(
+                coord(ranked[mid]) - coord(ranked[mid - 1]),
+                coord(ranked[mid + 1]) - coord(ranked[mid]),
+            )
+            < POSITION_GAP
+        ):
+            raise ClauseError(f"no {noun} is clearly the {word} one: say which")
+        return [ranked[mid]]
+
     ranked = sorted(objs, key=lambda o: -sign * coord(o))
     if abs(coord(ranked[0]) - coord(ranked[1])) < POSITION_GAP:
         raise ClauseError(f"no {noun} is clearly the {word} one: say which")

@@ -51,6 +51,8 @@ class Context:
     # What each object earlier clauses moved rests on after them (None: the table), so
     # that "..., then take it off" knows what it is on by then.
     resting: tuple[tuple[str, str | None], ...] = ()
+    # What a remark before named ("careful with the eggs!"): "them" may mean it alone.
+    remarked: tuple[str, ...] = ()
 
 
 @dataclass
@@ -80,14 +82,19 @@ class _Reader:
         self._last_refs: list[ObjectState] = []
         self._everything = False
         self.ignored: list[str] = []
+        self.modified: dict[str, str] = {}
 
     # --- mentions ---------------------------------------------------------------------
 
     def _ground(self, unit: Unit) -> Mention:
+        # "the right one" after "the left coaster", "the red one" after "the blue ball of
+        # yarn": the label last said with a word of the same kind, else the last one shared.
+        kinds = _modifier_kinds([*unit.words, *unit.positions])
+        antecedent = next((self.modified[k] for k in kinds if k in self.modified), self.last_label)
         m = ground(
             unit.words,
             self.nouns,
-            antecedent=self.last_label,
+            antecedent=antecedent,
             mentioned=tuple(self.mentioned),
             extra_positions=tuple(unit.positions),
             groups=tuple(g.group for g in self.indefinite) + tuple(self.ctx.groups),
@@ -97,6 +104,9 @@ class _Reader:
             lab = label_text(m.objects[-1])
             if self.last_label is None or sum(label_text(o) == lab for o in self.scene.objects) > 1:
                 self.last_label = lab
+            if unit.words[-1] not in lexicon.GENERIC:
+                for k in kinds:
+                    self.modified[k] = lab
             self.mentioned += [o.id for o in m.objects]
         self.ignored += list(m.ignored)
         if m.group:
@@ -144,7 +154,7 @@ class _Reader:
                     continue
                 if singular and len(rest) > 1:
                     raise ClauseError(f"'{m.pronoun}' could mean {_or(rest)}: say which")
-                if not singular and len(rest) < 2:
+                if not singular and len(rest) < 2 and tuple(rest) != self.ctx.remarked:
                     continue
                 return [self.scene.get(i) for i in rest]
         raise ClauseError(f"'{m.pronoun}' refers to nothing here: name the reference object")
@@ -710,6 +720,18 @@ class _Reader:
             return relations
         swap = {a: b, b: a}
         return [Relation(r.name, tuple(swap.get(x, x) for x in r.args)) for r in relations]
+
+
+def _modifier_kinds(words: list[str]) -> list[str]:
+    """Which kinds of modifier words (colour, size, position) a noun phrase has."""
+    out = []
+    if any(lexicon.COLOR_ALIASES.get(w, w) in lexicon.COLORS for w in words):
+        out.append("colour")
+    if any(w in lexicon.SIZES for w in words):
+        out.append("size")
+    if any(w in lexicon.POSITIONS for w in words):
+        out.append("position")
+    return out
 
 
 def _holds(o: ObjectState, phrase: phrases.Phrase) -> bool:

@@ -97,6 +97,11 @@ def _joiner_at(ws: list[str], i: int) -> int:
     return 0
 
 
+def places(ws: list[str]) -> bool:
+    """Whether words contain a placement phrase of the bank (any kind but a bare side)."""
+    return _places(ws)
+
+
 def _places(ws: list[str]) -> bool:
     """Whether words contain a placement phrase of the bank (any kind but a bare side)."""
     i = 0

@@ -79,6 +79,12 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
         m = phrases.match(ws, i)
         if m is None and w == "to" and i + 1 < len(ws) and ws[i + 1] in lexicon.DETERMINERS:
             m = phrases.Phrase("to", "to"), i + 1  # "move the cup to the tray"
+        nxt_np = m is not None and m[1] < len(ws) and _noun_next(ws, m[1], nouns)
+        if m is not None and m[0].kind == "position" and nxt_np and w in ("on", "in", "to"):
+            # "on the left coaster", "on the right one": "on" and a noun phrase.
+            m = (phrases.Phrase("on", w), i + 1) if w != "to" else (phrases.Phrase("to", w), i + 1)
+        if m is not None and m[0].kind == "unsupported" and m[0].detail in _MIDDLE and nxt_np:
+            m = None  # "the middle block": a position among blocks
         if m is not None:
             phrase, end = m
             if phrase.kind == "unsupported":
@@ -140,7 +146,14 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
             (w in lexicon.FILLER or w in lexicon.PLACE_VERBS) and not _np_start(ws, i, nouns)
         ):
             j = i + 1
-            while j < len(ws) and _in_np(ws, j, nouns) and phrases.match(ws, j) is None:
+            while (
+                j < len(ws)
+                and _in_np(ws, j, nouns)
+                and (
+                    phrases.match(ws, j) is None
+                    or (ws[j] in _MIDDLE_WORDS and _noun_next(ws, j + 1, nouns))
+                )
+            ):
                 j += 1
             units.append(Unit("np", ws[i:j]))
             i = j
@@ -155,6 +168,27 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
             units.append(Unit("unknown", [w]))
         i += 1
     return units
+
+
+_MIDDLE = ("the middle", "the centre")
+_MIDDLE_WORDS = ("middle", "centre", "center")
+
+
+def _noun_next(ws: list[str], j: int, nouns: Nouns) -> bool:
+    """Whether ws[j] is a noun ("coaster") or "one", or words before one ("big green one")."""
+    k = j
+    while k < len(ws) and (
+        ws[k] in lexicon.SIZES or lexicon.COLOR_ALIASES.get(ws[k], ws[k]) in lexicon.COLORS
+    ):
+        k += 1
+    if k >= len(ws):
+        return False
+    w = ws[k]
+    return (
+        (w in ("one", "ones") or nouns.knows(w))
+        and w not in lexicon.FILLER
+        and (w not in lexicon.PLACE_VERBS)
+    )
 
 
 def _np_start(ws: list[str], i: int, nouns: Nouns) -> bool:
