@@ -6,4 +6,4 @@ Each module defines ``register(subparsers)`` that adds its parser and sets
 """
 
 # In the order `twin --help` lists them.
-COMMANDS = ("show", "perceive", "plan", "run", "bench", "experiences", "calibrate")
+COMMANDS = ("show", "perceive", "plan", "run", "bench", "experiences", "calibrate", "doctor")
