@@ -57,6 +57,8 @@ class Reading:
     references: tuple[str, ...]
     # Groups that "one of the ..." picked from, for "the other one" in a later clause.
     groups: tuple[tuple[str, ...], ...] = ()
+    # Words read past (unknown modifiers where one object was left).
+    ignored: tuple[str, ...] = ()
 
 
 class _Reader:
@@ -72,6 +74,7 @@ class _Reader:
         self.others: list[Mention] = []
         self._last_refs: list[ObjectState] = []
         self._everything = False
+        self.ignored: list[str] = []
 
     # --- mentions ---------------------------------------------------------------------
 
@@ -85,8 +88,12 @@ class _Reader:
             groups=tuple(g.group for g in self.indefinite) + tuple(self.ctx.groups),
         )
         if m.objects:
-            self.last_label = label_text(m.objects[-1])
+            # "the red one": one of the last label named that several objects share.
+            lab = label_text(m.objects[-1])
+            if self.last_label is None or sum(label_text(o) == lab for o in self.scene.objects) > 1:
+                self.last_label = lab
             self.mentioned += [o.id for o in m.objects]
+        self.ignored += list(m.ignored)
         if m.group:
             self.indefinite.append(m)
         if m.other:
@@ -117,7 +124,10 @@ class _Reader:
         ("put the cup near the bowl and the pen near the tray, then ... next to it"): a
         refusal that lists them."""
         placed = {o.id for o in targets}
-        layers = [([o.id for o in t], [o.id for o in r]) for t, r in reversed(earlier)]
+        # In this clause a parallel placement's reference comes first ("one play-doh in
+        # front of the plate and the other behind it", "the juice box left of the plate and
+        # the sippy cup on its right": the plate); after an earlier clause, what it placed.
+        layers = [([o.id for o in r], [o.id for o in t]) for t, r in reversed(earlier)]
         layers.append((list(self.ctx.targets), list(self.ctx.references)))
         singular = m.pronoun in lexicon.PRONOUNS_SINGULAR
         for t_ids, r_ids in layers:
@@ -203,6 +213,7 @@ class _Reader:
             tuple(moved),
             tuple(dict.fromkeys(refs_all)),
             tuple(m.group for m in self.indefinite),
+            tuple(dict.fromkeys(self.ignored)),
         )
 
     def _attach_positions(self, units: list[Unit]) -> list[Unit]:
@@ -304,7 +315,9 @@ class _Reader:
             u.mention = m
             # A group ("all the vegetables", "everything") never includes its own reference.
             everything = everything or m.everything or (m.plural and mode == "add")
-            if m.pronoun:
+            if m.pronoun and not objs and prev_targets:
+                found = list(prev_targets)  # "take X out of Y and put it beside Z"
+            elif m.pronoun:
                 found = self._bind_target(m, objs)
             else:
                 found = list(m.objects)
@@ -403,6 +416,9 @@ class _Reader:
                     f"I did not understand 'from' in '{_text(ws)}': did you mean 'off'?"
                 )
             kind = "off"
+        if self._everything and kind == "off" and len(refs) == 1:
+            # "clear everything off the mat": what rests on it.
+            targets = [t for t in targets if self._rests_on(t) == refs[0].id]
         if self._everything:
             targets = [t for t in targets if t not in refs]
             if not targets:

@@ -85,8 +85,15 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
             continue
         if w in lexicon.NEGATIONS:
             raise ClauseError(f"'{w}': I do not act on negated instructions; say what to put where")
-        if w in phrases.UNSUPPORTED_VERBS and not (
-            units and units[-1].kind == "np" and nouns.knows(w)
+        prev = ws[i - 1] if i else ""
+        if w == "clear" and {"off", "from", "out"} & set(ws[i + 1 :]) and not units:
+            units.append(Unit("verb", ["remove"]))  # "clear everything off the mat"
+            i += 1
+            continue
+        if (
+            w in phrases.UNSUPPORTED_VERBS
+            and not (units and units[-1].kind == "np" and nouns.knows(w))
+            and not (prev in lexicon.DETERMINERS and w in lexicon.COLOR_ALIASES)
         ):
             raise ClauseError(
                 f"'{w}' is not a placement the twin supports: it only moves objects so that "
@@ -149,7 +156,13 @@ def _in_np(ws: list[str], j: int, nouns: Nouns | None = None) -> bool:
     if w in lexicon.CONJUNCTIONS or w in lexicon.NEGATIONS or w in ("too", "also"):
         return False
     if w == "of":
-        return prev in lexicon.MEASURES or prev in lexicon.UNIVERSAL or prev in ("one", "two")
+        nxt = ws[j + 1] if j + 1 < len(ws) else ""
+        return (
+            prev in lexicon.MEASURES
+            or prev in lexicon.UNIVERSAL
+            or prev in ("one", "two")
+            or (prev, nxt) in nouns.of_joins
+        )
     if w in lexicon.DETERMINERS:
         return prev == "of" or prev in lexicon.UNIVERSAL
     if w in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL or _except_at(ws, j):
