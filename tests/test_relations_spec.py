@@ -1,4 +1,4 @@
-"""Every SPEC relation at its boundaries (shared/SPEC.md, "Spatial relations")."""
+"""Every SPEC relation at its boundaries (docs/spec.md, "Spatial relations")."""
 
 from __future__ import annotations
 

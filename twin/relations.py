@@ -1,4 +1,4 @@
-"""The spatial relations and state validity of shared/SPEC.md, exactly.
+"""The spatial relations and state validity of docs/spec.md, exactly.
 
 The planner uses them to choose placements, verification to check them, and the
 benchmark to score. Each check returns a ``RelationCheck`` whose ``detail`` says, in
@@ -67,7 +67,7 @@ RELATION_WORDS = {
 
 @dataclass(frozen=True)
 class Relation:
-    """A relation between objects, named as in SPEC.md: ``Relation("on", ("eggplant", "plate"))``."""
+    """A relation between objects, named as in docs/spec.md: ``Relation("on", ("eggplant", "plate"))``."""
 
     # SPEC relation name (left_of, right_of, in_front_of, behind, on, beside, near, far_from,
     # between, together).

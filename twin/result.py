@@ -1,4 +1,4 @@
-"""The plan result of shared/SPEC.md, as typed values and as JSON."""
+"""The plan result of docs/spec.md, as typed values and as JSON."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""The scene model of shared/SPEC.md: objects on a tabletop, in the table frame T.
+"""The scene model of docs/spec.md: objects on a tabletop, in the table frame T.
 
 Files store yaw in degrees; code uses radians. Everything here is a frozen value:
 a changed scene is a new ``Scene``.
@@ -562,7 +562,7 @@ def scene_from_dict(data: Any, *, source: str = "scene", validate: bool = True) 
     """A Scene from the SPEC YAML structure; SceneError naming file, object and field."""
     if not isinstance(data, Mapping):
         raise SceneError(
-            f"{source}: a scene file must be a mapping with 'objects', got {quote(data)}"
+            f"{source}: a scene file must be a mapping with 'objects' (format: docs/spec.md), got {quote(data)}"
         )
     name = data.get("name", Path(source).stem)
     ws = data.get("workspace", {"size": [0.70, 0.50]})

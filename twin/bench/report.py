@@ -84,7 +84,7 @@ def report_markdown(
     lines += [
         "",
         "Mean is the mean of the category rates. A task is satisfied when the plan is ok, "
-        "every step's state is SPEC-valid and meets the task's `expect` entry.",
+        "every step's state is valid (docs/spec.md) and meets the task's `expect` entry.",
         "",
         "## Outcomes and cost",
         "",

@@ -1,4 +1,4 @@
-"""Scoring a plan result against a task (shared/SPEC.md, "Task file").
+"""Scoring a plan result against a task (docs/spec.md, "Task file").
 
 A task is *satisfied* when the plan is ``ok``, every step's state is valid relative to the
 state before it (the objects that step moves may move, nothing else), and every step meets

@@ -1,4 +1,4 @@
-"""Benchmark task files (shared/SPEC.md, "Task file"): a scene, an instruction, expectations.
+"""Benchmark task files (docs/spec.md, "Task file"): a scene, an instruction, expectations.
 
 A task file names its scene relative to itself and lists one ``expect`` entry per step:
 ``all: [[relation, a, b], ...]`` or ``any: [[[...], ...], [[...], ...]]`` (alternatives,

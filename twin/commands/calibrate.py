@@ -55,7 +55,9 @@ def register(subparsers) -> None:
     )
     real.add_argument("--camera-serial", help="the D435's serial number (default: the only one)")
     real.add_argument(
-        "--scene", type=Path, help="what else stands on the table (obstacles), SPEC YAML"
+        "--scene",
+        type=Path,
+        help="what else stands on the table (obstacles), a scene file (docs/spec.md)",
     )
     real.add_argument("--log", type=Path, help="command log (default runs/calibrate-<time>.jsonl)")
     h.set_defaults(func=run)

@@ -45,7 +45,7 @@ def register(subparsers) -> None:
         "--verifier",
         choices=("twin", "relations"),
         default="relations",
-        help="check of a planned arrangement (default relations: SPEC footprints)",
+        help="check of a planned arrangement (default relations: footprints, docs/spec.md)",
     )
     parser.set_defaults(func=run)
 

@@ -56,9 +56,13 @@ def register(subparsers) -> None:
     p.add_argument(
         "--save-images", type=Path, help="write rgb.png, depth.png, intrinsics.yaml here"
     )
-    p.add_argument("--save-scene", type=Path, help="write the observed scene as SPEC YAML")
     p.add_argument(
-        "--json", action="store_true", help="print the observed objects as a SPEC `state` list"
+        "--save-scene", type=Path, help="write the observed scene as a scene file (docs/spec.md)"
+    )
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help="print the observed objects as a `state` list (docs/spec.md)",
     )
     p.add_argument(
         "--details",

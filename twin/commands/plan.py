@@ -26,7 +26,9 @@ def register(subparsers) -> None:
         ),
     )
     add_reasoning_arguments(parser)
-    parser.add_argument("--json", action="store_true", help="print the SPEC plan-result JSON")
+    parser.add_argument(
+        "--json", action="store_true", help="print the plan-result JSON (docs/spec.md)"
+    )
     parser.add_argument(
         "--explain", action="store_true", help="print every verification check of every step"
     )
@@ -35,7 +37,7 @@ def register(subparsers) -> None:
 
 def add_reasoning_arguments(parser: argparse.ArgumentParser) -> None:
     """The options shared by `twin plan` and `twin run`."""
-    parser.add_argument("--scene", required=True, help="scene YAML file (SPEC format)")
+    parser.add_argument("--scene", required=True, help="scene YAML file (format: docs/spec.md)")
     parser.add_argument("--instruction", required=True, help='e.g. "put the eggplant on the plate"')
     parser.add_argument(
         "--llm",
@@ -67,7 +69,7 @@ def add_reasoning_arguments(parser: argparse.ArgumentParser) -> None:
         "--verifier",
         choices=("twin", "relations"),
         default="twin",
-        help="twin: Drake geometry and reachability (default); relations: SPEC footprints only",
+        help="twin: Drake geometry and reachability (default); relations: footprints only (docs/spec.md)",
     )
     parser.add_argument("--max-rounds", type=int, default=3, help="proposals per step (default 3)")
     parser.add_argument(

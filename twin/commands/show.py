@@ -20,7 +20,7 @@ def register(subparsers) -> None:
             "unless --no-wait or --wait is given."
         ),
     )
-    parser.add_argument("--scene", required=True, help="scene YAML file (SPEC format)")
+    parser.add_argument("--scene", required=True, help="scene YAML file (format: docs/spec.md)")
     parser.add_argument("--cell", default=None, help="cell config YAML (default models/cell.yaml)")
     parser.add_argument("--html", default=None, help="also save a static HTML page here")
     parser.add_argument("--port", type=int, default=None, help="Meshcat port (default: first free)")

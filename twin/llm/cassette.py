@@ -1,4 +1,4 @@
-"""The LLM cassette of shared/SPEC.md: replay recorded replies, record new ones.
+"""The LLM cassette of docs/spec.md: replay recorded replies, record new ones.
 
 A cassette is a JSON-lines file; each line is ``{"key", "system", "messages", "schema",
 "response"}``. The key is the SHA-256 hex digest of the canonical JSON of

@@ -115,7 +115,9 @@ def experience_from_dict(data: Any, *, source: str = "experience") -> Experience
         raise ConfigError(f"{source}: instruction must be non-empty text")
     raw_objects = data["objects"]
     if not isinstance(raw_objects, list) or not raw_objects:
-        raise ConfigError(f"{source}: objects must be a non-empty list of SPEC objects")
+        raise ConfigError(
+            f"{source}: objects must be a non-empty list of objects (as in a scene file, docs/spec.md)"
+        )
     try:
         objects = tuple(
             object_from_dict(d, source=source, index=i) for i, d in enumerate(raw_objects)
@@ -123,7 +125,9 @@ def experience_from_dict(data: Any, *, source: str = "experience") -> Experience
         before = data.get("before")
         if before is not None:
             if not isinstance(before, list):
-                raise ConfigError(f"{source}: before must be a list of SPEC objects")
+                raise ConfigError(
+                    f"{source}: before must be a list of objects (as in a scene file, docs/spec.md)"
+                )
             before = tuple(
                 object_from_dict(d, source=source, index=i) for i, d in enumerate(before)
             )
