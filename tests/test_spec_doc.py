@@ -29,8 +29,11 @@ def test_the_contract_is_in_the_repository_and_says_so():
 
 
 @pytest.mark.skipif(not SHARED.is_file(), reason="no ../shared/SPEC.md beside this checkout")
-def test_it_is_the_shared_contract_word_for_word_after_the_preamble():
-    assert _body(SPEC.read_text()) == _body(SHARED.read_text())
+def test_it_holds_the_shared_contract_word_for_word_after_the_preamble():
+    # Every line of the shared contract, in its order; what the project added in between.
+    ours = iter(_body(SPEC.read_text()).splitlines())
+    missing = [line for line in _body(SHARED.read_text()).splitlines() if line not in ours]
+    assert missing == []
 
 
 def test_nothing_points_at_the_shared_copy_any_more():
