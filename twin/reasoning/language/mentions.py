@@ -282,21 +282,26 @@ def _split_words(words: list[str]) -> _Words:
     return w
 
 
-def _pick(objs: list[ObjectState], word: str, noun: str) -> list[ObjectState]:
-    """The one of several objects a size or position word picks out clearly, else an error."""
-    if len(objs) < 2:
+def _pick(objs: list[ObjectState], word: str, noun: str, n: int = 1) -> list[ObjectState]:
+    """The one (or n) of several objects a size or position word picks out clearly, else an
+    error ("the two smaller blocks": the two smallest, clearly smaller than the rest)."""
+    if len(objs) <= n:
         return objs
     if word in lexicon.SIZES:
         attr, sign = lexicon.SIZES[word]
+        if attr == "length" and all(o.height > o.length for o in objs):
+            attr = "height"  # "the shorter tin": upright things are short or long in height
 
         def value(o: ObjectState) -> float:
             return {"area": o.footprint_area, "length": o.length, "height": o.height}[attr]
 
         ranked = sorted(objs, key=lambda o: -sign * value(o))
-        a, b = value(ranked[0]), value(ranked[1])
+        a, b = value(ranked[n - 1]), value(ranked[n])
         if max(a, b) < SIZE_RATIO * min(a, b):
             raise ClauseError(f"no {noun} is clearly the {word} one: say which")
-        return [ranked[0]]
+        return ranked[:n]
+    if n != 1:
+        raise ClauseError(f"'{word}' picks one {noun}, not {n}: say which")
     axis, sign = lexicon.POSITIONS[word]
 
     def coord(o: ObjectState) -> float:
@@ -450,7 +455,7 @@ def ground(
         if not objs:
             raise ClauseError(f"there is no {c} {noun} on the table")
     for word in [*w.sizes, *w.positions]:
-        objs = _pick(objs, word, noun)
+        objs = _pick(objs, word, noun, w.quantity or 1)
     if not objs:
         raise ClauseError(f"there is no {text} on the table (I see: {seen(scene)})")
     many = (plural or w.universal or w.both or (w.quantity or 0) > 1) and not w.indefinite

@@ -31,6 +31,8 @@ from twin.scene import ObjectState, Scene
 
 # Relations that can pick an object ("the cup next to the teapot").
 _PICKING = frozenset("on beside near far_from left_of right_of in_front_of behind between".split())
+# Relations that may hold to each of several references ("away from the glasses").
+_EACH = frozenset({"far_from", "near", "beside"})
 # "closest to": the nearest must be nearer than the next by this much (m), else ambiguous.
 PICK_MARGIN = 0.02
 
@@ -154,7 +156,12 @@ class _Reader:
                     continue
                 if singular and len(rest) > 1:
                     raise ClauseError(f"'{m.pronoun}' could mean {_or(rest)}: say which")
-                if not singular and len(rest) < 2 and tuple(rest) != self.ctx.remarked:
+                if (
+                    not singular
+                    and len(rest) < 2
+                    and tuple(rest) != self.ctx.remarked
+                    and not label_text(self.scene.get(rest[0])).endswith("s")  # the scissors
+                ):
                     continue
                 return [self.scene.get(i) for i in rest]
         raise ClauseError(f"'{m.pronoun}' refers to nothing here: name the reference object")
@@ -511,7 +518,10 @@ class _Reader:
                 found = list(m.objects)
                 if m.everything:
                     raise ClauseError(f"'{m.text}' cannot be the reference of '{phrase.text}'")
-            if want == 1 and len(found) > 1 and phrase.kind not in ("off",):
+            several = m.plural or m.pronoun in lexicon.PRONOUNS_PLURAL
+            if several and len(found) > 1 and phrase.kind in _EACH:
+                pass  # "well away from the glasses", "next to them": from each of them
+            elif want == 1 and len(found) > 1 and phrase.kind not in ("off",):
                 raise ClauseError(
                     f"'{m.text}' names {len(found)} objects "
                     f"({', '.join(o.id for o in found)}); name one reference"
@@ -600,6 +610,10 @@ class _Reader:
                 if t in refs:
                     raise ClauseError(f"the {label_text(t)} cannot be between itself and another")
                 out.append(Relation("between", (t.id, refs[0].id, refs[1].id)))
+            self._last_refs = refs
+            return out, refs, targets
+        if len(refs) > 1 and kind in _EACH:
+            out = [Relation(kind, (t.id, r.id)) for t in targets for r in refs if t.id != r.id]
             self._last_refs = refs
             return out, refs, targets
         ref = refs[0]
