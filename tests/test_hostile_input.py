@@ -81,7 +81,7 @@ def test_nesting_deeper_than_any_twin_file_is_refused_by_twin_itself():
 def test_dev_zero_as_a_scene_is_refused_at_once(capsys):
     status, err, seconds = _plan(capsys, Path("/dev/zero"))
     assert status == 2 and seconds < 1.0
-    assert err == "twin plan: /dev/zero: not a regular file; a scene file is a file of text"
+    assert err == "twin plan: /dev/zero: not a regular file; give the scene file as a file of text"
 
 
 def test_a_scene_larger_than_the_limit_is_refused_unread(tmp_path, capsys):
@@ -95,7 +95,7 @@ def test_a_scene_larger_than_the_limit_is_refused_unread(tmp_path, capsys):
 def test_a_directory_as_a_scene_is_named(tmp_path, capsys):
     status, err, seconds = _plan(capsys, tmp_path)
     assert status == 2 and seconds < 1.0
-    assert err == f"twin plan: {tmp_path}: is a directory, not a scene file"
+    assert err == f"twin plan: {tmp_path}: is a directory, not the scene file"
 
 
 def test_show_html_into_a_directory_is_refused_before_any_work(tmp_path, capsys):

@@ -114,3 +114,18 @@ def test_the_quick_start_says_the_demo_remembers_and_how_to_forget(word):
     readme = (ROOT / "README.md").read_text()
     quick = readme.split("## Quick start", 1)[1].split("\n## ", 1)[0]
     assert word in quick
+
+
+def test_a_reader_that_goes_away_ends_the_output_quietly(tmp_path):
+    # `twin experiences list | head -0`: the pipe's read end is closed before twin writes.
+    read, write = os.pipe()
+    os.close(read)
+    try:
+        done = subprocess.run(
+            [sys.executable, "-m", "twin", "experiences", "list"],
+            stdout=write, stderr=subprocess.PIPE, text=True, timeout=120,
+            env=dict(os.environ, TWIN_HOME=str(tmp_path)),
+        )  # fmt: skip
+    finally:
+        os.close(write)
+    assert done.returncode == 141 and done.stderr == ""

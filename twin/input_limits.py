@@ -91,27 +91,27 @@ def read_text_file(
         # O_NONBLOCK: opening a FIFO nobody writes to must not hang.
         fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
     except IsADirectoryError:
-        raise error(f"{shown}: is a directory, not a {what}") from None
+        raise error(f"{shown}: is a directory, not the {what}") from None
     except OSError as e:
         raise error(f"{shown}: cannot read {what} ({e.strerror or e})") from None
     try:
         mode = os.fstat(fd).st_mode
         if stat.S_ISDIR(mode):
-            raise error(f"{shown}: is a directory, not a {what}")
+            raise error(f"{shown}: is a directory, not the {what}")
         if not stat.S_ISREG(mode):
-            raise error(f"{shown}: not a regular file; a {what} is a file of text")
+            raise error(f"{shown}: not a regular file; give the {what} as a file of text")
         with os.fdopen(os.dup(fd), "rb") as f:
             data = f.read(limit + 1)
     finally:
         os.close(fd)
     if len(data) > limit:
         raise error(
-            f"{shown}: larger than {_size(limit)}; a {what} is much smaller (is this the right file?)"
+            f"{shown}: larger than {_size(limit)}, too large for the {what} (is this the right file?)"
         )
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError:
-        raise error(f"{shown}: not a text file; a {what} is UTF-8 text") from None
+        raise error(f"{shown}: not a text file; the {what} is UTF-8 text") from None
 
 
 def _size(n: int) -> str:
