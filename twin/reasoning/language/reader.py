@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 from twin.reasoning.language import fallback, lexicon, phrases
 from twin.reasoning.language.mentions import (
+    SIZE_RATIO,
     ClauseError,
     Mention,
     Nouns,
@@ -462,6 +463,11 @@ class _Reader:
                 continue
             if u.kind != "np":
                 continue
+            if mode == "except" and u.mention is None and u.words[0] not in lexicon.PRONOUNS_PLURAL:
+                # "but leave the play-doh out": every object the words fit stays.
+                cands = self._candidates(u)
+                if cands:
+                    u.mention = Mention(" ".join(u.words), tuple(cands), plural=True)
             m = u.mention or self._ground(u)
             u.mention = m
             # A group ("all the vegetables", "everything") never includes its own reference.
@@ -685,6 +691,15 @@ class _Reader:
             out = [Relation("off", (o.id, o.on)) for o in resting]
             return Reading(tuple(out), tuple(o.id for o in resting), tuple(o.on for o in resting))
         if verbs & {"stack", "stacks", "stacking", "pile", "piles"} and len(objs) >= 2:
+            if any(u.kind == "order" for u in units):
+                # "biggest at the bottom": by footprint, clearly larger each step down.
+                objs = sorted(objs, key=lambda o: -o.footprint_area)
+                for a, b in itertools.pairwise(objs):
+                    if a.footprint_area < SIZE_RATIO * b.footprint_area:
+                        raise ClauseError(
+                            f"the {self._name(a)} and the {self._name(b)} are about the same "
+                            "size: say which goes lower"
+                        )
             rels = self._group("stack", objs, [], ws)
             return Reading(tuple(rels), tuple(o.id for o in objs[1:]), (objs[0].id,))
         # "then the potato (too)": the last placement again, for the objects named now.

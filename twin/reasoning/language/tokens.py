@@ -51,6 +51,31 @@ def _drop_symbols(text: str) -> str:
     )
 
 
+# Said of a stack: the biggest at the bottom.
+BIGGEST_FIRST = "biggest_first"
+_COLOUR = "|".join(sorted(set(lexicon.COLORS) | set(lexicon.COLOR_ALIASES), key=len, reverse=True))
+_DISTRIBUTIVE = re.compile(
+    rf"\b(?P<det>the |all the |both the )?(?P<cols>(?:(?:{_COLOUR})(?: ,| and| , and| or)? )+)"
+    rf"(?P<noun>[a-z]+s)\b"
+)
+
+
+def _distribute(t: str) -> str:
+    """ "the red, blue and green blocks" -> "the red block , the blue block and the green
+    block" (a colour list before a plural noun: one of each)."""
+
+    def one(m: re.Match) -> str:
+        cols = [c for c in re.split(r"\s+|,", m.group("cols")) if c and c not in ("and", "or")]
+        if len(cols) < 2:
+            return m.group(0)
+        noun = m.group("noun")
+        single = noun[:-2] if noun.endswith(("ches", "shes", "xes", "sses")) else noun[:-1]
+        parts = [f"the {c} {single}" for c in cols]
+        return " , ".join(parts[:-1]) + f" and {parts[-1]}"
+
+    return _DISTRIBUTIVE.sub(one, t)
+
+
 def normalise(text: str) -> str:
     """Lower case, plain quotes and spaces, contractions spelled out, "left-hand" -> "left";
     emoji and other symbols dropped."""
@@ -70,12 +95,22 @@ def normalise(text: str) -> str:
         r"\b(?:would|will|is|could) it be (?:possible|ok|okay|alright) (?:for you )?to\b", "", t
     )
     t = _TIME.sub(" ", t)
+    # "but leave the play-doh and the crayons out": an exception.
+    t = re.sub(r"(?:,\s*)?\b(?:but )?leave (.+?) out\b", r" except \1", t)
+    t = re.sub(r"(?:,\s*)?\b(?:but )?leave out\b", " except ", t)
+    # "stack the blocks, biggest at the bottom": the biggest first.
+    t = re.sub(
+        r"(?:,\s*)?\b(?:with )?(?:the )?(?:biggest|largest|big|large)(?: one| block| box)? "
+        r"(?:at the bottom|on the bottom|first|underneath)",
+        f" {BIGGEST_FIRST} ",
+        t,
+    )
     t = _WRITE.sub(lambda m: f"all the {m.group(1)[:-1]}ing things", t)
     t = re.sub(r"\b(?:gonna|going to)\b", " gonna ", t)
     t = re.sub(r"(\d)\s*(cm|mm|m|in)\b", r"\1 \2", t)
     t = re.sub(r"\s*([,;:])\s*", r" \1 ", t)
     t = re.sub(r"(?<!\d)\.|\.(?!\d)", " . ", t)  # a full stop, not a decimal point
-    return re.sub(r"\s+", " ", t).strip(" ,.")
+    return _distribute(re.sub(r"\s+", " ", t)).strip(" ,.")
 
 
 def words(text: str) -> list[str]:

@@ -127,6 +127,10 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
             )
             i += 2
             continue
+        if w == "biggest_first":
+            units.append(Unit("order", [w]))
+            i += 1
+            continue
         if w in ("that", "which", "whose") and units and units[-1].kind == "np":
             units.append(Unit("that", [w]))  # "the can that's next to the bottle"
             i += 1
