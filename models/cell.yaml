@@ -38,4 +38,7 @@ home_q: [-0.72710, -2.22923, 1.56818, -0.91041, -1.57156, -0.72811]
 look_q: [-0.40387, -1.49484, 0.51534, -0.59187, -1.57032, 1.16626]
 velocity_limits: [3.1416, 3.1416, 3.1416, 3.1416, 3.1416, 3.1416]
 acceleration_limits: [3.0, 3.0, 3.0, 3.0, 3.0, 3.0]
+# Planning jerk bound (UR publishes none) and the UR5e's joint torque limits (N m).
+jerk_limits: [100.0, 100.0, 100.0, 100.0, 100.0, 100.0]
+torque_limits: [150.0, 150.0, 150.0, 28.0, 28.0, 28.0]
 friction: 0.8

@@ -135,6 +135,12 @@ class CellConfig:
     velocity_limits: tuple[float, ...] = (3.1416,) * 6
     # Joint acceleration limits for planning, rad/s^2.
     acceleration_limits: tuple[float, ...] = (3.0,) * 6
+    # Joint jerk limits for planning, rad/s^3 (UR publishes none; its own movej profiles
+    # are trapezoidal, i.e. unbounded jerk): 100 reaches the 3 rad/s^2 above in 30 ms.
+    jerk_limits: tuple[float, ...] = (100.0,) * 6
+    # Joint torque limits, N m (UR5e: 150 for base, shoulder and elbow, 28 for the
+    # wrists): what the twin's inverse dynamics must stay under before anything is sent.
+    torque_limits: tuple[float, ...] = (150.0, 150.0, 150.0, 28.0, 28.0, 28.0)
     # Coulomb friction of every contact surface that sets none itself.
     friction: float = 0.8
 
@@ -201,11 +207,12 @@ def _freeze(value, cls):
 
 
 def _validate(cell: CellConfig, source: str) -> None:
-    for name in ("home_q", "look_q", "velocity_limits", "acceleration_limits"):
+    limit_fields = ("velocity_limits", "acceleration_limits", "jerk_limits", "torque_limits")
+    for name in ("home_q", "look_q", *limit_fields):
         values = getattr(cell, name)
         if len(values) != 6 or not all(math.isfinite(v) for v in values):
             raise ConfigError(f"{source}: field '{name}' must be 6 finite numbers, got {values}")
-    for name in ("velocity_limits", "acceleration_limits"):
+    for name in limit_fields:
         if any(v <= 0 for v in getattr(cell, name)):
             raise ConfigError(f"{source}: field '{name}' must be positive")
     if len(cell.base.xyz) != 3:

@@ -2,13 +2,22 @@
 
 Each move of each step becomes a pick-and-place: open, go to pre-grasp (straight line
 or RRT-Connect), descend, close, lift, transfer (straight or RRT-Connect) carrying the
-object, lower, release, retreat; the last one returns to the look pose. Every segment is
-checked at 1 deg joint steps with the carried object attached before the plan counts,
-and the least clearance along all of them is recorded.
+object, lower, release, retreat; the last one returns to the look pose. Every move's
+polyline is checked at 1 deg joint steps with the carried object attached before the
+plan counts, and the least clearance along all of them is recorded.
+
+The arm stops only where the gripper acts (after the descend, the lower and the
+retreat): the moves between two stops form a *stretch*, timed as one path with its
+corners blended (``twin.motion.smooth``: time-optimal within the cell's joint velocity,
+acceleration and jerk limits). Every blend is re-checked at the same 1 deg step under the
+collision setup of both moves it joins, and must keep at least BLEND_MIN_CLEARANCE_M (or
+the clearance its two moves already had, if less); a blend that does not is halved, and
+after BLEND_TRIES a full stop is made at that corner instead.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 
@@ -18,8 +27,16 @@ from twin.errors import PlanningError
 from twin.motion.choice import MIN_FINGER_GAP_M, grasp_options
 from twin.motion.ik import tcp_pose
 from twin.motion.model import CollisionModel
-from twin.motion.paths import interpolate, plan_path
-from twin.motion.timing import DEFAULT_VELOCITY_FRACTION, time_path
+from twin.motion.paths import CHECK_STEP_RAD, interpolate, plan_path
+from twin.motion.smooth import (
+    Leg,
+    MotionLimits,
+    blend_points,
+    corner_radii,
+    stretch_polyline,
+    time_stretch,
+)
+from twin.motion.timing import DEFAULT_VELOCITY_FRACTION
 from twin.motion.types import (
     GripCommand,
     GripperCommand,
@@ -33,6 +50,12 @@ from twin.objects import object_pose
 from twin.result import PlanResult
 from twin.scene import ObjectState, Pose2, Scene
 
+# A blend must keep the robot this far from the scene (or as far as its moves already
+# were, where they come closer: the descend straddles the object), metres.
+BLEND_MIN_CLEARANCE_M = 0.005
+# Radii tried per corner (each half the one before) before stopping there instead.
+BLEND_TRIES = 3
+
 
 class _Timer:
     def __init__(self):
@@ -42,7 +65,7 @@ class _Timer:
         self.seconds[name] = self.seconds.get(name, 0.0) + time.perf_counter() - t0
 
 
-def _segment(
+def _path(
     model: CollisionModel,
     name: str,
     qa: np.ndarray,
@@ -51,8 +74,8 @@ def _segment(
     straight: bool,
     timer: _Timer,
     carrying: str | None,
-    velocity_fraction: float,
-) -> tuple[TrajectorySegment, float]:
+) -> tuple[Leg, float]:
+    """The checked polyline of one move (as the model is configured) and its clearance."""
     t0 = time.perf_counter()
     if straight:
         free = all(model.is_free(q) for q in interpolate(qa, qb))
@@ -69,19 +92,129 @@ def _segment(
             + ": the scene blocks the arm; choose a placement with more room"
         )
     t0 = time.perf_counter()
-    seg = time_path(
-        path_wps,
-        name=name,
-        carrying=carrying,
-        sampled=sampled,
-        velocity_fraction=velocity_fraction,
-        acceleration=model.acceleration,
-    )
-    timer.add("timing", t0)
-    t0 = time.perf_counter()
     clearance = model.min_clearance(path_wps)
     timer.add("clearance", t0)
-    return seg, clearance
+    leg = Leg(name, tuple(np.asarray(w, float) for w in path_wps), carrying, sampled)
+    return leg, clearance
+
+
+class _Planned:
+    """A move planned for a stretch: its leg, how to configure the model for it, its
+    clearance."""
+
+    def __init__(self, leg: Leg, configure, clearance: float) -> None:
+        self.leg, self.configure, self.clearance = leg, configure, clearance
+
+
+def _blend_clearance(model: CollisionModel, pts: np.ndarray, need_m: float) -> float | None:
+    # The least clearance along a blend as the model is set up, or None when some point
+    # collides or comes closer than need_m.
+    if not all(model.is_free(q) for q in pts):
+        return None
+    least = min(model.clearance(q) for q in pts)
+    return None if least < need_m else float(least)
+
+
+def _dedup(leg: Leg) -> Leg:
+    # Consecutive equal waypoints (a move that does not move) make no corner.
+    keep = [leg.waypoints[0]]
+    for w in leg.waypoints[1:]:
+        if np.max(np.abs(w - keep[-1])) > 1e-12:
+            keep.append(w)
+    if len(keep) == 1:
+        keep.append(keep[0])
+    return Leg(leg.name, tuple(keep), leg.carrying, leg.sampled)
+
+
+def _time_stretch(
+    model: CollisionModel, planned: list[_Planned], limits: MotionLimits, timer: _Timer
+) -> tuple[list[TrajectorySegment], float, dict]:
+    """Blend, re-check and time the moves between two stops; segments, least blend
+    clearance and figures."""
+    legs = [_dedup(p.leg) for p in planned]
+    # Moves that do not move at all are single-sample segments at their place.
+    moving = [
+        i
+        for i, leg in enumerate(legs)
+        if len(leg.waypoints) > 2 or np.any(leg.waypoints[0] != leg.waypoints[-1])
+    ]
+    t0 = time.perf_counter()
+    wps, ends = stretch_polyline([legs[i] for i in moving]) if moving else ([], [])
+    # Which planned move each polyline piece belongs to.
+    owner: list[int] = []
+    for i in moving:
+        owner += [i] * (len(legs[i].waypoints) - 1)
+    radii = corner_radii(wps) if wps else []
+    least = np.inf
+    # Corners to blend: [corner, radius, setups, needed clearance, tries left].
+    pending = []
+    for c in range(1, len(wps) - 1):
+        d_in, d_out = wps[c] - wps[c - 1], wps[c + 1] - wps[c]
+        cos = float(d_in @ d_out) / max(np.linalg.norm(d_in) * np.linalg.norm(d_out), 1e-12)
+        if cos > 1 - 1e-12:
+            continue  # straight on: nothing to blend
+        a, b = planned[owner[c - 1]], planned[owner[c]]
+        need = min(BLEND_MIN_CLEARANCE_M, a.clearance, b.clearance)
+        setups = [owner[c - 1]] if a is b else [owner[c - 1], owner[c]]
+        pending.append([c, radii[c - 1], setups, need, BLEND_TRIES])
+    blends = stops = 0
+    while pending:
+        # One setup at a time (reconfiguring the checker costs more than a check):
+        # every pending blend is checked under each of its moves' setups.
+        verdict: dict[int, float | None] = {}
+        for setup in sorted({s_ for p_ in pending for s_ in p_[2]}):
+            planned[setup].configure()
+            for c, r, setups, need, _ in pending:
+                if setup not in setups or verdict.get(c, 0.0) is None:
+                    continue
+                got = _blend_clearance(model, blend_points(wps, c, r, step=CHECK_STEP_RAD), need)
+                verdict[c] = None if got is None else min(got, verdict.get(c, np.inf))
+        still = []
+        for item in pending:
+            c, r = item[0], item[1]
+            got = verdict.get(c)
+            if got is not None:
+                radii[c - 1] = r
+                least = min(least, got)
+                blends += 1
+            elif item[4] > 1:
+                still.append([c, r * 0.5, item[2], item[3], item[4] - 1])
+            else:
+                radii[c - 1] = 0.0
+                stops += 1
+        pending = still
+    timer.add("blend", t0)
+    t0 = time.perf_counter()
+    parts: dict[int, TrajectorySegment] = {}
+    timing = None
+    if moving:
+        segs, timing = time_stretch([legs[i] for i in moving], radii, limits)
+        parts = dict(zip(moving, segs, strict=True))
+    segments: list[TrajectorySegment] = []
+    for i, leg in enumerate(legs):
+        if i in parts:
+            segments.append(parts[i])
+            continue
+        q = leg.waypoints[0]
+        segments.append(
+            TrajectorySegment(
+                leg.name,
+                np.zeros(1),
+                q[None, :].copy(),
+                np.zeros((1, len(q))),
+                leg.carrying,
+                leg.sampled,
+            )
+        )
+    timer.add("timing", t0)
+    figures = dict(
+        blends=blends,
+        corner_stops=stops,
+        optimal_s=timing.optimal_s if timing else 0.0,
+        duration_s=timing.duration_s if timing else 0.0,
+        dilation=timing.dilation if timing else 1.0,
+    )
+    return segments, least, figures
 
 
 def _opening(model: CollisionModel, scene: Scene, object_id: str, grasp, q_above, q_at) -> float:
@@ -161,54 +294,76 @@ def _plan_with(
 
     commands: list = []
     clearances: list[float] = []
+    stretch: list[_Planned] = []
+    limits = MotionLimits.from_cell(model.cell, velocity_fraction=velocity_fraction)
+    figures = {"blends": 0, "corner_stops": 0, "optimal_s": 0.0, "duration_s": 0.0, "dilation": 1.0}
+    paths: list[tuple[str, tuple[np.ndarray, ...]]] = []
 
-    def move(name, a: Keyframe | np.ndarray, b: Keyframe | np.ndarray, *, straight, carrying):
+    def move(
+        name, a: Keyframe | np.ndarray, b: Keyframe | np.ndarray, *, straight, carrying, setup
+    ):
         qa = a.q if isinstance(a, Keyframe) else a
         qb = b.q if isinstance(b, Keyframe) else b
-        seg, c = _segment(
-            model,
-            name,
-            qa,
-            qb,
-            straight=straight,
-            timer=timer,
-            carrying=carrying,
-            velocity_fraction=velocity_fraction,
-        )
-        commands.append(MoveCommand(seg))
+        setup()
+        leg, c = _path(model, name, qa, qb, straight=straight, timer=timer, carrying=carrying)
+        stretch.append(_Planned(leg, setup, c))
+        paths.append((name, leg.waypoints))
         clearances.append(c)
+
+    def stop() -> None:
+        # The gripper acts next: the moves since the last stop are timed as one stretch.
+        if not stretch:
+            return
+        segs, least, fig = _time_stretch(model, stretch, limits, timer)
+        commands.extend(MoveCommand(seg) for seg in segs)
+        clearances.append(least)
+        for key, value in fig.items():
+            figures[key] = max(figures[key], value) if key == "dilation" else figures[key] + value
+        stretch.clear()
+
+    def grip(command: GripCommand) -> None:
+        stop()
+        commands.append(command)
 
     # Free moves see the object where it stands; while descending and retreating the
     # gripper straddles it (excluded); while carrying it is part of the gripper.
     pick_width = _opening(model, scene, obj.id, grasp, k["pre_grasp"].q, k["grasp"].q)
-    model.configure(scene, opening=pick_width)
-    commands.append(
-        GripCommand(GripperCommand(pick_width, grasp.force_n, "open"), obj.id, holds=False)
-    )
-    move("approach", q_start, k["pre_grasp"], straight=False, carrying=None)
-    model.configure(scene, opening=pick_width, ignore=obj.id)
-    move("descend", k["pre_grasp"], k["grasp"], straight=True, carrying=None)
-    commands.append(
+    grip(GripCommand(GripperCommand(pick_width, grasp.force_n, "open"), obj.id, holds=False))
+    setup = functools.partial
+    free_setup = setup(model.configure, scene, opening=pick_width)
+    move("approach", q_start, k["pre_grasp"], straight=False, carrying=None, setup=free_setup)
+    straddle = setup(model.configure, scene, opening=pick_width, ignore=obj.id)
+    move("descend", k["pre_grasp"], k["grasp"], straight=True, carrying=None, setup=straddle)
+    grip(
         GripCommand(
             GripperCommand(grasp.closing_width_m, grasp.force_n, "close"), obj.id, holds=True
         )
     )
     carry = (obj, X_GO)
-    model.configure(scene, opening=grasp.closing_width_m, carry=carry, resting_on=obj.on or "table")
-    move("lift", k["grasp"], k["lift"], straight=True, carrying=obj.id)
-    model.configure(scene, opening=grasp.closing_width_m, carry=carry)
-    move("transfer", k["lift"], k["pre_place"], straight=False, carrying=obj.id)
-    model.configure(scene, opening=grasp.closing_width_m, carry=carry, resting_on=on or "table")
-    move("lower", k["pre_place"], k["place"], straight=True, carrying=obj.id)
-    place_width = _opening(model, after, obj.id, grasp, k["retreat"].q, k["release"].q)
-    commands.append(
-        GripCommand(GripperCommand(place_width, grasp.force_n, "release"), obj.id, holds=False)
+    width = grasp.closing_width_m
+    leaving = setup(
+        model.configure, scene, opening=width, carry=carry, resting_on=obj.on or "table"
     )
-    model.configure(after, opening=place_width, ignore=obj.id)
-    move("retreat", k["release"], k["retreat"], straight=True, carrying=None)
+    move("lift", k["grasp"], k["lift"], straight=True, carrying=obj.id, setup=leaving)
+    carrying = setup(model.configure, scene, opening=width, carry=carry)
+    move("transfer", k["lift"], k["pre_place"], straight=False, carrying=obj.id, setup=carrying)
+    arriving = setup(model.configure, scene, opening=width, carry=carry, resting_on=on or "table")
+    move("lower", k["pre_place"], k["place"], straight=True, carrying=obj.id, setup=arriving)
+    place_width = _opening(model, after, obj.id, grasp, k["retreat"].q, k["release"].q)
+    grip(GripCommand(GripperCommand(place_width, grasp.force_n, "release"), obj.id, holds=False))
+    let_go = setup(model.configure, after, opening=place_width, ignore=obj.id)
+    move("retreat", k["release"], k["retreat"], straight=True, carrying=None, setup=let_go)
     if return_to is not None:
-        model.configure(after, opening=place_width)
-        move("return", k["retreat"], np.asarray(return_to, float), straight=False, carrying=None)
+        done = setup(model.configure, after, opening=place_width)
+        move(
+            "return",
+            k["retreat"],
+            np.asarray(return_to, float),
+            straight=False,
+            carrying=None,
+            setup=done,
+        )
+    stop()
     pick = PickPlace(
         object_id=obj.id,
         grasp=grasp,
@@ -219,6 +374,9 @@ def _plan_with(
     )
     stats = dict(timer.seconds)
     stats["sampled"] = sum(1 for s in pick.segments if s.sampled)
+    stats.update(figures)
+    # The checked polylines (name, waypoints), for benchmarks that time them otherwise.
+    stats["paths"] = tuple(paths)
     return pick, min(clearances), stats
 
 
