@@ -102,3 +102,24 @@ class _NoGrip:
 
     def stop(self):
         pass
+
+
+def test_a_blended_stretch_streams_servoj_through_ur_rtde(emu, tmp_path):
+    from test_real_stream import stretch_plan
+
+    from twin.execution.gripper import NoOpGripper
+
+    plan = stretch_plan()
+    ex = URExecutor(
+        emu.host, gripper=NoOpGripper(), speed_fraction=1.0, log=CommandLog(tmp_path / "l.jsonl")
+    )
+    try:
+        result = ex.execute(plan, scene=None)
+    finally:
+        ex.close()
+    assert result.completed
+    np.testing.assert_allclose(emu.q, plan.end_q, atol=1e-6)
+    names = [n for _, _, n in emu.script_commands]
+    # ur_rtde's real servoJ reaches the emulated script as command 11, servoStop as 16.
+    assert names.count("servoj") > 20 and names.count("servo_stop") == 2
+    assert "move_path" not in names

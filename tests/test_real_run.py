@@ -98,6 +98,38 @@ def test_dry_run_reads_the_arm_checks_the_paths_and_sends_nothing(emu, station, 
     assert '"kind": "dry_run_done"' in log and '"kind": "moveJ"' not in log
 
 
+def test_a_predicted_protective_stop_is_refused_even_in_a_dry_run(emu, station, tmp_path):
+    import dataclasses
+
+    from twin.station import build_station
+
+    # A shoulder that could hold only 5 N m: the twin's inverse dynamics need more.
+    cell = dataclasses.replace(station.cell, torque_limits=(150.0, 5.0, 150.0, 28.0, 28.0, 28.0))
+    weak = build_station(station.scene, cell=cell)
+    plan = make_plan(weak)
+    lines = []
+    with pytest.raises(ExecutionError, match="torque.*shoulder_lift.*protective-stop"):
+        run_real(
+            args_for(emu.host, tmp_path),
+            plan_result=plan.plan_result,
+            motion_plan=plan,
+            station=weak,
+            report=lines.append,
+            meshcat=None,
+        )
+    # The real cell's limits pass the same plan, and the peaks are reported.
+    lines = []
+    run_real(
+        args_for(emu.host, tmp_path),
+        plan_result=plan.plan_result,
+        motion_plan=plan,
+        station=station,
+        report=lines.append,
+        meshcat=None,
+    )
+    assert any(line.startswith("dynamics at 25% speed: peak joint speed") for line in lines)
+
+
 def test_unsafe_path_is_refused_even_in_a_dry_run(emu, station, tmp_path):
     plan = make_plan(station, down=1.3)
     with pytest.raises(ExecutionError, match="approach.*nothing was sent.*command log"):

@@ -25,7 +25,14 @@ from twin.execution.base import ExecutionResult
 from twin.execution.gripper import NoOpGripper
 from twin.execution.hand_eye import load_hand_eye
 from twin.execution.safety import SafetyLimits, SafetyReport, TrajectoryChecker, check_start
-from twin.execution.ur import CommandLog, URExecutor, movej_path
+from twin.execution.ur import (
+    SERVO_DT,
+    CommandLog,
+    StreamTrajectory,
+    URExecutor,
+    movej_path,
+    streamed,
+)
 
 # Where command logs go unless RealOptions.log names a file.
 DEFAULT_LOG_DIR = Path("runs")
@@ -106,8 +113,11 @@ def check_motion_plan(
 ) -> SafetyReport:
     """Check every path that would be sent (joint limits, TCP box, clearance).
 
-    Objects are where the plan has them before each pick; the picked object is not an
-    obstacle during its own pick-and-place (the fingers must reach it).
+    What is checked is what is sent: the servoJ targets of a streamed segment (every
+    SERVO_DT, kept where a joint has moved CHECK_STEP_RAD since the last one kept, and
+    interpolated linearly in between), or the rows of a moveJ path. Objects are where
+    the plan has them before each pick; the picked object is not an obstacle during its
+    own pick-and-place (the fingers must reach it).
     """
     from twin.motion.types import MoveCommand
 
@@ -120,13 +130,30 @@ def check_motion_plan(
         for cmd in pick.commands:
             if not isinstance(cmd, MoveCommand):
                 continue
-            rows = np.array(movej_path(cmd.segment, speed_fraction))[:, :6]
+            rows = sent_configurations(cmd.segment, speed_fraction)
             where = f"pick {i + 1} ('{pick.object_id}'), move '{cmd.segment.name}'"
             r = checker.check_path(rows, where=where, ignore=frozenset({pick.object_id}))
             checked += r.checked
             min_clear, min_z = min(min_clear, r.min_clearance_m), min(min_z, r.min_tcp_z_m)
         scene = _after_pick(plan_result, scene, pick)
     return SafetyReport(checked=checked, min_clearance_m=min_clear, min_tcp_z_m=min_z)
+
+
+def sent_configurations(segment, speed_fraction: float) -> np.ndarray:
+    """The joint configurations a segment sends: its servoJ targets (thinned to one per
+    CHECK_STEP_RAD of joint motion, first and last kept) or its moveJ rows."""
+    from twin.execution.safety import CHECK_STEP_RAD
+
+    if not streamed(segment):
+        return np.array(movej_path(segment, speed_fraction))[:, :6]
+    targets = StreamTrajectory([segment], speed_fraction).samples(SERVO_DT)
+    keep = [0]
+    for i in range(1, len(targets)):
+        if np.max(np.abs(targets[i] - targets[keep[-1]])) >= CHECK_STEP_RAD:
+            keep.append(i)
+    if keep[-1] != len(targets) - 1:
+        keep.append(len(targets) - 1)
+    return targets[keep]
 
 
 def _after_pick(plan_result, scene, pick):
@@ -399,6 +426,23 @@ class _Session:
             f"{report.min_tcp_z_m * 1000:.1f} mm"
         )
         self.log("safety", checked=report.checked, min_clearance_m=report.min_clearance_m)
+        from twin.motion.dynamics import check_plan
+
+        dyn = check_plan(motion_plan, station.cell, speed_fraction=self.options.speed)
+        self.report(
+            f"dynamics at {self.options.speed:.0%} speed: peak joint speed "
+            f"{100 * dyn.velocity:.0f}%, acceleration {100 * dyn.acceleration:.0f}%, torque "
+            f"{100 * dyn.torque:.0f}% of the UR5e's limits"
+        )
+        self.log(
+            "dynamics",
+            velocity=dyn.velocity,
+            acceleration=dyn.acceleration,
+            torque=dyn.torque,
+            samples=dyn.samples,
+        )
+        if dyn.violation is not None:
+            raise ExecutionError(dyn.violation.message())
         try:
             check_start(self.q, motion_plan.start_q, tolerance_rad=self.limits.start_tolerance_rad)
         except ExecutionError as e:
@@ -406,7 +450,7 @@ class _Session:
         return None
 
     def dry_run(self, motion_plan, start_error) -> None:
-        _preview(self.view, motion_plan, self.mirror)
+        _preview(self.view, motion_plan, self.mirror, speed_fraction=self.options.speed)
         if start_error is not None:
             self.report(f"dry run: --execute would refuse: {start_error}")
         speed = self.options.speed
@@ -483,12 +527,20 @@ def _host_port(address: str, default_port: int) -> tuple[str, int]:
     return host, int(port) if port else default_port
 
 
-def _preview(station, motion_plan, mirror) -> None:
-    """Play the plan's waypoints in the twin (Meshcat) without touching the arm."""
+# Frame period of the dry run's playback in Meshcat, seconds.
+PREVIEW_DT = 1.0 / 30.0
+
+
+def _preview(station, motion_plan, mirror, *, speed_fraction: float = 1.0) -> None:
+    """Play the timed trajectory in the twin (Meshcat) at the speed it would be sent,
+    without touching the arm (gripper actions are not waited for)."""
     if station is None or mirror is None or getattr(station, "meshcat", None) is None:
         return
     for seg in (s for p in motion_plan.picks for s in p.segments):
-        for q in seg.positions[:: max(1, len(seg.positions) // 20)]:
-            mirror(q)
-            time.sleep(0.01)
+        T = seg.duration / speed_fraction
+        t0 = time.monotonic()
+        while (t := time.monotonic() - t0) < T:
+            mirror(seg.value(t * speed_fraction))
+            time.sleep(PREVIEW_DT)
+        mirror(seg.end_q)
     mirror(motion_plan.end_q)

@@ -1,11 +1,14 @@
 """The real UR5e through ur_rtde: connect, mirror the arm into the twin, run motion plans.
 
-Each joint-space segment of a MotionPlan is sent as one ``moveJ`` path (rows q1..q6,
-speed, acceleration, blend) and monitored until the arm is there. The motion planner
-times every segment as straight joint-space pieces that stop at each waypoint, so the
-path sent is those waypoints with blend 0: the controller moves exactly along the
-polyline that the safety gates checked (a blend radius would cut corners that were
-not checked). Speed and acceleration are the segment's planned peaks times
+The motion planner times the moves between two gripper actions as one smooth
+trajectory (``twin.motion.smooth``): those moves are *streamed*, one ``servoJ`` target
+every SERVO_DT (the e-Series controller's 500 Hz), interpolated from the planned samples
+on a clock slowed by ``speed_fraction`` (speeds scale by it, accelerations by its
+square), so the arm follows exactly the timed trajectory the safety gates checked
+sample by sample; ``servoStop`` ends each stream at rest. A segment timed the old way
+(a rest-to-rest polyline, e.g. ``twin.motion.timing.time_path``) is sent as one ``moveJ``
+path (rows q1..q6, speed, acceleration, blend 0): the controller moves exactly along
+the checked polyline; speed and acceleration are its planned peaks times
 ``speed_fraction``.
 
 While a move runs the executor polls the receive interface: a lost connection, a
@@ -66,6 +69,12 @@ WATCHDOG_HZ = 10.0
 # the width would read as a miss; the force limit bounds the squeeze.
 GRIP_SQUEEZE_M = 0.010
 KICK_PERIOD_S = 0.02
+# Streaming: the e-Series servo period, servoJ's lookahead (smoothing, s) and gain.
+SERVO_DT = 0.002
+SERVO_LOOKAHEAD_S = 0.03
+SERVO_GAIN = 300.0
+# Deceleration of servoStop at the end of a stream, rad/s^2.
+SERVO_STOP_DECELERATION = 3.0
 
 
 def connection_help(host: str, port: int, detail: str) -> str:
@@ -193,6 +202,70 @@ def movej_path(segment, speed_fraction: float, *, blend_m: float = 0.0) -> list[
         blend = blend_m if 0 < i < len(corners) - 1 else 0.0
         rows.append([*map(float, q), speed, accel, blend])
     return rows
+
+
+def streamed(segment) -> bool:
+    """Whether a segment is streamed (servoJ): it was timed as part of a smooth stretch.
+    A segment timed to stop at each waypoint is sent as one moveJ path instead."""
+    return getattr(segment, "profile", "stops") == "smooth" and len(segment.times) > 1
+
+
+def stream_groups(commands) -> list[list]:
+    """The plan's commands grouped: a list of consecutive streamed segments (one stream,
+    from rest to rest), or a single other command."""
+    from twin.motion.types import MoveCommand
+
+    groups: list[list] = []
+    for cmd in commands:
+        if isinstance(cmd, MoveCommand) and streamed(cmd.segment):
+            last = groups[-1] if groups else None
+            if (
+                last
+                and isinstance(last[0], MoveCommand)
+                and streamed(last[-1].segment)
+                and np.max(np.abs(last[-1].segment.velocities[-1])) > 1e-9
+            ):  # the previous segment hands over moving: the same stream
+                last.append(cmd)
+                continue
+        groups.append([cmd])
+    return groups
+
+
+class StreamTrajectory:
+    """The samples of consecutive segments on one clock, slowed by ``speed_fraction``;
+    ``q(t)`` interpolates positions with velocities (cubic Hermite) at wall time t."""
+
+    def __init__(self, segments, speed_fraction: float) -> None:
+        times, qs, vs, t0 = [], [], [], 0.0
+        for i, seg in enumerate(segments):
+            k = 0 if i == 0 else 1  # each segment starts where the previous one ended
+            times.append(np.asarray(seg.times[k:], float) + t0)
+            qs.append(np.asarray(seg.positions[k:], float))
+            vs.append(np.asarray(seg.velocities[k:], float))
+            t0 += seg.duration
+        f = float(speed_fraction)
+        self.times = np.concatenate(times) / f
+        self.q = np.concatenate(qs)
+        self.v = np.concatenate(vs) * f
+        self.duration = float(self.times[-1])
+
+    def sample(self, t: float) -> np.ndarray:
+        if t <= 0:
+            return self.q[0].copy()
+        if t >= self.duration:
+            return self.q[-1].copy()
+        i = int(np.searchsorted(self.times, t)) - 1
+        i = min(max(i, 0), len(self.times) - 2)
+        h = self.times[i + 1] - self.times[i]
+        x = (t - self.times[i]) / h
+        h00, h10 = 2 * x**3 - 3 * x**2 + 1, x**3 - 2 * x**2 + x
+        h01, h11 = -2 * x**3 + 3 * x**2, x**3 - x**2
+        return h00 * self.q[i] + h10 * h * self.v[i] + h01 * self.q[i + 1] + h11 * h * self.v[i + 1]
+
+    def samples(self, dt: float) -> np.ndarray:
+        """The targets streamed every dt (the last one is the end)."""
+        n = max(1, math.ceil(self.duration / dt))
+        return np.array([self.sample(min(k * dt, self.duration)) for k in range(n + 1)])
 
 
 class URExecutor:
@@ -400,8 +473,13 @@ class URExecutor:
         self._mirror(q, force=True)
         moved_s = 0.0
         try:
-            for cmd in motion_plan.commands():
-                if isinstance(cmd, MoveCommand):
+            for group in stream_groups(motion_plan.commands()):
+                cmd = group[0]
+                if isinstance(cmd, MoveCommand) and streamed(cmd.segment):
+                    moved_s += self._stream([c.segment for c in group])
+                    for c in group:
+                        event(f"move {c.segment.name}")
+                elif isinstance(cmd, MoveCommand):
                     moved_s += self._run_segment(cmd.segment)
                     event(f"move {cmd.segment.name}")
                 elif isinstance(cmd, GripCommand):
@@ -464,6 +542,68 @@ class URExecutor:
                     f"the '{segment.name}' move did not finish within {timeout:.1f} s "
                     f"(expected {expected:.1f} s at {self.speed_fraction:.0%} speed); the arm was "
                     "stopped: check the pendant for a stop or a speed slider below 100%"
+                )
+            time.sleep(self.poll_s)
+
+    def _stream(self, segments) -> float:
+        """Stream consecutive segments as servoJ targets at SERVO_DT, then servoStop."""
+        traj = StreamTrajectory(segments, self.speed_fraction)
+        names = [s.name for s in segments]
+        label = "', '".join(names)
+        self.log(
+            "servoJ_stream",
+            segments=names,
+            duration_s=round(traj.duration, 4),
+            dt=SERVO_DT,
+            lookahead_time=SERVO_LOOKAHEAD_S,
+            gain=SERVO_GAIN,
+            start=traj.q[0],
+            end=traj.q[-1],
+        )
+        where = f"during the '{label}' move"
+        t0 = time.monotonic()
+        k = 0
+        while True:
+            self._check_health(where=where)
+            self._kick()
+            t = time.monotonic() - t0
+            target = traj.sample(t)
+            try:
+                self.control.servoJ(
+                    list(map(float, target)), 0.0, 0.0, SERVO_DT, SERVO_LOOKAHEAD_S, SERVO_GAIN
+                )
+            except RuntimeError as e:
+                raise ExecutionError(
+                    f"the controller at {self.robot_ip} did not take the '{label}' move ({e})"
+                ) from None
+            self._mirror(np.asarray(self.receive.getActualQ(), dtype=float))
+            if t >= traj.duration:
+                break
+            k += 1
+            # The next tick on the stream's own clock (a late tick sends the later target).
+            time.sleep(max(0.0, t0 + k * SERVO_DT - time.monotonic()))
+        self.log("servoStop", a=SERVO_STOP_DECELERATION)
+        try:
+            self.control.servoStop(SERVO_STOP_DECELERATION)
+        except RuntimeError as e:
+            raise ExecutionError(
+                f"the controller at {self.robot_ip} did not stop the '{label}' stream ({e})"
+            ) from None
+        end = traj.q[-1]
+        timeout = 2.0
+        t_end = time.monotonic()
+        while True:
+            self._check_health(where=where)
+            self._kick()
+            q = np.asarray(self.receive.getActualQ(), dtype=float)
+            self._mirror(q)
+            if bool(np.all(np.abs(q - end) <= REACHED_TOL_RAD)):
+                self._mirror(q, force=True)
+                return time.monotonic() - t0
+            if time.monotonic() - t_end > timeout:
+                raise ExecutionError(
+                    f"the arm did not reach the end of the '{label}' move within {timeout:.1f} s "
+                    "of the last servoJ target; the arm was stopped: check the pendant"
                 )
             time.sleep(self.poll_s)
 

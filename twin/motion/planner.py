@@ -204,6 +204,7 @@ def _time_stretch(
                 np.zeros((1, len(q))),
                 leg.carrying,
                 leg.sampled,
+                "smooth",
             )
         )
     timer.add("timing", t0)

@@ -479,7 +479,13 @@ def _join(parts: Sequence[TrajectorySegment]) -> TrajectorySegment:
         t += p.duration
     f = parts[0]
     return TrajectorySegment(
-        f.name, np.concatenate(times), np.concatenate(qs), np.concatenate(vs), f.carrying, f.sampled
+        f.name,
+        np.concatenate(times),
+        np.concatenate(qs),
+        np.concatenate(vs),
+        f.carrying,
+        f.sampled,
+        f.profile,
     )
 
 
@@ -589,6 +595,7 @@ def _time_one(
                 velocities=v[sl].copy(),
                 carrying=leg.carrying,
                 sampled=leg.sampled,
+                profile="smooth",
             )
         )
     timing = StretchTiming(

@@ -78,6 +78,9 @@ class TrajectorySegment:
     carrying: str | None = None
     # Whether the path came from RRT-Connect (False: the straight line was free).
     sampled: bool = False
+    # How it was timed: "stops" (rest to rest at every waypoint, twin.motion.timing) or
+    # "smooth" (part of a blended, jerk-bounded stretch, twin.motion.smooth).
+    profile: str = "stops"
 
     @property
     def duration(self) -> float:

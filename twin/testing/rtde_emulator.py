@@ -26,7 +26,7 @@ picks one nobody is using.
 its URScript over the secondary/real-time interface (30002/30003) and then talks to that
 script through RTDE registers. With ``side_ports=True`` the emulator serves those ports
 and emulates the script's main loop: input int register 0 carries the command (1 movej,
-34 stopj, 35 set_watchdog, 45 move path, 255 stop script), output int register 0 the
+11 servoj, 16 servo stop, 34 stopj, 35 set_watchdog, 45 move path, 255 stop script), output int register 0 the
 handshake (1 ready, 2 done), output int register 2 the async progress; a moveJ path is
 read from the ``movej(...)`` lines ur_rtde injects into ``exec_move_path`` of the
 re-uploaded script; the RTDE watchdog stops the program when inputs stop arriving. Other
@@ -144,6 +144,8 @@ ROBOT_STATUS_PROGRAM_RUNNING = 1 << 1
 DASHBOARD_PORT = 29999
 # Command codes of ur_rtde 1.6's control script (input int register 0).
 CMD_MOVEJ = 1
+CMD_SERVOJ = 11
+CMD_SERVO_STOP = 16
 CMD_STOPJ = 34
 CMD_SET_WATCHDOG = 35
 CMD_MOVE_PATH = 45
@@ -515,6 +517,17 @@ class _EmulatorCore:
             if not self._program_running or self._pending_done:
                 return  # no script, or a synchronous move is still blocking its loop
             cmd = self._in_int[0]
+            if cmd == CMD_SERVOJ:
+                # A real-time command: every package carries the next target, and the
+                # script signals ready at once (servoj tracks it; emulated exactly).
+                target = np.array(self._in_double[0:6])
+                self.commands.append((time.monotonic(), cmd, "servoj"))
+                self._qd = (target - self._q) / 0.002
+                self._q = target
+                self._motion = _Motion()
+                self._executing = False
+                self._out_int[0] = 1
+                return
             if cmd == 0:
                 self._executing = False
                 self._out_int[0] = 1
@@ -538,6 +551,11 @@ class _EmulatorCore:
                 self._out_int[0] = 2
             else:
                 self._pending_done = True
+        elif cmd == CMD_SERVO_STOP:
+            self.commands.append((time.monotonic(), cmd, "servo_stop"))
+            self._motion = _Motion()
+            self._qd = np.zeros(6)
+            self._out_int[0] = 2
         elif cmd == CMD_STOPJ:
             self.commands.append((time.monotonic(), cmd, "stopj"))
             self._motion = _Motion()
@@ -1012,6 +1030,9 @@ class RecordingControl:
         )
         self.emulator.set_q(q)
         return True
+
+    def servoStop(self, a: float = 10.0) -> None:  # noqa: N802
+        self._require("servoStop", a)
 
     def stopJ(self, a: float = 2.0, asynchronous: bool = False) -> None:  # noqa: N802
         self._require("stopJ", a, asynchronous)
