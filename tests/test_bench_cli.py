@@ -100,6 +100,22 @@ def test_bad_arguments_are_one_line_errors(tmp_path, capsys):
     assert "unknown method(s) magic" in err and "\n" not in err
     assert main(["bench", str(tmp_path / "none.yaml"), "--out", str(tmp_path)]) == 2
     assert "no such task file or folder" in capsys.readouterr().err
+    assert main(["bench", TASKS[0], "--out", str(tmp_path), "--jobs", "0"]) == 2
+    assert "--jobs must be at least 1" in capsys.readouterr().err
+
+
+def test_jobs_writes_the_sequential_report(tmp_path):
+    args = ["bench", *TASKS, "--methods", "random,geometric", "--quiet", "--no-pictures"]
+    assert main([*args, "--out", str(tmp_path / "a")]) == 0
+    assert main([*args, "--out", str(tmp_path / "b"), "--jobs", "2"]) == 0
+    sa, sb = _read(tmp_path / "a" / "summary.json"), _read(tmp_path / "b" / "summary.json")
+    for s in (sa, sb):
+        s.pop("command", None)
+        s.get("meta", {}).pop("command", None)
+        for m in s["methods"].values():
+            for part in [m["overall"], *m["categories"].values()]:
+                part.pop("mean_wall_s", None)
+    assert sa == sb
 
 
 def _listing(folder: Path) -> list[str]:

@@ -155,3 +155,31 @@ def test_make_llm_forms(tmp_path, monkeypatch):
 def test_bad_specs_are_config_errors_listing_the_valid_forms(spec, record):
     with pytest.raises(ConfigError, match="valid forms: anthropic:MODEL"):
         make_llm(spec, record=record)
+
+
+def _append_many(args):
+    from pathlib import Path
+
+    from twin.llm.cassette import _append_line
+
+    path, worker, n = args
+    for k in range(n):
+        _append_line(Path(path), {"key": f"{worker}-{k}", "messages": [], "response": "x" * 5000})
+        _append_line(Path(path + ".pending"), {"key": "same", "messages": []}, unless_key=True)
+
+
+def test_concurrent_appends_from_processes_keep_every_line_whole(tmp_path):
+    import json
+    import multiprocessing as mp
+
+    from twin.llm.cassette import read_lines
+
+    path = str(tmp_path / "c.jsonl")
+    with mp.get_context("spawn").Pool(4) as pool:
+        pool.map(_append_many, [(path, w, 50) for w in range(4)])
+    lines = (tmp_path / "c.jsonl").read_text().splitlines()
+    assert len(lines) == 200
+    keys = {json.loads(line)["key"] for line in lines}  # every line parses: none torn
+    assert keys == {f"{w}-{k}" for w in range(4) for k in range(50)}
+    # The pending request that every writer added is there once.
+    assert [i["key"] for i in read_lines(tmp_path / "c.jsonl.pending")] == ["same"]

@@ -75,6 +75,21 @@ def register(subparsers) -> None:
     )
     p.add_argument("--epochs", type=int, default=2, help="passes over the tasks (learning curve)")
     p.add_argument("--eval-every", type=int, default=5, help="tasks learned between curve points")
+    p.add_argument(
+        "--jobs",
+        type=int,
+        default=1,
+        metavar="N",
+        help="run tasks in N worker processes, each building its models once (results "
+        "identical to a sequential run)",
+    )
+    p.add_argument(
+        "--ray",
+        default=None,
+        metavar="ADDRESS",
+        help="run tasks on a Ray cluster (auto, ray://HOST:PORT, or local); needs the "
+        "'ray' extra; --jobs caps the actors",
+    )
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=run)
 
@@ -120,10 +135,10 @@ def run(args: argparse.Namespace) -> int:
         names = tuple(n for n in names if n != "reference") or ("no-reference",)
     if args.max_rounds is not None and args.max_rounds < 1:
         raise ConfigError("--max-rounds must be at least 1")
+    if args.jobs < 1:
+        raise ConfigError("--jobs must be at least 1")
     tasks = ordered(load_tasks(args.tasks))
-    execute = SimExecution() if args.execute == "sim" else None
-    methods = build_methods(
-        names,
+    method_kw = dict(
         llm=args.llm,
         seed=args.seed,
         verifier=args.verifier,
@@ -133,16 +148,27 @@ def run(args: argparse.Namespace) -> int:
         experiences_dir=args.experiences,
         retrieval=args.retrieval,
     )
-    runs = run_benchmark(
-        tasks,
-        methods,
-        execute=execute,
-        progress=not args.quiet,
-        max_rounds=args.max_rounds,
-        make_room=not args.no_make_room,
-    )
+    run_kw = dict(max_rounds=args.max_rounds, make_room=not args.no_make_room)
+    if args.jobs > 1 or args.ray:
+        from twin.bench.parallel import RunSpec, run_on_ray, run_parallel
+
+        spec = RunSpec(names, method_kw, args.execute, run_kw)
+        if args.ray:
+            runs = run_on_ray(
+                spec,
+                tasks,
+                address=args.ray,
+                workers=args.jobs if args.jobs > 1 else None,
+                progress=not args.quiet,
+            )
+        else:
+            runs = run_parallel(spec, tasks, jobs=args.jobs, progress=not args.quiet)
+    else:
+        execute = SimExecution() if args.execute == "sim" else None
+        methods = build_methods(names, **method_kw)
+        runs = run_benchmark(tasks, methods, execute=execute, progress=not args.quiet, **run_kw)
     out: Path = args.out
-    write_runs(runs, out, single=len(methods) == 1)
+    write_runs(runs, out, single=len(names) == 1)
     meta = {
         "command": command_line(args),
         "backend": args.llm,

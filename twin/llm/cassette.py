@@ -15,6 +15,7 @@ appended to the cassette.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
@@ -89,11 +90,33 @@ def read_lines(path: Path) -> list[dict[str, Any]]:
     return out
 
 
-def _append_line(path: Path, item: dict[str, Any]) -> None:
+@contextlib.contextmanager
+def locked(path: Path):
+    """An exclusive lock on ``path`` across processes (``twin bench --jobs``), held on a
+    ``<name>.lock`` file beside it (the file itself may be replaced while locked)."""
+    import fcntl
+
     path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("a", encoding="utf-8") as f:
-        f.write(json.dumps(item, ensure_ascii=False) + "\n")
-        f.flush()
+    with open(path.with_name(path.name + ".lock"), "a") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+
+
+def _append_line(path: Path, item: dict[str, Any], *, unless_key: bool = False) -> bool:
+    """Append one JSON line under the file's lock; with ``unless_key``, not when a line
+    with the same key is already there (another process wrote it first). Returns whether
+    it was written."""
+    with locked(path):
+        if unless_key and path.exists():
+            if any(i.get("key") == item.get("key") for i in read_lines(path)):
+                return False
+        with path.open("a", encoding="utf-8") as f:
+            f.write(json.dumps(item, ensure_ascii=False) + "\n")
+            f.flush()
+    return True
 
 
 def answer_pending(cassette: str | os.PathLike, key: str, response: str) -> None:
@@ -109,18 +132,19 @@ def answer_pending(cassette: str | os.PathLike, key: str, response: str) -> None
 
     path = Path(cassette)
     pending = pending_path(path)
-    items = read_lines(pending)
-    matches = [i for i in items if str(i.get("key", "")).startswith(key)]
-    if len(matches) != 1:
-        known = ", ".join(str(i.get("key", ""))[:12] for i in items) or "none"
-        raise LLMError(
-            f"{pending}: {'no' if not matches else 'more than one'} pending request has key "
-            f"{key!r} (pending: {known})"
-        )
-    (item,) = matches
-    _append_line(path, {**item, "response": response})
-    rest = [i for i in items if i is not item]
-    write_atomically(pending, "".join(json.dumps(i, ensure_ascii=False) + "\n" for i in rest))
+    with locked(pending):
+        items = read_lines(pending)
+        matches = [i for i in items if str(i.get("key", "")).startswith(key)]
+        if len(matches) != 1:
+            known = ", ".join(str(i.get("key", ""))[:12] for i in items) or "none"
+            raise LLMError(
+                f"{pending}: {'no' if not matches else 'more than one'} pending request has "
+                f"key {key!r} (pending: {known})"
+            )
+        (item,) = matches
+        _append_line(path, {**item, "response": response})
+        rest = [i for i in items if i is not item]
+        write_atomically(pending, "".join(json.dumps(i, ensure_ascii=False) + "\n" for i in rest))
 
 
 class CassetteLLM:
@@ -199,7 +223,9 @@ class CassetteLLM:
         if self.live is not None:
             response = self.live.complete(system=system, messages=messages, schema=schema)
             entry = {"key": key, **record, "response": response, "model": self.live.name}
-            _append_line(self.path, entry)
+            if not _append_line(self.path, entry, unless_key=True):
+                # Another process recorded it first: its reply is the cassette's.
+                response = next(i["response"] for i in read_lines(self.path) if i.get("key") == key)
             index[key] = response
             self.calls += 1
             return response
@@ -218,6 +244,4 @@ class CassetteLLM:
         )
 
     def _add_pending(self, key: str, record: dict[str, Any]) -> None:
-        known = {item.get("key") for item in read_lines(self.pending)}
-        if key not in known:
-            _append_line(self.pending, {"key": key, **record})
+        _append_line(self.pending, {"key": key, **record}, unless_key=True)
