@@ -282,25 +282,51 @@ def _split_words(words: list[str]) -> _Words:
     return w
 
 
-def _pick(objs: list[ObjectState], word: str, noun: str) -> list[ObjectState]:
-    """The one of several objects a size or position word picks out clearly, else an error."""
-    if len(objs) < 2:
+def _pick(objs: list[ObjectState], word: str, noun: str, n: int = 1) -> list[ObjectState]:
+    """The one (or n) of several objects a size or position word picks out clearly, else an
+    error ("the two smaller blocks": the two smallest, clearly smaller than the rest)."""
+    if len(objs) <= n:
         return objs
     if word in lexicon.SIZES:
         attr, sign = lexicon.SIZES[word]
+        if attr == "length" and all(o.height > o.length for o in objs):
+            attr = "height"  # "the shorter tin": upright things are short or long in height
 
         def value(o: ObjectState) -> float:
             return {"area": o.footprint_area, "length": o.length, "height": o.height}[attr]
 
         ranked = sorted(objs, key=lambda o: -sign * value(o))
-        a, b = value(ranked[0]), value(ranked[1])
+        a, b = value(ranked[n - 1]), value(ranked[n])
         if max(a, b) < SIZE_RATIO * min(a, b):
             raise ClauseError(f"no {noun} is clearly the {word} one: say which")
-        return [ranked[0]]
+        return ranked[:n]
+    if n != 1:
+        raise ClauseError(f"'{word}' picks one {noun}, not {n}: say which")
     axis, sign = lexicon.POSITIONS[word]
 
     def coord(o: ObjectState) -> float:
         return o.pose.x if axis == 0 else o.pose.y
+
+    if sign == 0:
+        # "the middle block": the median one along the row (x, or y where they spread
+        # more front to back), clearly apart from its neighbours; an odd count of 3 or more.
+        xs = [o.pose.x for o in objs]
+        ys = [o.pose.y for o in objs]
+        if max(ys) - min(ys) > max(xs) - min(xs):
+            axis = 1
+        ranked = sorted(objs, key=coord)
+        mid = len(ranked) // 2
+        if (
+            len(ranked) < 3
+            or len(ranked) % 2 == 0
+            or min(
+                coord(ranked[mid]) - coord(ranked[mid - 1]),
+                coord(ranked[mid + 1]) - coord(ranked[mid]),
+            )
+            < POSITION_GAP
+        ):
+            raise ClauseError(f"no {noun} is clearly the {word} one: say which")
+        return [ranked[mid]]
 
     ranked = sorted(objs, key=lambda o: -sign * coord(o))
     if abs(coord(ranked[0]) - coord(ranked[1])) < POSITION_GAP:
@@ -429,7 +455,7 @@ def ground(
         if not objs:
             raise ClauseError(f"there is no {c} {noun} on the table")
     for word in [*w.sizes, *w.positions]:
-        objs = _pick(objs, word, noun)
+        objs = _pick(objs, word, noun, w.quantity or 1)
     if not objs:
         raise ClauseError(f"there is no {text} on the table (I see: {seen(scene)})")
     many = (plural or w.universal or w.both or (w.quantity or 0) > 1) and not w.indefinite

@@ -31,6 +31,8 @@ from twin.scene import ObjectState, Scene
 
 # Relations that can pick an object ("the cup next to the teapot").
 _PICKING = frozenset("on beside near far_from left_of right_of in_front_of behind between".split())
+# Relations that may hold to each of several references ("away from the glasses").
+_EACH = frozenset({"far_from", "near", "beside"})
 # "closest to": the nearest must be nearer than the next by this much (m), else ambiguous.
 PICK_MARGIN = 0.02
 
@@ -51,6 +53,8 @@ class Context:
     # What each object earlier clauses moved rests on after them (None: the table), so
     # that "..., then take it off" knows what it is on by then.
     resting: tuple[tuple[str, str | None], ...] = ()
+    # What a remark before named ("careful with the eggs!"): "them" may mean it alone.
+    remarked: tuple[str, ...] = ()
 
 
 @dataclass
@@ -80,14 +84,19 @@ class _Reader:
         self._last_refs: list[ObjectState] = []
         self._everything = False
         self.ignored: list[str] = []
+        self.modified: dict[str, str] = {}
 
     # --- mentions ---------------------------------------------------------------------
 
     def _ground(self, unit: Unit) -> Mention:
+        # "the right one" after "the left coaster", "the red one" after "the blue ball of
+        # yarn": the label last said with a word of the same kind, else the last one shared.
+        kinds = _modifier_kinds([*unit.words, *unit.positions])
+        antecedent = next((self.modified[k] for k in kinds if k in self.modified), self.last_label)
         m = ground(
             unit.words,
             self.nouns,
-            antecedent=self.last_label,
+            antecedent=antecedent,
             mentioned=tuple(self.mentioned),
             extra_positions=tuple(unit.positions),
             groups=tuple(g.group for g in self.indefinite) + tuple(self.ctx.groups),
@@ -97,6 +106,9 @@ class _Reader:
             lab = label_text(m.objects[-1])
             if self.last_label is None or sum(label_text(o) == lab for o in self.scene.objects) > 1:
                 self.last_label = lab
+            if unit.words[-1] not in lexicon.GENERIC:
+                for k in kinds:
+                    self.modified[k] = lab
             self.mentioned += [o.id for o in m.objects]
         self.ignored += list(m.ignored)
         if m.group:
@@ -144,7 +156,12 @@ class _Reader:
                     continue
                 if singular and len(rest) > 1:
                     raise ClauseError(f"'{m.pronoun}' could mean {_or(rest)}: say which")
-                if not singular and len(rest) < 2:
+                if (
+                    not singular
+                    and len(rest) < 2
+                    and tuple(rest) != self.ctx.remarked
+                    and not label_text(self.scene.get(rest[0])).endswith("s")  # the scissors
+                ):
                     continue
                 return [self.scene.get(i) for i in rest]
         raise ClauseError(f"'{m.pronoun}' refers to nothing here: name the reference object")
@@ -501,7 +518,10 @@ class _Reader:
                 found = list(m.objects)
                 if m.everything:
                     raise ClauseError(f"'{m.text}' cannot be the reference of '{phrase.text}'")
-            if want == 1 and len(found) > 1 and phrase.kind not in ("off",):
+            several = m.plural or m.pronoun in lexicon.PRONOUNS_PLURAL
+            if several and len(found) > 1 and phrase.kind in _EACH:
+                pass  # "well away from the glasses", "next to them": from each of them
+            elif want == 1 and len(found) > 1 and phrase.kind not in ("off",):
                 raise ClauseError(
                     f"'{m.text}' names {len(found)} objects "
                     f"({', '.join(o.id for o in found)}); name one reference"
@@ -590,6 +610,10 @@ class _Reader:
                 if t in refs:
                     raise ClauseError(f"the {label_text(t)} cannot be between itself and another")
                 out.append(Relation("between", (t.id, refs[0].id, refs[1].id)))
+            self._last_refs = refs
+            return out, refs, targets
+        if len(refs) > 1 and kind in _EACH:
+            out = [Relation(kind, (t.id, r.id)) for t in targets for r in refs if t.id != r.id]
             self._last_refs = refs
             return out, refs, targets
         ref = refs[0]
@@ -710,6 +734,18 @@ class _Reader:
             return relations
         swap = {a: b, b: a}
         return [Relation(r.name, tuple(swap.get(x, x) for x in r.args)) for r in relations]
+
+
+def _modifier_kinds(words: list[str]) -> list[str]:
+    """Which kinds of modifier words (colour, size, position) a noun phrase has."""
+    out = []
+    if any(lexicon.COLOR_ALIASES.get(w, w) in lexicon.COLORS for w in words):
+        out.append("colour")
+    if any(w in lexicon.SIZES for w in words):
+        out.append("size")
+    if any(w in lexicon.POSITIONS for w in words):
+        out.append("position")
+    return out
 
 
 def _holds(o: ObjectState, phrase: phrases.Phrase) -> bool:
