@@ -57,7 +57,7 @@ def register(subparsers) -> None:
         "--verifier",
         choices=("twin", "relations"),
         default="relations",
-        help="check of a planned arrangement (default relations: SPEC footprints)",
+        help="check of a planned arrangement (default relations: footprints, docs/spec.md)",
     )
     parser.set_defaults(func=run)
 
@@ -65,16 +65,16 @@ def register(subparsers) -> None:
 def _list(store) -> int:
     if not store.experiences and not store.arrangements:
         print(f"no experiences in {store.where()}")
-    for a in store.arrangements:
-        name = f"'{a.name}' " if a.name else ""
-        print(
-            f"{a.id:40s} {store.origin(a):7s} {a.source:5s} {'arrangement':11s} "
-            f"{name}{a.recorded} ({len(a.objects)} objects)"
-        )
-    for e in store.experiences:
-        print(
-            f"{e.id:40s} {store.origin(e):7s} {e.source:5s} {e.relation.name:11s} {e.instruction}"
-        )
+    rows = [
+        (a.id, store.origin(a), a.source, "arrangement",
+         (f"'{a.name}' " if a.name else "") + f"{a.recorded} ({len(a.objects)} objects)")
+        for a in store.arrangements
+    ]  # fmt: skip
+    rows += [
+        (e.id, store.origin(e), e.source, e.relation.name, e.instruction) for e in store.experiences
+    ]
+    for line in _columns(rows):
+        print(line)
     if store.shipped_directory is not None:
         print(f"shipped: {store.shipped_directory} (read-only); learned: {store.directory}")
     return 0
@@ -104,6 +104,16 @@ def _add_arrangement(store, args) -> int:
         f"({len(arrangement.objects)} objects) -> {path}"
     )
     return 0
+
+
+def _columns(rows: list[tuple[str, ...]]) -> list[str]:
+    """Rows as aligned columns (each as wide as its widest cell; the last one left ragged)."""
+    if not rows:
+        return []
+    widths = [max(len(r[i]) for r in rows) for i in range(len(rows[0]) - 1)]
+    return [
+        " ".join(c.ljust(w) for c, w in zip(r, widths, strict=False)) + " " + r[-1] for r in rows
+    ]
 
 
 def _forget(store, ids: list[str]) -> int:
@@ -176,11 +186,15 @@ def run(args: argparse.Namespace) -> int:
     if args.action == "search":
         if args.k < 1:
             raise ConfigError("-k must be at least 1")
+        if not args.text.strip():
+            raise ConfigError(
+                "search needs some words, e.g. twin experiences search 'cup on saucer'"
+            )
         hits = EmbeddingRetriever(store).top_k(args.text, args.k)
         if not hits:
             print(f"no experiences in {store.where()}")
-        for exp, score in hits:
-            print(f"{score:6.3f}  {exp.id:40s} {exp.instruction}")
+        for line in _columns([(f"{score:6.3f}", exp.id, exp.instruction) for exp, score in hits]):
+            print(line)
         return 0
     # add
     if args.arrangement is not None:
