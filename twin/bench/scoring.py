@@ -162,6 +162,15 @@ def score_plan(task: Task, result: PlanResult, *, final_state: Scene | None = No
         violations = tuple(validity_violations(task.scene, final_state, concerned=every_moved))
         met, alt, detail = meets(final_state, task.expect[-1])
         steps[-1] = StepScore(steps[-1].instruction, violations, met, alt, "executed: " + detail)
+    stray = _unconcerned_moves(task, result)
+    if stray and not [s for s in steps if not s.ok] and len(states) <= len(task.expect):
+        # A task with a memory (SPEC): its expect names every object the goal concerns.
+        return TaskScore(
+            "wrong",
+            tuple(steps),
+            f"moved {', '.join(stray)}, which the goal does not concern (not in expect or "
+            "may_move)",
+        )
     extra_steps = len(states) > len(task.expect)
     bad = [(i, s) for i, s in enumerate(steps) if not s.ok]
     if not bad and not extra_steps:
@@ -172,3 +181,23 @@ def score_plan(task: Task, result: PlanResult, *, final_state: Scene | None = No
         i, s = bad[0]
         reason = f"step {i + 1}: " + ("; ".join(s.violations) if s.violations else s.detail)
     return TaskScore("wrong", tuple(steps), reason)
+
+
+def _unconcerned_moves(task: Task, result: PlanResult) -> list[str]:
+    """For a task with a ``memory``: moved objects its expect does not name, nor may_move."""
+    if not getattr(task, "memory", ()):
+        return []
+    from twin.relations import resolve
+
+    named: set[str] = set(getattr(task, "may_move", ()))
+    for e in task.expect:
+        for alt in e.alternatives:
+            for r in alt:
+                for a in r.args:
+                    named |= {o.id for o in resolve(task.scene, a)} or {a}
+    moved: list[str] = []
+    for s in result.steps:
+        for m in (*s.moves, *getattr(s, "moved_aside", ())):
+            if m.id not in named and m.id not in moved:
+                moved.append(m.id)
+    return moved

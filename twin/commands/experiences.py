@@ -85,7 +85,9 @@ def _add_arrangement(store, args) -> int:
     from twin.reasoning.preferences.arrangement import scene_file_arrangement
 
     if args.scene is not None or args.instruction is not None:
-        raise ConfigError("--arrangement records a whole table: leave out --scene and --instruction")
+        raise ConfigError(
+            "--arrangement records a whole table: leave out --scene and --instruction"
+        )
     if args.name is not None and not args.name.strip():
         raise ConfigError("--name must not be empty")
     from pathlib import Path

@@ -264,6 +264,12 @@ def _run(args: argparse.Namespace) -> int:
         from twin.viz import start_meshcat
 
         meshcat = start_meshcat()
+        section = result.extra.get("memory") if isinstance(result.extra, dict) else None
+        if section:
+            # A restore goal: its remembered places as ghosts beside the run.
+            from twin.reasoning.preferences.view import draw_remembered
+
+            draw_remembered(meshcat, truth, section)
     return _run_sim(args, cell, truth, result, motion_plan, reasoning, extra, meshcat=meshcat)
 
 

@@ -436,7 +436,9 @@ def record_arrangement(store: ExperienceStore, scene: Any, *, origin: str, save:
         if same:
             return None
     arrangement = arrangement_from_scene(
-        scene, arrangement_id=store.unique_id(f"robot_table_{scene.name}"), source="robot",
+        scene,
+        arrangement_id=store.unique_id(f"robot_table_{scene.name}"),
+        source="robot",
         origin=origin,
     )
     store.add_arrangement(arrangement, save=save)

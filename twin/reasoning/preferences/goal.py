@@ -243,8 +243,26 @@ def build_goal(
         mem = source[oid]
         out = []
         if rec.on is not None:
-            if rec.on in present:
-                out.append(Relation("on", (oid, rec.on)))
+            if rec.on not in present:
+                return out
+            out.append(Relation("on", (oid, rec.on)))
+            # What stood on the same support with it: beside which, together with which.
+            container = bool(getattr(scene.get(rec.on), "container", False))
+            mates = sorted(
+                (
+                    o
+                    for o in mem.objects
+                    if o.on == rec.on and o.id != oid and o.id in concerned
+                    and source.get(o.id) is mem
+                ),
+                key=lambda o: gap(rec, o),
+            )  # fmt: skip
+            for other in mates[:NEIGHBOURS]:
+                name = None if container else _directional(rec, other)
+                if name is not None:
+                    out.append(Relation(name, (oid, other.id)))
+                if gap(rec, other) <= TOGETHER_GAP and oid < other.id:
+                    out.append(Relation("together", (oid, other.id)))
             return out
         others = sorted(
             (o for o in mem.objects if o.id != oid and o.id in present and o.on is None),
@@ -252,16 +270,17 @@ def build_goal(
         )
         keep = {o.id for o in others[:NEIGHBOURS]} | {anchor}
         for other in others:
-            if other.id not in keep and not (
-                gap(rec, other) <= TOGETHER_GAP and graspable(other)
-            ):
+            if other.id not in keep and not (gap(rec, other) <= TOGETHER_GAP and graspable(other)):
                 continue
             if other.id not in concerned and other.id != anchor:
                 # A bystander that stays: only if it stands where the memory had it.
                 now = scene.get(other.id)
-                if math.hypot(
-                    now.pose.x - other.pose.x - shift[0], now.pose.y - other.pose.y - shift[1]
-                ) > KEEP_DISTANCE:
+                if (
+                    math.hypot(
+                        now.pose.x - other.pose.x - shift[0], now.pose.y - other.pose.y - shift[1]
+                    )
+                    > KEEP_DISTANCE
+                ):
                     continue
             if other.id in concerned and source.get(other.id) is not mem:
                 continue
@@ -288,7 +307,9 @@ def build_goal(
         turn = min(turn, 180.0 - turn)
         same_support = cur.on == on
         support_kept = on is None or on not in final
-        if oid in carried_blocked or (same_support and support_kept and on is not None):
+        if oid in carried_blocked or (
+            same_support and support_kept and on is not None and all(holds(scene, r) for r in rels)
+        ):
             kept.append(oid)
             continue
         if same_support and near and turn <= KEEP_TURN_DEG:
@@ -331,16 +352,14 @@ def build_goal(
         settled = [*staying, *placed.values()]
         work = Scene(scene.name, scene.workspace, (*settled, scene.get(oid)))
         settled_ids = {o.id for o in settled} | {oid}
-        mine = [
-            r
-            for r in relations
-            if oid in r.args and all(a in settled_ids for a in r.args)
-        ]
+        mine = [r for r in relations if oid in r.args and all(a in settled_ids for a in r.args)]
 
         def accept(cand: ObjectState, mine=mine, work=work) -> bool:
             trial = work.replaced(cand)
             if any(
-                o.id != cand.id and overlaps(cand, o) and not rests_on(trial, cand, o)
+                o.id != cand.id
+                and overlaps(cand, o)
+                and not rests_on(trial, cand, o)
                 and not rests_on(trial, o, cand)
                 for o in trial.objects
             ):
@@ -358,14 +377,10 @@ def build_goal(
         )
         if not found:
             what = " and ".join(str(r) for r in mine) or "its remembered place"
-            return Refusal(
-                f"no free place for {oid} where {what} holds on the table as it is now"
-            )
+            return Refusal(f"no free place for {oid} where {what} holds on the table as it is now")
         placed[oid] = found[0].obj
     # Relations the goal keeps: those over objects on the table now.
-    goal_relations = tuple(
-        dict.fromkeys(r for r in relations if all(a in present for a in r.args))
-    )
+    goal_relations = tuple(dict.fromkeys(r for r in relations if all(a in present for a in r.args)))
     final_scene = scene.replaced(*placed.values())
     broken = [r for r in goal_relations if not holds(final_scene, r)]
     # Relations between objects that both stay (neither moved) and do not hold are not the
@@ -409,7 +424,9 @@ def _execution_order(scene: Scene, placed: dict[str, ObjectState]) -> list[Objec
             if any(r.on == oid for r in current.values() if r.id in left):
                 continue  # what rests on it leaves first
             blocked = any(
-                other != oid and other in left and overlaps(goal, current[other])
+                other != oid
+                and other in left
+                and overlaps(goal, current[other])
                 and current[other].id != goal.on
                 for other in left
             )

@@ -16,7 +16,7 @@ from dataclasses import dataclass, field, replace
 from twin.reasoning import freespace
 from twin.reasoning.preferences.arrangement import Arrangement
 from twin.reasoning.preferences.goal import RestoreGoal, build_goal
-from twin.reasoning.preferences.reading import DAY, LATEST, NAME, RestoreAsk, read_restore
+from twin.reasoning.preferences.reading import LATEST, NAME, RestoreAsk, read_restore
 from twin.reasoning.preferences.rules import Rule
 from twin.reasoning.types import (
     ParsedClause,
@@ -219,9 +219,7 @@ def restore_clause(
             ask=ask,
             goal=goal,
         )
-    return RestoreClause(
-        text=text, relations=goal.relations, moved=goal.moved, ask=ask, goal=goal
-    )
+    return RestoreClause(text=text, relations=goal.relations, moved=goal.moved, ask=ask, goal=goal)
 
 
 def with_memory(
@@ -282,7 +280,9 @@ class MemoryPlanner:
         )
 
 
-def plan_with_memory(scene: Scene, instruction: str, *, memory: PreferenceMemory, planner, parse, **kw):
+def plan_with_memory(
+    scene: Scene, instruction: str, *, memory: PreferenceMemory, planner, parse, **kw
+):
     """``plan_instruction`` with the memory's restore reading; the result's JSON gains a
     ``memory`` section (which arrangement, the reading, rules, unknown objects) when used."""
     from twin.pipeline import plan_instruction

@@ -264,9 +264,8 @@ def read_restore(
     elif day is not None:
         select, value, said = DAY, day[0], day[1]
     elif re.search(r"\b(that|one|some|other) time\b", low) and "last time" not in low:
-        error = (
-            f"'{text}': which time? name the day or the arrangement "
-            + (f"({', '.join(repr(n) for n in names)} or a day)" if names else "(a day)")
+        error = f"'{text}': which time? name the day or the arrangement " + (
+            f"({', '.join(repr(n) for n in names)} or a day)" if names else "(a day)"
         )
     # The objects: the nouns said, else the whole table.
     groups, numbers = _mentions(words, scene)
@@ -293,22 +292,27 @@ def read_restore(
         if cat is not None and cat and "table" not in words:
             # "clean up the toys": the whole table's toys are what is tidied.
             objects, kind = None, "restore"
-        elif re.search(r"\b(put|place|move|bring) (it|them|this|that|these|those) (back|away)", low):
+        elif re.search(
+            r"\b(put|place|move|bring) (it|them|this|that|these|those) (back|away)", low
+        ):
             if error is None:
                 error = (
                     f"'{text}': '{re.search(r'(it|them|this|that|these|those) (back|away)', low).group(1)}'"
                     " names no object here: say which object to put back"
                 )
     # Words after "like" that name no arrangement, day or object: an unknown name.
-    if error is None and select == LATEST and (m := re.search(r"\blike (?:on |for |the |a )*(.+)$", low)):
+    if (
+        error is None
+        and select == LATEST
+        and (m := re.search(r"\blike (?:on |for |the |a )*(.+)$", low))
+    ):
         rest = [w for w in _words(m.group(1)) if _content(w)]
         known_objects = {w for o in scene.objects for w in _label_words(o)}
         unknown = [w for w in rest if not (_forms(w) & known_objects) and w not in ("last",)]
         if unknown:
             said_name = " ".join(_words(m.group(1)))
-            error = (
-                f"no remembered arrangement is called '{said_name}'"
-                + (f" (the named ones: {', '.join(repr(n) for n in names)})" if names else "")
+            error = f"no remembered arrangement is called '{said_name}'" + (
+                f" (the named ones: {', '.join(repr(n) for n in names)})" if names else ""
             )
     return RestoreAsk(
         text=text, kind=kind, objects=objects, select=select, value=value, said=said, error=error
