@@ -405,3 +405,68 @@ def feedback_message(failure: str) -> Message:
         f"Your previous answer failed: {failure}. Answer again with corrected placements, "
         "as the same JSON.",
     )
+
+
+# --- 5. where things belong (TidyBot's summarisation) ------------------------------------------
+
+PREFERENCE_RULES_SCHEMA: dict[str, Any] = {
+    "type": "object",
+    "properties": {
+        "rules": {
+            "type": "array",
+            "items": {
+                "type": "object",
+                "properties": {
+                    "object": {"type": "string"},
+                    "relation": {"type": "string", "enum": ["on", "together", "unknown"]},
+                    "target": {"type": "array", "items": {"type": "string"}},
+                    "kind": {"type": "string"},
+                    "because": {"type": "string"},
+                },
+                "required": ["object", "relation", "target", "because"],
+                "additionalProperties": False,
+            },
+        }
+    },
+    "required": ["rules"],
+    "additionalProperties": False,
+}
+
+_PREFERENCE_SYSTEM = (
+    "You summarise where a person keeps things on a table, from arrangements they left, into "
+    "general rules by kind of object (\"writing things go in the pen tray\"), and apply them "
+    "to objects never seen before. Say unknown when no remembered kind fits; never guess. "
+    "Answer only with JSON."
+)
+
+
+def preference_rules_prompt(
+    remembered: Sequence[tuple[str, str, str | None]],
+    unseen: Sequence[tuple[str, str]],
+    supports: Sequence[tuple[str, str]],
+) -> Prompt:
+    """Prompt 5 (TidyBot's summarisation): rules by kind from remembered placements.
+
+    Args:
+        remembered: (id, label, support id or None for the table) per remembered object.
+        unseen: (id, label) per object the memory has not seen.
+        supports: (id, label) of the supports and containers on the table now.
+    """
+    placed = "\n".join(
+        f"- {oid} ({label}): {'on/in ' + on if on else 'on the table'}"
+        for oid, label, on in remembered
+    )
+    new = "\n".join(f"- {oid} ({label})" for oid, label in unseen)
+    sups = "\n".join(f"- {sid} ({label})" for sid, label in supports) or "- none"
+    user = (
+        "Where the objects stood when the table was last left tidy:\n"
+        f"Remembered placements:\n{placed}\n"
+        f"Supports and containers on the table now:\n{sups}\n"
+        f"Objects never seen before:\n{new}\n"
+        "First summarise the remembered placements into rules by kind of object, then give "
+        'one rule per unseen object: {"object": id, "relation": "on" (into/onto the support '
+        'in "target") | "together" (beside the remembered objects of its kind in "target") | '
+        '"unknown" (no rule fits: it stays where it is), "target": [ids], "kind": the kind '
+        'it was matched by, "because": the rule in words}. Answer with JSON: {"rules": [...]}.'
+    )
+    return Prompt(_PREFERENCE_SYSTEM, (Message("user", user),), PREFERENCE_RULES_SCHEMA)

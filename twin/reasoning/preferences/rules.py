@@ -147,3 +147,69 @@ def rule_for(
             return from_peers(peers, coarse, "taxonomy+embedding", table_ok=False)
         return None, f"no {coarse} was ever put away here"
     return None, "nothing like it was ever put away here"
+
+
+def llm_rule_source(model):
+    """Rules for unseen objects from a language model (TidyBot's summarisation prompt).
+
+    Returns a callable (scene, arrangements, unseen ids) -> {id: Rule}; a rule whose target
+    is not a support or object on the table now, or that says unknown, is dropped (the
+    object then stays where it is, named).
+    """
+    from twin.llm.prompts import preference_rules_prompt
+    from twin.llm.structured import complete_json
+
+    def rules(scene, arrangements, unseen) -> dict[str, Rule]:
+        if not unseen or not arrangements:
+            return {}
+        newest = arrangements[-1]
+        remembered = [(o.id, o.label, o.on) for o in newest.objects]
+        supports = [(o.id, o.label) for o in scene.objects if o.support or o.container]
+        prompt = preference_rules_prompt(
+            remembered, [(i, scene.get(i).label) for i in unseen], supports
+        )
+        reply = complete_json(
+            model, system=prompt.system, messages=list(prompt.messages), schema=prompt.schema
+        )
+        out: dict[str, Rule] = {}
+        for item in reply.get("rules", []):
+            oid, rel, target = item.get("object"), item.get("relation"), item.get("target") or []
+            if oid not in unseen or rel not in ("on", "together") or not target:
+                continue
+            if not all(scene.has(t) for t in target):
+                continue
+            if rel == "on" and (len(target) != 1 or not scene.get(target[0]).support):
+                continue
+            out[oid] = Rule(
+                oid, rel, tuple(target), str(item.get("kind") or ""),
+                str(item.get("because") or ""), "llm",
+            )  # fmt: skip
+        return out
+
+    return rules
+
+
+def rules_from_listing(
+    remembered: list[tuple[str, str, str | None]], unseen: list[tuple[str, str]], supports: set[str]
+) -> list[dict]:
+    """The offline rules over a prompt's listing (the prompt oracle's answer to prompt 5)."""
+    from twin.scene import ObjectState, Pose2
+
+    def obj(oid: str, label: str, on: str | None) -> ObjectState:
+        return ObjectState(
+            id=oid, label=label, shape="box", size=(0.05, 0.05, 0.05), pose=Pose2(0, 0, 0), on=on
+        )
+
+    objs = tuple(obj(*r) for r in remembered)
+    present = {r[0] for r in remembered} | supports
+    out = []
+    for oid, label in unseen:
+        rule, why = rule_for(obj(oid, label, None), objs, present)
+        if rule is None:
+            out.append({"object": oid, "relation": "unknown", "target": [], "because": why})
+        else:
+            out.append(
+                {"object": oid, "relation": rule.relation, "target": list(rule.target),
+                 "kind": rule.kind, "because": rule.because}
+            )  # fmt: skip
+    return out

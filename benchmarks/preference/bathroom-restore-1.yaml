@@ -1,0 +1,23 @@
+id: bathroom-restore-1
+category: restore
+scene: scenes/bathroom_messy_1.yaml
+memory:
+  - scenes/bathroom_mem_1.yaml
+  - scenes/bathroom_mem_2.yaml
+  - scenes/bathroom_mem_3.yaml
+today: 2026-12-21
+instruction: tidy up the counter
+expect:
+  - all:
+      - ["on", perfume, tray]
+      - ["on", lotion, tray]
+      - [right_of, cup, tray]
+      - [left_of, cup, tissue_box]
+      - ["on", soap, soap_dish]
+      - ["on", hairbrush, basket]
+      - ["on", comb, basket]
+      - [behind, jar, soap_dish]
+      - ["on", deodorant, tray]
+      - [right_of, razor, soap_dish]
+why: the older guests memory hid razor and deodorant in the basket; the newer ones keep them out
+tags: [bathroom, most-recent]

@@ -1,0 +1,25 @@
+id: breakfast-unseen-2
+category: unseen
+scene: scenes/breakfast_messy_2.yaml
+memory:
+  - scenes/breakfast_mem_1.yaml
+  - scenes/breakfast_mem_2.yaml
+  - scenes/breakfast_mem_3.yaml
+  - scenes/breakfast_mem_4.yaml
+today: 2026-12-21
+instruction: tidy up the table
+expect:
+  - all:
+      - ["on", cereal_bowl, plate]
+      - [right_of, mug, plate]
+      - [left_of, fork, plate]
+      - [right_of, knife, plate]
+      - [right_of, spoon, knife]
+      - [behind, glass, plate]
+      - [behind, jam_jar, plate]
+      - [behind, butter_dish, plate]
+      - ["on", apple, fruit_bowl]
+      - [left_of, butter_dish, jam_jar]
+      - ["on", orange, fruit_bowl]
+why: 'the orange was never seen but is fruit: it goes in the fruit bowl with the apples'
+tags: [breakfast, new-object, category]

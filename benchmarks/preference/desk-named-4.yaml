@@ -1,0 +1,21 @@
+id: desk-named-4
+category: like-named
+scene: scenes/desk_messy_4.yaml
+memory:
+  - scenes/desk_mem_1.yaml
+  - scenes/desk_mem_2.yaml
+  - scenes/desk_mem_3.yaml
+  - scenes/desk_mem_4.yaml
+today: 2026-12-21
+instruction: arrange it like on 2026-12-17
+expect:
+  - all:
+      - ["on", marker, pen_tray]
+      - ["on", highlighter, pen_tray]
+      - [left_of, pen_tray, laptop]
+      - [right_of, mug, laptop]
+      - [right_of, notebook, laptop]
+      - [in_front_of, notebook, mug]
+      - ["on", sticky_notes, notebook]
+      - [behind, water_bottle, mug]
+tags: [desk, date]

@@ -1,0 +1,20 @@
+id: kids-unseen-2
+category: unseen
+scene: scenes/kids_messy_2.yaml
+memory:
+  - scenes/kids_mem_1.yaml
+  - scenes/kids_mem_2.yaml
+  - scenes/kids_mem_3.yaml
+today: 2026-12-21
+instruction: tidy up the table
+expect:
+  - all:
+      - ["on", car, basket]
+      - ["on", ball, basket]
+      - [in_front_of, dinosaur, basket]
+      - [together, dino_1, dino_2]
+      - ["on", block, block_box]
+      - [right_of, teddy, lamp]
+      - ["on", crayon_box, book]
+why: 'a new car and a new block: they go with the cars (basket) and blocks (box)'
+tags: [kids_table, new-object]

@@ -1,0 +1,22 @@
+id: kitchen-restore-3
+category: restore
+scene: scenes/kitchen_messy_5.yaml
+memory:
+  - scenes/kitchen_mem_1.yaml
+  - scenes/kitchen_mem_2.yaml
+  - scenes/kitchen_mem_3.yaml
+today: 2026-12-21
+instruction: put everything back where it was
+expect:
+  - all:
+      - [right_of, canister, kettle]
+      - ["on", lemon, bowl]
+      - [left_of, dish_soap, cutting_board]
+      - [in_front_of, sponge, dish_soap]
+      - [together, salt, pepper, oil_bottle]
+      - [left_of, salt, pepper]
+      - [left_of, pepper, oil_bottle]
+      - [left_of, oil_bottle, knife_block]
+      - [between, salt, kettle, knife_block]
+      - [between, pepper, kettle, knife_block]
+tags: [kitchen_counter, most-recent]
