@@ -27,6 +27,26 @@ os.environ.setdefault("DRAKE_ALLOW_NETWORK", "none")
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 
 
+def _plan(task, reasoning, verifier):
+    """A task through the reasoning: with its remembered arrangements when it has a memory
+    (SPEC), the LLM's summarisation prompt giving the rules for unseen objects."""
+    from twin.pipeline import plan_instruction
+
+    kw = dict(
+        planner=reasoning.planner,
+        parse=reasoning.parse,
+        retriever=reasoning.retriever,
+        verifier=verifier,
+    )
+    if getattr(task, "memory", ()):
+        from twin.reasoning.preferences.memory import memory_from_scene_files, plan_with_memory
+
+        memory = memory_from_scene_files(task.memory, today=task.today)
+        memory.rule_source = reasoning.preference_rules
+        return plan_with_memory(task.scene, task.instruction, memory=memory, **kw)
+    return plan_instruction(task.scene, task.instruction, **kw)
+
+
 def _prompt_chars(request: dict) -> int:
     return sum(len(m.get("content", "")) for m in request.get("messages", []))
 
@@ -39,7 +59,6 @@ def main(argv: list[str] | None = None) -> int:
 
     from twin.bench.scoring import score_plan
     from twin.bench.tasks import load_tasks
-    from twin.pipeline import plan_instruction
     from twin.reasoning.setup import build_reasoning
     from twin.testing.llm_servers import FakeOllama
     from twin.testing.prompt_oracle import PromptOracle, request_schema
@@ -60,14 +79,7 @@ def main(argv: list[str] | None = None) -> int:
                 for task in tasks:
                     first = len(srv.requests)
                     t0 = time.perf_counter()
-                    result = plan_instruction(
-                        task.scene,
-                        task.instruction,
-                        planner=reasoning.planner,
-                        parse=reasoning.parse,
-                        retriever=reasoning.retriever,
-                        verifier=verifier,
-                    )
+                    result = _plan(task, reasoning, verifier)
                     seconds = time.perf_counter() - t0
                     sent = srv.requests[first:]
                     placement = [
@@ -100,14 +112,7 @@ def main(argv: list[str] | None = None) -> int:
             try:
                 rec = build_reasoning(f"cassette:{cassette}=ollama:oracle", record=True)
                 for task in tasks:
-                    plan_instruction(
-                        task.scene,
-                        task.instruction,
-                        planner=rec.planner,
-                        parse=rec.parse,
-                        retriever=rec.retriever,
-                        verifier=verifier,
-                    )
+                    _plan(task, rec, verifier)
             finally:
                 os.environ.pop("OLLAMA_HOST", None)
                 if old is not None:
@@ -117,14 +122,7 @@ def main(argv: list[str] | None = None) -> int:
             same = 0
             t0 = time.perf_counter()
             for task in tasks:
-                r = plan_instruction(
-                    task.scene,
-                    task.instruction,
-                    planner=replay.planner,
-                    parse=replay.parse,
-                    retriever=replay.retriever,
-                    verifier=verifier,
-                )
+                r = _plan(task, replay, verifier)
                 a = [s.state.to_state() for s in r.steps]
                 b = [s.state.to_state() for s in plans[task.id].steps]
                 same += int(r.status == plans[task.id].status and a == b)

@@ -44,6 +44,8 @@ class Method:
     backend: str
     # What the verifier is ("twin", "relations", "none").
     verifier_name: str
+    # Rules for unseen objects of a restore goal from the LLM (None: offline rules only).
+    preference_rules: Callable | None = None
 
 
 def parse_methods(text: str) -> tuple[str, ...]:
@@ -133,6 +135,7 @@ def build_methods(
                 verified,
                 llm,
                 vname,
+                reasoning.preference_rules,
             )
         )
     return out

@@ -434,7 +434,7 @@ PREFERENCE_RULES_SCHEMA: dict[str, Any] = {
 
 _PREFERENCE_SYSTEM = (
     "You summarise where a person keeps things on a table, from arrangements they left, into "
-    "general rules by kind of object (\"writing things go in the pen tray\"), and apply them "
+    'general rules by kind of object ("writing things go in the pen tray"), and apply them '
     "to objects never seen before. Say unknown when no remembered kind fits; never guess. "
     "Answer only with JSON."
 )

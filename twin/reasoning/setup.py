@@ -30,6 +30,9 @@ class Reasoning:
     llm: object | None
     # The experience memory (also where successes are recorded).
     store: ExperienceStore | None = None
+    # Rules for objects the remembered arrangements have not seen, from the language model
+    # (TidyBot's summarisation; None offline: the taxonomy and embedding rules alone).
+    preference_rules: Callable | None = None
 
 
 def build_reasoning(
@@ -97,4 +100,13 @@ def build_reasoning(
             from twin.reasoning.llm_retrieval import LLMScoreRetriever
 
             retriever = LLMScoreRetriever(store, model, batched=retrieval == "llm-batched")
-    return Reasoning(planner=planner, retriever=retriever, parse=parse, llm=model, store=store)
+    from twin.reasoning.preferences.rules import llm_rule_source
+
+    return Reasoning(
+        planner=planner,
+        retriever=retriever,
+        parse=parse,
+        llm=model,
+        store=store,
+        preference_rules=llm_rule_source(model),
+    )

@@ -139,12 +139,44 @@ class PromptOracle:
             one = re.search(r"^Instruction 1: (.*)$", first, re.M).group(1)
             two = re.search(r"^Instruction 2: (.*)$", first, re.M).group(1)
             kind, reply = "similarity", {"score": similarity(one, two)}
+        elif "rules" in props:
+            kind, reply = "rules", {"rules": self.preference_rules(first)}
         elif "moved" in props:
             kind, reply = "objects", self.objects_involved(first)
         else:
             raise ValueError("the oracle does not know this prompt")
         self.answered[kind] = self.answered.get(kind, 0) + 1
         return json.dumps(reply)
+
+    def preference_rules(self, text: str) -> list[dict[str, Any]]:
+        """Prompt 5 (where unseen objects belong): the offline rules over the prompt's listing."""
+        from twin.reasoning.preferences.rules import rules_from_listing
+
+        def section(header: str) -> list[str]:
+            block = text.split(header, 1)[1] if header in text else ""
+            lines = []
+            for line in block.splitlines()[1:]:
+                if not line.startswith("- "):
+                    break
+                lines.append(line[2:])
+            return lines
+
+        remembered = []
+        for line in section("Remembered placements:"):
+            m = re.match(r"([a-z0-9_]+) \((.*)\): (?:on/in ([a-z0-9_]+)|on the table)$", line)
+            if m:
+                remembered.append((m.group(1), m.group(2), m.group(3)))
+        unseen = []
+        for line in section("Objects never seen before:"):
+            m = re.match(r"([a-z0-9_]+) \((.*)\)$", line)
+            if m:
+                unseen.append((m.group(1), m.group(2)))
+        supports = set()
+        for line in section("Supports and containers on the table now:"):
+            m = re.match(r"([a-z0-9_]+) \(", line)
+            if m:
+                supports.add(m.group(1))
+        return rules_from_listing(remembered, unseen, supports)
 
     def objects_involved(self, text: str) -> dict[str, list[str]]:
         instruction = re.search(r"^Instruction: (.*)$", text, re.M).group(1)
