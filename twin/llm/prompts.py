@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import json
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 from twin.llm.base import Message
@@ -93,13 +93,48 @@ def object_representation(obj: ObjectState) -> dict[str, Any]:
 
 
 def _described(obj: ObjectState) -> str:
-    """An object as words: its colour word (where it has a colour), then its label."""
-    return obj.label if obj.color is None else f"{color_name(obj.color)} {obj.label}"
+    """An object as words: its colour word (where it has a colour and the label does not say
+    it already: "black bowl", not "black black bowl"), then its label."""
+    if obj.color is None:
+        return obj.label
+    colour = color_name(obj.color)
+    words = obj.label.lower().replace("_", " ").replace("-", " ").split()
+    return obj.label if colour in words else f"{colour} {obj.label}"
+
+
+def _where(obj: ObjectState, objects: Sequence[ObjectState]) -> str:
+    """Where an object is and how big, in words a model can compare ("the left plate")."""
+    out = (
+        f"centre x {obj.pose.x:+.3f}, y {obj.pose.y:+.3f} m; "
+        f"{obj.size[0] * 100:.1f} x {obj.size[1] * 100:.1f} cm, {obj.size[2] * 100:.1f} cm tall"
+    )
+    return out + (f"; on {obj.on}" if obj.on is not None else "")
+
+
+def _chain_z(objects: Sequence[ObjectState]) -> list[ObjectState]:
+    """Objects with each resting one's z at the top of what it rests on where it has none
+    (a remembered arrangement without z), as the rule in the prompt says."""
+    by_id = {o.id: o for o in objects}
+
+    def bottom(o: ObjectState, seen: frozenset[str]) -> float:
+        under = by_id.get(o.on or "")
+        if under is None or under.id in seen:
+            return o.z
+        if o.z != 0.0:
+            return o.z
+        return bottom(under, seen | {under.id}) + under.size[2]
+
+    return [
+        replace(o, z=bottom(o, frozenset({o.id}))) if o.on is not None and o.z == 0.0 else o
+        for o in objects
+    ]
 
 
 def objects_block(objects: Sequence[ObjectState]) -> str:
     """Objects as JSON lines, one per object (compact, stable)."""
-    return "\n".join(json.dumps(object_representation(o), sort_keys=True) for o in objects)
+    return "\n".join(
+        json.dumps(object_representation(o), sort_keys=True) for o in _chain_z(objects)
+    )
 
 
 def workspace_block(ws: Workspace) -> str:
@@ -125,12 +160,16 @@ OBJECTS_SCHEMA: dict[str, Any] = {
 
 def objects_involved_prompt(instruction: str, scene: Scene) -> Prompt:
     """Prompt 1: the objects the instruction directly involves (and which of them move)."""
-    listing = "\n".join(f"- {o.id} (a {_described(o)})" for o in scene.objects)
+    listing = "\n".join(
+        f"- {o.id} (a {_described(o)}): {_where(o, scene.objects)}" for o in scene.objects
+    )
     user = (
         "List the objects that are directly involved in the interaction described in the "
-        'instruction, and list every other object under "others".\n'
+        'instruction, and list every other object under "others". Words of place ("the left '
+        'plate", "the cup next to the teapot", "the glass at the front") pick objects by '
+        "where they are: " + FRAME_CONVENTIONS + "\n"
         f"Instruction: {instruction}\n"
-        f"Objects on the table (id, then what it is):\n{listing}\n"
+        f"Objects on the table (id, then what it is, where and how big):\n{listing}\n"
         'Answer with JSON: {"objects": [ids involved], "moved": [the ids among them that '
         'the instruction moves], "others": [ids not involved]}. Use only the ids above.'
     )
@@ -388,7 +427,9 @@ def placement_prompt(
         'into a support, set "on" to the support\'s id and put its centre over the support. '
         'Also list under "relations" the relations your answer satisfies, each as '
         f"[name, object id, reference id, ...] with name one of {', '.join(RELATION_NAMES)}. "
-        'If the step is impossible or unsafe, answer {"placements": [], "refuse": "why"}.\n'
+        'If the step is impossible or unsafe, answer {"placements": [], "refuse": "why"}; '
+        'also where it names one object ("the cup") that fits several here and nothing in '
+        "the instruction or on the table tells which: refuse, naming the candidates.\n"
         'Answer with JSON: {"placements": [{"id": ..., "x": ..., "y": ..., "yaw_deg": ..., '
         '"on": null}], "relations": [[...]], "reasoning": "one sentence"}.'
     )

@@ -148,7 +148,7 @@ class PromptOracle:
 
     def objects_involved(self, text: str) -> dict[str, list[str]]:
         instruction = re.search(r"^Instruction: (.*)$", text, re.M).group(1)
-        listed = re.findall(r"^- ([a-z0-9_]+) \(a (.*)\)$", text, re.M)
+        listed = re.findall(r"^- ([a-z0-9_]+) \(a ([^)]*)\)", text, re.M)
         words = _words(instruction)
         involved = []
         for oid, described in listed:
