@@ -47,3 +47,17 @@ def test_a_clause_the_parser_refused_shows_why():
 def test_agreement_adds_nothing():
     same = (Relation("beside", ("carrot", "plate")),)
     assert "offline reading" not in format_checks(_plan(relations=same, claimed=same))
+
+
+def test_the_reading_is_said_in_words_always():
+    same = (Relation("beside", ("carrot", "plate")),)
+    assert "    reading: carrot beside plate" in format_checks(_plan(relations=same, claimed=same))
+
+
+def test_the_confirmation_before_real_motion_says_the_reading():
+    from twin.execution.real import reading_in_words
+
+    same = (Relation("beside", ("carrot", "plate")),)
+    assert reading_in_words(_plan(relations=same, claimed=same)) == (
+        "I read it as: step 1: carrot beside plate. "
+    )

@@ -43,7 +43,8 @@ def _readings(step) -> list[str]:
     error = getattr(step, "parse_error", None)
     read = () if error else tuple(step.relations)
     if not claimed or {(r.name, r.args) for r in claimed} == {(r.name, r.args) for r in read}:
-        return []
+        # The reading in words, always.
+        return [f"    reading: {'; '.join(map(str, read))}"] if read else []
     offline = "; ".join(map(str, read)) if read else f"not understood ({error})"
     return [
         f"    offline reading: {offline}",

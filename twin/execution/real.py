@@ -223,6 +223,17 @@ def at_look_pose(station, q: np.ndarray, *, limits: SafetyLimits | None = None) 
     return bool(np.max(np.abs(np.asarray(q, float) - look)) <= tolerance)
 
 
+def reading_in_words(plan_result: Any) -> str:
+    """How the instruction was read, step by step, for the confirmation before real motion
+    ("I read it as: step 1: pen_2 on pen_tray. "); empty when there are no relations."""
+    steps = [
+        f"step {i}: {'; '.join(str(r) for r in getattr(s, 'relations', ()))}"
+        for i, s in enumerate(getattr(plan_result, "steps", ()), 1)
+        if getattr(s, "relations", ())
+    ]
+    return f"I read it as: {'; '.join(steps) if len(steps) > 1 else steps[0]}. " if steps else ""
+
+
 def _ask(options: RealOptions, confirm: Confirm | None, question: str) -> None:
     if options.yes:
         return
@@ -337,8 +348,8 @@ def run_real(
         _ask(
             options,
             confirm,
-            f"About to move the real UR5e: {n_moves} moves at {options.speed:.0%} speed. Keep "
-            "a hand on the e-stop. Type 'yes' to go: ",
+            f"{reading_in_words(plan_result)}About to move the real UR5e: {n_moves} moves at "
+            f"{options.speed:.0%} speed. Keep a hand on the e-stop. Type 'yes' to go: ",
         )
         log("confirmed")
         return session.execute(plan_result, motion_plan, station, loop=loop, confirm=confirm)
