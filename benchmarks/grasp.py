@@ -52,7 +52,8 @@ os.environ.setdefault("DRAKE_ALLOW_NETWORK", "none")
 from twin.errors import PlanningError  # noqa: E402
 from twin.geometry import polygon_gap  # noqa: E402
 from twin.motion.grasp import MIN_GRASP_HEIGHT_M, fit_problem  # noqa: E402
-from twin.result import Move, PlanResult, StepResult  # noqa: E402
+from twin.plan import Move  # noqa: E402
+from twin.result import PlanResult, StepResult  # noqa: E402
 from twin.scene import ObjectState, Pose2, Scene, Workspace  # noqa: E402
 
 # name, shape, length range, width range (None: round, = length), height range (metres).

@@ -100,10 +100,11 @@ def main(argv=None) -> int:
     args = parser.parse_args(argv)
 
     from twin.execution.sim import SimExecutor
-    from twin.motion.ik import keyframes_for
+    from twin.motion.choice import keyframes_for
     from twin.motion.model import CollisionModel
     from twin.motion.planner import plan_motion
-    from twin.result import Move, PlanResult, StepResult
+    from twin.plan import Move
+    from twin.result import PlanResult, StepResult
     from twin.station import build_station
 
     rng = np.random.default_rng(args.seed)

@@ -33,7 +33,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
 
     from twin.pipeline import apply_placements
-    from twin.reasoning.types import ParsedClause, Placement, StepProposal
+    from twin.plan import Move, ParsedClause, StepProposal
     from twin.relations import Relation
     from twin.scene import Pose2, load_scene
     from twin.station import build_station
@@ -44,7 +44,7 @@ def main(argv: list[str] | None = None) -> int:
     egg = scene.get("eggplant")
     proposal = StepProposal(
         "put the eggplant on the plate",
-        (Placement("eggplant", Pose2(0.0, 0.01, egg.pose.yaw), on="plate"),),
+        (Move("eggplant", Pose2(0.0, 0.01, egg.pose.yaw), on="plate"),),
     )
     parsed = ParsedClause(proposal.clause, (Relation("on", ("eggplant", "plate")),), ("eggplant",))
     after = apply_placements(scene, proposal.placements)

@@ -10,8 +10,8 @@ import pytest
 from twin.baselines import GeometricPlanner, RandomPlanner, half_extents
 from twin.bench.tasks import load_task, load_tasks
 from twin.pipeline import plan_instruction
+from twin.plan import ParsedClause, Refusal, StepRequest
 from twin.reasoning.instruction import parse_instruction
-from twin.reasoning.types import ParsedClause, Refusal, StepRequest
 from twin.verification import AcceptFirstVerifier
 
 PAPER = Path(__file__).resolve().parents[1] / "benchmarks" / "paper"

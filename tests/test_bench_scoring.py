@@ -9,7 +9,8 @@ import pytest
 
 from twin.bench.scoring import score_plan
 from twin.bench.tasks import load_task
-from twin.result import Move, PlanResult, StepResult, failed, refused
+from twin.plan import Move
+from twin.result import PlanResult, StepResult, failed, refused
 from twin.scene import Pose2, Scene
 
 PAPER = Path(__file__).resolve().parents[1] / "benchmarks" / "paper"

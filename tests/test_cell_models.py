@@ -12,7 +12,7 @@ from pydrake.systems.framework import DiagramBuilder
 
 from twin.cell import load_cell_config
 from twin.cell_check import empty_scene
-from twin.perception.render import make_camera_models
+from twin.sensors import make_camera_models
 from twin.station import ARM_JOINTS, build_station, make_parser
 
 # UR5e DH parameters as Universal Robots publishes them.

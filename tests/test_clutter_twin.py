@@ -72,5 +72,5 @@ def test_moved_aside_bystanders_are_picked_and_placed_first(scene):
     motion = plan_motion(build_station(scene), result)
     assert [p.object_id for p in motion.picks] == ["cup", "salt"]
     cup_goal = motion.picks[0].X_TO_goal.translation()
-    aside = result.steps[0].moved_aside[0].to
+    aside = result.steps[0].moved_aside[0].pose
     assert (cup_goal[0], cup_goal[1]) == pytest.approx((aside.x, aside.y), abs=1e-6)

@@ -3,8 +3,9 @@
 from pathlib import Path
 
 from twin.explain import format_checks
+from twin.plan import Move
 from twin.relations import Relation
-from twin.result import Move, PlanResult, StepResult
+from twin.result import PlanResult, StepResult
 from twin.scene import Pose2, load_scene
 
 SCENE = load_scene(

@@ -13,11 +13,11 @@ from pathlib import Path
 import pytest
 
 from twin.llm.ollama_llm import OllamaLLM
-from twin.llm.prompts import object_representation, objects_involved_prompt, placement_prompt
 from twin.pipeline import plan_instruction
 from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.language.lexicon import color_name
 from twin.reasoning.llm_planner import LLMPlanner
+from twin.reasoning.prompts import object_representation, objects_involved_prompt, placement_prompt
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 from twin.testing.llm_servers import FakeOllama
 from twin.testing.prompt_oracle import PromptOracle

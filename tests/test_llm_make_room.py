@@ -6,10 +6,10 @@ from __future__ import annotations
 import json
 import math
 
-from twin.llm.prompts import PLACEMENT_SCHEMA, PLACEMENT_WITH_ASIDE_SCHEMA
 from twin.pipeline import plan_instruction
 from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.llm_planner import LLMPlanner
+from twin.reasoning.prompts import PLACEMENT_SCHEMA, PLACEMENT_WITH_ASIDE_SCHEMA
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 from twin.testing.fuzz import ScriptedLLM
 

@@ -12,17 +12,17 @@ import pytest
 from twin.llm.anthropic_llm import AnthropicLLM
 from twin.llm.cassette import CassetteLLM
 from twin.llm.ollama_llm import OllamaLLM
-from twin.llm.prompts import (
+from twin.pipeline import plan_instruction
+from twin.plan import ParsedClause, Refusal, StepProposal, StepRequest
+from twin.reasoning.instruction import parse_instruction
+from twin.reasoning.llm_planner import LLMPlanner, with_involved_objects
+from twin.reasoning.prompts import (
     FRAME_CONVENTIONS,
     batched_similarity_prompt,
     objects_involved_prompt,
     placement_prompt,
     similarity_prompt,
 )
-from twin.pipeline import plan_instruction
-from twin.reasoning.instruction import parse_instruction
-from twin.reasoning.llm_planner import LLMPlanner, with_involved_objects
-from twin.reasoning.types import ParsedClause, Refusal, StepProposal, StepRequest
 from twin.relations import Relation, holds
 from twin.scene import ObjectState, Pose2, load_scene
 from twin.testing.llm_servers import FakeAnthropic, FakeOllama

@@ -8,11 +8,11 @@ import math
 from dataclasses import replace
 
 from twin.pipeline import plan_instruction
+from twin.plan import Refusal, StepProposal, StepRequest
 from twin.reasoning import make_room
 from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.llm_planner import in_the_way
 from twin.reasoning.offline import OfflinePlanner
-from twin.reasoning.types import Refusal, StepProposal, StepRequest
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 
 TWO_CLAUSES = "put the doll in the basket, then the ball in the basket"

@@ -8,7 +8,8 @@ import pytest
 from twin.errors import PlanningError
 from twin.motion.choice import GraspRefusal, grasp_options
 from twin.motion.grasp import grasp_candidates
-from twin.result import Move, PlanResult, StepResult
+from twin.plan import Move
+from twin.result import PlanResult, StepResult
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 
 
@@ -125,7 +126,7 @@ def test_a_crowded_object_is_refused_naming_the_neighbour_and_the_pick():
 )
 def test_an_object_no_grasp_can_hold_is_refused_before_any_planning_round(size, words):
     from twin.pipeline import plan_instruction
-    from twin.reasoning.types import ParsedClause, ParsedInstruction
+    from twin.plan import ParsedClause, ParsedInstruction
     from twin.relations import Relation
     from twin.verification import TwinVerifier
 

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from twin.errors import PlanningError
-from twin.motion.ik import keyframes_for, solve_tcp_pose, tcp_pose
+from twin.motion.choice import keyframes_for
+from twin.motion.ik import solve_tcp_pose, tcp_pose
 from twin.motion.types import KEYFRAME_NAMES
 from twin.scene import Pose2, load_scene
 

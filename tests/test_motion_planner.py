@@ -7,7 +7,8 @@ import pytest
 
 from twin.errors import PlanningError
 from twin.motion.types import MoveCommand
-from twin.result import Move, PlanResult, StepResult, refused
+from twin.plan import Move
+from twin.result import PlanResult, StepResult, refused
 from twin.scene import Pose2, load_scene
 
 SCENE = "examples/scenes/potatoes_and_plate.yaml"

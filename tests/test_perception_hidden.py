@@ -10,13 +10,14 @@ import numpy as np
 import pytest
 
 from twin.cell import load_cell_config
-from twin.execution.base import ExecutionResult
-from twin.execution.closed_loop import Capture, LoopSetup, run_closed_loop
+from twin.execution.base import Capture, ExecutionResult
+from twin.execution.closed_loop import LoopSetup, run_closed_loop
 from twin.perception.camera import intrinsics_from_cell, overview_camera_pose
 from twin.perception.observe import observe_images
 from twin.perception.render import render_scene
+from twin.plan import Move
 from twin.relations import Relation
-from twin.result import Move, PlanResult, StepResult
+from twin.result import PlanResult, StepResult
 from twin.scene import ObjectState, Pose2, Scene, Workspace, load_scene
 
 TOWER = "benchmarks/stacking/scenes/tower_of_three.yaml"
@@ -88,7 +89,7 @@ class _RenderedCell:
 
     def execute(self, motion_plan, *, scene, replanned=False):
         (move,) = motion_plan.moves
-        self.truth = self.truth.replaced(self.truth.get(move.id).moved(move.to, on=move.on))
+        self.truth = self.truth.replaced(self.truth.get(move.id).moved(move.pose, on=move.on))
         self.executed.append(move.id)
         return ExecutionResult(self.truth, True, 0.02, 0.1, 1.0, 0.1)
 
@@ -120,7 +121,7 @@ def test_the_closed_loop_building_a_tower_does_not_see_its_blocks_vanish(view, s
     state, steps = scene, []
     for oid, on in (("b", "a"), ("c", "b")):
         move = Move(oid, Pose2(0.0, -0.05, 0.0), on)
-        state = state.replaced(state.get(oid).moved(move.to, on=on))
+        state = state.replaced(state.get(oid).moved(move.pose, on=on))
         steps.append(
             StepResult(f"put {oid} on {on}", (move,), state, relations=(Relation("on", (oid, on)),))
         )

@@ -15,7 +15,8 @@ from twin.errors import ExecutionError  # noqa: E402
 from twin.execution.closed_loop import LoopSetup  # noqa: E402
 from twin.execution.real import RealOptions, at_look_pose, look_move, run_real  # noqa: E402
 from twin.execution.real_camera import RealCamera  # noqa: E402
-from twin.result import Move, PlanResult, StepResult  # noqa: E402
+from twin.plan import Move  # noqa: E402
+from twin.result import PlanResult, StepResult  # noqa: E402
 from twin.scene import Pose2, load_scene  # noqa: E402
 from twin.testing.modbus_rg2 import FakeComputeBox  # noqa: E402
 from twin.testing.rtde_emulator import RecordingControl, RTDEEmulator  # noqa: E402

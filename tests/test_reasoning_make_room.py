@@ -14,13 +14,13 @@ import pytest
 
 from twin.bench.scoring import score_plan
 from twin.bench.tasks import task_from_dict
+from twin.footprints import finger_blockers, not_in_the_way
 from twin.pipeline import plan_instruction
+from twin.plan import Move, MovedAside, StepProposal
 from twin.reasoning import freespace
 from twin.reasoning.instruction import parse_instruction
-from twin.reasoning.make_room import finger_blockers, not_in_the_way
 from twin.reasoning.memory import load_experiences
 from twin.reasoning.offline import OfflinePlanner
-from twin.reasoning.types import AsideMove, Placement, StepProposal
 from twin.relations import check, validity_violations
 from twin.scene import ObjectState, Pose2, Scene, Workspace, scene_from_dict
 from twin.testing.memory import copy_shipped_experiences
@@ -98,7 +98,7 @@ def test_a_relation_that_already_holds_costs_no_motion():
     )
     result = _plan(scene, "put the eggplant near the plate", reference=BY_ID["lemon_near_glass"])
     _valid(scene, result)
-    to = result.steps[0].moves[0].to
+    to = result.steps[0].moves[0].pose
     assert math.hypot(to.x + 0.175, to.y) < 0.02
 
 
@@ -110,7 +110,7 @@ def test_a_small_move_is_preferred_when_the_relation_needs_one():
     )
     result = _plan(scene, "put the eggplant near the plate", reference=BY_ID["lemon_near_glass"])
     _valid(scene, result)
-    to = result.steps[0].moves[0].to
+    to = result.steps[0].moves[0].pose
     assert to.x < 0.0  # it stays on its own side of the plate
     assert math.hypot(to.x + 0.225, to.y) < 0.12
 
@@ -218,10 +218,10 @@ def test_the_sanity_check_rejects_moving_aside_what_is_in_no_ones_way():
     scene = saucer_taken()
     proposal = StepProposal(
         clause="put the pear on the saucer",
-        placements=(Placement("pear", Pose2(-0.15, 0.05, 0.0), "saucer"),),
+        placements=(Move("pear", Pose2(-0.15, 0.05, 0.0), "saucer"),),
         moved_aside=(
-            AsideMove("cup", Pose2(-0.15, -0.09, 0.0), why="on the saucer"),
-            AsideMove("bowl", Pose2(0.25, 0.15, 0.0), why="no reason"),
+            MovedAside("cup", Pose2(-0.15, -0.09, 0.0), why="on the saucer"),
+            MovedAside("bowl", Pose2(0.25, 0.15, 0.0), why="no reason"),
         ),
     )
     assert not_in_the_way(scene, proposal)[0].startswith("bowl")

@@ -12,10 +12,10 @@ from pathlib import Path
 import pytest
 
 from twin.pipeline import plan_instruction
+from twin.plan import ParsedClause, Refusal, StepRequest
 from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.memory import load_experiences
 from twin.reasoning.offline import OfflinePlanner
-from twin.reasoning.types import ParsedClause, Refusal, StepRequest
 from twin.relations import check, gap, validity_violations
 from twin.scene import ObjectState, Pose2, Scene, Workspace, load_scene
 from twin.testing.memory import copy_shipped_experiences

@@ -11,9 +11,8 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from twin.execution.base import ExecutionResult
+from twin.execution.base import Capture, ExecutionResult
 from twin.execution.closed_loop import (
-    Capture,
     LoopConfig,
     LoopSetup,
     compare,
@@ -21,8 +20,9 @@ from twin.execution.closed_loop import (
     run_closed_loop,
 )
 from twin.execution.disturb import nudged, removed
+from twin.plan import Move
 from twin.relations import Relation
-from twin.result import Move, PlanResult, StepResult, refused
+from twin.result import PlanResult, StepResult, refused
 from twin.scene import Pose2, load_scene
 
 SCENE = "examples/scenes/kitchen_five.yaml"
@@ -61,7 +61,7 @@ class ScriptedCell:
 
     def execute(self, motion_plan, *, scene, replanned=False):
         (move,) = motion_plan.moves
-        self.truth = self.truth.replaced(self.truth.get(move.id).moved(move.to, on=move.on))
+        self.truth = self.truth.replaced(self.truth.get(move.id).moved(move.pose, on=move.on))
         self.executed.append((move.id, replanned, motion_plan.start_q))
         hit = self.disturb.pop(len(self.executed) - 1, None)
         if hit is not None:

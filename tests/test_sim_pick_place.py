@@ -7,7 +7,8 @@ import pytest
 
 from twin.geometry import wrap_angle
 from twin.motion.types import GripCommand, MoveCommand
-from twin.result import Move, PlanResult, StepResult
+from twin.plan import Move
+from twin.result import PlanResult, StepResult
 from twin.scene import Pose2, load_scene
 
 SCENE = "examples/scenes/eggplant_and_plate.yaml"

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from twin.llm.prompts import PLACEMENT_SCHEMA, PLACEMENT_STACK_SCHEMA, placement_prompt
+from twin.reasoning.prompts import PLACEMENT_SCHEMA, PLACEMENT_STACK_SCHEMA, placement_prompt
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 
 

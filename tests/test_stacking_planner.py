@@ -7,9 +7,9 @@ import math
 import pytest
 
 from twin.pipeline import plan_instruction
+from twin.plan import ParsedClause, ParsedInstruction, Refusal, StepRequest
 from twin.reasoning.offline import OfflinePlanner
 from twin.reasoning.stacking import StackPlanner, handles
-from twin.reasoning.types import ParsedClause, ParsedInstruction, Refusal, StepRequest
 from twin.relations import Relation, holds
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 from twin.verification.factory import make_verifier
@@ -244,7 +244,7 @@ def test_a_tower_whose_top_block_sits_on_its_base_takes_it_off_first():
 
 
 def test_an_own_object_is_moved_aside_only_when_it_must_come_off_first():
-    from twin.reasoning.types import AsideMove, Placement, StepProposal
+    from twin.plan import Move, MovedAside, StepProposal
     from twin.verification.sanity import aside_problem
 
     s = blocks()
@@ -253,10 +253,10 @@ def test_an_own_object_is_moved_aside_only_when_it_must_come_off_first():
     proposal = StepProposal(
         clause="c",
         placements=(
-            Placement("green", Pose2(-0.15, -0.05), "red"),
-            Placement("blue", Pose2(-0.15, -0.05), "green"),
+            Move("green", Pose2(-0.15, -0.05), "red"),
+            Move("blue", Pose2(-0.15, -0.05), "green"),
         ),
-        moved_aside=(AsideMove(id="blue", pose=Pose2(0.2, 0.15), on=None, why="w"),),
+        moved_aside=(MovedAside(id="blue", pose=Pose2(0.2, 0.15), on=None, why="w"),),
     )
     problem = aside_problem(s, proposal, concerned=["green", "blue"])
     assert problem and "one of the instruction's objects" in problem

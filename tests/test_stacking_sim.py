@@ -9,8 +9,8 @@ import pytest
 from twin.bench.runner import SimExecution
 from twin.geometry import wrap_angle
 from twin.pipeline import plan_instruction
+from twin.plan import ParsedClause, ParsedInstruction
 from twin.reasoning.offline import OfflinePlanner
-from twin.reasoning.types import ParsedClause, ParsedInstruction
 from twin.relations import Relation, check
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 from twin.verification.factory import make_verifier

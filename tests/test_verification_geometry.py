@@ -5,7 +5,7 @@ import math
 import pytest
 
 from twin.pipeline import apply_placements
-from twin.reasoning.types import ParsedClause, Placement, StepProposal
+from twin.plan import Move, ParsedClause, StepProposal
 from twin.relations import Relation
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 from twin.verification import TwinVerifier
@@ -53,7 +53,7 @@ def test_a_correct_placement_passes_every_check(verifier):
     checks = _verify(
         verifier,
         s,
-        [Placement("eggplant", Pose2(0.05, 0.02, 0.5), on="plate")],
+        [Move("eggplant", Pose2(0.05, 0.02, 0.5), on="plate")],
         [Relation("on", ("eggplant", "plate"))],
     )
     assert {"sanity", "instruction", "validity", "geometry"} <= set(checks)
@@ -65,7 +65,7 @@ def test_interpenetration_is_refused_with_its_depth(verifier):
     checks = _verify(
         verifier,
         s,
-        [Placement("eggplant", Pose2(0.10, 0.02, 0.0))],
+        [Move("eggplant", Pose2(0.10, 0.02, 0.0))],
         [Relation("right_of", ("eggplant", "plate"))],
     )
     g = checks["geometry"]
@@ -114,9 +114,9 @@ def test_sticking_out_of_the_workspace_names_the_edge():
 def test_put_on_a_non_support_or_off_its_centre_is_refused(verifier):
     s = _scene()
     # Nothing rests on an eggplant (a box is stackable, a round vegetable is not).
-    checks = _verify(verifier, s, [Placement("box", Pose2(-0.18, -0.08, 0.0), on="eggplant")])
+    checks = _verify(verifier, s, [Move("box", Pose2(-0.18, -0.08, 0.0), on="eggplant")])
     assert not checks["geometry"].ok and "eggplant" in checks["geometry"].detail
-    checks = _verify(verifier, s, [Placement("box", Pose2(0.20, 0.02, 0.0), on="plate")])
+    checks = _verify(verifier, s, [Move("box", Pose2(0.20, 0.02, 0.0), on="plate")])
     assert not checks["geometry"].ok and "centre is not over it" in checks["geometry"].detail
 
 
@@ -173,8 +173,8 @@ def test_the_geometry_twin_is_reused_for_one_set_of_objects():
     v = TwinVerifier(reachability=False)
     s = _scene()
     for x in (-0.1, 0.0, 0.1):
-        _verify(v, s, [Placement("box", Pose2(x, -0.18, 0.0))])
+        _verify(v, s, [Move("box", Pose2(x, -0.18, 0.0))])
     assert v.geometry_builds == 1 and v.calls == 3
     other = Scene("u", s.workspace, s.objects[:2])
-    _verify(v, other, [Placement("eggplant", Pose2(-0.2, 0.1, 0.0))])
+    _verify(v, other, [Move("eggplant", Pose2(-0.2, 0.1, 0.0))])
     assert v.geometry_builds == 2

@@ -6,7 +6,7 @@ import pytest
 
 from twin.errors import ConfigError
 from twin.pipeline import apply_placements, plan_instruction
-from twin.reasoning.types import ParsedClause, ParsedInstruction, Placement, StepProposal
+from twin.plan import Move, ParsedClause, ParsedInstruction, StepProposal
 from twin.relations import Relation
 from twin.scene import Pose2, load_scene
 from twin.verification import (
@@ -39,7 +39,7 @@ def _names(verifier, scene, *placements):
     return [c.name for c in checks], checks
 
 
-RIGHT_OF_PLATE = Placement("eggplant", Pose2(0.27, 0.02, math.radians(90)))
+RIGHT_OF_PLATE = Move("eggplant", Pose2(0.27, 0.02, math.radians(90)))
 
 
 def test_each_name_gives_its_checks_in_order(scene):
@@ -59,11 +59,11 @@ def test_an_unknown_name_is_a_config_error_naming_the_valid_ones():
 
 @pytest.mark.parametrize("name", ["twin", "relations", "none"])
 def test_an_insane_reply_stops_at_the_sanity_check(scene, name):
-    ghost = Placement("banana", Pose2(0.1, 0.1, 0.0))
+    ghost = Move("banana", Pose2(0.1, 0.1, 0.0))
     verifier = make_verifier(name, reachability=False)
     names, checks = _names(verifier, scene, ghost)
     assert names == ["sanity"] and "'banana' is not an object" in checks[0].detail
-    millimetres = Placement("eggplant", Pose2(270.0, 20.0, 0.0))
+    millimetres = Move("eggplant", Pose2(270.0, 20.0, 0.0))
     names, checks = _names(verifier, scene, millimetres)
     assert names == ["sanity"] and "millimetres" in checks[0].detail
 
@@ -82,7 +82,7 @@ def test_a_plan_given_a_bare_verifier_still_refuses_an_unknown_object(scene):
         name = "ghost"
 
         def propose(self, request):
-            return StepProposal(request.clause, (Placement("banana", Pose2(0.1, 0.1)),))
+            return StepProposal(request.clause, (Move("banana", Pose2(0.1, 0.1)),))
 
     def parse(text, scene):
         return ParsedInstruction(text, (RIGHT,))

@@ -7,10 +7,10 @@ import pytest
 
 from twin.explain import format_checks
 from twin.pipeline import plan_instruction
-from twin.reasoning.types import (
+from twin.plan import (
+    Move,
     ParsedClause,
     ParsedInstruction,
-    Placement,
     Refusal,
     StepProposal,
 )
@@ -69,7 +69,7 @@ def verifier():
 def _egg(x, y, yaw_deg=0.0, on=None):
     from twin.scene import Pose2
 
-    return Placement("eggplant", Pose2(x, y, math.radians(yaw_deg)), on=on)
+    return Move("eggplant", Pose2(x, y, math.radians(yaw_deg)), on=on)
 
 
 def test_a_rejected_round_is_repaired_and_kept_in_the_json(scene, verifier):
@@ -143,7 +143,7 @@ def test_without_the_parsers_reading_only_the_planners_own_relation_objects_move
 
     vague = ParsedClause("put it right of the dish", (), (), error="no dish")
     claims = (Relation("right_of", ("eggplant", "plate")),)
-    plate_nudged = Placement("plate", Pose2(0.04, 0.02))
+    plate_nudged = Move("plate", Pose2(0.04, 0.02))
     bad = Scripted([_egg(0.27, 0.02, 90), plate_nudged], relations=claims)
     result = plan_instruction(
         scene, vague.text, planner=bad, parse=_parse(vague), verifier=verifier, max_rounds=1
@@ -180,7 +180,7 @@ def test_a_planner_refusal_ends_the_plan(scene, verifier):
 def test_sanity_names_units_and_nonsense(scene, x, y, words):
     from twin.scene import Pose2
 
-    proposal = StepProposal("c", (Placement("eggplant", Pose2(x, y)),))
+    proposal = StepProposal("c", (Move("eggplant", Pose2(x, y)),))
     outcome = sanity_check(scene, proposal, concerned=("eggplant",))
     assert not outcome.ok and words in outcome.detail
     assert "metres" in outcome.detail or "non-finite" in outcome.detail
@@ -191,9 +191,9 @@ def test_sanity_accepts_metres_and_rejects_unknown_or_extra_objects(scene):
 
     ok = sanity_check(scene, StepProposal("c", (_egg(0.27, 0.02),)), concerned=("eggplant",))
     assert ok.ok
-    unknown = StepProposal("c", (Placement("banana", Pose2(0.1, 0.1)),))
+    unknown = StepProposal("c", (Move("banana", Pose2(0.1, 0.1)),))
     assert "'banana' is not an object" in sanity_check(scene, unknown, concerned=()).detail
-    extra = StepProposal("c", (_egg(0.27, 0.02), Placement("plate", Pose2(0.0, 0.0))))
+    extra = StepProposal("c", (_egg(0.27, 0.02), Move("plate", Pose2(0.0, 0.0))))
     assert "plate must not move" in sanity_check(scene, extra, concerned=("eggplant",)).detail
 
 

@@ -3,7 +3,7 @@
 import pytest
 
 from twin.pipeline import apply_placements
-from twin.reasoning.types import ParsedClause, Placement, StepProposal
+from twin.plan import Move, ParsedClause, StepProposal
 from twin.relations import Relation
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 from twin.verification import TwinVerifier
@@ -42,7 +42,7 @@ def test_a_pick_and_place_in_the_workspace_is_reachable(verifier):
     checks = _checks(
         verifier,
         s,
-        Placement("eggplant", Pose2(0.05, 0.02, 0.5), on="plate"),
+        Move("eggplant", Pose2(0.05, 0.02, 0.5), on="plate"),
         Relation("on", ("eggplant", "plate")),
     )
     assert {"instruction", "validity", "geometry", "reachability"} <= set(checks)
@@ -57,7 +57,7 @@ def test_an_object_wider_than_the_rg2_stroke_both_ways_is_refused(verifier):
     checks = _checks(
         verifier,
         s,
-        Placement("crate", Pose2(-0.2, -0.14, 0.0)),
+        Move("crate", Pose2(-0.2, -0.14, 0.0)),
         Relation("in_front_of", ("crate", "crate")),
     )
     # The relation is ill-formed on purpose: reachability runs only when the rest passes.
@@ -65,7 +65,7 @@ def test_an_object_wider_than_the_rg2_stroke_both_ways_is_refused(verifier):
     checks = _checks(
         verifier,
         s,
-        Placement("crate", Pose2(0.26, 0.02, 0.0)),
+        Move("crate", Pose2(0.26, 0.02, 0.0)),
         Relation("right_of", ("crate", "plate")),
     )
     r = checks["reachability"]
@@ -78,7 +78,7 @@ def test_a_box_that_fits_along_its_length_is_grasped_that_way(verifier):
     r = _checks(
         verifier,
         s,
-        Placement("slab", Pose2(-0.22, -0.10, 0.0)),
+        Move("slab", Pose2(-0.22, -0.10, 0.0)),
         Relation("left_of", ("slab", "plate")),
     )["reachability"]
     assert r.ok and "90 mm" in r.detail
@@ -91,14 +91,14 @@ def test_a_placement_beyond_the_arms_reach_is_refused():
     cup = ObjectState("cup", "cup", "cylinder", (0.07, 0.07, 0.09), Pose2(-0.10, 0.10))
     s = _plate_and(cup, workspace=ws)
     checks = _checks(
-        v, s, Placement("cup", Pose2(-0.50, -0.40, 0.0)), Relation("far_from", ("cup", "plate"))
+        v, s, Move("cup", Pose2(-0.50, -0.40, 0.0)), Relation("far_from", ("cup", "plate"))
     )
     assert checks["geometry"].ok and checks["instruction"].ok
     r = checks["reachability"]
     assert not r.ok and "cannot reach the pre-place pose of 'cup'" in r.detail
     # The same cup near the robot is fine, on the same (reused) station.
     checks = _checks(
-        v, s, Placement("cup", Pose2(-0.20, 0.15, 0.0)), Relation("left_of", ("cup", "plate"))
+        v, s, Move("cup", Pose2(-0.20, 0.15, 0.0)), Relation("left_of", ("cup", "plate"))
     )
     assert checks["reachability"].ok, checks["reachability"].detail
     assert v._reach.builds == 1
@@ -111,13 +111,13 @@ def test_the_open_fingers_must_pass_the_neighbours_at_the_place(verifier):
     block = ObjectState("block", "block", "box", (0.22, 0.05, 0.05), Pose2(-0.19, 0.12))
     s = _plate_and(egg, block)
     near = Relation("in_front_of", ("eggplant", "block"))
-    tight = _checks(verifier, s, Placement("eggplant", Pose2(-0.18, 0.095 - 0.005 - 0.035)), near)
+    tight = _checks(verifier, s, Move("eggplant", Pose2(-0.18, 0.095 - 0.005 - 0.035)), near)
     assert tight["geometry"].ok  # 5 mm is clear of the block ...
     r = tight["reachability"]
     # ... but not for a finger: Drake's collision pair names the block, at the place.
     assert not r.ok and "placing it" in r.detail and "finger would hit 'block'" in r.detail
     assert "farther from 'block'" in r.detail
-    roomy = _checks(verifier, s, Placement("eggplant", Pose2(-0.18, 0.095 - 0.03 - 0.035)), near)
+    roomy = _checks(verifier, s, Move("eggplant", Pose2(-0.18, 0.095 - 0.03 - 0.035)), near)
     assert roomy["reachability"].ok, roomy["reachability"].detail
     assert "fingers and the carried object clear everything" in roomy["reachability"].detail
 

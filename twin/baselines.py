@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from twin.geometry import point_in_polygon
-from twin.reasoning.types import Placement, Refusal, StepProposal, StepRequest
+from twin.plan import Move, Refusal, StepProposal, StepRequest
 from twin.relations import resolve
 from twin.scene import ObjectState, Pose2, Scene
 
@@ -90,7 +90,7 @@ class RandomPlanner:
             x = rng.uniform(-1, 1) * max(0.0, ws.size_x / 2 - hx)
             y = rng.uniform(-1, 1) * max(0.0, ws.size_y / 2 - hy)
             on = support_under(scene, oid, x, y)
-            placements.append(Placement(oid, Pose2(x, y, yaw), on))
+            placements.append(Move(oid, Pose2(x, y, yaw), on))
             scene = scene.replaced(obj.moved(Pose2(x, y, yaw), on=on))
         return StepProposal(
             clause=request.clause,
@@ -147,7 +147,7 @@ class GeometricPlanner:
         side = 1.0 if span <= room_right or room_right >= room_left else -1.0
         placements = []
         if not refs:
-            placements.append(Placement(anchor.id, Pose2(anchor.pose.x, y_anchor, 0.0), None))
+            placements.append(Move(anchor.id, Pose2(anchor.pose.x, y_anchor, 0.0), None))
         edge = anchor.pose.x + side * ax
         for o in line:
             x = edge + side * (self.gap + o.length / 2)
@@ -155,7 +155,7 @@ class GeometricPlanner:
             hx, hy = o.length / 2, o.width / 2
             x = min(max(x, -ws.size_x / 2 + hx), ws.size_x / 2 - hx)
             y = min(max(y_anchor, -ws.size_y / 2 + hy), ws.size_y / 2 - hy)
-            placements.append(Placement(o.id, Pose2(x, y, 0.0), support_under(scene, o.id, x, y)))
+            placements.append(Move(o.id, Pose2(x, y, 0.0), support_under(scene, o.id, x, y)))
         return StepProposal(
             clause=request.clause,
             placements=tuple(placements),

@@ -5,11 +5,12 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from typing import Any
 
-from twin.result import CheckOutcome, Move, PlanResult
+from twin.plan import Move
+from twin.result import CheckOutcome, PlanResult
 
 
 def _move(m: Move) -> str:
-    x, y, yaw = m.to.to_list()
+    x, y, yaw = m.pose.to_list()
     on = f" on {m.on}" if m.on else ""
     return f"{m.id} -> ({x:.3f}, {y:.3f}, {yaw:.0f} deg){on}"
 
@@ -77,7 +78,7 @@ def format_checks(plan_result: PlanResult) -> str:
         lines.extend(_readings(step))
         lines.extend(_rejected_rounds(rj.to_json() for rj in step.repairs))
         for a in getattr(step, "moved_aside", ()):
-            lines.append(f"    moved aside first: {_move(a.as_move())}: {a.why}")
+            lines.append(f"    moved aside first: {_move(a)}: {a.why}")
         lines.append(f"    round {step.rounds} accepted: {', '.join(map(_move, step.moves))}")
         lines.extend(_checks(step.checks))
     rejected = r.extra.get("rejected")

@@ -14,18 +14,16 @@ from dataclasses import dataclass
 from typing import Protocol
 
 from twin.errors import TwinError
-from twin.reasoning.types import (
+from twin.plan import (
+    Move,
     ParsedClause,
     ParsedInstruction,
-    Placement,
     Refusal,
     StepPlanner,
     StepRequest,
 )
 from twin.result import (
     CheckOutcome,
-    Move,
-    MovedAside,
     PlanResult,
     Rejection,
     StepResult,
@@ -47,7 +45,7 @@ class Retriever(Protocol):
     def retrieve(self, text: str) -> object | None: ...
 
 
-def apply_placements(scene: Scene, placements: Sequence[Placement]) -> Scene:
+def apply_placements(scene: Scene, placements: Sequence[Move]) -> Scene:
     """The scene with each placed object at its goal pose (and support)."""
     return scene.replaced(*(scene.get(p.id).moved(p.pose, on=p.on) for p in placements))
 
@@ -131,7 +129,7 @@ def _plan_clause(
                 ),
             )
         failures = tuple(c for c in checks if not c.ok)
-        moves = tuple(Move(p.id, p.pose, p.on) for p in proposal.placements)
+        moves = tuple(proposal.placements)
         if not failures:
             return StepResult(
                 instruction=clause.text,
@@ -142,9 +140,7 @@ def _plan_clause(
                 rounds=round_no,
                 reference=proposal.reference,
                 repairs=tuple(rejected),
-                moved_aside=tuple(
-                    MovedAside(a.id, a.pose, a.why, a.on) for a in proposal.moved_aside
-                ),
+                moved_aside=tuple(proposal.moved_aside),
                 claimed=proposal.relations,
                 parse_error=clause.error,
             )

@@ -5,8 +5,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
+from twin.plan import Move, MovedAside
 from twin.relations import Relation
-from twin.scene import Pose2, Scene
+from twin.scene import Scene
 
 STATUSES = ("ok", "refused", "failed")
 
@@ -24,40 +25,6 @@ class CheckOutcome:
 
     def to_json(self) -> dict[str, Any]:
         return {"check": self.name, "ok": self.ok, "detail": self.detail}
-
-
-@dataclass(frozen=True)
-class Move:
-    """An object's move in a step."""
-
-    id: str
-    # Goal pose in T.
-    to: Pose2
-    # The support it ends on, or None.
-    on: str | None = None
-
-    def to_json(self) -> dict[str, Any]:
-        return {"id": self.id, "to": self.to.to_list(), "on": self.on}
-
-
-@dataclass(frozen=True)
-class MovedAside:
-    """A bystander moved out of the way before the step's own moves (SPEC "Making room")."""
-
-    id: str
-    # Where it goes, in T.
-    to: Pose2
-    # Why it had to move, in words.
-    why: str
-    # The support it ends on, or None.
-    on: str | None = None
-
-    def to_json(self) -> dict[str, Any]:
-        return {"id": self.id, "to": self.to.to_list(), "why": self.why, "on": self.on}
-
-    def as_move(self) -> Move:
-        """The pick-and-place it is."""
-        return Move(self.id, self.to, self.on)
 
 
 @dataclass(frozen=True)
@@ -109,7 +76,7 @@ class StepResult:
     @property
     def executed_moves(self) -> tuple[Move, ...]:
         """Every pick-and-place of the step in execution order: moved-aside ones first."""
-        return (*(a.as_move() for a in self.moved_aside), *self.moves)
+        return (*self.moved_aside, *self.moves)
 
     def to_json(self) -> dict[str, Any]:
         return {

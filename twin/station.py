@@ -37,8 +37,8 @@ from twin.objects import (
     rest_points,
     set_object_poses,
 )
-from twin.perception.render import add_wrist_camera
 from twin.scene import ObjectState, Scene
+from twin.sensors import add_wrist_camera
 
 ARM_JOINTS = (
     "shoulder_pan_joint",

@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 from twin.errors import ConfigError
 from twin.pipeline import Retriever
+from twin.plan import StepPlanner
 from twin.reasoning.instruction import parse_instruction
-from twin.reasoning.types import StepPlanner
 from twin.verification import VERIFIERS as VERIFIER_NAMES
 from twin.verification import Verifier, make_verifier
 

@@ -72,9 +72,9 @@ def _forget(store, ids: list[str]) -> int:
 def _after_plan(scene, instruction: str, after_path: str):
     """A one-step ok PlanResult from a demonstrated after-scene, checked like a plan."""
     from twin.errors import ConfigError
+    from twin.plan import Move, StepProposal
     from twin.reasoning.instruction import parse_instruction
-    from twin.reasoning.types import Placement, StepProposal
-    from twin.result import Move, PlanResult, StepResult
+    from twin.result import PlanResult, StepResult
     from twin.scene import load_scene
     from twin.verification import RelationVerifier
 
@@ -92,7 +92,7 @@ def _after_plan(scene, instruction: str, after_path: str):
     moved = [o for o in after.objects if o != scene.get(o.id)]
     proposal = StepProposal(
         clause=clause.text,
-        placements=tuple(Placement(o.id, o.pose, o.on) for o in moved),
+        placements=tuple(Move(o.id, o.pose, o.on) for o in moved),
         relations=clause.relations,
     )
     checks = RelationVerifier().verify(before=scene, after=after, proposal=proposal, parsed=clause)

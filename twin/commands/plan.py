@@ -130,12 +130,12 @@ def summary(result) -> str:
         ref = f" (like experience {step.reference})" if step.reference else ""
         lines.append(f"  step {i}: {step.instruction}{ref}")
         for a in getattr(step, "moved_aside", ()):
-            x, y, yaw = a.to.to_list()
+            x, y, yaw = a.pose.to_list()
             lines.append(
                 f"    first move {a.id} aside to x={x:.3f} y={y:.3f} yaw={yaw:.0f} deg: {a.why}"
             )
         for m in step.moves:
-            x, y, yaw = m.to.to_list()
+            x, y, yaw = m.pose.to_list()
             on = f" on {m.on}" if m.on else ""
             lines.append(f"    move {m.id} to x={x:.3f} y={y:.3f} yaw={yaw:.0f} deg{on}")
     lines.append(

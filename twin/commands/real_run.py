@@ -12,6 +12,18 @@ from __future__ import annotations
 import sys
 
 
+def terminal_confirm():
+    """A confirmation typed at the terminal, or None when there is no terminal to ask."""
+    if sys.stdin is None or not sys.stdin.isatty():
+        return None
+
+    def confirm(question: str) -> bool:
+        print(question, end="", file=sys.stderr, flush=True)
+        return sys.stdin.readline().strip().lower() == "yes"
+
+    return confirm
+
+
 def open_camera(args):
     """The opened live D435, or (None, why not) when there is none to use."""
     if args.no_look:
@@ -92,8 +104,6 @@ def look_at_start(args, options, *, cell, scene, q, camera, report, confirm):
 
 def wait_for_a_look(done, report) -> None:
     """Keep a dry run's Meshcat up until the user has looked (it lives with this process)."""
-    from twin.commands.run import terminal_confirm
-
     if not done.executed and done.started_view and terminal_confirm() is not None:
         report("press Enter to close the Meshcat view")
         sys.stdin.readline()

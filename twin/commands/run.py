@@ -8,6 +8,7 @@ import math
 import sys
 from dataclasses import replace
 
+from twin.commands import real_run
 from twin.commands.plan import EXIT_FAILED, EXIT_FOR_STATUS, add_reasoning_arguments, summary
 
 
@@ -149,18 +150,6 @@ def report(line: str) -> None:
     print(line, file=sys.stderr, flush=True)
 
 
-def terminal_confirm():
-    """A confirmation typed at the terminal, or None when there is no terminal to ask."""
-    if sys.stdin is None or not sys.stdin.isatty():
-        return None
-
-    def confirm(question: str) -> bool:
-        print(question, end="", file=sys.stderr, flush=True)
-        return sys.stdin.readline().strip().lower() == "yes"
-
-    return confirm
-
-
 def run(args: argparse.Namespace) -> int:
     from twin.errors import ExecutionError
 
@@ -189,12 +178,11 @@ def _run(args: argparse.Namespace) -> int:
     if args.real:
         # Before anything slow: a wrong address ends here, within seconds. The motion then
         # starts from where the real arm is, which the executor checks again before moving.
-        from twin.commands.real_run import open_camera
         from twin.execution.real import preflight, read_arm_q
 
         preflight(options)
         start_q = read_arm_q(options)
-        camera, why = open_camera(args)
+        camera, why = real_run.open_camera(args)
         if camera is None and options.execute and not args.no_look:
             raise ExecutionError(f"refusing to move the arm without a look: {why}")
         notes = [why] if why else []
@@ -206,9 +194,7 @@ def _run(args: argparse.Namespace) -> int:
     if args.no_perceive:
         observed, perceived = truth, False
     elif args.real:
-        from twin.commands.real_run import look_at_start
-
-        observed, perceived, seen_notes, start_q = look_at_start(
+        observed, perceived, seen_notes, start_q = real_run.look_at_start(
             args,
             options,
             cell=cell,
@@ -216,7 +202,7 @@ def _run(args: argparse.Namespace) -> int:
             q=start_q,
             camera=camera,
             report=report,
-            confirm=terminal_confirm(),
+            confirm=real_run.terminal_confirm(),
         )
         notes += seen_notes
     else:
@@ -261,14 +247,13 @@ def _run(args: argparse.Namespace) -> int:
 
 def _run_real(args, options, cell, result, motion_plan, station, reasoning, extra, camera) -> int:
     from twin.commands.plan import plan_scene
-    from twin.commands.real_run import real_camera, wait_for_a_look
     from twin.execution.closed_loop import LoopSetup
     from twin.execution.real import read_arm_q, run_real
 
     loop = None
     if camera is not None:
         loop = LoopSetup(
-            camera=real_camera(camera, options, cell, lambda: read_arm_q(options)),
+            camera=real_run.real_camera(camera, options, cell, lambda: read_arm_q(options)),
             replan=lambda scene: plan_scene(args, scene, reasoning),
             plan_motion=plan_motion_on(cell),
         )
@@ -279,13 +264,13 @@ def _run_real(args, options, cell, result, motion_plan, station, reasoning, extr
             motion_plan=motion_plan,
             station=station,
             report=report,
-            confirm=terminal_confirm(),
+            confirm=real_run.terminal_confirm(),
             loop=loop,
         )
     finally:
         if camera is not None:
             camera.close()
-    wait_for_a_look(done, report)
+    real_run.wait_for_a_look(done, report)
     if done.loop is not None:
         execution = done.loop.execution()
         extra["executed"] = {**execution.to_json(), **done.loop.to_json()}

@@ -1,9 +1,12 @@
-"""What every executor (the Drake simulation, the real UR5e) takes and returns."""
+"""What every cell (the Drake simulation, the real UR5e) takes and returns: the ``Arm`` that
+runs motion plans, the ``Camera`` that looks, and their values."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
 from typing import Any, Protocol
+
+import numpy as np
 
 from twin.motion.types import MotionPlan
 from twin.scene import Scene
@@ -60,7 +63,33 @@ class ExecutionResult:
         }
 
 
-class Executor(Protocol):
-    """Runs a motion plan and reports the resulting scene."""
+@dataclass(frozen=True, eq=False)
+class Capture:
+    """One colour + depth capture of the table, with the camera's pose."""
 
-    def execute(self, motion_plan: MotionPlan, *, scene: Scene) -> ExecutionResult: ...
+    # HxWx3 uint8 RGB (None: depth only).
+    rgb: np.ndarray | None
+    # HxW float metres along the optical axis (0 = no reading), aligned to rgb.
+    depth: np.ndarray
+    # The colour stream's intrinsics (twin.perception.camera.Intrinsics).
+    intrinsics: Any
+    # Camera pose in T, 4x4.
+    X_TC: np.ndarray
+    # HxW bool pixels showing the robot itself (left out), or None.
+    ignore: np.ndarray | None = None
+
+
+class Camera(Protocol):
+    """Captures the table from the arm's current pose (the look pose in the loop)."""
+
+    def capture(self) -> Capture: ...
+
+
+class Arm(Protocol):
+    """Runs motion plans on a cell and says where the arm is."""
+
+    def q(self) -> np.ndarray: ...
+
+    def execute(
+        self, motion_plan: MotionPlan, *, scene: Scene, replanned: bool = False
+    ) -> ExecutionResult: ...

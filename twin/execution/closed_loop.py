@@ -17,14 +17,14 @@ import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
-from typing import Any, Protocol
+from typing import Any
 
-import numpy as np
-
-from twin.execution.base import ExecutionResult
+from twin.execution.base import Arm, Camera, Capture, ExecutionResult, LogEntry
+from twin.execution.look_labeller import observe_look
 from twin.geometry import wrap_angle
+from twin.plan import Move
 from twin.relations import check
-from twin.result import Move, PlanResult, StepResult
+from twin.result import PlanResult, StepResult
 from twin.scene import Scene
 
 # An object further than this from where the plan put it is off the plan, metres.
@@ -35,36 +35,6 @@ YAW_TOLERANCE_DEG = 25.0
 ELONGATED = 1.3
 # Re-plans from what is seen before the run stops.
 MAX_REPLANS = 3
-
-
-@dataclass(frozen=True, eq=False)
-class Capture:
-    """One colour + depth capture of the table, with the camera's pose."""
-
-    # HxWx3 uint8 RGB (None: depth only).
-    rgb: np.ndarray | None
-    # HxW float metres along the optical axis (0 = no reading), aligned to rgb.
-    depth: np.ndarray
-    # The colour stream's intrinsics (twin.perception.camera.Intrinsics).
-    intrinsics: Any
-    # Camera pose in T, 4x4.
-    X_TC: np.ndarray
-    # HxW bool pixels showing the robot itself (left out), or None.
-    ignore: np.ndarray | None = None
-
-
-class Camera(Protocol):
-    """Captures the table from the arm's current pose (the look pose in the loop)."""
-
-    def capture(self) -> Capture: ...
-
-
-class Arm(Protocol):
-    """Runs motion plans on a cell and says where the arm is."""
-
-    def q(self) -> np.ndarray: ...
-
-    def execute(self, motion_plan, *, scene: Scene, replanned: bool = False) -> ExecutionResult: ...
 
 
 @dataclass(frozen=True)
@@ -219,8 +189,6 @@ class LoopResult:
 
     def execution(self) -> ExecutionResult:
         """The executions as one ExecutionResult whose final scene is the table as seen."""
-        from twin.execution.base import LogEntry
-
         log, offset = [], 0.0
         for i, e in enumerate(self.executions):
             log.extend(LogEntry(offset + x.t, x.event) for x in e.log)
@@ -283,7 +251,7 @@ def _moves(plan_result: PlanResult) -> list[tuple[StepResult, Move]]:
 
 def _single_move(plan_result: PlanResult, step: StepResult, move: Move, scene: Scene):
     """A one-move plan from scene (so its motion ends back at the look pose)."""
-    after = scene.replaced(scene.get(move.id).moved(move.to, on=move.on))
+    after = scene.replaced(scene.get(move.id).moved(move.pose, on=move.on))
     one = StepResult(step.instruction, (move,), after, relations=step.relations)
     return replace(plan_result, steps=(one,), initial=scene, extra={}), after
 
@@ -292,10 +260,7 @@ def look(setup: LoopSetup, expected: Scene, *, pick: int, object_id: str) -> Loo
     """Capture, observe with the expected scene as the prior, compare with it."""
     t0, c0 = time.perf_counter(), time.process_time()
     capture = setup.camera.capture()
-    if setup.observe is None:
-        from twin.execution.look_labeller import observe_look as observe
-    else:
-        observe = setup.observe
+    observe = observe_look if setup.observe is None else setup.observe
     observed = observe(capture, expected).scene
     deviations = compare(expected, observed, setup.config)
     return Look(

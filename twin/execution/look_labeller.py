@@ -7,7 +7,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from twin.execution.closed_loop import Capture
+from twin.execution.base import Capture
 from twin.scene import Scene
 
 # Perception may find an object this far from where the plan expected it (a slipped

@@ -14,7 +14,7 @@ from typing import Any
 
 import numpy as np
 
-from twin.execution.closed_loop import Capture
+from twin.execution.base import Capture
 
 
 class RealCamera:

@@ -11,8 +11,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from twin.execution.base import ExecutionResult
-from twin.execution.closed_loop import Capture
+from twin.execution.base import Capture, ExecutionResult
 from twin.execution.disturb import Disturbance, fitted, nudged, removed
 from twin.execution.sim import SimExecutor
 from twin.scene import Scene

@@ -5,7 +5,6 @@
   with backoff in ``retry``).
 - ``cassette.CassetteLLM``: the SPEC cassette (replay, record, pending misses).
 - ``structured.complete_json``: strict JSON replies, validated, asked again on error.
-- ``prompts``: the paper's three prompts.
 
 Backends import their SDKs only when constructed, so importing this package is cheap.
 """

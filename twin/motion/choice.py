@@ -26,6 +26,7 @@ from twin.motion.grasp import (
     fit_problem,
     grasp_candidates,
 )
+from twin.motion.ik import infer_support, keyframe_poses, solve_chain, tcp_pose
 from twin.motion.types import Grasp, Keyframe
 from twin.objects import object_pose
 from twin.scene import ObjectState, Pose2, Scene
@@ -305,8 +306,6 @@ def grasp_options(
     Raises:
         GraspRefusal: none passes; its failure names the nearest miss.
     """
-    from twin.motion.ik import _solve_chain, keyframe_poses
-
     fit = fit_failure(obj) if grasps is None else None
     if fit is not None:
         raise GraspRefusal(fit)
@@ -323,7 +322,7 @@ def grasp_options(
     failures: list[GraspFailure] = []
     for g in ranked:
         poses, _ = keyframe_poses(scene, obj, goal, grasp=g, on=on)
-        chain = _solve_chain(station, poses, q_start, context)
+        chain = solve_chain(station, poses, q_start, context)
         if isinstance(chain, str):
             failures.append(_reach_failure(obj, g, chain, goal))
             continue
@@ -341,3 +340,62 @@ def grasp_options(
         best = max(failures, key=lambda f: f.progress)  # the first of the nearest misses
         raise GraspRefusal(best, tuple(failures))
     return sorted(options, key=lambda o: (-min(o.pad_clearance_m, CLEARANCE_CAP_M), o.travel_rad))
+
+
+_INFER = object()
+
+
+def keyframes_for(
+    station,
+    scene: Scene,
+    obj: ObjectState | str,
+    goal_pose: Pose2,
+    *,
+    on=_INFER,
+    q_start: np.ndarray | None = None,
+    grasp: Grasp | None = None,
+    context=None,
+    collisions=None,
+) -> list[Keyframe]:
+    """The keyframes look, pre_grasp, grasp, lift, pre_place, place, release, retreat.
+
+    Args:
+        station: The Drake station.
+        scene: The scene before the move.
+        obj: The object moved (or its id).
+        goal_pose: Where its centre goes, in T.
+        on: The support it is put on (None: the table); by default the support under
+            goal_pose's centre.
+        q_start: The arm configuration before the move (default: the cell's look pose).
+        grasp: Only this grasp (default: the best of ``grasp_candidates``, see
+            ``twin.motion.choice``).
+        context: A station context (see ``solve_tcp_pose``).
+        collisions: A ``twin.motion.model.CollisionModel`` of the scene's twin: when
+            given, each keyframe and the straight moves between them must also be
+            collision-free as the plan will use them.
+
+    Returns:
+        Eight keyframes; "look" is q_start with its TCP pose.
+
+    Raises:
+        PlanningError: no grasp fits the RG2, or every candidate has a keyframe out of
+            reach or (with ``collisions``) in collision (a ``GraspRefusal`` naming it).
+    """
+    if isinstance(obj, str):
+        obj = scene.get(obj)
+    if on is _INFER:
+        on = infer_support(scene, obj, goal_pose)
+    q_look = np.asarray(station.cell.look_q if q_start is None else q_start, float)
+    look = Keyframe(name="look", X_TG=tcp_pose(station, q_look, context=context), q=q_look)
+    best = grasp_options(
+        station,
+        scene,
+        obj,
+        goal_pose,
+        on=on,
+        q_start=q_look,
+        collisions=collisions,
+        context=context,
+        grasps=None if grasp is None else [grasp],
+    )[0]
+    return [look, *best.keyframes]

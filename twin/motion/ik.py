@@ -38,8 +38,6 @@ PLACE_DROP_M = 0.003
 MAX_SEED_JUMP_RAD = math.radians(120)
 _BRANCH_JOINTS = [1, 2, 3, 4]
 
-_INFER = object()
-
 
 class _IkState:
     def __init__(self, station):
@@ -207,7 +205,9 @@ def keyframe_poses(
     return poses, X_TO_goal
 
 
-def _solve_chain(station, poses, q_start, context) -> list[Keyframe] | str:
+def solve_chain(station, poses, q_start, context) -> list[Keyframe] | str:
+    """IK of each named TCP pose in turn, each seeded by the last (release keeps place's q):
+    the keyframes, or the name of the first pose out of reach."""
     out: list[Keyframe] = []
     q_prev = q_start
     for name, X in poses:
@@ -220,64 +220,6 @@ def _solve_chain(station, poses, q_start, context) -> list[Keyframe] | str:
         out.append(Keyframe(name=name, X_TG=X, q=q))
         q_prev = q
     return out
-
-
-def keyframes_for(
-    station,
-    scene: Scene,
-    obj: ObjectState | str,
-    goal_pose: Pose2,
-    *,
-    on=_INFER,
-    q_start: np.ndarray | None = None,
-    grasp: Grasp | None = None,
-    context=None,
-    collisions=None,
-) -> list[Keyframe]:
-    """The keyframes look, pre_grasp, grasp, lift, pre_place, place, release, retreat.
-
-    Args:
-        station: The Drake station.
-        scene: The scene before the move.
-        obj: The object moved (or its id).
-        goal_pose: Where its centre goes, in T.
-        on: The support it is put on (None: the table); by default the support under
-            goal_pose's centre.
-        q_start: The arm configuration before the move (default: the cell's look pose).
-        grasp: Only this grasp (default: the best of ``grasp_candidates``, see
-            ``twin.motion.choice``).
-        context: A station context (see ``solve_tcp_pose``).
-        collisions: A ``twin.motion.model.CollisionModel`` of the scene's twin: when
-            given, each keyframe and the straight moves between them must also be
-            collision-free as the plan will use them.
-
-    Returns:
-        Eight keyframes; "look" is q_start with its TCP pose.
-
-    Raises:
-        PlanningError: no grasp fits the RG2, or every candidate has a keyframe out of
-            reach or (with ``collisions``) in collision (a ``GraspRefusal`` naming it).
-    """
-    from twin.motion.choice import grasp_options
-
-    if isinstance(obj, str):
-        obj = scene.get(obj)
-    if on is _INFER:
-        on = infer_support(scene, obj, goal_pose)
-    q_look = np.asarray(station.cell.look_q if q_start is None else q_start, float)
-    look = Keyframe(name="look", X_TG=tcp_pose(station, q_look, context=context), q=q_look)
-    best = grasp_options(
-        station,
-        scene,
-        obj,
-        goal_pose,
-        on=on,
-        q_start=q_look,
-        collisions=collisions,
-        context=context,
-        grasps=None if grasp is None else [grasp],
-    )[0]
-    return [look, *best.keyframes]
 
 
 def grasp_of(keyframes: list[Keyframe], scene: Scene, obj: ObjectState) -> Grasp:

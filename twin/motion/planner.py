@@ -265,7 +265,7 @@ def plan_motion(
             model,
             scene,
             obj,
-            m.to,
+            m.pose,
             on=m.on,
             q_start=q,
             step=step_index,
@@ -275,7 +275,7 @@ def plan_motion(
         picks.append(pick)
         clearances.append(clearance)
         stats.append(st)
-        scene = scene.replaced(obj.moved(m.to, on=m.on))
+        scene = scene.replaced(obj.moved(m.pose, on=m.on))
         q = pick.segments[-1].end_q
     return MotionPlan(
         start_q=look if start_q is None else np.asarray(start_q, float),

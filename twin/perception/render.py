@@ -4,9 +4,8 @@ Renders with Drake's VTK engine (headless; EGL where there is no display) from a
 pose X_TC, by default the wrist camera at the arm's look pose. Only the table and the
 objects are drawn: from the look pose the arm and the gripper are behind the camera.
 
-The station's own D435 (``build_station(..., camera=True)``) is made here too: its
-render cameras from the cell's settings (``make_camera_models``) and the RgbdSensor on
-its optical frame (``add_wrist_camera``); ``render_station`` renders it.
+The station's own D435 (``build_station(..., camera=True)``) is built in ``twin.sensors``
+from the cell's settings; ``render_station`` renders it.
 """
 
 from __future__ import annotations
@@ -18,11 +17,11 @@ from typing import Any
 
 import numpy as np
 
-from twin.cell import CellConfig
 from twin.errors import ConfigError
 from twin.objects import object_pose, object_shape
 from twin.perception.camera import Intrinsics, pose_to_matrix
 from twin.scene import Scene
+from twin.sensors import render_camera_models
 
 # Default colours of what the scene file leaves unpainted (r, g, b, a).
 _TABLE_RGBA = (0.55, 0.45, 0.35, 1.0)
@@ -292,100 +291,3 @@ def robot_mask(station: Any, images: RenderedImages) -> np.ndarray:
     for instance in (station.arm, station.gripper, station.camera):
         own.update(int(i) for i in plant.GetBodyIndices(instance))
     return np.isin(images.label, sorted(own))
-
-
-# --- the station's wrist camera --------------------------------------------------------------
-
-
-def _station_render_params():
-    # A headlight alone leaves vertical sides black: light from the camera (a point
-    # light), a ceiling light, and two dim low lights from the front corners shade them.
-    from pydrake.geometry import LightParameter, RenderEngineVtkParams, Rgba
-
-    white = Rgba(1, 1, 1)
-    params = RenderEngineVtkParams()
-    params.lights = [
-        LightParameter(
-            type="point", color=white, intensity=0.45, position=[0, 0, 0], frame="camera"
-        ),
-        LightParameter(
-            type="directional", color=white, intensity=0.45, direction=[0, 0, -1], frame="world"
-        ),
-        LightParameter(
-            type="directional", color=white, intensity=0.2, direction=[1, 1, -0.5], frame="world"
-        ),
-        LightParameter(
-            type="directional", color=white, intensity=0.2, direction=[-1, 1, -0.5], frame="world"
-        ),
-    ]
-    return params
-
-
-def render_camera_models(
-    *,
-    width: int,
-    height: int,
-    fx: float,
-    fy: float,
-    cx: float,
-    cy: float,
-    clipping: tuple[float, float],
-    depth_range: tuple[float, float],
-    renderer: str = "vtk",
-):
-    """Drake ColorRenderCamera and DepthRenderCamera of a pinhole camera (pixels, metres)."""
-    from pydrake.geometry import (
-        ClippingRange,
-        ColorRenderCamera,
-        DepthRange,
-        DepthRenderCamera,
-        RenderCameraCore,
-    )
-    from pydrake.math import RigidTransform
-    from pydrake.systems.sensors import CameraInfo
-
-    info = CameraInfo(width=width, height=height, focal_x=fx, focal_y=fy, center_x=cx, center_y=cy)
-    core = RenderCameraCore(renderer, info, ClippingRange(*clipping), RigidTransform())
-    return (
-        ColorRenderCamera(core, show_window=False),
-        DepthRenderCamera(core, DepthRange(*depth_range)),
-    )
-
-
-def make_camera_models(cell: CellConfig, *, renderer: str = "vtk"):
-    """Drake ColorRenderCamera and DepthRenderCamera from the cell's D435 settings."""
-    c = cell.camera
-    return render_camera_models(
-        width=c.width,
-        height=c.height,
-        fx=c.fx,
-        fy=c.fy,
-        cx=c.cx,
-        cy=c.cy,
-        clipping=(c.clipping_near_m, c.clipping_far_m),
-        depth_range=(c.depth_min_m, c.depth_max_m),
-        renderer=renderer,
-    )
-
-
-def add_wrist_camera(builder, plant, scene_graph, cell: CellConfig, camera_instance):
-    """The station's D435 as an RgbdSensor on its colour optical frame (cell settings)."""
-    from pydrake.geometry import MakeRenderEngineVtk
-    from pydrake.systems.sensors import RgbdSensor
-
-    if not scene_graph.HasRenderer("vtk"):
-        scene_graph.AddRenderer("vtk", MakeRenderEngineVtk(_station_render_params()))
-    color, depth = make_camera_models(cell)
-    body = plant.GetBodyByName("d435", camera_instance)
-    X_BC = plant.GetFrameByName("color_optical", camera_instance).GetFixedPoseInBodyFrame()
-    sensor = builder.AddSystem(
-        RgbdSensor(
-            parent_id=plant.GetBodyFrameIdOrThrow(body.index()),
-            X_PB=X_BC,
-            color_camera=color,
-            depth_camera=depth,
-        )
-    )
-    sensor.set_name("d435_sensor")
-    builder.Connect(scene_graph.get_query_output_port(), sensor.query_object_input_port())
-    return sensor

@@ -178,3 +178,22 @@ class MiniLMEncoder:
                 mask[j, : len(e)] = 1
             out[rows] = self._forward(ids, mask)
         return out
+
+
+_MODEL: MiniLMEncoder | None = None
+
+
+def embedding_model() -> MiniLMEncoder:
+    """The packaged all-MiniLM-L6-v2 sentence encoder, loaded once per process."""
+    global _MODEL
+    if _MODEL is None:
+        _MODEL = MiniLMEncoder()
+    return _MODEL
+
+
+def embed(texts: list[str], *, batch_size: int = 64) -> np.ndarray:
+    """Unit-norm float32 embeddings (n x 384) of texts."""
+    if not texts:
+        return np.zeros((0, DIMENSION), np.float32)
+    vectors = embedding_model().encode(list(texts), batch_size=batch_size)
+    return np.ascontiguousarray(vectors, dtype=np.float32)

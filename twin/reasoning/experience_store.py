@@ -34,6 +34,7 @@ from twin.reasoning.experience import (
     same_experience,
     sentence_for,
 )
+from twin.reasoning.language.mentions import singular_forms
 from twin.relations import Relation
 from twin.scene import write_atomically
 
@@ -296,8 +297,6 @@ def experience_from_step(
             ids.append(o.on)
             after += (step.state.get(o.on),)
     prior = tuple(before.get(i) for i in ids) if before is not None else None
-    from twin.reasoning.instruction import singular_forms
-
     text = step.instruction
     words = set(re.findall(r"[a-z0-9_]+", text.lower()))
     words |= {s for w in list(words) for s in singular_forms(w)}

@@ -28,14 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from twin.geometry import (  # noqa: F401  (rect_gaps: the search's public names)
-    box_gaps,
-    in_convex,
-    polygon_gap,
-    rect_gaps,
-    rectangles,
-)
-from twin.reasoning.footprints import (  # noqa: F401  (the search's public names)
+from twin.footprints import (  # noqa: F401  (the search's public names)
     FINGER_MARGIN,
     FINGER_OFFSET,
     FINGER_THICKNESS,
@@ -44,6 +37,7 @@ from twin.reasoning.footprints import (  # noqa: F401  (the search's public name
     HOUSING_ABOVE_TCP,
     HOUSING_ACROSS,
     HOUSING_ALONG,
+    PREFERRED_CLEARANCE,
     _turn,
     centre_on,
     closing_along_y,
@@ -55,12 +49,17 @@ from twin.reasoning.footprints import (  # noqa: F401  (the search's public name
     wholly_on,
     yaw_options,
 )
+from twin.geometry import (  # noqa: F401  (rect_gaps: the search's public names)
+    box_gaps,
+    in_convex,
+    polygon_gap,
+    rect_gaps,
+    rectangles,
+)
 from twin.scene import ObjectState, Pose2, Scene, overlaps
 
 # Grid pitch of the candidate search, metres.
 GRID_STEP = 0.01
-# Clearance kept from other objects when the table allows it (room for the RG2 fingers).
-PREFERRED_CLEARANCE = 0.015
 # Least clearance ever proposed (the twin verifier's geometry check wants 5 mm).
 MIN_CLEARANCE = 0.006
 # A candidate this close to a rejected pose of the same object is not proposed again.

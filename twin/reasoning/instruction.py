@@ -13,10 +13,10 @@ which says what was not understood.
 
 from __future__ import annotations
 
+from twin.plan import ParsedClause, ParsedInstruction
 from twin.reasoning.language import lexicon, phrases, tokens
 from twin.reasoning.language.mentions import ClauseError, Nouns, singular_forms
 from twin.reasoning.language.reader import Context, Reading, read_clause
-from twin.reasoning.types import ParsedClause, ParsedInstruction
 from twin.scene import Scene
 
 __all__ = [

@@ -1,7 +1,7 @@
 """The LLM path of the paper: the placement prompt -> goal poses, with verification feedback.
 
 ``LLMPlanner`` asks the model (prompt 3) for each clause, turns the JSON reply into typed
-``Placement``s and ``Relation``s, and returns them unverified: the pipeline's verifier
+``Move``s and ``Relation``s, and returns them unverified: the pipeline's verifier
 decides. A failed verification comes back as ``request.feedback``; the planner replays
 its own earlier answers and the failures as conversation turns, so the model repairs its
 answer instead of starting over.
@@ -17,18 +17,19 @@ from typing import Any
 
 import numpy as np
 
+from twin.footprints import finger_blockers
 from twin.geometry import point_in_polygon
 from twin.llm.base import LLM, Message
-from twin.llm.prompts import feedback_message, objects_involved_prompt, placement_prompt
 from twin.llm.structured import complete_json
-from twin.reasoning.types import (
-    AsideMove,
+from twin.plan import (
+    Move,
+    MovedAside,
     ParsedInstruction,
-    Placement,
     Refusal,
     StepProposal,
     StepRequest,
 )
+from twin.reasoning.prompts import feedback_message, objects_involved_prompt, placement_prompt
 from twin.relations import Relation
 from twin.scene import Pose2, Scene
 
@@ -194,13 +195,13 @@ class LLMPlanner:
                 support = _resolve_id(scene, on_targets[oid])
                 if support is not None and _over_support(scene, x, y, support):
                     on = support
-            placements.append(Placement(id=oid, pose=pose, on=on))
+            placements.append(Move(id=oid, pose=pose, on=on))
         reasoning = value.get("reasoning")
         aside = []
         for item in value.get("moved_aside", []) or []:
             oid = _resolve_id(scene, item["id"]) or item["id"]
             pose = Pose2(float(item["x"]), float(item["y"]), math.radians(float(item["yaw_deg"])))
-            aside.append(AsideMove(id=oid, pose=pose, on=None, why=str(item.get("why", ""))))
+            aside.append(MovedAside(id=oid, pose=pose, on=None, why=str(item.get("why", ""))))
         return StepProposal(
             clause=request.clause,
             placements=tuple(placements),
@@ -230,7 +231,7 @@ def in_the_way(request: StepRequest) -> tuple[tuple[str, str], ...]:
     for oid in parsed.moved:
         if not scene.has(oid):
             continue
-        hits = set(make_room.finger_blockers(scene, scene.get(oid))) | forced.get(oid, set())
+        hits = set(finger_blockers(scene, scene.get(oid))) | forced.get(oid, set())
         for b in sorted(hits & can):
             out.setdefault(b, f"it stands where the RG2's fingers go down to pick {oid}")
     for r in parsed.relations:

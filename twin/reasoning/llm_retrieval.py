@@ -9,8 +9,8 @@ from __future__ import annotations
 from typing import Any
 
 from twin.llm.base import LLM
-from twin.llm.prompts import batched_similarity_prompt, similarity_prompt
 from twin.llm.structured import complete_json
+from twin.reasoning.prompts import batched_similarity_prompt, similarity_prompt
 
 
 class LLMScoreRetriever:

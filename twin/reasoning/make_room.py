@@ -25,21 +25,16 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from twin.footprints import (
+    finger_blockers,
+)
+from twin.plan import MovedAside, StepRequest
 from twin.reasoning import freespace
-from twin.reasoning.types import AsideMove, StepProposal, StepRequest
 from twin.relations import resolve
-from twin.scene import ObjectState, Pose2, Scene
+from twin.scene import ObjectState, Scene
 
-# The TCP sits this far above the fingertips (the RG2 pads' lower ends).
-TCP_ABOVE_TIPS = 0.015
-# Grasp this far below an object's top, not below half its height, the TCP at least
-# MIN_TCP_HEIGHT above what it rests on (motion's grasp rule).
-TOP_OFFSET = 0.03
-MIN_TCP_HEIGHT = 0.02
 # Clearance a moved-aside object keeps to its neighbours when the table allows it.
 ASIDE_CLEARANCE = 0.02
-# A neighbour this close under the housing's bottom counts as in its way.
-HOUSING_SLACK = 0.01
 # How far a moved-aside object keeps from the fingers' pads at the step's pick and goal,
 # per earlier rejected round (the gripper's housing and a tall neighbour need more).
 KEEP_OUT_MARGINS = (0.015, 0.035, 0.06)
@@ -55,7 +50,7 @@ ASIDE_RANKING = freespace.Ranking(ideal=1.0, motion=0.0, wall=0.5, turn=0.05)
 class RoomMade:
     """Bystanders moved aside, in order, and the scene after their moves."""
 
-    moves: tuple[AsideMove, ...]
+    moves: tuple[MovedAside, ...]
     scene: Scene
 
 
@@ -66,64 +61,6 @@ class NoRoom:
     reason: str
     # The objects in the way.
     blockers: tuple[str, ...] = ()
-
-
-def fingertip_height(scene: Scene, obj: ObjectState) -> float:
-    """Height above the table of the RG2's fingertips when it grasps ``obj`` where it is."""
-    h = obj.height
-    tcp = min(max(max(h - TOP_OFFSET, h / 2), MIN_TCP_HEIGHT), h)
-    return scene.base_height(obj) + tcp - TCP_ABOVE_TIPS
-
-
-def _exempt(scene: Scene, obj: ObjectState) -> set[str]:
-    """Objects the fingers never collide with: obj itself, what it rests on, what rests on it."""
-    out = {obj.id} | {o.id for o in scene.chain_below(obj)}
-    return out | {o.id for o in scene.objects if o.on == obj.id}
-
-
-def finger_blockers(
-    scene: Scene,
-    obj: ObjectState,
-    pose: Pose2 | None = None,
-    *,
-    on: str | None = None,
-    any_axis: bool = False,
-) -> tuple[str, ...]:
-    """Objects standing where the open fingers go down beside ``obj`` (at ``pose``).
-
-    Each closing axis that fits the stroke is tried (an object about as wide as long is
-    taken either way, as motion's grasp candidates do); the fewest in the way are named,
-    none when one axis is free. any_axis: every object in the way of any of them instead
-    (what may be moved aside when the twin finds the free axis's grasp blocked too).
-    """
-    placed = obj if pose is None else obj.moved(pose, on=on)
-    probe = scene.replaced(placed) if scene.has(obj.id) else scene
-    tips = fingertip_height(probe, probe.get(obj.id))
-    housing_z = tips + TCP_ABOVE_TIPS + freespace.HOUSING_ABOVE_TCP - HOUSING_SLACK
-    exempt = _exempt(probe, probe.get(obj.id))
-    tops = {o.id: probe.base_height(o) + o.height for o in probe.objects}
-    # What stands above the fingertips, with its footprint.
-    near = [
-        (o.id, tops[o.id], o.footprint())
-        for o in probe.objects
-        if o.id not in exempt and tops[o.id] > tips
-    ]
-    per_axis = []
-    for along_y in freespace.grasp_axes(placed):
-        rects = freespace.finger_rects(placed, margin=freespace.FINGER_MARGIN, along_y=along_y)
-        housing = freespace.housing_rect(placed, margin=freespace.FINGER_MARGIN, along_y=along_y)
-        per_axis.append(
-            tuple(
-                oid
-                for oid, top, fp in near
-                if (freespace.rect_gaps(rects, fp) <= 0.0).any()
-                or (top > housing_z and (freespace.rect_gaps(housing[None], fp) <= 0.0).any())
-            )
-        )
-    if any_axis:
-        return tuple(dict.fromkeys(oid for ids in per_axis for oid in ids))
-    # The fewest; on a tie the axis motion tries first.
-    return min(per_axis, key=len)
 
 
 def fixed_ids(request: StepRequest) -> set[str]:
@@ -172,7 +109,7 @@ def relocate(
     why: str,
     avoid: Sequence[ObjectState] = (),
     keep_out: Sequence[np.ndarray] = (),
-) -> AsideMove | None:
+) -> MovedAside | None:
     """The nearest valid spot for a bystander, out of the way, or None.
 
     Args:
@@ -201,7 +138,7 @@ def relocate(
             max_distance=ASIDE_MAX_DISTANCE,
         )
         if spot:
-            return AsideMove(id=oid, pose=spot[0].obj.pose, on=None, why=why)
+            return MovedAside(id=oid, pose=spot[0].obj.pose, on=None, why=why)
     return None
 
 
@@ -381,69 +318,7 @@ def _only_needed(
 # --- checking a proposal's moved-aside objects ------------------------------------------------
 
 
-def comes_off_first(before: Scene, proposal: StepProposal, oid: str) -> bool:
-    """Whether oid must come off its stack before the step's placements: it rests (through
-    its `on` chain) on an object another placement picks, or on a stackable top (not a
-    plate) another placement goes on. A bystander then moves aside; one of the clause's own
-    objects (a tower's top block sitting on its base) moves aside first and to its goal later.
-    """
-    below = {o.id for o in before.chain_below(before.get(oid))}
-    for p in proposal.placements:
-        if p.id == oid:
-            continue
-        if p.id in below:
-            return True
-        if p.on in below and before.has(p.on) and not before.get(p.on).support:
-            return True
-    return False
-
-
-def not_in_the_way(before: Scene, proposal: StepProposal) -> list[str]:
-    """Moved-aside objects that were in nobody's way (they must not move), with the reason.
-
-    A bystander may move aside only when, where it stood, it overlapped (or stood within
-    the clearance of) a placed object's goal footprint, or stood where the open fingers go
-    at that object's pick or goal.
-    """
-    out = []
-    if not proposal.moved_aside:
-        return out
-    placed = [
-        (before.get(p.id), p) for p in proposal.placements if before.has(p.id) and p.id is not None
-    ]
-    for a in proposal.moved_aside:
-        if not before.has(a.id):
-            continue
-        b = before.get(a.id)
-        needed = False
-        for obj, p in placed:
-            goal = obj.moved(p.pose, on=p.on)
-            if goal.on != b.id and b.on != obj.id:
-                gap = float(freespace.rect_gaps(goal.footprint()[None], b.footprint())[0])
-                if gap < freespace.PREFERRED_CLEARANCE:
-                    needed = True
-            if a.id in finger_blockers(before, obj, any_axis=True) or a.id in _goal_fingers(
-                before, obj, p
-            ):
-                needed = True
-        if comes_off_first(before, proposal, a.id):
-            needed = True
-        if not needed:
-            out.append(
-                f"{a.id} is moved aside but it is in no one's way (neither at the goal of "
-                f"{', '.join(o.id for o, _ in placed) or 'the step'} nor where the fingers go)"
-            )
-    return out
-
-
-def _goal_fingers(before: Scene, obj: ObjectState, p) -> tuple[str, ...]:
-    try:
-        return finger_blockers(before, obj, p.pose, on=p.on, any_axis=True)
-    except Exception:  # an unknown support: the sanity check names it
-        return ()
-
-
-def describe(moves: Sequence[AsideMove]) -> str:
+def describe(moves: Sequence[MovedAside]) -> str:
     """The moves in words: 'cup to (0.10, -0.05) (it stood where ...)'."""
     return "; ".join(
         f"{m.id} aside to ({m.pose.x:.2f}, {m.pose.y:.2f}, {math.degrees(m.pose.yaw):.0f} deg) "

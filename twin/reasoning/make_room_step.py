@@ -1,7 +1,7 @@
 """Making room within one planned step: which bystanders move aside, or why none can.
 
 ``RoomMaker`` is the offline planner's helper for one proposal: before an object is
-picked it clears the fingers' way (the footprint model of ``make_room.finger_blockers``,
+picked it clears the fingers' way (the footprint model of ``finger_blockers``,
 plus any neighbour the verifier reported hit by the fingers), and when no goal pose is
 free it clears the cheapest goal with the fewest bystanders. With making room off
 (``StepRequest.make_room`` False) it refuses instead, naming the object in the way.
@@ -13,8 +13,9 @@ import re
 from collections.abc import Callable
 from dataclasses import replace
 
+from twin.footprints import finger_blockers
+from twin.plan import MovedAside, Refusal, StepProposal, StepRequest
 from twin.reasoning import make_room
-from twin.reasoning.types import AsideMove, Refusal, StepProposal, StepRequest
 from twin.scene import ObjectState, Scene
 
 # The reachability check's words when the open fingers hit a neighbour at a pick.
@@ -54,7 +55,7 @@ class RoomMaker:
         # Each rejected round keeps the moved-aside objects farther from the fingers.
         margins = make_room.KEEP_OUT_MARGINS
         self.keep_out_margin = margins[min(len(request.feedback), len(margins) - 1)]
-        self.moves: list[AsideMove] = []
+        self.moves: list[MovedAside] = []
 
     def _moved(self) -> set[str]:
         return {m.id for m in self.moves}
@@ -62,7 +63,7 @@ class RoomMaker:
     def clear_pick(self, scene: Scene, target_id: str) -> Scene | Refusal:
         """The scene with the fingers' way to ``target_id`` cleared (or a Refusal)."""
         target = scene.get(target_id)
-        blockers = list(make_room.finger_blockers(scene, target))
+        blockers = list(finger_blockers(scene, target))
         blockers += sorted(self.forced.get(target_id, set()) - set(blockers))
         blockers = [b for b in blockers if scene.has(b) and b not in self._moved()]
         if not blockers:

@@ -8,6 +8,7 @@ The memory is three modules, re-exported here:
 - ``twin.reasoning.retrieval``: the sentence-embedding index and the retriever.
 """
 
+from twin.reasoning.encoder import embed, embedding_model
 from twin.reasoning.experience import (
     SOURCES,
     Experience,
@@ -28,13 +29,7 @@ from twin.reasoning.experience_store import (
     shipped_experiences_dir,
     user_data_dir,
 )
-from twin.reasoning.retrieval import (
-    EmbeddingIndex,
-    EmbeddingRetriever,
-    best_row,
-    embed,
-    embedding_model,
-)
+from twin.reasoning.retrieval import EmbeddingIndex, EmbeddingRetriever, best_row
 
 __all__ = [
     "LEARNED",

@@ -22,9 +22,9 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from twin.geometry import in_convex, wrap_angle
+from twin.plan import Move, Refusal, StepProposal, StepRequest
 from twin.reasoning import freespace, stacking
 from twin.reasoning.make_room_step import RoomMaker, kept_on_supports, room_on_supports
-from twin.reasoning.types import Placement, Refusal, StepProposal, StepRequest
 from twin.relations import (
     BESIDE_MAX_GAP,
     BETWEEN_FRACTION,
@@ -395,7 +395,7 @@ class OfflinePlanner:
         used = reference if any("experience" in n for n in notes) else None
         return StepProposal(
             clause=request.clause,
-            placements=tuple(Placement(o.id, o.pose, o.on) for o in placed.values()),
+            placements=tuple(Move(o.id, o.pose, o.on) for o in placed.values()),
             relations=parsed.relations,
             reference=getattr(used, "id", None),
             notes="; ".join(notes),

@@ -11,30 +11,13 @@ import os
 
 import numpy as np
 
-from twin.reasoning.encoder import DIMENSION, MiniLMEncoder
+from twin.reasoning.encoder import DIMENSION, embed, embedding_model
 from twin.reasoning.experience import Experience
 from twin.reasoning.experience_store import ExperienceStore
+from twin.reasoning.instruction import relation_hint
 
 # Which encoder made a cache's rows: a cache of another encoder is recomputed.
 _ENCODER_KEY = "all-MiniLM-L6-v2/mean/unit"
-
-_MODEL: MiniLMEncoder | None = None
-
-
-def embedding_model() -> MiniLMEncoder:
-    """The packaged all-MiniLM-L6-v2 sentence encoder, loaded once per process."""
-    global _MODEL
-    if _MODEL is None:
-        _MODEL = MiniLMEncoder()
-    return _MODEL
-
-
-def embed(texts: list[str], *, batch_size: int = 64) -> np.ndarray:
-    """Unit-norm float32 embeddings (n x 384) of texts."""
-    if not texts:
-        return np.zeros((0, DIMENSION), np.float32)
-    vectors = embedding_model().encode(list(texts), batch_size=batch_size)
-    return np.ascontiguousarray(vectors, dtype=np.float32)
 
 
 class EmbeddingIndex:
@@ -162,8 +145,6 @@ class EmbeddingRetriever:
         relation the text's placement phrase names wins, however far down it ranks; the
         nearest overall when the text names none or the memory holds none of it.
         """
-        from twin.reasoning.instruction import relation_hint
-
         self._ensure_index()
         if not self._texts:
             return None

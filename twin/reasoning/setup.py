@@ -7,10 +7,10 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from twin.errors import ConfigError
+from twin.plan import ParsedInstruction, StepPlanner
 from twin.reasoning.experience_store import ExperienceStore, open_memory
 from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.offline import OfflinePlanner
-from twin.reasoning.types import ParsedInstruction, StepPlanner
 from twin.scene import Scene
 
 RETRIEVALS = ("embedding", "llm", "llm-batched")

@@ -25,8 +25,8 @@ from dataclasses import replace
 import numpy as np
 
 from twin.geometry import wrap_angle
+from twin.plan import Move, MovedAside, Refusal, StepProposal, StepRequest
 from twin.reasoning import freespace
-from twin.reasoning.types import AsideMove, Placement, Refusal, StepProposal, StepRequest
 from twin.relations import Relation, footprint_inside, holds, validity_violations
 from twin.scene import ObjectState, Pose2, Scene
 from twin.verification.stability import above, stack_bottom, stack_problems
@@ -311,8 +311,8 @@ class StackPlanner:
             return order
         moved = {_rel_ids(scene, r)[0] for r in [*plain, *stack]}
         working = scene
-        aside: list[AsideMove] = []
-        placements: list[Placement] = []
+        aside: list[MovedAside] = []
+        placements: list[Move] = []
         notes: list[str] = []
 
         # Where each of the clause's stacked objects comes in the order (plain ones first).
@@ -338,7 +338,7 @@ class StackPlanner:
                 why = f"{o.id} was on {under}: it is moved out of the way so that {why_word}"
                 if o.id in moved:
                     why += "; it goes to its own place after"
-                aside.append(AsideMove(id=o.id, pose=spot.pose, on=None, why=why))
+                aside.append(MovedAside(id=o.id, pose=spot.pose, on=None, why=why))
                 working = working.replaced(spot)
             return None
 
@@ -370,7 +370,7 @@ class StackPlanner:
                 working = working.replaced(working.get(a.id).moved(a.pose, on=a.on))
             for p in done.placements:
                 working = working.replaced(working.get(p.id).moved(p.pose, on=p.on))
-                placements.append(Placement(p.id, p.pose, p.on))
+                placements.append(Move(p.id, p.pose, p.on))
             if done.notes:
                 notes.append(done.notes)
         for r in [r for r in order if r in stack]:
@@ -403,7 +403,7 @@ class StackPlanner:
             if isinstance(placed, Refusal):
                 return placed
             working = working.replaced(placed)
-            placements.append(Placement(placed.id, placed.pose, placed.on))
+            placements.append(Move(placed.id, placed.pose, placed.on))
         for r in relations:
             if not holds(working, r):
                 return Refusal(f"{r} cannot hold together with the clause's other placements")

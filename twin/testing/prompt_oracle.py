@@ -6,7 +6,7 @@ JSON lines, and answers with the offline planner's placement for that reading. U
 ``FakeOllama`` (``FakeOllama(reply=PromptOracle())``), it checks that the prompts carry
 everything a correct answer needs, and it measures the LLM path's plumbing (prompts, JSON,
 HTTP, cassette) end to end without a model. It is not a language model: it understands
-only the prompts of ``twin.llm.prompts``.
+only the prompts of ``twin.reasoning.prompts``.
 """
 
 from __future__ import annotations
@@ -17,8 +17,8 @@ import re
 from dataclasses import replace
 from typing import Any
 
+from twin.plan import Refusal, StepRequest
 from twin.reasoning.language.lexicon import COLORS
-from twin.reasoning.types import Refusal, StepRequest
 from twin.relations import Relation
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Protocol
 
-from twin.reasoning.types import ParsedClause, StepProposal
+from twin.plan import ParsedClause, StepProposal
 from twin.result import CheckOutcome
 from twin.scene import Scene
 

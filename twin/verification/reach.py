@@ -17,7 +17,7 @@ from collections import OrderedDict
 import numpy as np
 
 from twin.errors import PlanningError
-from twin.reasoning.types import StepProposal
+from twin.plan import StepProposal
 from twin.result import CheckOutcome
 from twin.scene import Scene
 from twin.verification.geometry import twin_key

@@ -5,7 +5,7 @@ Pure footprint geometry (``twin.relations``), no Drake: the one check every veri
 
 from __future__ import annotations
 
-from twin.reasoning.types import ParsedClause, StepProposal
+from twin.plan import ParsedClause, StepProposal
 from twin.relations import check as check_relation
 from twin.relations import resolve, validity_violations
 from twin.result import CheckOutcome

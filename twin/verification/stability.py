@@ -21,12 +21,17 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
 
 import numpy as np
 
 from twin.result import CheckOutcome
 from twin.scene import ObjectState, Scene
+from twin.verification.stability_sim import (
+    SETTLE_S,
+    SETTLE_TOLERANCE_DEG,
+    SETTLE_TOLERANCE_M,
+    settle_stacks,
+)
 
 # An object on a non-support may overhang the top it stands on by this fraction of its own
 # extent along that top's axes (0.2: a 10 cm block overhangs a 6 cm one by 2 cm a side).
@@ -39,11 +44,6 @@ MAX_ASPECT = 5.0
 # An object this many times as tall as its narrower side is checked by the physics even
 # on a plate or in a container.
 TOP_HEAVY_ASPECT = 2.0
-# The physics check: the stack is left to settle this long...
-SETTLE_S = 1.0
-# ...and each object must stay this close to its planned pose.
-SETTLE_TOLERANCE_M = 0.005
-SETTLE_TOLERANCE_DEG = 2.0
 
 
 def _local_extents(obj: ObjectState, base: ObjectState) -> tuple[float, float, float, float]:
@@ -196,25 +196,6 @@ def stacked_ids(scene: Scene, ids: Iterable[str] | None = None) -> list[str]:
     return list(out)
 
 
-@dataclass(frozen=True)
-class Settled:
-    """How far each object of a simulated stack moved from its planned pose."""
-
-    # Object id -> (distance moved, metres; turn, degrees).
-    drift: dict[str, tuple[float, float]]
-
-    def worst(self) -> tuple[str, float, float] | None:
-        if not self.drift:
-            return None
-        oid = max(
-            self.drift,
-            key=lambda k: (
-                self.drift[k][0] / SETTLE_TOLERANCE_M + self.drift[k][1] / SETTLE_TOLERANCE_DEG
-            ),
-        )
-        return oid, *self.drift[oid]
-
-
 class StabilityVerifier:
     """A ``Verifier``: the stacks a step builds stand, by rule and in a Drake simulation.
 
@@ -246,8 +227,6 @@ class StabilityVerifier:
             return (CheckOutcome("stability", False, "; ".join(problems[:2])),)
         if not self.simulate:
             return (CheckOutcome("stability", True, "the stacks stand (static rules)"),)
-        from twin.verification.stability_sim import settle_stacks
-
         settled = settle_stacks(after, members, seconds=self.settle_s)
         worst = settled.worst()
         if worst is not None:

@@ -9,18 +9,42 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
 
 from twin.scene import Scene
-from twin.verification.stability import Settled
 
+# The physics check: the stack is left to settle this long...
+SETTLE_S = 1.0
+# ...and each object must stay this close to its planned pose.
+SETTLE_TOLERANCE_M = 0.005
+SETTLE_TOLERANCE_DEG = 2.0
 # The simulated plant's time step, seconds (the station's).
 TIME_STEP = 1e-3
 # Table slab thickness, metres.
 _TABLE_M = 0.05
 # Hunt-Crossley dissipation of the contacts, s/m (the station's objects).
 _DISSIPATION = 3.0
+
+
+@dataclass(frozen=True)
+class Settled:
+    """How far each object of a simulated stack moved from its planned pose."""
+
+    # Object id -> (distance moved, metres; turn, degrees).
+    drift: dict[str, tuple[float, float]]
+
+    def worst(self) -> tuple[str, float, float] | None:
+        if not self.drift:
+            return None
+        oid = max(
+            self.drift,
+            key=lambda k: (
+                self.drift[k][0] / SETTLE_TOLERANCE_M + self.drift[k][1] / SETTLE_TOLERANCE_DEG
+            ),
+        )
+        return oid, *self.drift[oid]
 
 
 def _yaw(R: np.ndarray) -> float:

@@ -15,7 +15,7 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 
-from twin.reasoning.types import ParsedClause, StepProposal
+from twin.plan import ParsedClause, StepProposal
 from twin.relations import Relation
 from twin.result import CheckOutcome
 from twin.scene import Scene

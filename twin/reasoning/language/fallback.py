@@ -15,6 +15,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from twin.reasoning.encoder import embed
 from twin.reasoning.language import phrases
 
 # Thresholds (cosine similarity), chosen on the dev part of benchmarks/language only.
@@ -34,8 +35,6 @@ def _vectors(texts: list[str]) -> list[np.ndarray] | None:
     missing = [t for t in dict.fromkeys(texts) if t not in _CACHE]
     if missing:
         try:
-            from twin.reasoning.memory import embed
-
             rows = embed(missing)
         except Exception:  # no model files, no package: no fallback, a refusal instead
             return None

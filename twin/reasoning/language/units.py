@@ -1,7 +1,7 @@
 """A clause's words cut into units: placement phrases, noun phrases, "and", "except", "too",
 verbs and filler (``twin.reasoning.language.reader`` gives them roles).
 
-Placement phrases are matched longest first at every word; a noun phrase runs from a
+Move phrases are matched longest first at every word; a noun phrase runs from a
 determiner, quantifier, modifier or known noun over the words that continue it; a word
 that is none of these is kept as ``unknown`` so that the reader can name it. Words that ask
 for what the twin cannot do (a distance, a negation, "swap", "under") raise at once.

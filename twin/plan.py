@@ -1,18 +1,23 @@
-"""Values that flow out of reasoning and into verification."""
+"""Plan values (domain layer): the moves a planner proposes, the steps, refusals.
+
+One ``Move`` (an object's goal pose and support) is what planners propose, what the
+verifier checks, what motion plans and what the plan result reports (``twin.result``);
+``MovedAside`` is a move of a bystander out of the way, with the reason.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Any, Protocol
 
 from twin.relations import Relation
 from twin.scene import Pose2, Scene
 
 
 @dataclass(frozen=True)
-class Placement:
-    """A proposed goal pose for one object."""
+class Move:
+    """An object's move: its goal pose and what it ends on."""
 
     # Object id (may be unknown when an LLM invented it: verification says so).
     id: str
@@ -21,13 +26,19 @@ class Placement:
     # Id of the support it is put on, or None for the table.
     on: str | None = None
 
+    def to_json(self) -> dict[str, Any]:
+        return {"id": self.id, "to": self.pose.to_list(), "on": self.on}
+
 
 @dataclass(frozen=True)
-class AsideMove(Placement):
+class MovedAside(Move):
     """A bystander moved out of the way before the step's own moves (SPEC "Making room")."""
 
     # Why it had to move, in words (what it was in the way of).
     why: str = ""
+
+    def to_json(self) -> dict[str, Any]:
+        return {"id": self.id, "to": self.pose.to_list(), "why": self.why, "on": self.on}
 
 
 @dataclass(frozen=True)
@@ -59,7 +70,7 @@ class StepProposal:
     # The clause this step carries out.
     clause: str
     # Goal poses of the objects it moves.
-    placements: tuple[Placement, ...]
+    placements: tuple[Move, ...]
     # The relations the planner meant to satisfy (its own reading, or the parser's).
     relations: tuple[Relation, ...] = ()
     # Id of the experience used as the template, if any.
@@ -67,10 +78,10 @@ class StepProposal:
     # Free text from the planner (an LLM's reasoning, the template used).
     notes: str = ""
     # Bystanders moved aside first, in order, to make room for the placements.
-    moved_aside: tuple[AsideMove, ...] = ()
+    moved_aside: tuple[MovedAside, ...] = ()
 
     @property
-    def executed(self) -> tuple[Placement, ...]:
+    def executed(self) -> tuple[Move, ...]:
         """Every pick-and-place of the step in execution order: moved-aside ones first."""
         return (*self.moved_aside, *self.placements)
 

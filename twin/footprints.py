@@ -13,8 +13,9 @@ import math
 import numpy as np
 
 from twin.cell import MIN_APPROACH_CLEARANCE_M, RG2_STROKE_M
-from twin.geometry import rectangle, wrap_angle
-from twin.scene import ObjectState, Pose2
+from twin.geometry import rect_gaps, rectangle, wrap_angle
+from twin.plan import StepProposal
+from twin.scene import ObjectState, Pose2, Scene
 
 # The RG2's fingers as footprints: each pad is 12 mm thick along the closing axis and
 # 20 mm wide across it; open, they stand 5 mm off the object (motion's narrowest opening).
@@ -28,6 +29,17 @@ FINGER_MARGIN = 0.003
 HOUSING_ALONG = 0.095
 HOUSING_ACROSS = 0.058
 HOUSING_ABOVE_TCP = 0.055
+# The TCP sits this far above the fingertips (the RG2 pads' lower ends).
+TCP_ABOVE_TIPS = 0.015
+# Grasp this far below an object's top, not below half its height, the TCP at least
+# MIN_TCP_HEIGHT above what it rests on (motion's grasp rule).
+TOP_OFFSET = 0.03
+MIN_TCP_HEIGHT = 0.02
+# A neighbour this close under the housing's bottom counts as in its way.
+HOUSING_SLACK = 0.01
+# Clearance a placed object keeps to its neighbours when the table allows it (a
+# bystander closer than this to a goal footprint is in its way).
+PREFERRED_CLEARANCE = 0.015
 # The stroke the grasp must fit (RG2 110 mm less the 6 mm approach clearance).
 GRASP_MAX_WIDTH = RG2_STROKE_M - MIN_APPROACH_CLEARANCE_M
 
@@ -154,3 +166,126 @@ def _turn(a: float, b: float) -> float:
     """Smallest angle between two footprint yaws (a footprint repeats every half turn)."""
     d = abs(wrap_angle(a - b))
     return min(d, math.pi - d)
+
+
+# --- who stands where the fingers go (making room) ---------------------------------------
+
+
+def fingertip_height(scene: Scene, obj: ObjectState) -> float:
+    """Height above the table of the RG2's fingertips when it grasps ``obj`` where it is."""
+    h = obj.height
+    tcp = min(max(max(h - TOP_OFFSET, h / 2), MIN_TCP_HEIGHT), h)
+    return scene.base_height(obj) + tcp - TCP_ABOVE_TIPS
+
+
+def _exempt(scene: Scene, obj: ObjectState) -> set[str]:
+    """Objects the fingers never collide with: obj itself, what it rests on, what rests on it."""
+    out = {obj.id} | {o.id for o in scene.chain_below(obj)}
+    return out | {o.id for o in scene.objects if o.on == obj.id}
+
+
+def finger_blockers(
+    scene: Scene,
+    obj: ObjectState,
+    pose: Pose2 | None = None,
+    *,
+    on: str | None = None,
+    any_axis: bool = False,
+) -> tuple[str, ...]:
+    """Objects standing where the open fingers go down beside ``obj`` (at ``pose``).
+
+    Each closing axis that fits the stroke is tried (an object about as wide as long is
+    taken either way, as motion's grasp candidates do); the fewest in the way are named,
+    none when one axis is free. any_axis: every object in the way of any of them instead
+    (what may be moved aside when the twin finds the free axis's grasp blocked too).
+    """
+    placed = obj if pose is None else obj.moved(pose, on=on)
+    probe = scene.replaced(placed) if scene.has(obj.id) else scene
+    tips = fingertip_height(probe, probe.get(obj.id))
+    housing_z = tips + TCP_ABOVE_TIPS + HOUSING_ABOVE_TCP - HOUSING_SLACK
+    exempt = _exempt(probe, probe.get(obj.id))
+    tops = {o.id: probe.base_height(o) + o.height for o in probe.objects}
+    # What stands above the fingertips, with its footprint.
+    near = [
+        (o.id, tops[o.id], o.footprint())
+        for o in probe.objects
+        if o.id not in exempt and tops[o.id] > tips
+    ]
+    per_axis = []
+    for along_y in grasp_axes(placed):
+        rects = finger_rects(placed, margin=FINGER_MARGIN, along_y=along_y)
+        housing = housing_rect(placed, margin=FINGER_MARGIN, along_y=along_y)
+        per_axis.append(
+            tuple(
+                oid
+                for oid, top, fp in near
+                if (rect_gaps(rects, fp) <= 0.0).any()
+                or (top > housing_z and (rect_gaps(housing[None], fp) <= 0.0).any())
+            )
+        )
+    if any_axis:
+        return tuple(dict.fromkeys(oid for ids in per_axis for oid in ids))
+    # The fewest; on a tie the axis motion tries first.
+    return min(per_axis, key=len)
+
+
+def comes_off_first(before: Scene, proposal: StepProposal, oid: str) -> bool:
+    """Whether oid must come off its stack before the step's placements: it rests (through
+    its `on` chain) on an object another placement picks, or on a stackable top (not a
+    plate) another placement goes on. A bystander then moves aside; one of the clause's own
+    objects (a tower's top block sitting on its base) moves aside first and to its goal later.
+    """
+    below = {o.id for o in before.chain_below(before.get(oid))}
+    for p in proposal.placements:
+        if p.id == oid:
+            continue
+        if p.id in below:
+            return True
+        if p.on in below and before.has(p.on) and not before.get(p.on).support:
+            return True
+    return False
+
+
+def not_in_the_way(before: Scene, proposal: StepProposal) -> list[str]:
+    """Moved-aside objects that were in nobody's way (they must not move), with the reason.
+
+    A bystander may move aside only when, where it stood, it overlapped (or stood within
+    the clearance of) a placed object's goal footprint, or stood where the open fingers go
+    at that object's pick or goal.
+    """
+    out = []
+    if not proposal.moved_aside:
+        return out
+    placed = [
+        (before.get(p.id), p) for p in proposal.placements if before.has(p.id) and p.id is not None
+    ]
+    for a in proposal.moved_aside:
+        if not before.has(a.id):
+            continue
+        b = before.get(a.id)
+        needed = False
+        for obj, p in placed:
+            goal = obj.moved(p.pose, on=p.on)
+            if goal.on != b.id and b.on != obj.id:
+                gap = float(rect_gaps(goal.footprint()[None], b.footprint())[0])
+                if gap < PREFERRED_CLEARANCE:
+                    needed = True
+            if a.id in finger_blockers(before, obj, any_axis=True) or a.id in _goal_fingers(
+                before, obj, p
+            ):
+                needed = True
+        if comes_off_first(before, proposal, a.id):
+            needed = True
+        if not needed:
+            out.append(
+                f"{a.id} is moved aside but it is in no one's way (neither at the goal of "
+                f"{', '.join(o.id for o, _ in placed) or 'the step'} nor where the fingers go)"
+            )
+    return out
+
+
+def _goal_fingers(before: Scene, obj: ObjectState, p) -> tuple[str, ...]:
+    try:
+        return finger_blockers(before, obj, p.pose, on=p.on, any_axis=True)
+    except Exception:  # an unknown support: the sanity check names it
+        return ()
