@@ -84,7 +84,9 @@ def test_no_import_cycle_among_twin_modules():
     chains = [
         " -> ".join(graph.find_shortest_chain(importer=c[0], imported=c[1]) or c) for c in cycles
     ]
-    assert not cycles, "import cycles: " + "; ".join(f"{c} ({p})" for c, p in zip(cycles, chains))
+    assert not cycles, "import cycles: " + "; ".join(
+        f"{c} ({p})" for c, p in zip(cycles, chains, strict=True)
+    )
 
 
 def test_the_cycle_finder_finds_a_cycle():
