@@ -108,3 +108,38 @@ def test_every_top_level_module_has_a_layer():
     }
     assert top - placed == set(), f"not in a layer of pyproject's contract: {top - placed}"
     assert placed - top == set(), f"layers naming no module: {placed - top}"
+
+
+def _function_level_imports():
+    """(path, line, text) of each import of a twin module inside a function."""
+    import ast
+
+    for path in sorted((ROOT / "twin").rglob("*.py")):
+        tree = ast.parse(path.read_text())
+        for fn in ast.walk(tree):
+            if not isinstance(fn, ast.FunctionDef | ast.AsyncFunctionDef):
+                continue
+            for node in ast.walk(fn):
+                if isinstance(node, ast.ImportFrom) and (node.module or "").startswith("twin"):
+                    yield path, node.lineno
+                elif isinstance(node, ast.Import) and any(
+                    a.name.startswith("twin") for a in node.names
+                ):
+                    yield path, node.lineno
+
+
+def test_an_import_inside_a_function_says_it_is_there_for_start_up_time():
+    # The commands import their stages inside run() so that `twin --help` is quick
+    # (twin/commands/__init__.py); anywhere else a function-level import of a twin module
+    # is there for start-up time and says so in the comment above its run of imports.
+    bare = []
+    for path, line in _function_level_imports():
+        if path.parent.name == "commands":
+            continue
+        lines = path.read_text().splitlines()
+        i = line - 1
+        while i > 0 and lines[i - 1].strip().startswith(("from twin", "import twin")):
+            i -= 1
+        if "start-up" not in lines[i - 1] and "start-up" not in lines[line - 1]:
+            bare.append(f"{path.relative_to(ROOT)}:{line}")
+    assert not bare, f"function-level imports without a start-up reason: {bare}"

@@ -32,6 +32,7 @@ from twin.result import (
 )
 from twin.scene import Scene
 from twin.verification.base import Verifier
+from twin.verification.relations import RelationVerifier
 from twin.verification.sanity import with_sanity
 
 DEFAULT_MAX_ROUNDS = 3
@@ -183,8 +184,6 @@ def plan_instruction(
         ``failed`` with a reason and nothing moved.
     """
     if verifier is None:
-        from twin.verification.relations import RelationVerifier
-
         verifier = RelationVerifier()
     verifier = with_sanity(verifier)
     t0 = time.perf_counter()

@@ -13,6 +13,7 @@ from collections.abc import Iterable
 
 import numpy as np
 
+from twin.cell import load_cell_config
 from twin.errors import TwinError
 from twin.scene import Workspace, write_atomically
 
@@ -54,8 +55,6 @@ MESHCAT_FOV_Y_DEG = 75.0
 def cell_view(cell=None) -> tuple[np.ndarray, np.ndarray]:
     """Camera position and target (table frame) that frame the table top and the arm."""
     if cell is None:
-        from twin.cell import load_cell_config
-
         cell = load_cell_config()
     cx, cy = cell.table.center_xy
     sx, sy = cell.table.size[0], cell.table.size[1]

@@ -20,6 +20,7 @@ from twin.bench.methods import build_methods
 from twin.bench.runner import run_task
 from twin.bench.tasks import Task
 from twin.errors import ConfigError
+from twin.reasoning.memory import load_experiences, record_success
 
 CHART = "learning_curve.png"
 
@@ -66,8 +67,6 @@ def learning_curve(
             scored (a held-out evaluation); default: the scored tasks themselves.
     """
     from tqdm import tqdm
-
-    from twin.reasoning.memory import load_experiences, record_success
 
     if epochs < 1:
         raise ConfigError("--epochs must be at least 1")

@@ -10,10 +10,12 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+from twin.baselines import GeometricPlanner, RandomPlanner
 from twin.errors import ConfigError
 from twin.pipeline import Retriever
 from twin.plan import StepPlanner
 from twin.reasoning.instruction import parse_instruction
+from twin.reasoning.setup import build_reasoning
 from twin.verification import VERIFIERS as VERIFIER_NAMES
 from twin.verification import Verifier, make_verifier
 
@@ -85,7 +87,6 @@ def build_methods(
             experiences only, so that figures do not depend on what this machine learned).
         retrieval: "embedding" or "llm" retrieval of the reference experience.
     """
-    from twin.baselines import GeometricPlanner, RandomPlanner
 
     if verifier not in VERIFIERS:
         raise ConfigError(f"unknown verifier '{verifier}'; use one of {', '.join(VERIFIERS)}")
@@ -107,7 +108,6 @@ def build_methods(
             planner = RandomPlanner(seed=seed) if name == "random" else GeometricPlanner()
             out.append(Method(name, planner, parse_instruction, None, v, verified, "-", vname))
             continue
-        from twin.reasoning.setup import build_reasoning
 
         reasoning = build_reasoning(
             llm,

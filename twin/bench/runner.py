@@ -16,6 +16,7 @@ from twin.errors import TwinError
 from twin.pipeline import plan_instruction
 from twin.result import PlanResult
 from twin.scene import Scene, write_atomically
+from twin.station import build_station
 
 EXECUTE_MODES = ("sim",)
 
@@ -69,9 +70,9 @@ class SimExecution:
     """
 
     def __init__(self) -> None:
+        # Imported here for start-up time: it loads pydrake.
         from twin.execution.sim import SimExecutor
         from twin.motion.planner import plan_motion
-        from twin.station import build_station
 
         self._build_station = build_station
         self._plan_motion = plan_motion

@@ -6,6 +6,7 @@ import platform
 from collections.abc import Sequence
 from typing import Any
 
+from twin import __version__
 from twin.bench.runner import TaskRun
 from twin.bench.tasks import CATEGORIES
 
@@ -43,8 +44,6 @@ def categories_of(runs: Sequence[TaskRun]) -> list[str]:
 def versions() -> dict[str, str]:
     """twin, drake and python versions (drake read from package metadata, no import)."""
     from importlib.metadata import version
-
-    from twin import __version__
 
     return {"twin": __version__, "drake": version("drake"), "python": platform.python_version()}
 

@@ -8,6 +8,7 @@ import math
 import sys
 from dataclasses import replace
 
+from twin.commands import plan as plan_command
 from twin.commands import real_run
 from twin.commands.plan import EXIT_FAILED, EXIT_FOR_STATUS, add_reasoning_arguments, summary
 
@@ -186,11 +187,10 @@ def _run(args: argparse.Namespace) -> int:
         if camera is None and options.execute and not args.no_look:
             raise ExecutionError(f"refusing to move the arm without a look: {why}")
         notes = [why] if why else []
-    from twin.commands.plan import plan_scene, reasoning_from_args
 
     # Reasoning first: it loads torch (sentence embeddings), which has crashed on import
     # after VTK rendering had loaded its libraries.
-    reasoning = reasoning_from_args(args)
+    reasoning = plan_command.reasoning_from_args(args)
     if args.no_perceive:
         observed, perceived = truth, False
     elif args.real:
@@ -208,7 +208,7 @@ def _run(args: argparse.Namespace) -> int:
     else:
         observed, perceived, notes = _perceive(truth, cell)
     # Plan on what was observed: `twin plan`'s flow, from the observed scene.
-    result = plan_scene(args, observed, reasoning)
+    result = plan_command.plan_scene(args, observed, reasoning)
     extra = {"perceived": perceived, "notes": notes}
     if not result.ok:
         return _finish(args, replace(result, extra={**result.extra, **extra}), None, None)
@@ -246,7 +246,6 @@ def _run(args: argparse.Namespace) -> int:
 
 
 def _run_real(args, options, cell, result, motion_plan, station, reasoning, extra, camera) -> int:
-    from twin.commands.plan import plan_scene
     from twin.execution.closed_loop import LoopSetup
     from twin.execution.real import read_arm_q, run_real
 
@@ -254,7 +253,7 @@ def _run_real(args, options, cell, result, motion_plan, station, reasoning, extr
     if camera is not None:
         loop = LoopSetup(
             camera=real_run.real_camera(camera, options, cell, lambda: read_arm_q(options)),
-            replan=lambda scene: plan_scene(args, scene, reasoning),
+            replan=lambda scene: plan_command.plan_scene(args, scene, reasoning),
             plan_motion=plan_motion_on(cell),
         )
     try:
@@ -360,12 +359,11 @@ def _run_sim(args, cell, truth, result, motion_plan, reasoning, extra, *, meshca
         result = replace(result, extra={**result.extra, **extra})
         return _finish(args, result, motion_plan, execution)
 
-    from twin.commands.plan import plan_scene
     from twin.execution.closed_loop import LoopSetup, run_closed_loop
 
     setup = LoopSetup(
         camera=world,
-        replan=lambda scene: plan_scene(args, scene, reasoning),
+        replan=lambda scene: plan_command.plan_scene(args, scene, reasoning),
         plan_motion=plan_motion_on(cell),
         on_look=_drawer(meshcat),
     )

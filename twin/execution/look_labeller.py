@@ -31,6 +31,7 @@ class LookLabeller:
     name = "twin"
 
     def __init__(self) -> None:
+        # Imported here for start-up time: it loads cv2.
         from twin.perception.label import TwinLabeller
 
         self.near = TwinLabeller()
@@ -38,6 +39,7 @@ class LookLabeller:
     def label(self, segments, *, rgb=None, prior=None, candidates=None):
         from scipy.optimize import linear_sum_assignment
 
+        # Imported here for start-up time: it loads cv2.
         from twin.perception.label import Assignment
 
         first = self.near.label(segments, rgb=rgb, prior=prior, candidates=candidates)
@@ -78,6 +80,7 @@ def _same_size(fp, obj) -> bool:
 
 def observe_look(capture: Capture, prior: Scene):
     """Observe a look's capture with the expected scene as the prior (LookLabeller)."""
+    # Imported here for start-up time: it loads cv2.
     from twin.perception.observe import observe_images
 
     return observe_images(

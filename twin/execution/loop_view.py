@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from twin.objects import object_pose, object_shape
 from twin.scene import Scene
 
 # Meshcat paths of the two layers.
@@ -19,8 +20,8 @@ def draw_observed_and_planned(meshcat, *, observed: Scene, planned: Scene) -> No
     """
     from pydrake.geometry import Rgba
 
+    # Imported here for start-up time: it loads pydrake.
     from twin.execution.closed_loop import LoopConfig, compare
-    from twin.objects import object_pose, object_shape
 
     off = {d.object_id for d in compare(planned, observed, LoopConfig())}
     meshcat.Delete(OBSERVED_PATH)

@@ -22,10 +22,18 @@ import numpy as np
 
 from twin.errors import ConfigError, ExecutionError
 from twin.execution.base import ExecutionResult
+from twin.execution.closed_loop import run_closed_loop
 from twin.execution.gripper import NoOpGripper
 from twin.execution.hand_eye import load_hand_eye
+from twin.execution.loop_view import meshcat_drawer
+from twin.execution.rg2 import RG2Gripper
 from twin.execution.safety import SafetyLimits, SafetyReport, TrajectoryChecker, check_start
-from twin.execution.ur import CommandLog, URExecutor, movej_path
+from twin.execution.ur import CommandLog, URExecutor, movej_path, probe, probe_rtde
+from twin.motion.timing import time_path
+from twin.motion.types import MotionPlan, MoveCommand, PickPlace
+from twin.result import PlanResult
+from twin.station import build_station
+from twin.viz import publish, start_meshcat
 
 # Where command logs go unless RealOptions.log names a file.
 DEFAULT_LOG_DIR = Path("runs")
@@ -109,7 +117,6 @@ def check_motion_plan(
     Objects are where the plan has them before each pick; the picked object is not an
     obstacle during its own pick-and-place (the fingers must reach it).
     """
-    from twin.motion.types import MoveCommand
 
     plan_result = motion_plan.plan_result
     scene = plan_result.initial or station.scene
@@ -148,8 +155,6 @@ def _view_station(station, meshcat):
     """
     if station is None or getattr(station, "visualizer", None) is not None or meshcat is None:
         return station
-    from twin.station import build_station
-    from twin.viz import start_meshcat
 
     mc = start_meshcat() if meshcat == "auto" else meshcat
     return build_station(station.scene, cell=station.cell, meshcat=mc)
@@ -165,8 +170,6 @@ def _make_mirror(station):
     def mirror(q: np.ndarray) -> None:
         station.set_arm_q(context, q)
         if draws:
-            from twin.viz import publish
-
             publish(station, context)
 
     return mirror
@@ -178,9 +181,6 @@ def look_move(station, q_from: np.ndarray):
     It goes through run_real like any plan: the same gates (joint limits, the TCP box,
     clearance to the table and the scene's objects), the confirmation, the command log.
     """
-    from twin.motion.timing import time_path
-    from twin.motion.types import MotionPlan, MoveCommand, PickPlace
-    from twin.result import PlanResult
 
     look = np.asarray(station.cell.look_q, float)
     segment = time_path([np.asarray(q_from, float), look], name="to the look pose")
@@ -217,7 +217,6 @@ def preflight(options: RealOptions, *, timeout_s: float = 2.5) -> None:
     Raises:
         ExecutionError: nothing answers at the robot's RTDE port or the gripper's Modbus port.
     """
-    from twin.execution.ur import probe, probe_rtde
 
     probe_rtde(options.robot_ip, timeout_s=timeout_s)
     if options.gripper_ip:
@@ -340,8 +339,6 @@ class _Session:
     def _gripper(self, *, grips: bool):
         options = self.options
         if options.gripper_ip:
-            from twin.execution.rg2 import RG2Gripper
-
             host, port = _host_port(options.gripper_ip, 502)
             gripper = RG2Gripper(host, port, log=self.log)
             self.closers.append(gripper.close)
@@ -427,14 +424,11 @@ class _Session:
             )
             self.log("executed", wall_s=result.wall_s)
             return RealRun(True, self.log.path, self.view, False, execution=result)
-        from twin.execution.closed_loop import run_closed_loop
 
         meshcat = getattr(self.view, "meshcat", None)
         if loop.on_look is None and meshcat is not None:
             # The mirrored twin also shows each look: what was seen, and the plan's ghosts.
             from dataclasses import replace
-
-            from twin.execution.loop_view import meshcat_drawer
 
             loop = replace(loop, on_look=meshcat_drawer(meshcat))
         arm = _RealArm(self, station, confirm=confirm)
@@ -458,7 +452,6 @@ class _RealArm:
         return self.session.executor.actual_q()
 
     def execute(self, motion_plan, *, scene, replanned: bool = False) -> ExecutionResult:
-        from twin.station import build_station
 
         s = self.session
         station = build_station(scene, cell=self.station.cell)

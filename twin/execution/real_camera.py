@@ -15,6 +15,10 @@ from typing import Any
 import numpy as np
 
 from twin.execution.base import Capture
+from twin.perception.camera import pose_to_matrix
+from twin.perception.render import render_station, robot_mask
+from twin.scene import Scene, Workspace
+from twin.station import build_station
 
 
 class RealCamera:
@@ -37,23 +41,18 @@ class RealCamera:
 
     def _twin(self):
         if self._station is None:
-            from twin.scene import Scene, Workspace
-            from twin.station import build_station
-
             station = build_station(Scene("capture", Workspace(), ()), cell=self.cell, camera=True)
             self._station = (station, station.create_default_context())
         return self._station
 
     def pose_and_mask(self, q: np.ndarray, shape: tuple[int, int]):
         """X_TC (4x4) at joints q, and the robot's own pixels (None with a hand-eye file)."""
-        from twin.perception.camera import pose_to_matrix
 
         station, context = self._twin()
         station.set_arm_q(context, np.asarray(q, float))
         if self.X_FC is not None:
             X_TF = station.tool0_frame.CalcPoseInWorld(station.plant_context(context))
             return pose_to_matrix(X_TF @ self.X_FC), None
-        from twin.perception.render import render_station, robot_mask
 
         rendered = render_station(station, context)
         ignore = robot_mask(station, rendered) if rendered.rgb.shape[:2] == shape else None

@@ -167,6 +167,7 @@ class TrajectoryChecker:
 
     def set_scene(self, scene) -> None:
         """Put the objects where they are before the next pick (geometry only: poses)."""
+        # Imported here for start-up time: it loads shapely, yaml.
         from twin.objects import object_pose
 
         plant = self.station.plant

@@ -31,9 +31,13 @@ from twin.cell import RG2_STROKE_M
 from twin.errors import ExecutionError
 from twin.execution.base import ExecutionResult, LogEntry
 from twin.execution.timeline import Timeline, Window, build_timeline
+from twin.geometry import point_in_polygon
 from twin.motion.types import GripCommand, MotionPlan
-from twin.scene import Scene
+from twin.objects import object_pose
+from twin.scene import Pose2, Scene
+from twin.station import build_station
 from twin.verification.stability import stacked_ids
+from twin.viz import start_recording, stop_and_save
 
 # Simulation time step, seconds.
 TIME_STEP = 1e-3
@@ -84,7 +88,6 @@ def _zero_velocity():
 
 
 def _set_object_poses(station, plant_context, scene: Scene) -> None:
-    from twin.objects import object_pose
 
     for obj in scene.objects:
         body = station.object_body(obj.id)
@@ -104,9 +107,6 @@ def read_scene(station, context, scene: Scene) -> Scene:
     `z` is its bottom's measured height.
     """
     from dataclasses import replace
-
-    from twin.geometry import point_in_polygon
-    from twin.scene import Pose2
 
     poses = {}
     for obj in scene.objects:
@@ -167,8 +167,6 @@ class SimExecutor:
         from pydrake.systems.primitives import MatrixGain, TrajectorySource
         from pydrake.trajectories import PiecewisePolynomial
 
-        from twin.station import build_station
-
         arm_traj = PiecewisePolynomial.CubicHermite(
             timeline.arm_times, timeline.arm_q.T.copy(), timeline.arm_v.T.copy()
         )
@@ -221,8 +219,6 @@ class SimExecutor:
         simulator.set_target_realtime_rate(0.0)
         drawing = self.meshcat is not None and station.visualizer is not None
         if drawing:
-            from twin.viz import start_recording
-
             start_recording(station)
         run = _SimRun(station, context, tl)
         t = 0.0
@@ -245,8 +241,6 @@ class SimExecutor:
         except RuntimeError as e:
             raise ExecutionError(f"the simulation failed at t={t:.2f} s: {e}") from None
         if drawing:
-            from twin.viz import stop_and_save
-
             stop_and_save(station, self.html)
         return ExecutionResult(
             final=read_scene(station, context, scene),

@@ -11,10 +11,14 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from twin.cell import load_cell_config
 from twin.execution.base import Capture, ExecutionResult
 from twin.execution.disturb import Disturbance, fitted, nudged, removed
 from twin.execution.sim import SimExecutor
+from twin.objects import object_pose
+from twin.perception.render import render_station, robot_mask
 from twin.scene import Scene
+from twin.station import build_station
 
 # Where a removed object's body is put for the camera (out of view, below the floor).
 AWAY = np.array([0.0, 0.0, -10.0])
@@ -38,7 +42,6 @@ class SimCell:
         disturbances: Sequence[Disturbance] = (),
         meshcat=None,
     ) -> None:
-        from twin.cell import load_cell_config
 
         self.truth = truth
         self.cell = cell if cell is not None else load_cell_config()
@@ -81,12 +84,8 @@ class SimCell:
 
     def capture(self) -> Capture:
         """Render the true table with the twin's D435 from where the arm is."""
-        from twin.objects import object_pose
-        from twin.perception.render import render_station, robot_mask
 
         if self._camera is None:
-            from twin.station import build_station
-
             station = build_station(self.truth, cell=self.cell, camera=True)
             self._camera = (station, station.create_default_context())
         station, context = self._camera

@@ -386,6 +386,7 @@ class URExecutor:
 
         On a fault the arm is stopped and nothing further is sent.
         """
+        # Imported here for start-up time: it loads pydrake, shapely, yaml.
         from twin.execution.base import ExecutionResult, LogEntry
         from twin.motion.types import GripCommand, MoveCommand
 

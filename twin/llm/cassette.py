@@ -105,6 +105,7 @@ def answer_pending(cassette: str | os.PathLike, key: str, response: str) -> None
     Raises:
         LLMError: no pending request has that key (or the prefix is ambiguous).
     """
+    # Imported here for start-up time: it loads shapely, yaml.
     from twin.scene import write_atomically
 
     path = Path(cassette)

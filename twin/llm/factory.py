@@ -5,7 +5,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from twin.errors import ConfigError
+from twin.llm.anthropic_llm import AnthropicLLM
 from twin.llm.base import LLM
+from twin.llm.cassette import CassetteLLM
+from twin.llm.ollama_llm import OllamaLLM
 
 # The backends a spec can name, and the live ones a cassette can record from.
 BACKENDS = ("anthropic", "ollama", "cassette")
@@ -65,16 +68,13 @@ def make_llm(spec: str, *, record: bool = False) -> LLM:
     if kind == "anthropic":
         if record:
             raise _bad(spec, "record needs a cassette to record into")
-        from twin.llm.anthropic_llm import AnthropicLLM
 
         return AnthropicLLM(rest)
     if kind == "ollama":
         if record:
             raise _bad(spec, "record needs a cassette to record into")
-        from twin.llm.ollama_llm import OllamaLLM
 
         return OllamaLLM(rest)
-    from twin.llm.cassette import CassetteLLM
 
     path, eq, live_spec = rest.partition("=")
     path, live_spec = path.strip(), live_spec.strip()

@@ -27,6 +27,7 @@ from twin.motion.grasp import (
     grasp_candidates,
 )
 from twin.motion.ik import infer_support, keyframe_poses, solve_chain, tcp_pose
+from twin.motion.paths import interpolate
 from twin.motion.types import Grasp, Keyframe
 from twin.objects import object_pose
 from twin.scene import ObjectState, Pose2, Scene
@@ -209,7 +210,6 @@ def _collision_failure(model, obj, grasp, name, q, opening, carried, support, wh
 
 def _first_collision(model, scene, obj, goal, chain, grasp, on) -> GraspFailure | None:
     # Each keyframe and each straight move between them, checked as the planner runs it.
-    from twin.motion.paths import interpolate
 
     after = scene.replaced(obj.moved(goal, on=on))
     narrow = min(grasp.closing_width_m + MIN_FINGER_GAP_M, grasp.open_width_m)

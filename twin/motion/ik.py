@@ -19,10 +19,12 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.solvers import Solve
 
+from twin.geometry import point_in_polygon
 from twin.motion.grasp import grasp_candidates
 from twin.motion.types import Grasp, Keyframe
 from twin.objects import object_pose
-from twin.scene import ObjectState, Pose2, Scene
+from twin.scene import ObjectState, Pose2, Scene, Workspace
+from twin.station import build_station
 
 # TCP tolerances of a solved keyframe.
 POSITION_TOLERANCE_M = 2e-4
@@ -71,8 +73,6 @@ _kinematic: dict[str, object] = {}
 
 
 def _kinematic_station(station):
-    from twin.scene import Scene, Workspace
-    from twin.station import build_station
 
     if not station.objects:
         return station
@@ -161,7 +161,6 @@ def solve_tcp_pose(
 
 def infer_support(scene: Scene, obj: ObjectState, goal: Pose2) -> str | None:
     """The support under goal's centre (other than obj), or None for the table."""
-    from twin.geometry import point_in_polygon
 
     for o in scene.objects:
         if o.id != obj.id and o.support and o.on != obj.id:

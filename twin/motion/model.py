@@ -17,8 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.math import RigidTransform
 
+from twin.motion.paths import interpolate
 from twin.objects import object_pose, object_shape, set_object_poses
 from twin.scene import ObjectState, Scene
+from twin.station import add_cell_models, filter_self_collisions, make_robot_diagram_builder
 
 # Robot-environment padding of every check, metres (the arm keeps this far from things).
 ENV_PADDING_M = 0.002
@@ -30,7 +32,6 @@ _CARRIED_GROUP = "carried"
 
 
 def _build_robot_diagram(scene: Scene, cell):
-    from twin.station import add_cell_models, filter_self_collisions, make_robot_diagram_builder
 
     rdb = make_robot_diagram_builder(time_step=0.0)
     plant, scene_graph = rdb.plant(), rdb.scene_graph()
@@ -198,7 +199,6 @@ class CollisionModel:
 
     def min_clearance(self, waypoints, *, step: float = math.radians(1.0)) -> float:
         """Least clearance along a polyline, sampled every `step` of joint motion."""
-        from twin.motion.paths import interpolate
 
         best = INFLUENCE_DISTANCE_M
         for a, b in zip(waypoints[:-1], waypoints[1:], strict=True):

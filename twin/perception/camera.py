@@ -15,9 +15,11 @@ from typing import Any
 import numpy as np
 import yaml
 
+from twin.cell import load_cell_config
 from twin.errors import ConfigError
 from twin.poses import pose_matrix, quaternion_rotation, rpy_deg_rotation
-from twin.scene import read_yaml
+from twin.scene import Scene, Workspace, read_yaml, write_atomically
+from twin.station import build_station
 
 
 @dataclass(frozen=True)
@@ -137,7 +139,6 @@ def load_intrinsics(path: str | os.PathLike) -> Intrinsics:
 
 def save_intrinsics(intrinsics: Intrinsics, path: str | os.PathLike) -> None:
     """Write intrinsics as an rs2_intrinsics-style YAML file."""
-    from twin.scene import write_atomically
 
     write_atomically(path, yaml.safe_dump(intrinsics.to_yaml(), sort_keys=False))
 
@@ -219,12 +220,8 @@ def look_camera_pose(*, cell: Any = None, q: Any = None, station: Any = None) ->
         q: Six joint angles in radians; default cell.look_q.
         station: An already built Station to reuse (any scene; only the arm matters).
     """
-    from twin.scene import Scene, Workspace
 
     if station is None:
-        from twin.cell import load_cell_config
-        from twin.station import build_station
-
         cell = cell if cell is not None else load_cell_config()
         station = build_station(Scene("camera_pose", Workspace(), ()), cell=cell)
     cell = cell if cell is not None else station.cell

@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from twin.cell import load_cell_config
 from twin.geometry import wrap_angle
 from twin.perception.camera import (
     Intrinsics,
@@ -38,7 +39,7 @@ from twin.perception.measure import (
 )
 from twin.perception.merged import split_merged_regions
 from twin.perception.partial import agrees_with, occluded_by, partial_views
-from twin.perception.render import RenderedImages
+from twin.perception.render import RenderedImages, render_scene, render_station, robot_mask
 from twin.perception.segment import DepthSegmenter
 from twin.perception.support import (
     Rest,
@@ -49,6 +50,7 @@ from twin.perception.support import (
     with_hidden_parts,
 )
 from twin.scene import ObjectState, Pose2, Scene, Workspace
+from twin.station import build_station
 
 # A footprint this much longer than wide has a measurable yaw.
 ELONGATED = 1.15
@@ -463,12 +465,8 @@ def observe_scene(
         q: Arm joint angles for the camera (default cell.look_q).
         X_TC: Render from this camera pose instead of the arm's camera (no arm drawn).
     """
-    from twin.perception.render import render_scene, render_station, robot_mask
 
     if X_TC is None:
-        from twin.cell import load_cell_config
-        from twin.station import build_station
-
         cell = cell if cell is not None else load_cell_config()
         station = build_station(scene, cell=cell, camera=True)
         context = station.create_default_context()
@@ -478,8 +476,6 @@ def observe_scene(
     else:
         ignore = None
         if cell is None:
-            from twin.cell import load_cell_config
-
             cell = load_cell_config()
         images = render_scene(scene, intrinsics=intrinsics_from_cell(cell), X_TC=X_TC)
     obs = observe_images(

@@ -19,8 +19,14 @@ import numpy as np
 
 from twin.errors import ConfigError
 from twin.objects import object_pose, object_shape
-from twin.perception.camera import Intrinsics, pose_to_matrix
-from twin.scene import Scene
+from twin.perception.camera import (
+    Intrinsics,
+    camera_pose_to_dict,
+    intrinsics_from_cell,
+    pose_to_matrix,
+    save_intrinsics,
+)
+from twin.scene import Scene, write_atomically
 from twin.sensors import render_camera_models
 
 # Default colours of what the scene file leaves unpainted (r, g, b, a).
@@ -192,9 +198,6 @@ def save_images(images: RenderedImages, folder: str | os.PathLike) -> dict[str, 
     import cv2
     import yaml
 
-    from twin.perception.camera import camera_pose_to_dict, save_intrinsics
-    from twin.scene import write_atomically
-
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     paths = {
@@ -260,7 +263,6 @@ def render_station(station: Any, context: Any) -> RenderedImages:
 
     Unlike render_scene this draws the whole cell, so the gripper can occlude the view.
     """
-    from twin.perception.camera import intrinsics_from_cell
 
     preload_triton()
     sensor = station.rgbd_sensor

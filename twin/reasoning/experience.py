@@ -33,7 +33,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from twin.errors import ConfigError
-from twin.relations import Relation
+from twin.relations import RELATION_WORDS, Relation
 from twin.scene import ObjectState, object_from_dict
 
 SOURCES = ("human", "robot")
@@ -202,7 +202,6 @@ def same_experience(a: Experience, b: Experience) -> bool:
 
 def sentence_for(relation: Relation, scene: Any) -> str:
     """A plain instruction that states a relation over a scene's objects by label."""
-    from twin.relations import RELATION_WORDS
 
     def name(i: str) -> str:
         o = scene.get(i)

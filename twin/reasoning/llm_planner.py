@@ -29,6 +29,9 @@ from twin.plan import (
     StepProposal,
     StepRequest,
 )
+from twin.reasoning import make_room
+from twin.reasoning.instruction import split_clauses
+from twin.reasoning.make_room_step import feedback_blockers
 from twin.reasoning.prompts import feedback_message, objects_involved_prompt, placement_prompt
 from twin.relations import Relation
 from twin.scene import Pose2, Scene
@@ -65,7 +68,6 @@ def _over_support(scene: Scene, x: float, y: float, support_id: str) -> bool:
 
 def earlier_steps(instruction: str, clause: str) -> tuple[str, ...]:
     """The clauses of ``instruction`` before ``clause`` (none when it is not found)."""
-    from twin.reasoning.instruction import split_clauses
 
     clauses = split_clauses(instruction)
     wanted = clause.strip(" ,.").lower()
@@ -220,8 +222,6 @@ def in_the_way(request: StepRequest) -> tuple[tuple[str, str], ...]:
     neighbour the verifier reported hit at a pick. Never the step's own objects or
     references, what earlier steps of the instruction placed, nor what the RG2 cannot hold.
     """
-    from twin.reasoning import make_room
-    from twin.reasoning.make_room_step import feedback_blockers
 
     scene = request.scene
     parsed = request.parsed

@@ -7,10 +7,14 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from twin.errors import ConfigError
+from twin.llm.factory import make_llm
 from twin.plan import ParsedInstruction, StepPlanner
 from twin.reasoning.experience_store import ExperienceStore, open_memory
 from twin.reasoning.instruction import parse_instruction
+from twin.reasoning.llm_planner import LLMPlanner, with_involved_objects
+from twin.reasoning.llm_retrieval import LLMScoreRetriever
 from twin.reasoning.offline import OfflinePlanner
+from twin.reasoning.retrieval import EmbeddingRetriever
 from twin.scene import Scene
 
 RETRIEVALS = ("embedding", "llm", "llm-batched")
@@ -71,8 +75,6 @@ def build_reasoning(
             raise ConfigError("--record needs a cassette LLM (--llm cassette:FILE=anthropic:MODEL)")
         retriever = None
         if reference:
-            from twin.reasoning.retrieval import EmbeddingRetriever
-
             retriever = EmbeddingRetriever(store)
         return Reasoning(
             planner=OfflinePlanner(),
@@ -81,8 +83,6 @@ def build_reasoning(
             llm=None,
             store=store,
         )
-    from twin.llm.factory import make_llm
-    from twin.reasoning.llm_planner import LLMPlanner, with_involved_objects
 
     model = make_llm(spec, record=record)  # ConfigError listing the valid forms if malformed
     planner = LLMPlanner(model)
@@ -90,11 +90,7 @@ def build_reasoning(
     retriever = None
     if reference:
         if retrieval == "embedding":
-            from twin.reasoning.retrieval import EmbeddingRetriever
-
             retriever = EmbeddingRetriever(store)
         else:
-            from twin.reasoning.llm_retrieval import LLMScoreRetriever
-
             retriever = LLMScoreRetriever(store, model, batched=retrieval == "llm-batched")
     return Reasoning(planner=planner, retriever=retriever, parse=parse, llm=model, store=store)

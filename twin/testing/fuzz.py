@@ -14,6 +14,10 @@ from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
+from twin.llm.factory import make_llm
+from twin.pipeline import plan_instruction
+from twin.reasoning.instruction import parse_instruction
+from twin.reasoning.llm_planner import LLMPlanner
 from twin.relations import check, validity_violations
 from twin.result import PlanResult
 from twin.scene import overlaps
@@ -27,6 +31,7 @@ from twin.testing.fuzz_cases import (  # noqa: F401 - the fuzzing API in one pla
     random_scene,
     sample_placement,
 )
+from twin.testing.llm_servers import FakeOllama
 
 
 @dataclass(frozen=True)
@@ -175,9 +180,6 @@ def _rejections(result: PlanResult):
 
 def run_case(case: FuzzCase, *, llm_for, verifier, seed: int = 0, max_rounds: int = 3):
     """Plan one case with LLMPlanner over the adversary; (adversary, plan result)."""
-    from twin.pipeline import plan_instruction
-    from twin.reasoning.instruction import parse_instruction
-    from twin.reasoning.llm_planner import LLMPlanner
 
     adversary = Adversary(case, random.Random(seed))
     planner = LLMPlanner(llm_for(adversary))
@@ -234,8 +236,6 @@ class OllamaAdversary:
     def __enter__(self) -> OllamaAdversary:
         import os
 
-        from twin.testing.llm_servers import FakeOllama
-
         self._server = FakeOllama(reply=self._reply).__enter__()
         self._old_host = os.environ.get("OLLAMA_HOST")
         os.environ["OLLAMA_HOST"] = self._server.url
@@ -261,7 +261,6 @@ class OllamaAdversary:
         return list(self._server.errors)
 
     def llm_for(self, adversary: Adversary):
-        from twin.llm.factory import make_llm
 
         self._adversary = adversary
         return make_llm(f"ollama:{self.model}")

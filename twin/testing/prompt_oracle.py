@@ -18,7 +18,10 @@ from dataclasses import replace
 from typing import Any
 
 from twin.plan import Refusal, StepRequest
+from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.language.lexicon import COLORS
+from twin.reasoning.memory import Experience
+from twin.reasoning.offline import OfflinePlanner
 from twin.relations import Relation
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 
@@ -116,7 +119,6 @@ class PromptOracle:
     """Answers objects-involved, similarity and placement prompts (a FakeOllama reply)."""
 
     def __init__(self) -> None:
-        from twin.reasoning.offline import OfflinePlanner
 
         self._planner = OfflinePlanner()
         # Requests answered, by prompt kind.
@@ -175,7 +177,6 @@ class PromptOracle:
 
     def reference_of(self, text: str):
         """The reference experience a placement prompt shows, or None."""
-        from twin.reasoning.memory import Experience
 
         if "A similar past arrangement" not in text:
             return None
@@ -200,7 +201,6 @@ class PromptOracle:
         )
 
     def placement(self, text: str, later_turns: list[str]) -> dict[str, Any]:
-        from twin.reasoning.instruction import parse_instruction
 
         scene = self.scene_of(text)
         instruction = re.search(r"^The whole instruction: (.*)$", text, re.M).group(1)

@@ -6,6 +6,7 @@ from twin.errors import ConfigError
 from twin.verification.base import AcceptFirstVerifier, Verifier
 from twin.verification.relations import RelationVerifier
 from twin.verification.sanity import SanityFirst
+from twin.verification.twin_verifier import TwinVerifier
 
 # twin: Drake geometry and reachability; relations: SPEC footprints only; none: the
 # first sane proposal is accepted (a benchmark's raw scoring). auto is twin (older name).
@@ -24,8 +25,6 @@ def make_verifier(name: str = "twin", *, cell=None, reachability: bool = True) -
         ConfigError: an unknown name.
     """
     if name in ("twin", "auto"):
-        from twin.verification.twin_verifier import TwinVerifier
-
         return TwinVerifier(cell=cell, reachability=reachability)
     if name == "relations":
         return SanityFirst(RelationVerifier())

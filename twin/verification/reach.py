@@ -20,6 +20,7 @@ from twin.errors import PlanningError
 from twin.plan import StepProposal
 from twin.result import CheckOutcome
 from twin.scene import Scene
+from twin.station import build_station
 from twin.verification.geometry import twin_key
 
 # Stations kept, keyed by the objects' ids, shapes and sizes.
@@ -39,7 +40,6 @@ class ReachabilityChecker:
 
     def station_for(self, scene: Scene):
         """A station of the cell with this scene's objects (cached per set of objects)."""
-        from twin.station import build_station
 
         key = twin_key(scene)
         station = self._stations.get(key)
@@ -56,6 +56,7 @@ class ReachabilityChecker:
 
     def model_for(self, station):
         """Motion's collision model of the station (cached with it)."""
+        # Imported here for start-up time: it loads pydrake.
         from twin.motion.model import CollisionModel
 
         key = id(station)
@@ -76,6 +77,7 @@ class ReachabilityChecker:
 
     def check(self, *, before: Scene, after: Scene, proposal: StepProposal) -> CheckOutcome:
         """Whether every placement of the step can be picked and placed by the arm."""
+        # Imported here for start-up time: it loads pydrake.
         from twin.motion.choice import grasp_options
         from twin.motion.grasp import describe
 
@@ -116,6 +118,7 @@ class ReachabilityChecker:
 def refusal_before_proposing(scene: Scene, ids) -> str | None:
     """Why one of these objects cannot be picked by any grasp (too thin, too wide), so
     that no planning round is spent on it; None when each may be."""
+    # Imported here for start-up time: it loads pydrake.
     from twin.motion.grasp import fit_problem
 
     for oid in ids:

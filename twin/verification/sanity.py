@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+from twin.footprints import comes_off_first, not_in_the_way
 from twin.plan import ParsedClause, StepProposal
 from twin.result import CheckOutcome
 from twin.scene import Scene
@@ -67,7 +68,6 @@ def aside_problem(before: Scene, proposal: StepProposal, *, concerned: Sequence[
     come off its stack first: ``comes_off_first``), move aside once, to finite metres, and
     have been in the way of the step (a goal or the fingers' room).
     """
-    from twin.footprints import comes_off_first, not_in_the_way
 
     seen: set[str] = set()
     for a in proposal.moved_aside:

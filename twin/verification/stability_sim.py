@@ -13,7 +13,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from twin.cell import CellConfig
+from twin.objects import REST_SPHERE_RADIUS, object_inertia, object_pose, object_shape, rest_points
 from twin.scene import Scene
+from twin.station import CONTACT_APPROXIMATION
 
 # The physics check: the stack is left to settle this long...
 SETTLE_S = 1.0
@@ -73,18 +76,7 @@ def settle_stacks(
     from pydrake.systems.analysis import Simulator
     from pydrake.systems.framework import DiagramBuilder
 
-    from twin.objects import (
-        REST_SPHERE_RADIUS,
-        object_inertia,
-        object_pose,
-        object_shape,
-        rest_points,
-    )
-    from twin.station import CONTACT_APPROXIMATION
-
     if friction is None:
-        from twin.cell import CellConfig
-
         friction = CellConfig().friction
     builder = DiagramBuilder()
     # The station's plant: discrete, its contact solver, rigid point contact.

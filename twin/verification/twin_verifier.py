@@ -21,6 +21,7 @@ from twin.result import CheckOutcome
 from twin.scene import Scene
 from twin.verification.base import passed
 from twin.verification.geometry import DEFAULT_CLEARANCE_M, GeometryTwinCache, geometry_problems
+from twin.verification.reach import ReachabilityChecker, refusal_before_proposing
 from twin.verification.relations import RelationVerifier
 from twin.verification.sanity import SanityVerifier
 from twin.verification.stability import StabilityVerifier
@@ -83,7 +84,6 @@ class ReachabilityVerifier:
     """
 
     def __init__(self, cell=None):
-        from twin.verification.reach import ReachabilityChecker
 
         self.checker = ReachabilityChecker(cell=cell)
 
@@ -170,7 +170,6 @@ class TwinVerifier:
         that the pipeline spends no planning round on it; None when each may be."""
         if not self.reachability:
             return None
-        from twin.verification.reach import refusal_before_proposing
 
         return refusal_before_proposing(scene, ids)
 
