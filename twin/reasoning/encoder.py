@@ -5,7 +5,7 @@ package as ``model.safetensors`` and ``tokenizer.json``. Its forward pass is a f
 matrix products, so NumPy runs it as fast as torch for the short texts of instructions,
 without importing torch, transformers and sentence-transformers (about 5 s of a command's
 start-up on 2 cores). The embeddings equal sentence-transformers' to float32 rounding
-(tests/test_reasoning_retrieval.py compares them).
+(tests/reasoning/test_retrieval.py compares them).
 """
 
 from __future__ import annotations
