@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from twin.errors import ConfigError
+from twin.input_limits import read_yaml_file
 from twin.poses import quaternion_rotation, rpy_deg_rotation
 
 
@@ -23,16 +24,12 @@ def load_hand_eye(path: str | Path):
     Raises:
         ConfigError: the file is missing or malformed.
     """
-    import yaml
     from pydrake.math import RigidTransform, RotationMatrix
 
     p = Path(path)
     if not p.is_file():
         raise ConfigError(f"hand-eye file {p} does not exist; see docs/real_cell.md for its format")
-    try:
-        data = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as e:
-        raise ConfigError(f"hand-eye file {p} is not valid YAML: {e}") from None
+    data = read_yaml_file(p, what="hand-eye file")
     x = data.get("X_FC") if isinstance(data, dict) else None
     if not isinstance(x, dict) or "translation" not in x:
         raise ConfigError(f"hand-eye file {p}: expected a mapping 'X_FC' with 'translation'")
@@ -65,3 +62,35 @@ def _floats(v: Any, n: int, path: Path, name: str) -> np.ndarray:
     if not np.all(np.isfinite(out)):
         raise ConfigError(f"hand-eye file {path}: {name} must be finite, got {v!r}")
     return out
+
+
+def save_hand_eye(path: str | Path, X_FC: Any, *, notes: tuple[str, ...] = ()) -> None:
+    """Write X_FC (RigidTransform or 4x4) as a hand-eye file that load_hand_eye reads.
+
+    The rotation is written as ``quaternion_wxyz`` (exact to 1e-9); ``notes`` become
+    comment lines at the top (how it was measured).
+    """
+    import yaml
+
+    # Imported here for start-up time: it loads shapely.
+    from twin.scene import write_atomically
+
+    M = np.asarray(X_FC.GetAsMatrix4() if hasattr(X_FC, "GetAsMatrix4") else X_FC, float)
+    from pydrake.math import RotationMatrix
+
+    q = RotationMatrix(M[:3, :3]).ToQuaternion()
+    wxyz = [q.w(), q.x(), q.y(), q.z()]
+    if wxyz[0] < 0:
+        wxyz = [-v for v in wxyz]
+    data = {
+        "X_FC": {
+            "translation": [round(float(v), 9) for v in M[:3, 3]],
+            "quaternion_wxyz": [round(float(v), 9) for v in wxyz],
+        }
+    }
+    header = "".join(f"# {line}\n" for line in notes)
+    header = (
+        "# D435 colour optical frame C in the UR5e flange frame F (tool0); see "
+        "docs/real_cell.md\n" + header
+    )
+    write_atomically(path, header + yaml.safe_dump(data, sort_keys=False))

@@ -27,6 +27,8 @@ from typing import Any
 import yaml
 
 from twin.errors import ConfigError
+from twin.input_limits import parse_yaml, read_text_file
+from twin.package_data import EXPERIENCES, data_dir
 from twin.reasoning.experience import (
     Experience,
     experience_from_dict,
@@ -54,8 +56,9 @@ def shipped_experiences_dir() -> Path:
     return REPOSITORY_EXPERIENCES
 
 
-# The project's own folder of shipped experiences, next to the ``twin`` package.
-REPOSITORY_EXPERIENCES = Path(__file__).resolve().parents[2] / "experiences"
+# The project's own folder of shipped experiences: ``experiences/`` beside the ``twin``
+# package in the source tree, package data in a wheel.
+REPOSITORY_EXPERIENCES = data_dir(EXPERIENCES)
 
 
 def user_data_dir() -> Path:
@@ -221,7 +224,8 @@ def _load_folder(store: ExperienceStore, directory: Path, *, shipped: bool = Fal
             )
             continue
         try:
-            data = yaml.safe_load(path.read_text())
+            text = read_text_file(path, what="experience file", name=path.name)
+            data = parse_yaml(text, source=path.name)
             exp = experience_from_dict(data, source=path.name)
             if any(e.id == exp.id for e in store.experiences):
                 raise ConfigError(f"{path.name}: id '{exp.id}' is used by another file")
