@@ -192,7 +192,8 @@ def _run_real(args, cell) -> int:
     from datetime import UTC, datetime
 
     from twin.calibration.real import calibrate_on_cell
-    from twin.commands.run import report, terminal_confirm
+    from twin.commands.real_run import terminal_confirm
+    from twin.commands.run import report
     from twin.errors import CameraError
     from twin.execution.real import DEFAULT_LOG_DIR, RealOptions
     from twin.scene import Scene, Workspace, load_scene
