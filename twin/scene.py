@@ -1,4 +1,4 @@
-"""The scene model of shared/SPEC.md: objects on a tabletop, in the table frame T.
+"""The scene model of docs/spec.md: objects on a tabletop, in the table frame T.
 
 Files store yaw in degrees; code uses radians. Everything here is a frozen value:
 a changed scene is a new ``Scene``.
@@ -30,6 +30,8 @@ WORKSPACE_TOLERANCE = 0.005
 OVERLAP_FRACTION = 0.02
 # SPEC 3D: an object's `z` matches the top of what it rests on within this, metres.
 Z_TOLERANCE = 0.005
+# SPEC: a container's wall and floor thickness when the scene gives none, metres.
+DEFAULT_WALL = 0.005
 # Shapes with a flat top: stackable unless marked `stackable: false` (SPEC).
 FLAT_TOP_SHAPES = ("box", "cylinder")
 
@@ -91,6 +93,8 @@ class ObjectState:
     stackable: bool | None = None
     # A support with walls (bowl, box, mug): what goes in must fit inside its footprint.
     container: bool = False
+    # SPEC: a container's wall and floor thickness, metres.
+    wall: float = DEFAULT_WALL
 
     @property
     def is_stackable(self) -> bool:
@@ -172,6 +176,8 @@ class ObjectState:
             d["support"] = True
         if self.container:
             d["container"] = True
+            if self.wall != DEFAULT_WALL:
+                d["wall"] = self.wall
         if self.stackable is not None:
             d["stackable"] = self.stackable
         if self.z != 0.0:
@@ -348,6 +354,11 @@ def _numbers(value: Any, n: int, where: str, what: str) -> list[float]:
 # What a tabletop object can measure, in metres: beyond these a size is in the wrong unit
 # (millimetres read as metres) or not an object the cell can handle.
 MIN_OBJECT_SIZE_M = 0.002
+# A real object may be thinner than that in height when it lies flat: a sheet of paper
+# (0.1 mm), a placemat, a drawing under the crayons. It cannot be picked (the RG2's
+# fingertips need a side to grip: motion.grasp.fit_problem says so) but it is a support or
+# an obstacle like any other object.
+MIN_SHEET_THICKNESS_M = 0.00005
 MAX_OBJECT_FOOTPRINT_M = 1.0
 MAX_OBJECT_HEIGHT_M = 1.0
 # A yaw beyond this many degrees is garbage, not an angle to normalise.
@@ -356,10 +367,16 @@ MAX_YAW_DEG = 3600.0
 
 def _check_size(size: list[float], where: str) -> None:
     length, width, height = size
-    if min(size) < MIN_OBJECT_SIZE_M:
+    if min(length, width) < MIN_OBJECT_SIZE_M:
         raise SceneError(
-            f"{where}: {min(size):g} m is smaller than {MIN_OBJECT_SIZE_M * 1000:g} mm; "
-            f"sizes are in metres [length, width, height], got {size}"
+            f"{where}: {min(length, width):g} m is smaller than {MIN_OBJECT_SIZE_M * 1000:g} mm "
+            f"across; sizes are in metres [length, width, height], got {size}"
+        )
+    if height < MIN_SHEET_THICKNESS_M:
+        raise SceneError(
+            f"{where}: {height:g} m is thinner than a sheet of paper "
+            f"({MIN_SHEET_THICKNESS_M * 1000:g} mm); sizes are in metres "
+            f"[length, width, height], got {size}"
         )
     if max(length, width) > MAX_OBJECT_FOOTPRINT_M:
         raise SceneError(
@@ -400,7 +417,7 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
             f"{_where(source, None, 'id')}: objects[{index}] needs an id of [a-z0-9_]+, got {quote(oid)}"
         )
     known = {"id", "label", "shape", "size", "pose", "support", "on", "color", "mass", "model"}
-    known |= {"z", "stackable", "container"}
+    known |= {"z", "stackable", "container", "wall"}
     extra = set(d) - known
     if extra:
         raise SceneError(
@@ -454,6 +471,16 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
         raise SceneError(f"{_where(source, oid, 'container')}: must be true or false")
     # A container is a support with walls.
     support = support or container
+    wall = d.get("wall", DEFAULT_WALL)
+    if "wall" in d and (
+        isinstance(wall, bool)
+        or not isinstance(wall, int | float)
+        or not 0 < wall < min(size[0] / 2, size[1] / 2, size[2])
+    ):
+        raise SceneError(
+            f"{_where(source, oid, 'wall')}: must be the wall thickness in metres, above 0, "
+            f"under half the length and width and under the height, got {wall!r}"
+        )
     return ObjectState(
         id=oid,
         label=label.strip(),
@@ -468,6 +495,7 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
         z=float(z),
         stackable=stackable,
         container=container,
+        wall=float(wall),
     )
 
 
@@ -494,7 +522,7 @@ def validate_scene(scene: Scene, *, source: str = "scene") -> None:
                 )
             if any(b.id == o.id for b in scene.chain_below(o)) or o.on == o.id:
                 raise SceneError(f"{_where(source, o.id, 'on')}: the `on` chain loops back to it")
-            if abs(o.z - scene.base_height(o)) > Z_TOLERANCE:
+            if abs(o.z - scene.base_height(o)) > Z_TOLERANCE and not _on_floor(o, below):
                 raise SceneError(
                     f"{_where(source, o.id, 'z')}: z {o.z:.3f} m is not the top of '{o.on}' "
                     f"({scene.base_height(o):.3f} m); fix z or leave it out"
@@ -523,11 +551,18 @@ def validate_scene(scene: Scene, *, source: str = "scene") -> None:
                 )
 
 
+def _on_floor(o: ObjectState, container: ObjectState) -> bool:
+    """SPEC: contents of a container rest between its floor (z + wall) and its rim."""
+    return container.container and (
+        container.z + container.wall - Z_TOLERANCE <= o.z <= container.top + Z_TOLERANCE
+    )
+
+
 def scene_from_dict(data: Any, *, source: str = "scene", validate: bool = True) -> Scene:
     """A Scene from the SPEC YAML structure; SceneError naming file, object and field."""
     if not isinstance(data, Mapping):
         raise SceneError(
-            f"{source}: a scene file must be a mapping with 'objects', got {quote(data)}"
+            f"{source}: a scene file must be a mapping with 'objects' (format: docs/spec.md), got {quote(data)}"
         )
     name = data.get("name", Path(source).stem)
     ws = data.get("workspace", {"size": [0.70, 0.50]})

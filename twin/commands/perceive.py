@@ -56,9 +56,13 @@ def register(subparsers) -> None:
     p.add_argument(
         "--save-images", type=Path, help="write rgb.png, depth.png, intrinsics.yaml here"
     )
-    p.add_argument("--save-scene", type=Path, help="write the observed scene as SPEC YAML")
     p.add_argument(
-        "--json", action="store_true", help="print the observed objects as a SPEC `state` list"
+        "--save-scene", type=Path, help="write the observed scene as a scene file (docs/spec.md)"
+    )
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help="print the observed objects as a `state` list (docs/spec.md)",
     )
     p.add_argument(
         "--details",
@@ -115,6 +119,11 @@ def _check_args(args: argparse.Namespace) -> str:
     # Which source the command observes: "render", "files" or "live".
     from twin.errors import ConfigError
 
+    if args.details and not args.json:
+        raise ConfigError(
+            "--details adds to the JSON output: use --json --details (the text form already "
+            "marks what was not seen, and prints the warnings)"
+        )
     files = args.image is not None or args.depth is not None or args.intrinsics is not None
     if args.live and files:
         raise ConfigError("--live captures from the camera; leave out --image/--depth/--intrinsics")

@@ -23,6 +23,18 @@ _CONTRACTIONS = {
 _HAND = re.compile(r"\b(left|right)[\s-]*hand(ed)?\b")
 
 
+# "in 10 min": a time, not a placement.
+_TIME = re.compile(
+    r"\bin (?:\d+|a few|a couple of) (?:min|mins|minutes|hours?|hrs?|sec|secs|seconds)\b"
+)
+# "everything you can write with": the things for writing (a category of the taxonomy).
+_WRITE = re.compile(
+    r"\b(?:everything|anything|all the things|the things|things|stuff|all the stuff) "
+    r"(?:that )?(?:you|i|we|one) (?:can|could) (write|draw) with\b"
+)
+# Where emoji stood: a break between sentences when a command follows ("... all over him 😅
+# keep the juice box away from him"), else nothing.
+PICTURE = "\u2042"
 # Emoji and other pictographs say nothing about where things go: "... plate 🍆" or "👍".
 # (Symbols, modifiers, format characters such as the zero-width joiner, unassigned code
 # points; also the variation selectors and the keycap mark that dress emoji.)
@@ -34,16 +46,44 @@ def _drop_symbols(text: str) -> str:
     if text.isascii():
         return text
     return "".join(
-        " " if unicodedata.category(c) in _SYMBOL_CATEGORIES or c in _EMOJI_MARKS else c
+        f" {PICTURE} " if unicodedata.category(c) in _SYMBOL_CATEGORIES or c in _EMOJI_MARKS else c
         for c in text
     )
+
+
+# Said of a stack: the biggest at the bottom.
+BIGGEST_FIRST = "biggest_first"
+_COLOUR = "|".join(sorted(set(lexicon.COLORS) | set(lexicon.COLOR_ALIASES), key=len, reverse=True))
+_DISTRIBUTIVE = re.compile(
+    rf"\b(?P<det>the |all the |both the )?(?P<cols>(?:(?:{_COLOUR})(?: ,| and| , and| or)? )+)"
+    rf"(?P<noun>[a-z]+s)\b"
+)
+
+
+def _distribute(t: str) -> str:
+    """ "the red, blue and green blocks" -> "the red block , the blue block and the green
+    block" (a colour list before a plural noun: one of each)."""
+
+    def one(m: re.Match) -> str:
+        cols = [c for c in re.split(r"\s+|,", m.group("cols")) if c and c not in ("and", "or")]
+        if len(cols) < 2:
+            return m.group(0)
+        noun = m.group("noun")
+        single = noun[:-2] if noun.endswith(("ches", "shes", "xes", "sses")) else noun[:-1]
+        parts = [f"the {c} {single}" for c in cols]
+        return " , ".join(parts[:-1]) + f" and {parts[-1]}"
+
+    return _DISTRIBUTIVE.sub(one, t)
 
 
 def normalise(text: str) -> str:
     """Lower case, plain quotes and spaces, contractions spelled out, "left-hand" -> "left";
     emoji and other symbols dropped."""
     t = _drop_symbols(text).lower().replace("’", "'").replace("‘", "'").replace("-", " ")
-    t = re.sub(r"[!?\"()]+", " ", t)
+    t = re.sub(rf"(?:\s*{PICTURE}\s*)+", f" {PICTURE} ", t)
+    t = re.sub(r"\s[\u2013\u2014]+\s|[\u2013\u2014]", " , ", t)
+    t = re.sub(r"[!?]+", " . ", t)
+    t = re.sub(r"[\"()]+", " ", t)
     for short, long in _CONTRACTIONS.items():
         t = re.sub(rf"\b{re.escape(short)}\b", long, t)
     t = re.sub(r"\b(\w+)n't\b", r"\1 not", t)
@@ -54,15 +94,28 @@ def normalise(text: str) -> str:
     t = re.sub(
         r"\b(?:would|will|is|could) it be (?:possible|ok|okay|alright) (?:for you )?to\b", "", t
     )
+    t = _TIME.sub(" ", t)
+    # "but leave the play-doh and the crayons out": an exception.
+    t = re.sub(r"(?:,\s*)?\b(?:but )?leave (.+?) out\b", r" except \1", t)
+    t = re.sub(r"(?:,\s*)?\b(?:but )?leave out\b", " except ", t)
+    # "stack the blocks, biggest at the bottom": the biggest first.
+    t = re.sub(
+        r"(?:,\s*)?\b(?:with )?(?:the )?(?:biggest|largest|big|large)(?: one| block| box)? "
+        r"(?:at the bottom|on the bottom|first|underneath)",
+        f" {BIGGEST_FIRST} ",
+        t,
+    )
+    t = _WRITE.sub(lambda m: f"all the {m.group(1)[:-1]}ing things", t)
+    t = re.sub(r"\b(?:gonna|going to)\b", " gonna ", t)
     t = re.sub(r"(\d)\s*(cm|mm|m|in)\b", r"\1 \2", t)
     t = re.sub(r"\s*([,;:])\s*", r" \1 ", t)
     t = re.sub(r"(?<!\d)\.|\.(?!\d)", " . ", t)  # a full stop, not a decimal point
-    return re.sub(r"\s+", " ", t).strip(" ,.")
+    return _distribute(re.sub(r"\s+", " ", t)).strip(" ,.")
 
 
 def words(text: str) -> list[str]:
     """The words and punctuation marks of a normalised text."""
-    return normalise(text).split()
+    return [w for w in normalise(text).split() if w != PICTURE]
 
 
 def join(ws: list[str]) -> str:
@@ -79,12 +132,19 @@ def _joiner_at(ws: list[str], i: int) -> int:
     return 0
 
 
+def places(ws: list[str]) -> bool:
+    """Whether words contain a placement phrase of the bank (any kind but a bare side)."""
+    return _places(ws)
+
+
 def _places(ws: list[str]) -> bool:
     """Whether words contain a placement phrase of the bank (any kind but a bare side)."""
     i = 0
     while i < len(ws):
         m = phrases.match(ws, i)
-        if m is not None and m[0].kind not in ("position", "from"):
+        # Not one that picks an object: "take the block that is on the plate and ...".
+        picks = i > 0 and ws[i - 1] in ("that", "which", "is", "are") and "that" in ws[:i]
+        if m is not None and m[0].kind not in ("position", "from") and not picks:
             return True
         i = m[1] if m is not None else i + 1
     return False
@@ -94,14 +154,38 @@ def _is_verb(w: str) -> bool:
     return w in lexicon.PLACE_VERBS or w in lexicon.TAKE_VERBS
 
 
+def _takes_out(current: list[str], ws: list[str], k: int) -> bool:
+    """ "take the highlighter out of the tray and put it beside the notes": one move, one
+    step (what is taken out is "it" of the next verb)."""
+    if not set(current) & lexicon.TAKE_VERBS:
+        return False
+    kinds = set()
+    i = 0
+    while i < len(current):
+        m = phrases.match(current, i)
+        if m is not None:
+            kinds.add(m[0].kind)
+        i = m[1] if m is not None else i + 1
+    rest = ws[k + 1 : k + 4]
+    return kinds <= {"off", "from", "position"} and bool(
+        set(rest) & (lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL)
+    )
+
+
 def split_words(text: str) -> list[list[str]]:
     """The clauses of an instruction, as word lists."""
-    ws = words(text)
+    ws = normalise(text).split()
     clauses: list[list[str]] = []
     current: list[str] = []
     i = 0
     while i < len(ws):
         w = ws[i]
+        if w == PICTURE:
+            if current and i + 1 < len(ws) and _is_verb(ws[i + 1]):
+                clauses.append(current)
+                current = []
+            i += 1
+            continue
         if w in (";", ".", ":"):
             clauses.append(current)
             current = []
@@ -120,7 +204,12 @@ def split_words(text: str) -> list[list[str]]:
             k = i + 1
             while k < len(ws) and ws[k] in ("also", "please", "just", "now", "carefully"):
                 k += 1
-            if k < len(ws) and _is_verb(ws[k]) and _places(current):
+            if (
+                k < len(ws)
+                and _is_verb(ws[k])
+                and _places(current)
+                and not _takes_out(current, ws, k)
+            ):
                 clauses.append(current)
                 current = []
                 i = k

@@ -21,6 +21,13 @@ SUPPORTED = (
 )
 
 
+# "closest to", "furthest from" after a noun: the relation that picks one of its objects.
+SUPERLATIVES = {
+    **{(w, "to"): "near" for w in ("closest", "nearest", "closer", "nearer")},
+    **{(w, "from"): "far_from" for w in ("furthest", "farthest", "further", "farther")},
+}
+
+
 @dataclass
 class Unit:
     """One piece of a clause."""
@@ -72,6 +79,12 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
         m = phrases.match(ws, i)
         if m is None and w == "to" and i + 1 < len(ws) and ws[i + 1] in lexicon.DETERMINERS:
             m = phrases.Phrase("to", "to"), i + 1  # "move the cup to the tray"
+        nxt_np = m is not None and m[1] < len(ws) and _noun_next(ws, m[1], nouns)
+        if m is not None and m[0].kind == "position" and nxt_np and w in ("on", "in", "to"):
+            # "on the left coaster", "on the right one": "on" and a noun phrase.
+            m = (phrases.Phrase("on", w), i + 1) if w != "to" else (phrases.Phrase("to", w), i + 1)
+        if m is not None and m[0].kind == "unsupported" and m[0].detail in _MIDDLE and nxt_np:
+            m = None  # "the middle block": a position among blocks
         if m is not None:
             phrase, end = m
             if phrase.kind == "unsupported":
@@ -85,8 +98,15 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
             continue
         if w in lexicon.NEGATIONS:
             raise ClauseError(f"'{w}': I do not act on negated instructions; say what to put where")
-        if w in phrases.UNSUPPORTED_VERBS and not (
-            units and units[-1].kind == "np" and nouns.knows(w)
+        prev = ws[i - 1] if i else ""
+        if w == "clear" and {"off", "from", "out"} & set(ws[i + 1 :]) and not units:
+            units.append(Unit("verb", ["remove"]))  # "clear everything off the mat"
+            i += 1
+            continue
+        if (
+            w in phrases.UNSUPPORTED_VERBS
+            and not (units and units[-1].kind == "np" and nouns.knows(w))
+            and not (prev in lexicon.DETERMINERS and w in lexicon.COLOR_ALIASES)
         ):
             raise ClauseError(
                 f"'{w}' is not a placement the twin supports: it only moves objects so that "
@@ -96,6 +116,24 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
         if n:
             units.append(Unit("except", ws[i : i + n]))
             i += n
+            continue
+        nxt = ws[i + 1] if i + 1 < len(ws) else ""
+        if units and units[-1].kind == "np" and (w, nxt) in SUPERLATIVES:
+            # "the block closest to the duck": a relation that picks the object.
+            kind = SUPERLATIVES[(w, nxt)]
+            units.append(Unit("that", [w]))
+            units.append(
+                Unit("rel", ws[i : i + 2], phrase=phrases.Phrase(kind, f"{w} {nxt}", "most"))
+            )
+            i += 2
+            continue
+        if w == "biggest_first":
+            units.append(Unit("order", [w]))
+            i += 1
+            continue
+        if w in ("that", "which", "whose") and units and units[-1].kind == "np":
+            units.append(Unit("that", [w]))  # "the can that's next to the bottle"
+            i += 1
             continue
         if w in lexicon.CONJUNCTIONS:
             units.append(Unit("conj", [w]))
@@ -112,7 +150,14 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
             (w in lexicon.FILLER or w in lexicon.PLACE_VERBS) and not _np_start(ws, i, nouns)
         ):
             j = i + 1
-            while j < len(ws) and _in_np(ws, j, nouns) and phrases.match(ws, j) is None:
+            while (
+                j < len(ws)
+                and _in_np(ws, j, nouns)
+                and (
+                    phrases.match(ws, j) is None
+                    or (ws[j] in _MIDDLE_WORDS and _noun_next(ws, j + 1, nouns))
+                )
+            ):
                 j += 1
             units.append(Unit("np", ws[i:j]))
             i = j
@@ -127,6 +172,27 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
             units.append(Unit("unknown", [w]))
         i += 1
     return units
+
+
+_MIDDLE = ("the middle", "the centre")
+_MIDDLE_WORDS = ("middle", "centre", "center")
+
+
+def _noun_next(ws: list[str], j: int, nouns: Nouns) -> bool:
+    """Whether ws[j] is a noun ("coaster") or "one", or words before one ("big green one")."""
+    k = j
+    while k < len(ws) and (
+        ws[k] in lexicon.SIZES or lexicon.COLOR_ALIASES.get(ws[k], ws[k]) in lexicon.COLORS
+    ):
+        k += 1
+    if k >= len(ws):
+        return False
+    w = ws[k]
+    return (
+        (w in ("one", "ones") or nouns.knows(w))
+        and w not in lexicon.FILLER
+        and (w not in lexicon.PLACE_VERBS)
+    )
 
 
 def _np_start(ws: list[str], i: int, nouns: Nouns) -> bool:
@@ -148,8 +214,16 @@ def _in_np(ws: list[str], j: int, nouns: Nouns | None = None) -> bool:
         return False
     if w in lexicon.CONJUNCTIONS or w in lexicon.NEGATIONS or w in ("too", "also"):
         return False
+    if (w, ws[j + 1] if j + 1 < len(ws) else "") in SUPERLATIVES:
+        return False
     if w == "of":
-        return prev in lexicon.MEASURES or prev in lexicon.UNIVERSAL or prev in ("one", "two")
+        nxt = ws[j + 1] if j + 1 < len(ws) else ""
+        return (
+            prev in lexicon.MEASURES
+            or prev in lexicon.UNIVERSAL
+            or prev in ("one", "two")
+            or (prev, nxt) in nouns.of_joins
+        )
     if w in lexicon.DETERMINERS:
         return prev == "of" or prev in lexicon.UNIVERSAL
     if w in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL or _except_at(ws, j):
