@@ -58,11 +58,23 @@ BLEND_TRIES = 3
 
 
 class _Timer:
+    """Wall seconds per part (``name``), and this process's CPU seconds (``name_cpu``)."""
+
     def __init__(self):
         self.seconds: dict[str, float] = {}
+        self._cpu0: dict[float, float] = {}
+
+    def start(self) -> float:
+        t0 = time.perf_counter()
+        self._cpu0[t0] = time.process_time()
+        return t0
 
     def add(self, name: str, t0: float) -> None:
         self.seconds[name] = self.seconds.get(name, 0.0) + time.perf_counter() - t0
+        cpu0 = self._cpu0.pop(t0, None)
+        if cpu0 is not None:
+            key = f"{name}_cpu"
+            self.seconds[key] = self.seconds.get(key, 0.0) + time.process_time() - cpu0
 
 
 def _path(
@@ -138,7 +150,7 @@ def _time_stretch(
         for i, leg in enumerate(legs)
         if len(leg.waypoints) > 2 or np.any(leg.waypoints[0] != leg.waypoints[-1])
     ]
-    t0 = time.perf_counter()
+    t0 = timer.start()
     wps, ends = stretch_polyline([legs[i] for i in moving]) if moving else ([], [])
     # Which planned move each polyline piece belongs to.
     owner: list[int] = []
@@ -184,7 +196,7 @@ def _time_stretch(
                 stops += 1
         pending = still
     timer.add("blend", t0)
-    t0 = time.perf_counter()
+    t0 = timer.start()
     parts: dict[int, TrajectorySegment] = {}
     timing = None
     if moving:
@@ -214,6 +226,18 @@ def _time_stretch(
         optimal_s=timing.optimal_s if timing else 0.0,
         duration_s=timing.duration_s if timing else 0.0,
         dilation=timing.dilation if timing else 1.0,
+        stretches=[
+            {
+                "waypoints": [np.asarray(w, float) for w in wps],
+                "radii": list(radii),
+                "peak_v": timing.peak_v,
+                "peak_a": timing.peak_a,
+                "peak_j": timing.peak_j,
+                "blend_clearance": least,
+            }
+        ]
+        if timing
+        else [],
     )
     return segments, least, figures
 
@@ -297,8 +321,15 @@ def _plan_with(
     clearances: list[float] = []
     stretch: list[_Planned] = []
     limits = MotionLimits.from_cell(model.cell, velocity_fraction=velocity_fraction)
-    figures = {"blends": 0, "corner_stops": 0, "optimal_s": 0.0, "duration_s": 0.0, "dilation": 1.0}
-    paths: list[tuple[str, tuple[np.ndarray, ...]]] = []
+    figures = {
+        "blends": 0,
+        "corner_stops": 0,
+        "optimal_s": 0.0,
+        "duration_s": 0.0,
+        "dilation": 1.0,
+        "stretches": [],
+    }
+    paths: list[tuple[str, tuple[np.ndarray, ...], float]] = []
 
     def move(
         name, a: Keyframe | np.ndarray, b: Keyframe | np.ndarray, *, straight, carrying, setup
@@ -308,7 +339,7 @@ def _plan_with(
         setup()
         leg, c = _path(model, name, qa, qb, straight=straight, timer=timer, carrying=carrying)
         stretch.append(_Planned(leg, setup, c))
-        paths.append((name, leg.waypoints))
+        paths.append((name, leg.waypoints, c))
         clearances.append(c)
 
     def stop() -> None:
@@ -376,7 +407,7 @@ def _plan_with(
     stats = dict(timer.seconds)
     stats["sampled"] = sum(1 for s in pick.segments if s.sampled)
     stats.update(figures)
-    # The checked polylines (name, waypoints), for benchmarks that time them otherwise.
+    # The checked polylines (name, waypoints, clearance), for benchmarks.
     stats["paths"] = tuple(paths)
     return pick, min(clearances), stats
 
