@@ -26,8 +26,8 @@ picks one nobody is using.
 its URScript over the secondary/real-time interface (30002/30003) and then talks to that
 script through RTDE registers. With ``side_ports=True`` the emulator serves those ports
 and emulates the script's main loop: input int register 0 carries the command (1 movej,
-11 servoj, 16 servo stop, 34 stopj, 35 set_watchdog, 45 move path, 255 stop script), output int register 0 the
-handshake (1 ready, 2 done), output int register 2 the async progress; a moveJ path is
+11 servoj, 16 servo stop, 34 stopj, 35 set_watchdog, 45 move path, 255 stop script),
+output int register 0 the handshake (1 ready, 2 done), output int register 2 the async progress; a moveJ path is
 read from the ``movej(...)`` lines ur_rtde injects into ``exec_move_path`` of the
 re-uploaded script; the RTDE watchdog stops the program when inputs stop arriving. Other
 commands are acknowledged and logged as not emulated. So ur_rtde's real
