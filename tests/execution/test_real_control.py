@@ -104,7 +104,7 @@ class _NoGrip:
 
 
 def test_a_blended_stretch_streams_servoj_through_ur_rtde(emu, tmp_path):
-    from test_real_stream import stretch_plan
+    from tests.execution.test_real_stream import stretch_plan
 
     from twin.execution.gripper import NoOpGripper
 

@@ -9,7 +9,6 @@ import pytest
 rtde_receive = pytest.importorskip("rtde_receive")
 
 from tests.execution.test_real_executor import Q0  # noqa: E402
-
 from twin.errors import ExecutionError  # noqa: E402
 from twin.execution.gripper import NoOpGripper  # noqa: E402
 from twin.execution.ur import (  # noqa: E402

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import json
 
-from twin.llm.prompts import objects_block, objects_involved_prompt, placement_prompt
+from twin.reasoning.prompts import objects_block, objects_involved_prompt, placement_prompt
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 
 
