@@ -6,7 +6,10 @@ import os
 from dataclasses import dataclass
 
 from twin.errors import ConfigError, LLMError
+from twin.llm.anthropic_llm import AnthropicLLM, anthropic_key_missing
 from twin.llm.base import LLM
+from twin.llm.cassette import CassetteLLM
+from twin.llm.ollama_llm import OllamaLLM
 
 # The backends a spec can name, and the live ones a cassette can record from.
 BACKENDS = ("anthropic", "ollama", "cassette")
@@ -79,14 +82,6 @@ def check_llm_spec(spec: str, *, record: bool = False, files: bool = True) -> No
         raise LLMError(anthropic_key_missing(model.strip()))
 
 
-def anthropic_key_missing(model: str) -> str:
-    """The one line for an Anthropic backend without its key."""
-    return (
-        f"set ANTHROPIC_API_KEY to use anthropic:{model} (or replay a recorded cassette "
-        "with --llm cassette:FILE)"
-    )
-
-
 def make_llm(spec: str, *, record: bool = False) -> LLM:
     """The backend a spec names.
 
@@ -106,16 +101,13 @@ def make_llm(spec: str, *, record: bool = False) -> LLM:
     if kind == "anthropic":
         if record:
             raise _bad(spec, "record needs a cassette to record into")
-        from twin.llm.anthropic_llm import AnthropicLLM
 
         return AnthropicLLM(rest)
     if kind == "ollama":
         if record:
             raise _bad(spec, "record needs a cassette to record into")
-        from twin.llm.ollama_llm import OllamaLLM
 
         return OllamaLLM(rest)
-    from twin.llm.cassette import CassetteLLM
 
     path, eq, live_spec = rest.partition("=")
     path, live_spec = path.strip(), live_spec.strip()

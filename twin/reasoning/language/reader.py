@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 
 from twin.reasoning.language import fallback, lexicon, phrases
 from twin.reasoning.language.mentions import (
+    SIZE_RATIO,
     ClauseError,
     Mention,
     Nouns,
@@ -31,6 +32,8 @@ from twin.scene import ObjectState, Scene
 
 # Relations that can pick an object ("the cup next to the teapot").
 _PICKING = frozenset("on beside near far_from left_of right_of in_front_of behind between".split())
+# Relations that may hold to each of several references ("away from the glasses").
+_EACH = frozenset({"far_from", "near", "beside"})
 # "closest to": the nearest must be nearer than the next by this much (m), else ambiguous.
 PICK_MARGIN = 0.02
 
@@ -154,7 +157,12 @@ class _Reader:
                     continue
                 if singular and len(rest) > 1:
                     raise ClauseError(f"'{m.pronoun}' could mean {_or(rest)}: say which")
-                if not singular and len(rest) < 2 and tuple(rest) != self.ctx.remarked:
+                if (
+                    not singular
+                    and len(rest) < 2
+                    and tuple(rest) != self.ctx.remarked
+                    and not label_text(self.scene.get(rest[0])).endswith("s")  # the scissors
+                ):
                     continue
                 return [self.scene.get(i) for i in rest]
         raise ClauseError(f"'{m.pronoun}' refers to nothing here: name the reference object")
@@ -455,6 +463,11 @@ class _Reader:
                 continue
             if u.kind != "np":
                 continue
+            if mode == "except" and u.mention is None and u.words[0] not in lexicon.PRONOUNS_PLURAL:
+                # "but leave the play-doh out": every object the words fit stays.
+                cands = self._candidates(u)
+                if cands:
+                    u.mention = Mention(" ".join(u.words), tuple(cands), plural=True)
             m = u.mention or self._ground(u)
             u.mention = m
             # A group ("all the vegetables", "everything") never includes its own reference.
@@ -511,7 +524,10 @@ class _Reader:
                 found = list(m.objects)
                 if m.everything:
                     raise ClauseError(f"'{m.text}' cannot be the reference of '{phrase.text}'")
-            if want == 1 and len(found) > 1 and phrase.kind not in ("off",):
+            several = m.plural or m.pronoun in lexicon.PRONOUNS_PLURAL
+            if several and len(found) > 1 and phrase.kind in _EACH:
+                pass  # "well away from the glasses", "next to them": from each of them
+            elif want == 1 and len(found) > 1 and phrase.kind not in ("off",):
                 raise ClauseError(
                     f"'{m.text}' names {len(found)} objects "
                     f"({', '.join(o.id for o in found)}); name one reference"
@@ -602,6 +618,10 @@ class _Reader:
                 out.append(Relation("between", (t.id, refs[0].id, refs[1].id)))
             self._last_refs = refs
             return out, refs, targets
+        if len(refs) > 1 and kind in _EACH:
+            out = [Relation(kind, (t.id, r.id)) for t in targets for r in refs if t.id != r.id]
+            self._last_refs = refs
+            return out, refs, targets
         ref = refs[0]
         if kind == "on" and not _holds(ref, phrase):
             supports = ", ".join(o.id for o in self.scene.objects if o.support) or "none"
@@ -671,6 +691,15 @@ class _Reader:
             out = [Relation("off", (o.id, o.on)) for o in resting]
             return Reading(tuple(out), tuple(o.id for o in resting), tuple(o.on for o in resting))
         if verbs & {"stack", "stacks", "stacking", "pile", "piles"} and len(objs) >= 2:
+            if any(u.kind == "order" for u in units):
+                # "biggest at the bottom": by footprint, clearly larger each step down.
+                objs = sorted(objs, key=lambda o: -o.footprint_area)
+                for a, b in itertools.pairwise(objs):
+                    if a.footprint_area < SIZE_RATIO * b.footprint_area:
+                        raise ClauseError(
+                            f"the {self._name(a)} and the {self._name(b)} are about the same "
+                            "size: say which goes lower"
+                        )
             rels = self._group("stack", objs, [], ws)
             return Reading(tuple(rels), tuple(o.id for o in objs[1:]), (objs[0].id,))
         # "then the potato (too)": the last placement again, for the objects named now.
