@@ -40,7 +40,7 @@ def _twin(env, *args, timeout=120):
 def test_the_camera_tests_skip_with_the_reason_without_libusb(no_libusb):
     out = subprocess.run(
         [sys.executable, "-m", "pytest", "-q", "-rs", "-p", "no:cacheprovider",
-         str(ROOT / "tests" / "test_perception_realsense.py")],
+         str(ROOT / "tests" / "perception" / "test_realsense.py")],
         env=no_libusb, capture_output=True, text=True, timeout=120, cwd=ROOT,
     )  # fmt: skip
     # 5: nothing to run, the whole module skipped (an error at collection is 2).
@@ -83,7 +83,7 @@ def test_the_screenshot_test_skips_with_the_reason_without_chromium(tmp_path):
     env = dict(os.environ, PATH=str(tmp_path), TWIN_HOME=str(tmp_path / "home"))
     out = subprocess.run(
         [sys.executable, "-m", "pytest", "-q", "-rs", "-p", "no:cacheprovider",
-         str(ROOT / "tests" / "test_viz_framing.py"), "-k", "opens_on_the_table"],
+         str(ROOT / "tests" / "cell" / "test_viz_framing.py"), "-k", "opens_on_the_table"],
         env=env, capture_output=True, text=True, timeout=120, cwd=ROOT,
     )  # fmt: skip
     assert out.returncode == 0, out.stdout[-2000:]

@@ -21,11 +21,11 @@ from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
+from twin.execution.ur import RTDE_PORT
+from twin.llm.ollama_llm import DEFAULT_HOST as OLLAMA_DEFAULT_HOST
+
 # How long a network check waits, seconds.
 NETWORK_TIMEOUT_S = 1.0
-# The UR controller's RTDE port (twin.execution.ur.RTDE_PORT; not imported: numpy-free).
-RTDE_PORT = 30004
-OLLAMA_DEFAULT_HOST = "http://localhost:11434"
 
 
 @dataclass(frozen=True)
@@ -165,12 +165,12 @@ def check_chromium() -> Finding:
 
 
 def check_realsense() -> Finding:
-    from twin.perception.realsense import realsense_missing
+    from twin.perception.realsense import realsense_problem
 
     try:
         import pyrealsense2 as rs
     except ImportError as e:
-        why, _, fix = realsense_missing(e).rpartition(": ")
+        why, fix = realsense_problem(e)
         return Finding(
             "realsense", False, f"{why} (twin perceive --live, run --real's camera need it)", fix
         )

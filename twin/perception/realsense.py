@@ -78,22 +78,28 @@ class CapturedFrames:
     frame_number: int
 
 
-def realsense_missing(error: ImportError) -> str:
-    """One line: why pyrealsense2 did not load and what to install (from its ImportError)."""
+def realsense_problem(error: ImportError) -> tuple[str, str]:
+    """(why pyrealsense2 did not load, what to install), from its ImportError."""
     if isinstance(error, ModuleNotFoundError) and error.name == "pyrealsense2":
-        return "pyrealsense2 is not installed: pip install pyrealsense2"
+        return "pyrealsense2 is not installed", "pip install pyrealsense2"
     text = " ".join(str(error).split())
     if "libusb" in text:
         return (
-            "pyrealsense2 cannot be loaded: the USB library it needs (libusb-1.0.so.0) is "
-            "missing: apt-get install libusb-1.0-0"
+            "pyrealsense2 cannot be loaded: the USB library it needs (libusb-1.0.so.0) is missing",
+            "apt-get install libusb-1.0-0",
         )
     if len(text) > 120:
         text = text[:117] + "..."
     return (
-        f"pyrealsense2 cannot be loaded ({text}): apt-get install libusb-1.0-0, "
-        "then pip install --force-reinstall pyrealsense2"
+        f"pyrealsense2 cannot be loaded ({text})",
+        "apt-get install libusb-1.0-0, then pip install --force-reinstall pyrealsense2",
     )
+
+
+def realsense_missing(error: ImportError) -> str:
+    """One line: why pyrealsense2 did not load and what to install."""
+    why, fix = realsense_problem(error)
+    return f"{why}: {fix}"
 
 
 def _rs() -> Any:
