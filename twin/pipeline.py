@@ -15,18 +15,16 @@ from typing import Protocol
 
 from twin.errors import TwinError
 from twin.input_limits import MAX_STEPS, instruction_too_long
-from twin.reasoning.types import (
+from twin.plan import (
+    Move,
     ParsedClause,
     ParsedInstruction,
-    Placement,
     Refusal,
     StepPlanner,
     StepRequest,
 )
 from twin.result import (
     CheckOutcome,
-    Move,
-    MovedAside,
     PlanResult,
     Rejection,
     StepResult,
@@ -35,6 +33,7 @@ from twin.result import (
 )
 from twin.scene import Scene
 from twin.verification.base import Verifier
+from twin.verification.relations import RelationVerifier
 from twin.verification.sanity import with_sanity
 
 DEFAULT_MAX_ROUNDS = 3
@@ -48,7 +47,7 @@ class Retriever(Protocol):
     def retrieve(self, text: str) -> object | None: ...
 
 
-def apply_placements(scene: Scene, placements: Sequence[Placement]) -> Scene:
+def apply_placements(scene: Scene, placements: Sequence[Move]) -> Scene:
     """The scene with each placed object at its goal pose (and support)."""
     return scene.replaced(*(scene.get(p.id).moved(p.pose, on=p.on) for p in placements))
 
@@ -132,7 +131,7 @@ def _plan_clause(
                 ),
             )
         failures = tuple(c for c in checks if not c.ok)
-        moves = tuple(Move(p.id, p.pose, p.on) for p in proposal.placements)
+        moves = tuple(proposal.placements)
         if not failures:
             return StepResult(
                 instruction=clause.text,
@@ -143,9 +142,7 @@ def _plan_clause(
                 rounds=round_no,
                 reference=proposal.reference,
                 repairs=tuple(rejected),
-                moved_aside=tuple(
-                    MovedAside(a.id, a.pose, a.why, a.on) for a in proposal.moved_aside
-                ),
+                moved_aside=tuple(proposal.moved_aside),
                 claimed=proposal.relations,
                 parse_error=clause.error,
             )
@@ -188,8 +185,6 @@ def plan_instruction(
         ``failed`` with a reason and nothing moved.
     """
     if verifier is None:
-        from twin.verification.relations import RelationVerifier
-
         verifier = RelationVerifier()
     verifier = with_sanity(verifier)
     t0 = time.perf_counter()

@@ -18,7 +18,10 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from twin.bench.methods import build_methods
+from twin.bench.runner import SimExecution, run_task
 from twin.bench.tasks import Task
+from twin.errors import ConfigError
 
 
 @dataclass(frozen=True)
@@ -39,15 +42,12 @@ class _Worker:
     """A worker's methods and executor, built once."""
 
     def __init__(self, spec: RunSpec) -> None:
-        from twin.bench.methods import build_methods
-        from twin.bench.runner import SimExecution
 
         self.spec = spec
         self.methods = build_methods(spec.names, **spec.method_kw)
         self.execute = SimExecution() if spec.execute == "sim" else None
 
     def run(self, index: int, method_index: int, task: Task):
-        from twin.bench.runner import run_task
 
         run = run_task(task, self.methods[method_index], execute=self.execute, **self.spec.run_kw)
         return index, run
@@ -114,7 +114,6 @@ def run_on_ray(
     Raises:
         ConfigError: Ray is not installed (``pip install 'twin[ray]'``).
     """
-    from twin.errors import ConfigError
 
     try:
         import ray

@@ -213,6 +213,7 @@ def streamed(segment) -> bool:
 def stream_groups(commands) -> list[list]:
     """The plan's commands grouped: a list of consecutive streamed segments (one stream,
     from rest to rest), or a single other command."""
+    # Imported here for start-up time: it loads pydrake, shapely.
     from twin.motion.types import MoveCommand
 
     groups: list[list] = []
@@ -459,6 +460,7 @@ class URExecutor:
 
         On a fault the arm is stopped and nothing further is sent.
         """
+        # Imported here for start-up time: it loads pydrake, shapely, yaml.
         from twin.execution.base import ExecutionResult, LogEntry
         from twin.motion.types import GripCommand, MoveCommand
 

@@ -73,6 +73,7 @@ class ArmDynamics:
         from pydrake.multibody.plant import MultibodyPlant
         from pydrake.multibody.tree import SpatialInertia, UnitInertia
 
+        # Imported here for start-up time: it loads shapely, yaml.
         from twin.station import _camera_transform, make_parser
 
         self.cell = cell
@@ -111,6 +112,7 @@ class ArmDynamics:
         """The object held (its estimated mass, in the grasp X_GO), or None for none."""
         from pydrake.multibody.tree import SpatialInertia, UnitInertia
 
+        # Imported here for start-up time: it loads shapely, yaml.
         from twin.objects import object_inertia
 
         key = None if obj is None else obj.id
@@ -158,6 +160,7 @@ def check_plan(
 
     Returns the peaks and the first violation (None when nothing would break a limit).
     """
+    # Imported here for start-up time: it loads pydrake, shapely, yaml.
     from twin.motion.types import MoveCommand
 
     f = float(speed_fraction)

@@ -29,6 +29,7 @@ import numpy as np
 from pydrake.trajectories import PiecewisePolynomial
 
 from twin.motion.types import TrajectorySegment
+from twin.station import make_parser
 
 # Sample period of the timed segments handed to the executors, seconds (the CB3's
 # 125 Hz; e-Series controllers stream at 500 Hz between these samples).
@@ -194,8 +195,6 @@ def _toppra_plant():
     global _PLANT
     if _PLANT is None:
         from pydrake.multibody.plant import MultibodyPlant
-
-        from twin.station import make_parser
 
         plant = MultibodyPlant(0.0)
         (arm,) = make_parser(plant).AddModelsFromUrl("package://twin_models/ur5e/ur5e.urdf")

@@ -5,7 +5,7 @@ package as ``model.safetensors`` and ``tokenizer.json``. Its forward pass is a f
 matrix products, so NumPy runs it as fast as torch for the short texts of instructions,
 without importing torch, transformers and sentence-transformers (about 5 s of a command's
 start-up on 2 cores). The embeddings equal sentence-transformers' to float32 rounding
-(tests/test_reasoning_retrieval.py compares them).
+(tests/reasoning/test_retrieval.py compares them).
 """
 
 from __future__ import annotations
@@ -178,3 +178,22 @@ class MiniLMEncoder:
                 mask[j, : len(e)] = 1
             out[rows] = self._forward(ids, mask)
         return out
+
+
+_MODEL: MiniLMEncoder | None = None
+
+
+def embedding_model() -> MiniLMEncoder:
+    """The packaged all-MiniLM-L6-v2 sentence encoder, loaded once per process."""
+    global _MODEL
+    if _MODEL is None:
+        _MODEL = MiniLMEncoder()
+    return _MODEL
+
+
+def embed(texts: list[str], *, batch_size: int = 64) -> np.ndarray:
+    """Unit-norm float32 embeddings (n x 384) of texts."""
+    if not texts:
+        return np.zeros((0, DIMENSION), np.float32)
+    vectors = embedding_model().encode(list(texts), batch_size=batch_size)
+    return np.ascontiguousarray(vectors, dtype=np.float32)
