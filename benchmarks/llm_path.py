@@ -39,7 +39,8 @@ def _plan(task, reasoning, verifier):
         verifier=verifier,
     )
     if getattr(task, "memory", ()):
-        from twin.reasoning.preferences.memory import memory_from_scene_files, plan_with_memory
+        from twin.pipeline import plan_with_memory
+        from twin.reasoning.preferences.memory import memory_from_scene_files
 
         memory = memory_from_scene_files(task.memory, today=task.today)
         memory.rule_source = reasoning.preference_rules

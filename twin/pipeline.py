@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Protocol
 
 from twin.errors import TwinError
@@ -22,6 +22,13 @@ from twin.plan import (
     Refusal,
     StepPlanner,
     StepRequest,
+)
+from twin.reasoning.preferences.memory import (
+    MemoryPlanner,
+    RestoreClause,
+    memory_json,
+    reading_words,
+    with_memory,
 )
 from twin.result import (
     CheckOutcome,
@@ -253,3 +260,23 @@ def plan_instruction(
         method=planner.name,
         initial=scene,
     )
+
+
+def plan_with_memory(scene: Scene, instruction: str, *, memory, planner, parse, **kw):
+    """``plan_instruction`` with the memory's restore reading; the result's JSON gains a
+    ``memory`` section (which arrangement, the reading, rules, unknown objects) when used."""
+    memory.last_clause = None
+    wrapped_parse = with_memory(parse, memory)
+    result = plan_instruction(
+        scene, instruction, planner=MemoryPlanner(planner, memory), parse=wrapped_parse, **kw
+    )
+    clause = memory.last_clause
+    if isinstance(clause, RestoreClause) and clause.ask is not None:
+        section: dict = {"kind": clause.ask.kind, "said": clause.ask.said}
+        if clause.goal is not None:
+            reading = reading_words(clause.goal, scene, clause.ask)
+            section = memory_json(clause.goal, clause.ask, reading)
+        if clause.error:
+            section["refused"] = clause.error
+        result = replace(result, extra={**result.extra, "memory": section})
+    return result

@@ -13,7 +13,8 @@ from twin.bench.methods import Method
 from twin.bench.scoring import TaskScore, score_plan
 from twin.bench.tasks import Task
 from twin.errors import TwinError
-from twin.pipeline import plan_instruction
+from twin.pipeline import plan_instruction, plan_with_memory
+from twin.reasoning.preferences.memory import memory_from_scene_files
 from twin.result import PlanResult, failed
 from twin.scene import Scene, write_atomically
 from twin.station import build_station
@@ -114,11 +115,6 @@ def run_task(
     try:
         if task.memory:
             # SPEC: the task's memory, recorded oldest first in a memory of its own.
-            from twin.reasoning.preferences.memory import (
-                memory_from_scene_files,
-                plan_with_memory,
-            )
-
             memory = memory_from_scene_files(task.memory, today=task.today)
             rules = getattr(method, "preference_rules", None)
             if rules is not None:

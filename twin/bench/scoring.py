@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from twin.bench.tasks import Expectation, Task
-from twin.relations import check, validity_violations
+from twin.relations import check, resolve, validity_violations
 from twin.result import PlanResult
 from twin.scene import Scene
 
@@ -187,8 +187,6 @@ def _unconcerned_moves(task: Task, result: PlanResult) -> list[str]:
     """For a task with a ``memory``: moved objects its expect does not name, nor may_move."""
     if not getattr(task, "memory", ()):
         return []
-    from twin.relations import resolve
-
     named: set[str] = set(getattr(task, "may_move", ()))
     for e in task.expect:
         for alt in e.alternatives:

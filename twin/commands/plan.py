@@ -120,9 +120,11 @@ def plan_scene(args: argparse.Namespace, scene, reasoning):
         make_room=not getattr(args, "no_make_room", False),
     )
     store = reasoning.store
-    if store is not None and store.arrangements:
-        # Remembered tables: "tidy up", "put it back", "like last time" read as their goals.
-        from twin.reasoning.preferences.memory import PreferenceMemory, plan_with_memory
+    if store is not None:
+        # Remembered tables: "tidy up", "put it back", "like last time" read as their goals
+        # (with none remembered yet, such an instruction is refused saying how to record one).
+        from twin.pipeline import plan_with_memory
+        from twin.reasoning.preferences.memory import PreferenceMemory
 
         memory = PreferenceMemory(arrangements=list(store.arrangements))
         rules = getattr(reasoning, "preference_rules", None)

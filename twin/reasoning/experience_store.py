@@ -37,6 +37,11 @@ from twin.reasoning.experience import (
     sentence_for,
 )
 from twin.reasoning.language.mentions import singular_forms
+from twin.reasoning.preferences.arrangement import (
+    arrangement_from_dict,
+    arrangement_from_scene,
+    is_arrangement_data,
+)
 from twin.relations import Relation
 from twin.scene import write_atomically
 
@@ -273,11 +278,6 @@ def _load_folder(store: ExperienceStore, directory: Path, *, shipped: bool = Fal
         try:
             text = read_text_file(path, what="experience file", name=path.name)
             data = parse_yaml(text, source=path.name)
-            from twin.reasoning.preferences.arrangement import (
-                arrangement_from_dict,
-                is_arrangement_data,
-            )
-
             if is_arrangement_data(data):
                 arrangement = arrangement_from_dict(data, source=path.name)
                 if any(a.id == arrangement.id for a in store.arrangements):
@@ -422,8 +422,6 @@ def record_success(
 def record_arrangement(store: ExperienceStore, scene: Any, *, origin: str, save: bool = True):
     """Record a table (an executed success's final state) as a remembered arrangement,
     unless the newest one already shows the same poses; the arrangement, or None."""
-    from twin.reasoning.preferences.arrangement import arrangement_from_scene
-
     last = store.arrangements[-1] if store.arrangements else None
     if last is not None and sorted(last.ids) == sorted(scene.ids):
         same = all(

@@ -14,6 +14,7 @@ from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.llm_planner import LLMPlanner, with_involved_objects
 from twin.reasoning.llm_retrieval import LLMScoreRetriever
 from twin.reasoning.offline import OfflinePlanner
+from twin.reasoning.preferences.rules import llm_rule_source
 from twin.reasoning.retrieval import EmbeddingRetriever
 from twin.scene import Scene
 
@@ -96,8 +97,6 @@ def build_reasoning(
             retriever = EmbeddingRetriever(store)
         else:
             retriever = LLMScoreRetriever(store, model, batched=retrieval == "llm-batched")
-    from twin.reasoning.preferences.rules import llm_rule_source
-
     return Reasoning(
         planner=planner,
         retriever=retriever,

@@ -22,6 +22,7 @@ from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.language.lexicon import COLORS
 from twin.reasoning.memory import Experience
 from twin.reasoning.offline import OfflinePlanner
+from twin.reasoning.preferences.rules import rules_from_listing
 from twin.relations import Relation
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 
@@ -152,7 +153,6 @@ class PromptOracle:
 
     def preference_rules(self, text: str) -> list[dict[str, Any]]:
         """Prompt 5 (where unseen objects belong): the offline rules over the prompt's listing."""
-        from twin.reasoning.preferences.rules import rules_from_listing
 
         def section(header: str) -> list[str]:
             block = text.split(header, 1)[1] if header in text else ""

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from twin.errors import ConfigError
-from twin.scene import ObjectState, Scene, Workspace, object_from_dict
+from twin.scene import ObjectState, Scene, Workspace, load_scene, object_from_dict, read_yaml
 
 KIND = "arrangement"
 SOURCES = ("human", "robot")
@@ -196,8 +196,6 @@ def scene_file_arrangement(
     calls that arrangement ("work mode"); ``name`` given here wins. Without ``recorded`` the
     scene's ``name`` is a file name, not a person's, and the day is today.
     """
-    from twin.scene import load_scene, read_yaml
-
     data = read_yaml(path, what="scene file")
     scene = load_scene(path)
     memory_scene = isinstance(data, Mapping) and "recorded" in data

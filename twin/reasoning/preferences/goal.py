@@ -26,10 +26,10 @@ import math
 from dataclasses import dataclass, field
 
 from twin.geometry import wrap_angle
+from twin.plan import Move, Refusal
 from twin.reasoning import freespace
 from twin.reasoning.preferences.arrangement import Arrangement
 from twin.reasoning.preferences.rules import Rule, rule_for
-from twin.reasoning.types import Placement, Refusal
 from twin.relations import DIRECTIONS, Relation, direction_deg, gap, holds
 from twin.scene import ObjectState, Pose2, Scene, overlaps, rests_on
 
@@ -70,7 +70,7 @@ class RestoreGoal:
     # Every arrangement used, newest first.
     used: tuple[Arrangement, ...]
     # Goal poses, in execution order.
-    placements: tuple[Placement, ...]
+    placements: tuple[Move, ...]
     # The relations that must hold after the step (verified).
     relations: tuple[Relation, ...]
     # Objects left where they are because the memory gives them no place.
@@ -91,6 +91,7 @@ class RestoreGoal:
 
 
 def graspable(o: ObjectState) -> bool:
+    # start-up: the grasp model loads Drake; a restore goal is the only user here.
     from twin.motion.grasp import fit_problem
 
     return fit_problem(o) is None
@@ -398,7 +399,7 @@ def build_goal(
     return RestoreGoal(
         arrangement=memory,
         used=tuple(dict.fromkeys([memory, *source.values()])),
-        placements=tuple(Placement(o.id, o.pose, o.on) for o in execution),
+        placements=tuple(Move(o.id, o.pose, o.on) for o in execution),
         relations=goal_relations,
         unknown=tuple(unknown),
         rules=tuple(rules[i] for i in rules if i in concerned),
@@ -411,8 +412,6 @@ def build_goal(
 
 def _execution_order(scene: Scene, placed: dict[str, ObjectState]) -> list[ObjectState]:
     """Moves in an order where none lands on a spot another still occupies, supports first."""
-    from twin.scene import overlaps
-
     left = dict(placed)
     current = {o.id: o for o in scene.objects}
     out: list[ObjectState] = []
@@ -443,6 +442,7 @@ def _execution_order(scene: Scene, placed: dict[str, ObjectState]) -> list[Objec
 def _stuck(scene, final_scene, source, present, anchor, placed) -> str | None:
     """Why the goal cannot be reached because an object out of its remembered relations
     cannot be picked up (None: nothing of the kind)."""
+    # start-up: the grasp model loads Drake; a restore goal is the only user here.
     from twin.motion.grasp import fit_problem
 
     for oid, mem in source.items():

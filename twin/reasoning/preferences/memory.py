@@ -10,21 +10,23 @@ then verified like any other (the twin's verifier: relations, validity, geometry
 from __future__ import annotations
 
 import datetime as _dt
+import re
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
+from pathlib import Path
 
-from twin.reasoning import freespace
-from twin.reasoning.preferences.arrangement import Arrangement
-from twin.reasoning.preferences.goal import RestoreGoal, build_goal
-from twin.reasoning.preferences.reading import LATEST, NAME, RestoreAsk, read_restore
-from twin.reasoning.preferences.rules import Rule
-from twin.reasoning.types import (
+from twin.plan import (
     ParsedClause,
     ParsedInstruction,
     Refusal,
     StepProposal,
     StepRequest,
 )
+from twin.reasoning import freespace
+from twin.reasoning.preferences.arrangement import Arrangement, scene_file_arrangement
+from twin.reasoning.preferences.goal import RestoreGoal, build_goal
+from twin.reasoning.preferences.reading import LATEST, NAME, RestoreAsk, read_restore
+from twin.reasoning.preferences.rules import Rule
 from twin.scene import Scene
 
 # An arrangement is of this table when it holds at least this share of today's objects.
@@ -280,35 +282,9 @@ class MemoryPlanner:
         )
 
 
-def plan_with_memory(
-    scene: Scene, instruction: str, *, memory: PreferenceMemory, planner, parse, **kw
-):
-    """``plan_instruction`` with the memory's restore reading; the result's JSON gains a
-    ``memory`` section (which arrangement, the reading, rules, unknown objects) when used."""
-    from twin.pipeline import plan_instruction
-
-    memory.last_clause = None
-    wrapped_parse = with_memory(parse, memory)
-    result = plan_instruction(
-        scene, instruction, planner=MemoryPlanner(planner, memory), parse=wrapped_parse, **kw
-    )
-    clause = memory.last_clause
-    if isinstance(clause, RestoreClause) and clause.ask is not None:
-        section: dict = {"kind": clause.ask.kind, "said": clause.ask.said}
-        if clause.goal is not None:
-            reading = reading_words(clause.goal, scene, clause.ask)
-            section = memory_json(clause.goal, clause.ask, reading)
-        if clause.error:
-            section["refused"] = clause.error
-        result = replace(result, extra={**result.extra, "memory": section})
-    return result
-
-
 def memory_from_scene_files(paths: Sequence, *, today: str | None = None) -> PreferenceMemory:
     """A temporary memory of scene files recorded oldest first (a benchmark task's
     ``memory``): held in this process only, the user's memory is never read or written."""
-    from twin.reasoning.preferences.arrangement import scene_file_arrangement
-
     arrangements = [
         scene_file_arrangement(p, arrangement_id=f"memory_{i + 1}_{_stem(p)}")
         for i, p in enumerate(paths)
@@ -318,7 +294,4 @@ def memory_from_scene_files(paths: Sequence, *, today: str | None = None) -> Pre
 
 
 def _stem(path) -> str:
-    import re
-    from pathlib import Path
-
     return re.sub(r"[^a-z0-9]+", "_", Path(path).stem.lower()).strip("_")[:40] or "scene"

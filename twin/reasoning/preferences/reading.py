@@ -19,7 +19,7 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from twin.reasoning.language.lexicon import COLOR_ALIASES, TAXONOMY, color_name
+from twin.reasoning.language.lexicon import CATEGORY_WORDS, COLOR_ALIASES, TAXONOMY, color_name
 from twin.reasoning.language.mentions import singular_forms
 from twin.scene import ObjectState, Scene
 
@@ -213,8 +213,6 @@ def _mentions(words: list[str], scene: Scene) -> tuple[list[list[ObjectState]], 
 
 
 def _category_objects(words: list[str], scene: Scene) -> list[ObjectState] | None:
-    from twin.reasoning.language.lexicon import CATEGORY_WORDS
-
     for w in words:
         key = CATEGORY_WORDS.get(w)
         if key is not None:

@@ -10,7 +10,7 @@ threshold and margin). A kind whose remembered members stood in different places
 rule, and an object with no rule stays where it is, named: never a guess.
 
 With a language model the rules may also come from a summarisation prompt over the
-remembered arrangements (TidyBot's step, ``twin.llm.prompts.preference_rules_prompt``);
+remembered arrangements (TidyBot's step, ``twin.reasoning.prompts.preference_rules_prompt``);
 they are checked the same way (the support must exist on the table) before use.
 """
 
@@ -18,8 +18,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from twin.llm.structured import complete_json
+from twin.reasoning.language.fallback import category_of
 from twin.reasoning.language.lexicon import TAXONOMY
-from twin.scene import ObjectState
+from twin.reasoning.prompts import preference_rules_prompt
+from twin.scene import ObjectState, Pose2
 
 # Finer groups than the taxonomy's, where the taxonomy's would mix unlike things (a
 # stapler is stationery, but it does not go with the pens).
@@ -80,8 +83,6 @@ def coarse_kind(label: str) -> str | None:
             continue
         if key in members:
             return name
-    from twin.reasoning.language.fallback import category_of
-
     taxonomy = {k: v for k, v in TAXONOMY.items() if k != "berry"}
     return category_of(label.replace("_", " "), taxonomy)
 
@@ -156,8 +157,6 @@ def llm_rule_source(model):
     is not a support or object on the table now, or that says unknown, is dropped (the
     object then stays where it is, named).
     """
-    from twin.llm.prompts import preference_rules_prompt
-    from twin.llm.structured import complete_json
 
     def rules(scene, arrangements, unseen) -> dict[str, Rule]:
         if not unseen or not arrangements:
@@ -193,7 +192,6 @@ def rules_from_listing(
     remembered: list[tuple[str, str, str | None]], unseen: list[tuple[str, str]], supports: set[str]
 ) -> list[dict]:
     """The offline rules over a prompt's listing (the prompt oracle's answer to prompt 5)."""
-    from twin.scene import ObjectState, Pose2
 
     def obj(oid: str, label: str, on: str | None) -> ObjectState:
         return ObjectState(

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from twin.scene import Scene
+from twin.scene import Pose2, Scene
 
 # Meshcat path and colour of the remembered places (green, translucent).
 REMEMBERED_PATH = "/twin/remembered"
@@ -13,8 +13,6 @@ REMEMBERED_RGBA = (0.2, 0.75, 0.3, 0.25)
 
 def ghost_scene(scene: Scene, section: dict[str, Any]) -> Scene | None:
     """The table with each object of the goal at its remembered place (None: no goal)."""
-    from twin.scene import Pose2
-
     ghosts = section.get("ghosts") if section else None
     if not ghosts:
         return None
@@ -28,8 +26,10 @@ def ghost_scene(scene: Scene, section: dict[str, Any]) -> Scene | None:
 
 def draw_remembered(meshcat, scene: Scene, section: dict[str, Any]) -> int:
     """Draw the goal's remembered places as ghosts; how many were drawn."""
+    # start-up: Drake's geometry loads only when a Meshcat is drawn.
     from pydrake.geometry import Rgba
 
+    # start-up: as above (the object shapes are Drake's).
     from twin.objects import object_pose, object_shape
 
     ghosts = ghost_scene(scene, section)

@@ -24,7 +24,7 @@ from twin.reasoning.preferences.reading import DAY, LATEST, NAME, read_restore
 from twin.reasoning.preferences.rules import rule_for
 from twin.scene import load_scene
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 SET = ROOT / "benchmarks" / "preference"
 SCENES = SET / "scenes"
 DESK_MEMORY = [SCENES / f"desk_mem_{i}.yaml" for i in range(1, 5)]
@@ -160,7 +160,7 @@ def test_a_memory_task_that_moves_an_unconcerned_object_is_wrong(reference):
     run = run_task(task, reference)
     assert run.score.satisfied
     step = run.result.steps[0]
-    from twin.result import Move
+    from twin.plan import Move
 
     extra = Move("stapler" if task.scene.has("stapler") else "lamp", task.scene.get("mug").pose)
     bad = replace(run.result, steps=(replace(step, moves=(*step.moves, extra)),))
