@@ -38,6 +38,9 @@ from twin.reasoning.instruction import parse_instruction  # noqa: E402
 from twin.relations import resolve  # noqa: E402
 
 SYMMETRIC = {"beside", "near", "far_from", "together"}
+# CPU seconds of each parse of the part being run (wall time is reported beside it: on loaded
+# cores the wall time measures the others' load too).
+_CPU: list[float] = []
 
 
 def _canonical(relations, scene) -> frozenset:
@@ -62,9 +65,10 @@ def _canonical(relations, scene) -> frozenset:
 
 def judge(task) -> tuple[str, str, float]:
     """(correct | refused | wrong, detail, parse seconds) of one task."""
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     parsed = parse_instruction(task.instruction, task.scene)
     dt = time.perf_counter() - t0
+    _CPU.append(time.process_time() - c0)
     errors = [c.error for c in parsed.clauses if c.error]
     if task.expect_refusal:
         if errors:
@@ -88,7 +92,9 @@ def judge(task) -> tuple[str, str, float]:
 
 def run_part(part: str) -> dict:
     tasks = load_tasks([ROOT / "benchmarks" / "language" / part])
+    _CPU.clear()
     rows = [(t, *judge(t)) for t in tasks]
+    cpu = sorted(_CPU)
     times = sorted(r[3] for r in rows)
     n = len(rows)
 
@@ -109,6 +115,8 @@ def run_part(part: str) -> dict:
         "left_to_the_planner": count("physical", True),
         "parse_p50_ms": 1000 * statistics.median(times),
         "parse_p95_ms": 1000 * times[min(n - 1, int(0.95 * n))],
+        "parse_cpu_p50_ms": 1000 * statistics.median(cpu),
+        "parse_cpu_p95_ms": 1000 * cpu[min(n - 1, int(0.95 * n))],
         "rows": [
             {"id": t.id, "instruction": t.instruction, "outcome": o, "detail": d}
             for t, o, d, _ in rows
@@ -135,7 +143,8 @@ def main(argv: list[str] | None = None) -> int:
             f"{r['refused']} refused, {r['read_wrongly']} read wrongly; must-refuse "
             f"{r['refused_correctly']}/{r['must_refuse']} refused, {r['must_refuse_read']} read, "
             f"{r['left_to_the_planner']} impossible ones read for the planner to refuse; "
-            f"parse p50 {r['parse_p50_ms']:.1f} ms, p95 {r['parse_p95_ms']:.1f} ms"
+            f"parse p50 {r['parse_p50_ms']:.1f} ms, p95 {r['parse_p95_ms']:.1f} ms wall, "
+            f"p50 {r['parse_cpu_p50_ms']:.1f} ms, p95 {r['parse_cpu_p95_ms']:.1f} ms CPU"
         )
         if args.show:
             for row in r["rows"]:

@@ -172,9 +172,51 @@ def _takes_out(current: list[str], ws: list[str], k: int) -> bool:
     )
 
 
+_CORRECTIONS = (
+    ("sorry", ",", "i", "meant"), ("sorry", "i", "meant"), ("sorry", ",", "i", "mean"),
+    ("sorry", "i", "mean"), ("i", "meant"), ("no", "wait", ","), ("no", ",", "wait", ","),
+)  # fmt: skip
+
+
+def _modifier_kind(w: str) -> str | None:
+    if lexicon.COLOR_ALIASES.get(w, w) in lexicon.COLORS:
+        return "colour"
+    if w in lexicon.SIZES:
+        return "size"
+    if w in lexicon.POSITIONS:
+        return "position"
+    return None
+
+
+def _corrected(ws: list[str]) -> list[str]:
+    """ "put the clear tumbler on the tray, sorry, I meant the blue one": the correction's
+    modifier replaces the one word of the same kind said before ("the blue tumbler"). Left
+    as it is (and so not understood) when none or several words of that kind were said, or
+    the correction is more than "the <modifier> one"."""
+    for marker in _CORRECTIONS:
+        n = len(marker)
+        at = next((i for i in range(len(ws) - n + 1) if tuple(ws[i : i + n]) == marker), None)
+        if at is None:
+            continue
+        before = ws[:at]
+        while before and before[-1] in (",", "."):
+            before = before[:-1]
+        fix = [w for w in ws[at + n :] if w not in (",", ".")]
+        if fix[:1] == ["the"]:
+            fix = fix[1:]
+        if len(fix) != 2 or fix[1] != "one" or _modifier_kind(fix[0]) is None:
+            return ws
+        kind = _modifier_kind(fix[0])
+        said = [i for i, w in enumerate(before) if _modifier_kind(w) == kind]
+        if len(said) != 1:
+            return ws
+        return [*before[: said[0]], fix[0], *before[said[0] + 1 :]]
+    return ws
+
+
 def split_words(text: str) -> list[list[str]]:
     """The clauses of an instruction, as word lists."""
-    ws = normalise(text).split()
+    ws = _corrected(normalise(text).split())
     clauses: list[list[str]] = []
     current: list[str] = []
     i = 0
