@@ -1,0 +1,352 @@
+"""Robustness of verified plans: executed in a perturbed twin standing in for the real cell.
+
+The task's scene is the truth (the real table). The twin believes what its errors make of
+it, plans and verifies there (the offline reference method with the twin verifier, as
+``twin bench`` runs it), plans the motion there, and the plan is simulated on the truth
+(``SimExecutor``, open loop: no look after each move):
+
+- ``pose``: perception off by ``level`` mm in a random direction and ``level`` deg of yaw,
+  per object;
+- ``size``: perception's footprint (and the height of what nothing rests on) off by
+  +-``level`` mm per side;
+- ``hand_eye``: the camera's true mount off the hand-eye file's by ``level`` mm and
+  ``level``/10 deg (a random direction): the whole table is seen moved by the rigid
+  error this makes at the look pose (depth points map rigidly, so this is what depth
+  perception reports);
+- ``joint``: every joint off its reading by +-``level`` deg: the arm moves to other poses
+  than planned, and the look pose (so the table as seen) is off too;
+- ``placed``: no perception; the scene file says where things are and each object (its
+  stack with it) stands ``level`` mm off in a random direction;
+- ``friction``/``mass``: object friction drawn from 0.3-0.8 and masses +-30 % in the truth
+  (only where the scene format carries ``friction`` and the simulator grasps by friction);
+- ``target``: the issue's budget at once: pose 3 mm / 3 deg, size 3 mm, hand-eye
+  2 mm / 0.3 deg (and friction 0.3-0.8, mass +-30 % where the simulator has them).
+
+A verified plan succeeds when it runs to the end without the robot touching anything but
+what it holds, the true end table meets the task's last expectation, and nothing else
+moved (SPEC validity against the true start). A task that must be refused fails when the
+perturbed twin's plan is ok. For each failure the benchmark names what went wrong and
+which check, had it had a margin the size of the error, would have refused the plan:
+``motion`` (the plan's least robot clearance in the twin below the error), ``relation``
+(a moved object shifted by the error breaks the task in the twin's own end state),
+``geometry`` (two objects closer than the error in the twin's end state). Per run it
+also records how far each moved object ended from where the twin planned it, in the
+truth's frame: the error budget that margins have to cover.
+
+    .venv/bin/python benchmarks/robustness.py --sets paper --kinds target --seeds 0:1
+    .venv/bin/python benchmarks/robustness.py --sets paper,stacking:test,clutter:dev \\
+        --kinds pose,hand_eye,joint,placed --levels pose=1.5,3,6 --seeds 0:1 --json out.json
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import math
+import os
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+os.environ.setdefault("DRAKE_ALLOW_NETWORK", "none")
+
+from twin.testing.perturb import (  # noqa: E402
+    Errors,
+    errors_for,
+    moved_by,
+    offset_plan,
+    stack_of,
+    worlds,
+)
+
+EXPERIENCES = ROOT / "experiences"
+SETS = {
+    "paper": ROOT / "benchmarks" / "paper",
+    "stacking": ROOT / "benchmarks" / "stacking",
+    "clutter": ROOT / "benchmarks" / "clutter",
+}
+# Default error sizes per kind (the unit is the kind's: mm, deg, mm).
+LEVELS = {
+    "pose": (1.5, 3.0, 6.0),
+    "size": (3.0, 6.0),
+    "hand_eye": (1.0, 2.0, 4.0),
+    "joint": (0.05, 0.1, 0.2),
+    "placed": (2.0, 5.0, 10.0),
+    "friction": (1.0,),
+    "mass": (1.0,),
+    "target": (1.0,),
+}
+
+
+# --- what would have predicted it ------------------------------------------------------------
+
+
+def relation_slack_m(task, state, moved, *, steps=(0.002, 0.004, 0.006, 0.008, 0.012)) -> float:
+    """The largest shift (of the tried ones) of any one moved object, in any of 8
+    directions, that keeps the task's last expectation met in ``state``; 0 when none."""
+    from twin.bench.scoring import meets
+
+    if not task.expect:
+        return math.inf
+    best = 0.0
+    for d in steps:
+        for oid in moved:
+            for k in range(8):
+                a = k * math.pi / 4
+                shifted = moved_by(
+                    state, stack_of(state, oid), np.array([math.cos(a), math.sin(a)]) * d
+                )
+                if not meets(shifted, task.expect[-1])[0]:
+                    return best
+        best = d
+    return best
+
+
+def geometry_least_m(state, moved) -> float | None:
+    from twin.verification.geometry import GeometryTwinCache, geometry_problems
+
+    _, least = geometry_problems(state, moved=list(moved), twin=GeometryTwinCache().get(state))
+    return least
+
+
+# --- one run ------------------------------------------------------------------------------
+
+
+def run_one(task, method, cell, errors: Errors, seed: int) -> dict:
+    from twin.bench.scoring import meets
+    from twin.errors import TwinError
+    from twin.execution.sim import SimExecutor
+    from twin.motion.planner import plan_motion
+    from twin.pipeline import plan_instruction
+    from twin.station import build_station
+
+    cpu0, wall0 = time.process_time(), time.perf_counter()
+    rec: dict = {"task": task.id, "seed": seed}
+    truth, belief, dq = worlds(task, errors, cell, seed)
+    try:
+        result = plan_instruction(
+            belief,
+            task.instruction,
+            planner=method.planner,
+            parse=method.parse,
+            retriever=method.retriever,
+            verifier=method.verifier,
+        )
+    except TwinError as e:
+        rec.update(outcome="not verified", reason=f"planning: {e}")
+        return _done(rec, cpu0, wall0)
+    refusal_task = bool(getattr(task, "expect_refusal", False))
+    if not result.ok:
+        rec.update(outcome="correctly refused" if refusal_task else "not verified")
+        rec["reason"] = result.reason
+        return _done(rec, cpu0, wall0)
+    if refusal_task:
+        rec.update(outcome="failed", failure="should have been refused", predicted_by=[])
+        return _done(rec, cpu0, wall0)
+    moved = sorted(
+        {m.id for s in result.steps for m in s.moves}
+        | {a.id for s in result.steps for a in getattr(s, "moved_aside", ())}
+    )
+    try:
+        motion = plan_motion(
+            build_station(belief, cell=cell), result, start_q=np.asarray(cell.look_q)
+        )
+    except TwinError as e:
+        rec.update(outcome="not verified", reason=f"motion: {e}")
+        return _done(rec, cpu0, wall0)
+    planned = result.steps[-1].state
+    try:
+        ex = SimExecutor(cell).execute(offset_plan(motion, dq), scene=truth)
+        final, fault = ex.final, None if ex.completed else "stopped"
+        contacts = list(ex.contacts)
+        collision_free = ex.collision_free
+    except TwinError as e:
+        final, fault, contacts, collision_free = None, str(e), [], False
+    # How far each moved object ended from where the twin planned it (truth's frame: the
+    # twin's plan is in its own frame, which is off by its errors).
+    ends = {}
+    if final is not None:
+        for oid in moved:
+            if final.has(oid) and planned.has(oid):
+                a, b = final.get(oid).pose, planned.get(oid).pose
+                ends[oid] = round(math.hypot(a.x - b.x, a.y - b.y), 4)
+    met = (
+        final is not None and meets(final, task.expect[-1])[0] if task.expect else final is not None
+    )
+    others = []
+    if final is not None:
+        for o in truth.objects:
+            if o.id in moved or not final.has(o.id):
+                continue
+            f = final.get(o.id).pose
+            if math.hypot(f.x - o.pose.x, f.y - o.pose.y) > 0.005:
+                others.append(o.id)
+    ok = fault is None and collision_free and met and not others
+    slack = relation_slack_m(task, planned, [m for m in moved if planned.has(m)])
+    least = geometry_least_m(planned, moved)
+    margins = {
+        "motion_clearance_m": round(float(motion.min_clearance_m), 4),
+        "relation_slack_m": slack,
+        "geometry_least_m": None if least is None else round(float(least), 4),
+    }
+    err = errors.position_m
+    predicted = []
+    if margins["motion_clearance_m"] < err:
+        predicted.append("motion")
+    if slack < err:
+        predicted.append("relation")
+    if least is not None and least < err:
+        predicted.append("geometry")
+    rec.update(margins=margins, end_offsets_m=ends, predicted_by=predicted)
+    if ok:
+        rec["outcome"] = "succeeded"
+    else:
+        what = []
+        if fault:
+            what.append(f"fault: {fault}")
+        if not collision_free:
+            what.append("robot contact: " + ", ".join(contacts[:3]))
+        if not met:
+            what.append("task not met in the truth")
+        if others:
+            what.append("moved bystanders: " + ", ".join(others))
+        rec.update(outcome="failed", failure="; ".join(what))
+    return _done(rec, cpu0, wall0)
+
+
+def _done(rec, cpu0, wall0) -> dict:
+    rec["cpu_s"] = round(time.process_time() - cpu0, 2)
+    rec["wall_s"] = round(time.perf_counter() - wall0, 2)
+    return rec
+
+
+# --- the table ------------------------------------------------------------------------------
+
+
+def load_set(spec: str):
+    """'paper', 'stacking', 'stacking:test' (ids starting test-), 'clutter:dev' (a folder)."""
+    from twin.bench.tasks import load_tasks, ordered
+
+    name, _, part = spec.partition(":")
+    if name not in SETS:
+        raise SystemExit(f"unknown set '{name}'; use {', '.join(SETS)}")
+    folder = SETS[name]
+    if name == "clutter":
+        folders = [folder / part] if part else [folder / "dev", folder / "heldout"]
+        tasks = ordered(load_tasks(folders))
+    else:
+        tasks = ordered(load_tasks([folder]))
+        if part:
+            tasks = [t for t in tasks if t.id.startswith(part)]
+    return tasks
+
+
+def _levels(text: str | None) -> dict[str, tuple[float, ...]]:
+    out = dict(LEVELS)
+    for item in (text or "").split(";"):
+        if item.strip():
+            k, _, v = item.partition("=")
+            out[k.strip()] = tuple(float(x) for x in v.split(","))
+    return out
+
+
+def _range(text: str) -> range:
+    a, _, b = text.partition(":")
+    return range(int(a), int(b)) if b else range(int(a), int(a) + 1)
+
+
+def summarise(records: list[dict]) -> dict:
+    verified = [r for r in records if r["outcome"] in ("succeeded", "failed")]
+    ok = [r for r in verified if r["outcome"] == "succeeded"]
+    failed = [r for r in verified if r["outcome"] == "failed"]
+    ends = [v for r in verified for v in r.get("end_offsets_m", {}).values()]
+    return {
+        "runs": len(records),
+        "verified": len(verified),
+        "succeeded": len(ok),
+        "success_pct": round(100.0 * len(ok) / len(verified), 1) if verified else None,
+        "not_verified": sum(r["outcome"] == "not verified" for r in records),
+        "correctly_refused": sum(r["outcome"] == "correctly refused" for r in records),
+        "failures_predicted": sum(bool(r.get("predicted_by")) for r in failed),
+        "successes_flagged": sum(bool(r.get("predicted_by")) for r in ok),
+        "end_offset_mm_median": round(1000 * statistics.median(ends), 1) if ends else None,
+        "end_offset_mm_p95": round(1000 * sorted(ends)[int(0.95 * (len(ends) - 1))], 1)
+        if ends
+        else None,
+        "cpu_s": round(sum(r["cpu_s"] for r in records), 1),
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
+    p.add_argument(
+        "--sets", default="paper", help="comma-separated: paper, stacking[:test], clutter[:dev]"
+    )
+    p.add_argument("--kinds", default="target", help=f"comma-separated: {', '.join(LEVELS)}")
+    p.add_argument("--levels", help="override levels, e.g. 'pose=1,3;joint=0.1'")
+    p.add_argument("--seeds", type=_range, default=range(0, 1))
+    p.add_argument("--only", help="comma-separated task ids")
+    p.add_argument("--json", type=Path, help="write every run and the table here")
+    args = p.parse_args(argv)
+    logging.getLogger("drake").setLevel(logging.ERROR)
+
+    from twin.bench.methods import build_methods
+    from twin.cell import load_cell_config
+
+    cell = load_cell_config()
+    tasks = [t for spec in args.sets.split(",") for t in load_set(spec)]
+    if args.only:
+        keep = set(args.only.split(","))
+        tasks = [t for t in tasks if t.id in keep]
+    (method,) = build_methods(
+        ("reference",), llm="offline", verifier="twin", experiences_dir=str(EXPERIENCES)
+    )
+    levels = _levels(args.levels)
+    cpu0, wall0 = time.process_time(), time.perf_counter()
+    table, records = [], []
+    for kind in args.kinds.split(","):
+        for level in levels[kind]:
+            errors = errors_for(kind, level)
+            rows = []
+            for task in tasks:
+                for seed in args.seeds:
+                    rec = run_one(task, method, cell, errors, seed)
+                    rec.update(kind=kind, level=level)
+                    rows.append(rec)
+                    print(
+                        f"{kind:9s} {level:5.2f} {task.id:34s} {rec['outcome']:18s} "
+                        f"{rec.get('failure', '')} predicted by {rec.get('predicted_by')} "
+                        f"margins {rec.get('margins')} cpu {rec['cpu_s']} s",
+                        flush=True,
+                    )
+            s = summarise(rows)
+            table.append({"kind": kind, "level": level, **s})
+            records.extend(rows)
+    cpu, wall = time.process_time() - cpu0, time.perf_counter() - wall0
+    print()
+    print(
+        "kind       level  verified  succeeded  success %  failures predicted  "
+        "successes flagged  end offset mm median/p95  not verified"
+    )
+    for r in table:
+        print(
+            f"{r['kind']:9s} {r['level']:6.2f}  {r['verified']:8d}  {r['succeeded']:9d}  "
+            f"{r['success_pct'] if r['success_pct'] is not None else '-':>9}  "
+            f"{r['failures_predicted']:>7d}/{r['verified'] - r['succeeded']:<10d}  "
+            f"{r['successes_flagged']:>9d}/{r['succeeded']:<7d}  "
+            f"{r['end_offset_mm_median']}/{r['end_offset_mm_p95']:>5}  {r['not_verified']:>12d}"
+        )
+    print(f"CPU {cpu:.0f} s, wall {wall:.0f} s")
+    if args.json:
+        args.json.write_text(json.dumps({"table": table, "runs": records, "cpu_s": cpu}, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
