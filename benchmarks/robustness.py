@@ -7,8 +7,8 @@ it, plans and verifies there (the offline reference method with the twin verifie
 
 - ``pose``: perception off by ``level`` mm in a random direction and ``level`` deg of yaw,
   per object;
-- ``size``: perception's footprint (and the height of what nothing rests on) off by
-  +-``level`` mm per side;
+- ``size``: perception's length, width (and the height of what nothing rests on) each off
+  by +-``level`` mm;
 - ``hand_eye``: the camera's true mount off the hand-eye file's by ``level`` mm and
   ``level``/10 deg (a random direction): the whole table is seen moved by the rigid
   error this makes at the look pose (depth points map rigidly, so this is what depth
@@ -25,13 +25,16 @@ it, plans and verifies there (the offline reference method with the twin verifie
 A verified plan succeeds when it runs to the end without the robot touching anything but
 what it holds, the true end table meets the task's last expectation, and nothing else
 moved (SPEC validity against the true start). A task that must be refused fails when the
-perturbed twin's plan is ok. For each failure the benchmark names what went wrong and
-which check, had it had a margin the size of the error, would have refused the plan:
-``motion`` (the plan's least robot clearance in the twin below the error), ``relation``
-(a moved object shifted by the error breaks the task in the twin's own end state),
-``geometry`` (two objects closer than the error in the twin's end state). Per run it
-also records how far each moved object ended from where the twin planned it, in the
-truth's frame: the error budget that margins have to cover.
+perturbed twin's plan is ok.
+
+Each run records how far each moved object ended from where the twin planned it (in the
+truth's frame): per row, the 95th percentile of those is the measured error budget
+that margins have to cover. Each verified plan also records its margins in the twin:
+``motion`` (its least robot clearance), ``relation`` (the largest shift, of 2-12 mm,
+of any one moved object in any direction that keeps the task met in the twin's own end
+state), ``geometry`` (the least gap between objects in that end state). A failure is
+flagged by the checks whose margin is under the budget (they would have refused it with
+a margin of the budget), and so is a success (the price of that margin).
 
     .venv/bin/python benchmarks/robustness.py --sets paper --kinds target --seeds 0:1
     .venv/bin/python benchmarks/robustness.py --sets paper,stacking:test,clutter:dev \\
@@ -147,7 +150,7 @@ def run_one(task, method, cell, errors: Errors, seed: int) -> dict:
         rec["reason"] = result.reason
         return _done(rec, cpu0, wall0)
     if refusal_task:
-        rec.update(outcome="failed", failure="should have been refused", predicted_by=[])
+        rec.update(outcome="failed", failure="should have been refused")
         return _done(rec, cpu0, wall0)
     moved = sorted(
         {m.id for s in result.steps for m in s.moves}
@@ -195,15 +198,7 @@ def run_one(task, method, cell, errors: Errors, seed: int) -> dict:
         "relation_slack_m": slack,
         "geometry_least_m": None if least is None else round(float(least), 4),
     }
-    err = errors.position_m
-    predicted = []
-    if margins["motion_clearance_m"] < err:
-        predicted.append("motion")
-    if slack < err:
-        predicted.append("relation")
-    if least is not None and least < err:
-        predicted.append("geometry")
-    rec.update(margins=margins, end_offsets_m=ends, predicted_by=predicted)
+    rec.update(margins=margins, end_offsets_m=ends)
     if ok:
         rec["outcome"] = "succeeded"
     else:
@@ -261,11 +256,32 @@ def _range(text: str) -> range:
     return range(int(a), int(b)) if b else range(int(a), int(a) + 1)
 
 
+def flagged_by(rec: dict, budget_m: float) -> list[str]:
+    """The checks that, with a margin of budget_m, would have refused this run's plan."""
+    m = rec.get("margins")
+    if not m:
+        return []
+    out = []
+    if m["motion_clearance_m"] < budget_m:
+        out.append("motion")
+    if m["relation_slack_m"] < budget_m:
+        out.append("relation")
+    if m["geometry_least_m"] is not None and m["geometry_least_m"] < budget_m:
+        out.append("geometry")
+    return out
+
+
 def summarise(records: list[dict]) -> dict:
+    """One row of the table: success of the verified plans, the measured error budget (the
+    95th percentile of how far moved objects ended from the twin's plan), and which
+    failures a margin of that budget would have refused (and which successes)."""
     verified = [r for r in records if r["outcome"] in ("succeeded", "failed")]
     ok = [r for r in verified if r["outcome"] == "succeeded"]
     failed = [r for r in verified if r["outcome"] == "failed"]
-    ends = [v for r in verified for v in r.get("end_offsets_m", {}).values()]
+    ends = sorted(v for r in verified for v in r.get("end_offsets_m", {}).values())
+    budget = ends[int(0.95 * (len(ends) - 1))] if ends else 0.0
+    for r in records:
+        r["flagged_by"] = flagged_by(r, budget)
     return {
         "runs": len(records),
         "verified": len(verified),
@@ -273,14 +289,40 @@ def summarise(records: list[dict]) -> dict:
         "success_pct": round(100.0 * len(ok) / len(verified), 1) if verified else None,
         "not_verified": sum(r["outcome"] == "not verified" for r in records),
         "correctly_refused": sum(r["outcome"] == "correctly refused" for r in records),
-        "failures_predicted": sum(bool(r.get("predicted_by")) for r in failed),
-        "successes_flagged": sum(bool(r.get("predicted_by")) for r in ok),
         "end_offset_mm_median": round(1000 * statistics.median(ends), 1) if ends else None,
-        "end_offset_mm_p95": round(1000 * sorted(ends)[int(0.95 * (len(ends) - 1))], 1)
-        if ends
-        else None,
+        "budget_mm": round(1000 * budget, 1),
+        "failures_flagged": sum(bool(r["flagged_by"]) for r in failed),
+        "successes_flagged": sum(bool(r["flagged_by"]) for r in ok),
+        "failures": [
+            {
+                "task": r["task"],
+                "seed": r["seed"],
+                "what": r["failure"],
+                "flagged_by": r["flagged_by"],
+            }
+            for r in failed
+        ],
         "cpu_s": round(sum(r["cpu_s"] for r in records), 1),
     }
+
+
+def print_table(table: list[dict]) -> None:
+    print(
+        "kind       level  verified  succeeded  success %  end offset mm median/p95  "
+        "failures flagged  successes flagged  not verified"
+    )
+    for r in table:
+        pct = r["success_pct"] if r["success_pct"] is not None else "-"
+        print(
+            f"{r['kind']:9s} {r['level']:6.2f}  {r['verified']:8d}  {r['succeeded']:9d}  "
+            f"{pct:>9}  {r['end_offset_mm_median']}/{r['budget_mm']:<19}  "
+            f"{r['failures_flagged']:>7d}/{r['verified'] - r['succeeded']:<8d}  "
+            f"{r['successes_flagged']:>9d}/{r['succeeded']:<7d}  {r['not_verified']:>12d}"
+        )
+        for f in r["failures"]:
+            print(
+                f"    failed: {f['task']} seed {f['seed']}: {f['what']} (flagged by {f['flagged_by']})"
+            )
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -293,7 +335,15 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seeds", type=_range, default=range(0, 1))
     p.add_argument("--only", help="comma-separated task ids")
     p.add_argument("--json", type=Path, help="write every run and the table here")
+    p.add_argument("--report", type=Path, help="print the table of an earlier --json file")
     args = p.parse_args(argv)
+    if args.report:
+        runs = json.loads(args.report.read_text())["runs"]
+        groups: dict = {}
+        for r in runs:
+            groups.setdefault((r["kind"], r["level"]), []).append(r)
+        print_table([{"kind": k, "level": v, **summarise(rs)} for (k, v), rs in groups.items()])
+        return 0
     logging.getLogger("drake").setLevel(logging.ERROR)
 
     from twin.bench.methods import build_methods
@@ -321,8 +371,8 @@ def main(argv: list[str] | None = None) -> int:
                     rows.append(rec)
                     print(
                         f"{kind:9s} {level:5.2f} {task.id:34s} {rec['outcome']:18s} "
-                        f"{rec.get('failure', '')} predicted by {rec.get('predicted_by')} "
-                        f"margins {rec.get('margins')} cpu {rec['cpu_s']} s",
+                        f"{rec.get('failure', '')} margins {rec.get('margins')} "
+                        f"end offsets {rec.get('end_offsets_m')} cpu {rec['cpu_s']} s",
                         flush=True,
                     )
             s = summarise(rows)
@@ -330,18 +380,7 @@ def main(argv: list[str] | None = None) -> int:
             records.extend(rows)
     cpu, wall = time.process_time() - cpu0, time.perf_counter() - wall0
     print()
-    print(
-        "kind       level  verified  succeeded  success %  failures predicted  "
-        "successes flagged  end offset mm median/p95  not verified"
-    )
-    for r in table:
-        print(
-            f"{r['kind']:9s} {r['level']:6.2f}  {r['verified']:8d}  {r['succeeded']:9d}  "
-            f"{r['success_pct'] if r['success_pct'] is not None else '-':>9}  "
-            f"{r['failures_predicted']:>7d}/{r['verified'] - r['succeeded']:<10d}  "
-            f"{r['successes_flagged']:>9d}/{r['succeeded']:<7d}  "
-            f"{r['end_offset_mm_median']}/{r['end_offset_mm_p95']:>5}  {r['not_verified']:>12d}"
-        )
+    print_table(table)
     print(f"CPU {cpu:.0f} s, wall {wall:.0f} s")
     if args.json:
         args.json.write_text(json.dumps({"table": table, "runs": records, "cpu_s": cpu}, indent=2))

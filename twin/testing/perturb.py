@@ -24,10 +24,6 @@ import numpy as np
 # Friction and mass spread of the truth's objects (the issue's budget).
 FRICTION_RANGE = (0.3, 0.8)
 MASS_SPREAD = 0.3
-# Lever arms that turn angle errors into a rough table position error, metres: the look
-# pose's camera height, and the arm's reach (two joints' errors adding up).
-_CAMERA_HEIGHT_M = 0.7
-_REACH_M = 0.9
 
 
 @dataclass(frozen=True)
@@ -43,13 +39,6 @@ class Errors:
     placed_mm: float = 0.0
     friction: bool = False
     mass: bool = False
-
-    @property
-    def position_m(self) -> float:
-        """A rough size of the position error the twin's table carries, metres."""
-        he = self.hand_eye_mm + 700.0 * math.radians(self.hand_eye_deg)  # 0.7 m lever
-        joint = 900.0 * math.radians(self.joint_deg) * 2.0  # ~0.9 m reach, two joints
-        return (math.hypot(self.pose_mm, self.size_mm) + he + joint + self.placed_mm) / 1000.0
 
 
 # The kinds of error errors_for knows.
@@ -191,7 +180,7 @@ def perception_noise(scene, errors: Errors, rng):
             pose = Pose2(pose.x + float(dxy[0]), pose.y + float(dxy[1]), pose.yaw + dyaw)
         size = o.size
         if errors.size_mm:
-            ds = errors.size_mm / 1000.0 * rng.choice([-1.0, 1.0], 3) * 2.0  # per side
+            ds = errors.size_mm / 1000.0 * rng.choice([-1.0, 1.0], 3)  # each dimension
             if scene.resting_on(o.id):
                 ds[2] = 0.0
             size = tuple(float(max(0.005, s + e)) for s, e in zip(o.size, ds, strict=True))
