@@ -14,6 +14,7 @@ import sys
 from twin import __version__
 from twin.commands import COMMANDS
 from twin.errors import TwinError
+from twin.input_limits import one_line
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -38,17 +39,22 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.func(args) or 0)
     except TwinError as e:
-        print(f"twin {args.command}: {e}", file=sys.stderr)
+        print(one_line(f"twin {args.command}: {e}"), file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print(f"twin {args.command}: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # The reader went away (`twin plan ... | head`): nothing to say, and nobody to say it to.
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 141
     except Exception as e:  # noqa: BLE001 - the CLI never shows a traceback unasked
         if os.environ.get("TWIN_DEBUG"):
             raise
         print(
-            f"twin {args.command}: unexpected error: {type(e).__name__}: {e} "
-            "(set TWIN_DEBUG=1 for the traceback)",
+            one_line(f"twin {args.command}: unexpected error: {type(e).__name__}: {e}", 300)
+            + " (set TWIN_DEBUG=1 for the traceback)",
             file=sys.stderr,
         )
         return 1

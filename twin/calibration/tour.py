@@ -19,6 +19,7 @@ import numpy as np
 from twin.calibration.board import board_center_B
 from twin.cell import BoardConfig
 from twin.errors import CalibrationError
+from twin.motion.paths import plan_path
 from twin.perception.camera import Intrinsics
 
 # The cap of view positions around the board's centre.
@@ -115,9 +116,9 @@ def plan_tour(
     """
     from pydrake.math import RigidTransform
 
+    # Imported here for start-up time: it loads pydrake.
     from twin.motion.ik import solve_tcp_pose
     from twin.motion.model import CollisionModel
-    from twin.motion.paths import plan_path
 
     if views < 1:
         raise CalibrationError(f"--poses must be at least 1, got {views}")

@@ -55,7 +55,9 @@ def register(subparsers) -> None:
     )
     real.add_argument("--camera-serial", help="the D435's serial number (default: the only one)")
     real.add_argument(
-        "--scene", type=Path, help="what else stands on the table (obstacles), SPEC YAML"
+        "--scene",
+        type=Path,
+        help="what else stands on the table (obstacles), a scene file (docs/spec.md)",
     )
     real.add_argument("--log", type=Path, help="command log (default runs/calibrate-<time>.jsonl)")
     h.set_defaults(func=run)
@@ -192,7 +194,8 @@ def _run_real(args, cell) -> int:
     from datetime import UTC, datetime
 
     from twin.calibration.real import calibrate_on_cell
-    from twin.commands.run import report, terminal_confirm
+    from twin.commands.real_run import terminal_confirm
+    from twin.commands.run import report
     from twin.errors import CameraError
     from twin.execution.real import DEFAULT_LOG_DIR, RealOptions
     from twin.scene import Scene, Workspace, load_scene

@@ -17,8 +17,10 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.math import RigidTransform
 
+from twin.motion.paths import interpolate
 from twin.objects import object_pose, object_shape, set_object_poses
 from twin.scene import ObjectState, Scene
+from twin.station import add_cell_models, filter_self_collisions, make_robot_diagram_builder
 
 # Robot-environment padding of every check, metres (the arm keeps this far from things).
 ENV_PADDING_M = 0.002
@@ -30,7 +32,6 @@ _CARRIED_GROUP = "carried"
 
 
 def _build_robot_diagram(scene: Scene, cell):
-    from twin.station import add_cell_models, filter_self_collisions, make_robot_diagram_builder
 
     rdb = make_robot_diagram_builder(time_step=0.0)
     plant, scene_graph = rdb.plant(), rdb.scene_graph()
@@ -136,10 +137,13 @@ class CollisionModel:
         q[self.gripper_indices] = opening / 2.0
         wanted: list = []
         if carry is not None and resting_on is not None:
-            if resting_on == "table":
-                wanted = [self.plant.get_body(i) for i in self.plant.GetBodyIndices(self.table)]
-            else:
-                wanted = [self.plant.GetBodyByName(resting_on, self.objects[resting_on])]
+            for below in self._under_the_carried(scene, resting_on):
+                if below == "table":
+                    wanted += [
+                        self.plant.get_body(i) for i in self.plant.GetBodyIndices(self.table)
+                    ]
+                else:
+                    wanted.append(self.plant.GetBodyByName(below, self.objects[below]))
         # Only the filters that change are set (each call updates every checker context).
         now = {b.index(): b for b in self._housing_ignored}
         want = {b.index(): b for b in wanted}
@@ -158,6 +162,19 @@ class CollisionModel:
             self._remove_carried()
             if carry is not None:
                 self._add_carried(*carry)
+
+    def _under_the_carried(self, scene, resting_on: str) -> list[str]:
+        """The support the carried object touches, and what lies within the padding under it:
+        an object lifted off a sheet of paper (1 mm) is that close to the table too."""
+        out = [resting_on]
+        depth = 0.0
+        while out[-1] != "table" and scene.has(out[-1]):
+            support = scene.get(out[-1])
+            depth += support.height
+            if depth > self.padding_m + 1e-9:
+                break
+            out.append(support.on or "table")
+        return out
 
     def _remove_carried(self) -> None:
         self.checker.RemoveAllAddedCollisionShapes(_CARRIED_GROUP)
@@ -198,7 +215,6 @@ class CollisionModel:
 
     def min_clearance(self, waypoints, *, step: float = math.radians(1.0)) -> float:
         """Least clearance along a polyline, sampled every `step` of joint motion."""
-        from twin.motion.paths import interpolate
 
         best = INFLUENCE_DISTANCE_M
         for a, b in zip(waypoints[:-1], waypoints[1:], strict=True):

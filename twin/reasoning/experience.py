@@ -33,7 +33,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from twin.errors import ConfigError
-from twin.relations import Relation
+from twin.relations import RELATION_WORDS, Relation
 from twin.scene import ObjectState, object_from_dict
 
 SOURCES = ("human", "robot")
@@ -115,7 +115,9 @@ def experience_from_dict(data: Any, *, source: str = "experience") -> Experience
         raise ConfigError(f"{source}: instruction must be non-empty text")
     raw_objects = data["objects"]
     if not isinstance(raw_objects, list) or not raw_objects:
-        raise ConfigError(f"{source}: objects must be a non-empty list of SPEC objects")
+        raise ConfigError(
+            f"{source}: objects must be a non-empty list of objects (as in a scene file, docs/spec.md)"
+        )
     try:
         objects = tuple(
             object_from_dict(d, source=source, index=i) for i, d in enumerate(raw_objects)
@@ -123,7 +125,9 @@ def experience_from_dict(data: Any, *, source: str = "experience") -> Experience
         before = data.get("before")
         if before is not None:
             if not isinstance(before, list):
-                raise ConfigError(f"{source}: before must be a list of SPEC objects")
+                raise ConfigError(
+                    f"{source}: before must be a list of objects (as in a scene file, docs/spec.md)"
+                )
             before = tuple(
                 object_from_dict(d, source=source, index=i) for i, d in enumerate(before)
             )
@@ -202,7 +206,6 @@ def same_experience(a: Experience, b: Experience) -> bool:
 
 def sentence_for(relation: Relation, scene: Any) -> str:
     """A plain instruction that states a relation over a scene's objects by label."""
-    from twin.relations import RELATION_WORDS
 
     def name(i: str) -> str:
         o = scene.get(i)
