@@ -21,6 +21,11 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from twin.errors import ConfigError
+from twin.motion.types import MoveCommand
+from twin.scene import ObjectState, Pose2, Scene, Workspace
+from twin.station import build_station
+
 # Friction and mass spread of the truth's objects (the issue's budget).
 FRICTION_RANGE = (0.3, 0.8)
 MASS_SPREAD = 0.3
@@ -65,7 +70,6 @@ def errors_for(kind: str, level: float) -> Errors:
         return Errors(mass=True)
     if kind == "target":
         return Errors(**TARGET, friction=True, mass=True)
-    from twin.errors import ConfigError
 
     raise ConfigError(f"unknown error kind '{kind}'; use {', '.join(KINDS)}")
 
@@ -93,7 +97,6 @@ def stack_of(scene, obj_id) -> list[str]:
 
 
 def moved_by(scene, ids, dxy, dyaw=0.0, centre=None):
-    from twin.scene import Pose2
 
     objs = []
     for oid in ids:
@@ -122,9 +125,6 @@ def camera_error_transform(cell, errors: Errors, rng) -> tuple[np.ndarray, np.nd
     p_seen = X_TC_twin @ inv(X_TC_true) @ p_true. Returns (E, the joint offset dq in rad).
     """
     from pydrake.math import RigidTransform
-
-    from twin.scene import Scene, Workspace
-    from twin.station import build_station
 
     look = np.asarray(cell.look_q, float)
     q_true = look + np.radians(errors.joint_deg) * rng.choice([-1.0, 1.0], 6)
@@ -156,7 +156,6 @@ def _rotation(R):
 
 def seen_through(scene, E: np.ndarray):
     """The scene as a camera with error E reports it (each object's centre moved by E)."""
-    from twin.scene import Pose2
 
     yaw = math.atan2(E[1, 0], E[0, 0])
     objs = []
@@ -169,7 +168,6 @@ def seen_through(scene, E: np.ndarray):
 
 def perception_noise(scene, errors: Errors, rng):
     """Per-object pose and size errors (footprints; heights only of what nothing rests on)."""
-    from twin.scene import Pose2
 
     objs = []
     for o in scene.objects:
@@ -190,7 +188,6 @@ def perception_noise(scene, errors: Errors, rng):
 
 def physical_spread(scene, errors: Errors, rng):
     """The truth's friction (0.3-0.8) and mass (+-30 %), where the scene format has them."""
-    from twin.scene import ObjectState
 
     fields = ObjectState.__dataclass_fields__
     objs = []
@@ -224,7 +221,6 @@ def offset_plan(motion_plan, dq: np.ndarray):
     """The plan as the true arm runs it: every commanded joint angle plus the offset dq."""
     if not np.any(dq):
         return motion_plan
-    from twin.motion.types import MoveCommand
 
     picks = []
     for pick in motion_plan.picks:
