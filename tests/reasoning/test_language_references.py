@@ -10,7 +10,7 @@ import pytest
 from twin.reasoning.instruction import parse_instruction
 from twin.scene import load_scene
 
-SCENES = Path(__file__).resolve().parents[1] / "benchmarks" / "language" / "blind" / "scenes"
+SCENES = Path(__file__).resolve().parents[2] / "benchmarks" / "language" / "blind" / "scenes"
 
 
 @pytest.fixture(scope="module")
