@@ -92,3 +92,11 @@ def test_a_correction_replaces_the_one_word_of_its_kind(bar):
     # Two colour words said before: which one is corrected? Not understood.
     error = _read("put the clear tumbler on the black tray, sorry, I meant the blue one", bar)
     assert error.startswith("I did not understand 'sorry'")
+
+
+def test_an_order_from_left_to_right_is_a_chain_of_left_of(kids):
+    assert _read("arrange the blocks from right to left: green, blue, red", kids) == [
+        ["block_2 to the right of block_1", "block_3 to the right of block_2"]
+    ]
+    # A word of the list that is no colour: not read as an order.
+    assert isinstance(_read("line up the blocks from left to right: big, blue, red", kids), str)

@@ -8,6 +8,7 @@ the bowl" stays one clause: its first half places nothing.
 
 from __future__ import annotations
 
+import itertools
 import re
 import unicodedata
 
@@ -214,9 +215,43 @@ def _corrected(ws: list[str]) -> list[str]:
     return ws
 
 
+_ORDER_VERBS = ("line up", "arrange", "put", "place", "set out", "lay out", "order", "line")
+_ORDERS = {
+    ("from", "left", "to", "right"): "left", ("left", "to", "right"): "left",
+    ("from", "right", "to", "left"): "right", ("right", "to", "left"): "right",
+}  # fmt: skip
+
+
+def _in_order(ws: list[str]) -> list[str]:
+    """ "line up the paint pots from left to right: white, red, green" -> "put the white paint
+    pot to the left of the red paint pot and the red paint pot to the left of the green paint
+    pot" (each named by its colour; the reader then grounds every one)."""
+    text = " ".join(ws)
+    for verb in _ORDER_VERBS:
+        for order, side in _ORDERS.items():
+            m = re.fullmatch(
+                rf"{verb} (?:the |all the )?(?P<noun>[a-z ]+?s) {' '.join(order)} ?:? "
+                rf"(?P<list>(?:[a-z]+ ?(?:,|and|, and) ?)+[a-z]+)",
+                text,
+            )
+            if m is None:
+                continue
+            items = [w for w in re.split(r"[\s,]+", m.group("list")) if w and w != "and"]
+            if len(items) < 2 or not all(_modifier_kind(w) == "colour" for w in items):
+                return ws
+            noun = m.group("noun")
+            single = noun[:-1]
+            parts = [
+                f"the {a} {single} to the {side} of the {b} {single}"
+                for a, b in itertools.pairwise(items)
+            ]
+            return ["put", *" and ".join(parts).split()]
+    return ws
+
+
 def split_words(text: str) -> list[list[str]]:
     """The clauses of an instruction, as word lists."""
-    ws = _corrected(normalise(text).split())
+    ws = _in_order(_corrected(normalise(text).split()))
     clauses: list[list[str]] = []
     current: list[str] = []
     i = 0
