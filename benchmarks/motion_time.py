@@ -164,6 +164,9 @@ def main(argv=None) -> int:
         help="joint acceleration limit to plan with instead of the cell's, rad/s^2 "
         "(the old way keeps 3 rad/s^2)",
     )
+    parser.add_argument(
+        "--jerk", type=float, default=None, help="joint jerk limit instead of the cell's"
+    )
     parser.add_argument("--json", type=Path, default=None, help="write every row here")
     args = parser.parse_args(argv)
 
@@ -175,13 +178,16 @@ def main(argv=None) -> int:
     dyn = None
     t_all = time.process_time()
     cell = None
-    if args.acceleration is not None:
+    if args.acceleration is not None or args.jerk is not None:
         import dataclasses
 
         from twin.cell import load_cell_config
 
-        base = load_cell_config()
-        cell = dataclasses.replace(base, acceleration_limits=(args.acceleration,) * 6)
+        cell = load_cell_config()
+        if args.acceleration is not None:
+            cell = dataclasses.replace(cell, acceleration_limits=(args.acceleration,) * 6)
+        if args.jerk is not None:
+            cell = dataclasses.replace(cell, jerk_limits=(args.jerk,) * 6)
     free_clear = []
     for label, scene, result in plan_cases(args):
         station = build_station(scene, cell=cell) if cell else build_station(scene)
