@@ -111,7 +111,7 @@ def test_a_table_not_as_planned_is_replanned_and_the_replan_is_asked_again(world
             control_factory=lambda ip: control,
             loop=_setup(cell, camera, emu, replans),
         )
-        n_moves = len(control.sent("moveJ"))
+        n_streams = len(control.sent("servoStop"))
     loop = done.loop
     assert done.executed and loop.status == "done" and loop.satisfied is not None
     assert camera.captures == 2 and len(replans) == 1
@@ -120,7 +120,16 @@ def test_a_table_not_as_planned_is_replanned_and_the_replan_is_asked_again(world
     assert abs(seen.x - scene.get("eggplant").pose.x) < 0.01
     assert [look.action for look in loop.looks] == ["replan", "continue"]
     assert len(asked) == 2 and asked[1].startswith("Re-planned from what the camera sees")
-    assert n_moves == 2 * len(motion.picks[0].segments)
+    # Each stretch between two gripper actions is one servoJ stream, ended by servoStop.
+    assert n_streams == 2 * _streams(motion.picks[0])
+
+
+def _streams(pick) -> int:
+    from twin.execution.ur import stream_groups, streamed
+    from twin.motion.types import MoveCommand
+
+    groups = stream_groups(pick.commands)
+    return sum(1 for g in groups if isinstance(g[0], MoveCommand) and streamed(g[0].segment))
 
 
 @pytest.mark.slow  # one pick-and-place on the emulator at full speed and a render: ~20 s
@@ -151,7 +160,7 @@ def test_a_replan_that_is_not_confirmed_sends_nothing_more(world, tmp_path):
                 control_factory=lambda ip: control,
                 loop=_setup(cell, camera, emu, []),
             )
-        assert len(control.sent("moveJ")) == len(motion.picks[0].segments)
+        assert len(control.sent("servoStop")) == _streams(motion.picks[0])
 
 
 def test_the_camera_pose_follows_the_arm_and_the_hand_eye_file(world):
