@@ -22,17 +22,34 @@ import numpy as np
 
 from twin.errors import ConfigError, ExecutionError
 from twin.execution.base import ExecutionResult
+from twin.execution.closed_loop import run_closed_loop
 from twin.execution.gripper import NoOpGripper
 from twin.execution.hand_eye import load_hand_eye
-from twin.execution.safety import SafetyLimits, SafetyReport, TrajectoryChecker, check_start
+from twin.execution.loop_view import meshcat_drawer
+from twin.execution.rg2 import RG2Gripper
+from twin.execution.safety import (
+    CHECK_STEP_RAD,
+    SafetyLimits,
+    SafetyReport,
+    TrajectoryChecker,
+    check_start,
+)
 from twin.execution.ur import (
     SERVO_DT,
     CommandLog,
     StreamTrajectory,
     URExecutor,
     movej_path,
+    probe,
+    probe_rtde,
     streamed,
 )
+from twin.motion.dynamics import check_plan
+from twin.motion.timing import time_path
+from twin.motion.types import MotionPlan, MoveCommand, PickPlace
+from twin.result import PlanResult
+from twin.station import build_station
+from twin.viz import publish, start_meshcat
 
 # Where command logs go unless RealOptions.log names a file.
 DEFAULT_LOG_DIR = Path("runs")
@@ -119,7 +136,6 @@ def check_motion_plan(
     the plan has them before each pick; the picked object is not an obstacle during its
     own pick-and-place (the fingers must reach it).
     """
-    from twin.motion.types import MoveCommand
 
     plan_result = motion_plan.plan_result
     scene = plan_result.initial or station.scene
@@ -142,7 +158,6 @@ def check_motion_plan(
 def sent_configurations(segment, speed_fraction: float) -> np.ndarray:
     """The joint configurations a segment sends: its servoJ targets (thinned to one per
     CHECK_STEP_RAD of joint motion, first and last kept) or its moveJ rows."""
-    from twin.execution.safety import CHECK_STEP_RAD
 
     if not streamed(segment):
         return np.array(movej_path(segment, speed_fraction))[:, :6]
@@ -175,8 +190,6 @@ def _view_station(station, meshcat):
     """
     if station is None or getattr(station, "visualizer", None) is not None or meshcat is None:
         return station
-    from twin.station import build_station
-    from twin.viz import start_meshcat
 
     mc = start_meshcat() if meshcat == "auto" else meshcat
     return build_station(station.scene, cell=station.cell, meshcat=mc)
@@ -192,8 +205,6 @@ def _make_mirror(station):
     def mirror(q: np.ndarray) -> None:
         station.set_arm_q(context, q)
         if draws:
-            from twin.viz import publish
-
             publish(station, context)
 
     return mirror
@@ -205,9 +216,6 @@ def look_move(station, q_from: np.ndarray):
     It goes through run_real like any plan: the same gates (joint limits, the TCP box,
     clearance to the table and the scene's objects), the confirmation, the command log.
     """
-    from twin.motion.timing import time_path
-    from twin.motion.types import MotionPlan, MoveCommand, PickPlace
-    from twin.result import PlanResult
 
     look = np.asarray(station.cell.look_q, float)
     segment = time_path([np.asarray(q_from, float), look], name="to the look pose")
@@ -221,6 +229,17 @@ def at_look_pose(station, q: np.ndarray, *, limits: SafetyLimits | None = None) 
     tolerance = (limits or SafetyLimits()).start_tolerance_rad
     look = np.asarray(station.cell.look_q, float)
     return bool(np.max(np.abs(np.asarray(q, float) - look)) <= tolerance)
+
+
+def reading_in_words(plan_result: Any) -> str:
+    """How the instruction was read, step by step, for the confirmation before real motion
+    ("I read it as: step 1: pen_2 on pen_tray. "); empty when there are no relations."""
+    steps = [
+        f"step {i}: {'; '.join(str(r) for r in getattr(s, 'relations', ()))}"
+        for i, s in enumerate(getattr(plan_result, "steps", ()), 1)
+        if getattr(s, "relations", ())
+    ]
+    return f"I read it as: {'; '.join(steps) if len(steps) > 1 else steps[0]}. " if steps else ""
 
 
 def _ask(options: RealOptions, confirm: Confirm | None, question: str) -> None:
@@ -244,7 +263,6 @@ def preflight(options: RealOptions, *, timeout_s: float = 2.5) -> None:
     Raises:
         ExecutionError: nothing answers at the robot's RTDE port or the gripper's Modbus port.
     """
-    from twin.execution.ur import probe, probe_rtde
 
     probe_rtde(options.robot_ip, timeout_s=timeout_s)
     if options.gripper_ip:
@@ -337,8 +355,8 @@ def run_real(
         _ask(
             options,
             confirm,
-            f"About to move the real UR5e: {n_moves} moves at {options.speed:.0%} speed. Keep "
-            "a hand on the e-stop. Type 'yes' to go: ",
+            f"{reading_in_words(plan_result)}About to move the real UR5e: {n_moves} moves at "
+            f"{options.speed:.0%} speed. Keep a hand on the e-stop. Type 'yes' to go: ",
         )
         log("confirmed")
         return session.execute(plan_result, motion_plan, station, loop=loop, confirm=confirm)
@@ -367,8 +385,6 @@ class _Session:
     def _gripper(self, *, grips: bool):
         options = self.options
         if options.gripper_ip:
-            from twin.execution.rg2 import RG2Gripper
-
             host, port = _host_port(options.gripper_ip, 502)
             gripper = RG2Gripper(host, port, log=self.log)
             self.closers.append(gripper.close)
@@ -426,7 +442,6 @@ class _Session:
             f"{report.min_tcp_z_m * 1000:.1f} mm"
         )
         self.log("safety", checked=report.checked, min_clearance_m=report.min_clearance_m)
-        from twin.motion.dynamics import check_plan
 
         dyn = check_plan(motion_plan, station.cell, speed_fraction=self.options.speed)
         self.report(
@@ -471,14 +486,11 @@ class _Session:
             )
             self.log("executed", wall_s=result.wall_s)
             return RealRun(True, self.log.path, self.view, False, execution=result)
-        from twin.execution.closed_loop import run_closed_loop
 
         meshcat = getattr(self.view, "meshcat", None)
         if loop.on_look is None and meshcat is not None:
             # The mirrored twin also shows each look: what was seen, and the plan's ghosts.
             from dataclasses import replace
-
-            from twin.execution.loop_view import meshcat_drawer
 
             loop = replace(loop, on_look=meshcat_drawer(meshcat))
         arm = _RealArm(self, station, confirm=confirm)
@@ -502,7 +514,6 @@ class _RealArm:
         return self.session.executor.actual_q()
 
     def execute(self, motion_plan, *, scene, replanned: bool = False) -> ExecutionResult:
-        from twin.station import build_station
 
         s = self.session
         station = build_station(scene, cell=self.station.cell)

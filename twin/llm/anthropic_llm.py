@@ -32,6 +32,14 @@ def wrap_schema(schema: dict[str, Any]) -> tuple[dict[str, Any], bool]:
     return {"type": "object", "properties": {"value": schema}, "required": ["value"]}, True
 
 
+def anthropic_key_missing(model: str) -> str:
+    """The one line for an Anthropic backend without its key."""
+    return (
+        f"set ANTHROPIC_API_KEY to use anthropic:{model} (or replay a recorded cassette "
+        "with --llm cassette:FILE)"
+    )
+
+
 class AnthropicLLM:
     """An Anthropic model (``anthropic:MODEL``).
 
@@ -67,8 +75,6 @@ class AnthropicLLM:
             raise LLMError("anthropic: name a model, e.g. anthropic:claude-sonnet-4-5")
         key = api_key if api_key is not None else os.environ.get("ANTHROPIC_API_KEY")
         if not key:
-            from twin.llm.factory import anthropic_key_missing
-
             raise LLMError(anthropic_key_missing(model))
         self.name = f"anthropic:{model}"
         self.model = model

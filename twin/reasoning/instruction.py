@@ -13,11 +13,11 @@ which says what was not understood.
 
 from __future__ import annotations
 
+from twin.plan import ParsedClause, ParsedInstruction
 from twin.reasoning.language import lexicon, phrases, tokens
 from twin.reasoning.language.mentions import ClauseError, Nouns, ground, singular_forms
 from twin.reasoning.language.reader import Context, Reading, read_clause
 from twin.reasoning.language.units import cut
-from twin.reasoning.types import ParsedClause, ParsedInstruction
 from twin.scene import Scene
 
 __all__ = [
