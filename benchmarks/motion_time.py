@@ -68,9 +68,9 @@ def bound_s(stretch: dict, limits) -> float:
     return total
 
 
-def measure_pick(pick, stats: dict, cell, fraction: float) -> dict:
+def measure_pick(pick, stats: dict, cell, fraction: float, old_acceleration: float) -> dict:
     from twin.motion.smooth import MotionLimits
-    from twin.motion.timing import DEFAULT_ACCELERATION, time_path
+    from twin.motion.timing import time_path
 
     lim = MotionLimits.from_cell(cell, velocity_fraction=fraction)
     full = MotionLimits.from_cell(cell, velocity_fraction=1.0)
@@ -82,7 +82,7 @@ def measure_pick(pick, stats: dict, cell, fraction: float) -> dict:
         violations += int(np.any(np.array(st["peak_j"]) > j * (1 + 1e-6)))
     old = sum(
         time_path(
-            list(w), name=n, velocity_fraction=fraction, acceleration=DEFAULT_ACCELERATION
+            list(w), name=n, velocity_fraction=fraction, acceleration=old_acceleration
         ).duration
         for n, w, _ in stats["paths"]
     )
@@ -177,11 +177,13 @@ def main(argv=None) -> int:
     rows, clear, torque_bad, planned, failed = [], [], 0, 0, []
     dyn = None
     t_all = time.process_time()
+    from twin.cell import load_cell_config
+
+    # The old way at the cell file's own acceleration (3 rad/s^2), whatever is planned.
+    old_acceleration = float(min(load_cell_config().acceleration_limits))
     cell = None
     if args.acceleration is not None or args.jerk is not None:
         import dataclasses
-
-        from twin.cell import load_cell_config
 
         cell = load_cell_config()
         if args.acceleration is not None:
@@ -203,7 +205,7 @@ def main(argv=None) -> int:
         clear.append(motion.min_clearance_m)
         free_clear.append(_free_clearance(motion))
         for pick, stats in zip(motion.picks, motion.stats, strict=True):
-            row = measure_pick(pick, stats, station.cell, args.fraction)
+            row = measure_pick(pick, stats, station.cell, args.fraction, old_acceleration)
             row["case"] = label
             row["torque_peak"] = report.torque
             rows.append(row)
