@@ -56,6 +56,12 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--tasks", default=str(ROOT / "benchmarks" / "paper"))
     parser.add_argument("--verifier", choices=("relations", "twin"), default="relations")
+    parser.add_argument(
+        "--modes",
+        default="embedding,llm-batched,llm",
+        help="retrieval modes to measure, comma list (embedding is always first; the "
+        "satisfied figure and the cassette are the embedding mode's)",
+    )
     args = parser.parse_args(argv)
 
     from twin.bench.scoring import score_plan
@@ -67,7 +73,7 @@ def main(argv: list[str] | None = None) -> int:
 
     verifier = make_verifier(args.verifier)
     tasks = load_tasks([args.tasks])
-    modes = ("embedding", "llm-batched", "llm")
+    modes = tuple(dict.fromkeys(["embedding", *(m for m in args.modes.split(",") if m.strip())]))
     rows: dict[str, dict[str, object]] = {t.id: {} for t in tasks}
     plans: dict[str, object] = {}
     oracle = PromptOracle()
