@@ -25,7 +25,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from twin.geometry import wrap_angle
+import numpy as np
+
+from twin.geometry import in_convex, wrap_angle
 from twin.plan import Move, Refusal
 from twin.reasoning import freespace
 from twin.reasoning.preferences.arrangement import Arrangement
@@ -367,6 +369,13 @@ def build_goal(
                 return False
             return all(holds(trial, r) for r in mine)
 
+        if goal.on is not None:
+            # Into or onto a support: the free spot nearest the remembered one, on a fine
+            # grid (contents stand close together).
+            near = _search_on_support(work, oid, work.get(goal.on), accept, ideal=goal.pose)
+            if near is not None:
+                placed[oid] = near
+                continue
         found = freespace.rank(
             work,
             oid,
@@ -376,6 +385,11 @@ def build_goal(
             max_distance=SEARCH_DISTANCE,
             min_clearance=clearance,
         )
+        if not found and goal.on is not None:
+            inside = _search_on_support(work, oid, work.get(goal.on), accept)
+            if inside is not None:
+                placed[oid] = inside
+                continue
         if not found:
             what = " and ".join(str(r) for r in mine) or "its remembered place"
             return Refusal(f"no free place for {oid} where {what} holds on the table as it is now")
@@ -469,4 +483,46 @@ def _stuck(scene, final_scene, source, present, anchor, placed) -> str | None:
                     f"{oid} is not where it belongs ({name.replace('_', ' ')} {other.id}) "
                     f"and cannot be moved: {problem}"
                 )
+    return None
+
+
+# The grid of the fallback search over a support's top, metres.
+SUPPORT_GRID = 0.005
+
+
+# How far from its remembered spot on a support the first, fine search looks, metres.
+NEAR_SPOT = 0.04
+
+
+def _search_on_support(
+    work: Scene, oid: str, support: ObjectState, accept, *, ideal: Pose2 | None = None
+) -> ObjectState | None:
+    """A pose on (in) a support where ``accept`` holds, by a fine grid: within NEAR_SPOT of
+    ``ideal`` (nearest first, its yaw then a quarter turn), else over the whole top nearest
+    its centre (a crowded container where the general search's coarser grid finds no gap)."""
+    obj = work.get(oid)
+    if ideal is not None:
+        cx, cy, radius = ideal.x, ideal.y, NEAR_SPOT
+        yaws = (ideal.yaw, ideal.yaw + math.pi / 2)
+    else:
+        cx, cy = support.pose.x, support.pose.y
+        radius = max(support.length, support.width) / 2
+        yaws = (support.pose.yaw, support.pose.yaw + math.pi / 2)
+    steps = int(radius / SUPPORT_GRID)
+    offsets = sorted(
+        ((i * SUPPORT_GRID, j * SUPPORT_GRID) for i in range(-steps, steps + 1)
+         for j in range(-steps, steps + 1)),
+        key=lambda d: math.hypot(*d),
+    )  # fmt: skip
+    fp = support.footprint()
+    for yaw in yaws:
+        for dx, dy in offsets:
+            x, y = cx + dx, cy + dy
+            cand = obj.moved(Pose2(x, y, yaw), on=support.id)
+            if not in_convex(np.array([[x, y]]), fp, tol=1e-9)[0]:
+                continue
+            if not work.workspace.contains(cand):
+                continue
+            if accept(cand):
+                return cand
     return None
