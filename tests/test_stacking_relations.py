@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import replace
 
 import pytest
@@ -59,8 +60,9 @@ def test_nothing_rests_on_an_ellipsoid():
 
 def test_a_container_needs_the_whole_footprint_inside():
     bowl = box("bowl", size=(0.16, 0.16, 0.05), shape="cylinder", support=True, container=True)
-    inside = box("apple", 0.04, 0.0, size=(0.07, 0.07, 0.07), on="bowl")
-    over_rim = box("apple", 0.06, 0.0, size=(0.07, 0.07, 0.07), on="bowl")
+    # SPEC: inside the inner outline (the footprint less the 5 mm wall), round for a bowl.
+    inside = box("apple", 0.02, 0.0, size=(0.07, 0.07, 0.07), on="bowl")
+    over_rim = box("apple", 0.04, 0.0, size=(0.07, 0.07, 0.07), on="bowl")
     assert check(scene(bowl, inside), rel("on", "apple", "bowl")).ok
     result = check(scene(bowl, over_rim), rel("on", "apple", "bowl"))
     assert not result.ok and "rim" in result.detail
@@ -97,3 +99,28 @@ def test_state_entries_carry_z_and_on():
     entries = {e["id"]: e for e in s.to_state()}
     assert entries["b"]["z"] == pytest.approx(0.05) and entries["b"]["on"] == "a"
     assert entries["a"]["z"] == 0.0 and entries["a"]["on"] is None
+
+
+def test_round_in_round_and_contents_on_the_floor():
+    # issue 23: an 8 cm apple in a 12 cm bowl (4 mm wall): its square footprint's diagonal
+    # (11.3 cm) is wider than the inner circle (11.2 cm), the apple itself is not.
+    bowl = replace(
+        box("bowl", size=(0.12, 0.12, 0.06), shape="cylinder", support=True, container=True),
+        wall=0.004,
+    )
+    apple = box("apple", size=(0.08, 0.08, 0.075), shape="ellipsoid", on="bowl")
+    s = scene(bowl, apple)
+    # Contents rest on the floor: the container's z plus its wall.
+    assert s.get("apple").z == pytest.approx(0.004)
+    assert check(s, rel("on", "apple", "bowl")).ok
+    square = replace(apple, shape="box")
+    assert not check(scene(bowl, square), rel("on", "apple", "bowl")).ok
+    # Between the floor and the rim is in it; above the rim is not.
+    high = replace(apple, z=0.07)
+    assert not check(Scene("t", Workspace(), (bowl, high)), rel("on", "apple", "bowl")).ok
+    # An ellipse in an ellipse: a lemon along an oval dish fits, across it does not.
+    dish = replace(bowl, id="dish", label="dish", size=(0.24, 0.15, 0.05), wall=0.005)
+    lemon = box("lemon", size=(0.2, 0.06, 0.05), shape="ellipsoid", on="dish")
+    assert check(scene(dish, lemon), rel("on", "lemon", "dish")).ok
+    turned = replace(lemon, pose=Pose2(0.0, 0.0, math.pi / 2))
+    assert not check(scene(dish, turned), rel("on", "lemon", "dish")).ok

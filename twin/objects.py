@@ -150,6 +150,68 @@ def object_shape(obj: ObjectState):
     raise SceneError(f"object '{obj.id}': unknown shape {obj.shape!r}")
 
 
+# A round or elliptic container's wall is this many flat segments around its inner outline
+# (Drake has no hollow cylinder); each overlaps the next by the wall's thickness.
+CONTAINER_WALL_SEGMENTS = 24
+
+
+def object_geometries(obj: ObjectState) -> list[tuple[str, Any, Any]]:
+    """The solids of an object in its frame O: (name suffix, X_OS, Drake shape) each.
+
+    One solid (``object_shape``) for most objects; a container (SPEC: walls and a floor of
+    thickness `wall`) is its floor plus its walls, open at the top, so that what goes in
+    rests on the floor and a finger fits inside the wall.
+    """
+    from pydrake.geometry import Box, Cylinder
+    from pydrake.math import RigidTransform, RotationMatrix
+
+    if not obj.container:
+        return [("", RigidTransform(), object_shape(obj))]
+    length, width, height = obj.size
+    t = min(obj.wall, height)
+    floor_z = -height / 2.0 + t / 2.0
+    if obj.shape == "box":
+        out = [("_floor", RigidTransform([0.0, 0.0, floor_z]), Box(length, width, t))]
+        for k, s in enumerate((1.0, -1.0)):
+            out.append(
+                (
+                    f"_wall{k}",
+                    RigidTransform([0.0, s * (width - t) / 2, 0.0]),
+                    Box(length, t, height),
+                )
+            )
+            out.append(
+                (
+                    f"_wall{k + 2}",
+                    RigidTransform([s * (length - t) / 2, 0.0, 0.0]),
+                    Box(t, max(width - 2 * t, 1e-4), height),
+                )
+            )
+        return out
+    if is_round(obj):
+        floor = Cylinder((length + width) / 4.0, t)
+    else:
+        floor = _elliptic_prism(round(length / 2.0, 7), round(width / 2.0, 7), round(t, 7))
+    out = [("_floor", RigidTransform([0.0, 0.0, floor_z]), floor)]
+    a, b = length / 2.0 - t / 2.0, width / 2.0 - t / 2.0
+    n = CONTAINER_WALL_SEGMENTS
+    for k in range(n):
+        t0, t1 = 2 * math.pi * k / n, 2 * math.pi * (k + 1) / n
+        p0 = (a * math.cos(t0), b * math.sin(t0))
+        p1 = (a * math.cos(t1), b * math.sin(t1))
+        chord = math.hypot(p1[0] - p0[0], p1[1] - p0[1])
+        yaw = math.atan2(p1[1] - p0[1], p1[0] - p0[0])
+        centre = [(p0[0] + p1[0]) / 2, (p0[1] + p1[1]) / 2, 0.0]
+        out.append(
+            (
+                f"_wall{k}",
+                RigidTransform(RotationMatrix.MakeZRotation(yaw), centre),
+                Box(chord + t, t, height),
+            )
+        )
+    return out
+
+
 def object_inertia(obj: ObjectState):
     """The SpatialInertia of the object's solid (about its centre, in O), of its mass."""
     from pydrake.multibody.tree import CalcSpatialInertia, SpatialInertia

@@ -181,8 +181,9 @@ def _check_pair(name: str, a: ObjectState, b: ObjectState) -> tuple[bool, str]:
 
 
 def _check_on(a: ObjectState, b: ObjectState) -> tuple[bool, str]:
-    """SPEC 3D `on`: b carries things, a's centre over b, a rests on b at b's top, and for a
-    container a's whole footprint inside b's."""
+    """SPEC 3D `on`: b carries things, a's centre over b, a rests on b at b's top; for a
+    container, a's whole outline (its real shape) inside b's inner outline and a's bottom
+    between b's floor and its rim."""
     if not b.is_stackable:
         return False, (
             f"{b.id} is not a support and has no flat top to stack on: nothing can be put on it"
@@ -191,14 +192,61 @@ def _check_on(a: ObjectState, b: ObjectState) -> tuple[bool, str]:
         return False, f"{a.id}'s centre {_where(a)} is not over {b.id} at {_where(b)}"
     if a.on != b.id:
         return False, f"{a.id} does not rest on {b.id}"
+    if b.container:
+        if not b.z + b.wall - Z_TOLERANCE <= a.z <= b.top + Z_TOLERANCE:
+            return False, (
+                f"{a.id}'s bottom is at {a.z:.3f} m, not inside {b.id} (its floor at "
+                f"{b.floor:.3f} m, its rim at {b.top:.3f} m)"
+            )
+        if not fits_inside(a, b):
+            return False, f"{a.id} does not fit inside {b.id}'s rim: part of it is over the wall"
+        return True, f"{a.id} in {b.id}"
     if abs(a.z - b.top) > Z_TOLERANCE:
         return False, (
             f"{a.id}'s bottom is at {a.z:.3f} m, not on {b.id}'s top at {b.top:.3f} m "
             f"(within {Z_TOLERANCE * 1000:.0f} mm)"
         )
-    if b.container and not footprint_inside(a, b):
-        return False, f"{a.id} does not fit inside {b.id}'s rim: part of it is over the wall"
-    return True, f"{a.id} {'in' if b.container else 'on'} {b.id}"
+    return True, f"{a.id} on {b.id}"
+
+
+# Points on a round outline (a circumscribed polygon, so that inside it means inside the
+# curve too).
+OUTLINE_POINTS = 64
+
+
+def outline(obj: ObjectState, pose=None, *, shrink: float = 0.0) -> np.ndarray:
+    """The object's outline in T (N x 2): its rectangle for a box, its ellipse (a
+    circumscribed polygon) for a cylinder or ellipsoid; ``shrink`` metres in on every side."""
+    pose = pose or obj.pose
+    a, b = max(obj.length / 2 - shrink, 1e-6), max(obj.width / 2 - shrink, 1e-6)
+    if obj.shape == "box":
+        local = np.array([[a, b], [-a, b], [-a, -b], [a, -b]])
+    else:
+        t = np.linspace(0.0, 2 * math.pi, OUTLINE_POINTS, endpoint=False)
+        grow = 1.0 / math.cos(math.pi / OUTLINE_POINTS)
+        local = np.stack([grow * a * np.cos(t), grow * b * np.sin(t)], axis=1)
+    c, s = math.cos(pose.yaw), math.sin(pose.yaw)
+    return local @ np.array([[c, s], [-s, c]]) + [pose.x, pose.y]
+
+
+def inside_inner(points: np.ndarray, container: ObjectState, *, tolerance: float = 1e-6) -> bool:
+    """Whether points (N x 2, in T) lie inside a container's inner outline: its footprint
+    shrunk by its `wall`, an ellipse for a cylinder (a bowl, a mug), a rectangle for a box."""
+    c, s = math.cos(-container.pose.yaw), math.sin(-container.pose.yaw)
+    d = np.asarray(points, float).reshape(-1, 2) - np.array([container.pose.x, container.pose.y])
+    lx = c * d[:, 0] - s * d[:, 1]
+    ly = s * d[:, 0] + c * d[:, 1]
+    a = max(container.length / 2 - container.wall, 1e-6)
+    b = max(container.width / 2 - container.wall, 1e-6)
+    if container.shape == "box":
+        return bool((np.abs(lx) <= a + tolerance).all() and (np.abs(ly) <= b + tolerance).all())
+    return bool(((lx / (a + tolerance)) ** 2 + (ly / (b + tolerance)) ** 2 <= 1.0).all())
+
+
+def fits_inside(a: ObjectState, container: ObjectState) -> bool:
+    """SPEC: a's whole outline, by its real shape (circle in circle, ellipse in ellipse),
+    inside the container's inner outline."""
+    return inside_inner(outline(a), container)
 
 
 def footprint_inside(a: ObjectState, b: ObjectState, *, tolerance: float = 1e-6) -> bool:

@@ -29,6 +29,8 @@ WORKSPACE_TOLERANCE = 0.005
 OVERLAP_FRACTION = 0.02
 # SPEC 3D: an object's `z` matches the top of what it rests on within this, metres.
 Z_TOLERANCE = 0.005
+# SPEC: a container's wall and floor thickness when the scene gives none, metres.
+DEFAULT_WALL = 0.005
 # Shapes with a flat top: stackable unless marked `stackable: false` (SPEC).
 FLAT_TOP_SHAPES = ("box", "cylinder")
 
@@ -90,6 +92,8 @@ class ObjectState:
     stackable: bool | None = None
     # A support with walls (bowl, box, mug): what goes in must fit inside its footprint.
     container: bool = False
+    # SPEC: a container's wall and floor thickness, metres.
+    wall: float = DEFAULT_WALL
 
     @property
     def is_stackable(self) -> bool:
@@ -104,6 +108,17 @@ class ObjectState:
     def top(self) -> float:
         """Height of the object's top above the table, metres."""
         return self.z + self.size[2]
+
+    @property
+    def rest_height(self) -> float:
+        """Height above its bottom where what rests on it stands: a container's floor
+        (its `wall`, SPEC), else its top."""
+        return self.wall if self.container else self.size[2]
+
+    @property
+    def floor(self) -> float:
+        """Height above the table where what rests on it stands (``rest_height`` up)."""
+        return self.z + self.rest_height
 
     @property
     def length(self) -> float:
@@ -171,6 +186,8 @@ class ObjectState:
             d["support"] = True
         if self.container:
             d["container"] = True
+            if self.wall != DEFAULT_WALL:
+                d["wall"] = self.wall
         if self.stackable is not None:
             d["stackable"] = self.stackable
         if self.z != 0.0:
@@ -258,13 +275,13 @@ class Scene:
         return replace(self, objects=tuple(new.get(o.id, o) for o in self.objects)).settled()
 
     def base_height(self, obj: ObjectState) -> float:
-        """Height above the table of obj's bottom: the top of the `on` chain below it, or its
-        own `z` when it rests on nothing."""
+        """Height above the table of obj's bottom: the top of the `on` chain below it (a
+        container's floor, SPEC), or its own `z` when it rests on nothing."""
         height, seen, cur = 0.0, {obj.id}, obj
         while cur.on is not None and cur.on not in seen and self.has(cur.on):
             seen.add(cur.on)
             cur = self.get(cur.on)
-            height += cur.height
+            height += cur.rest_height
         return height + cur.z
 
     def settled(self) -> Scene:
@@ -399,7 +416,7 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
             f"{_where(source, None, 'id')}: objects[{index}] needs an id of [a-z0-9_]+, got {oid!r}"
         )
     known = {"id", "label", "shape", "size", "pose", "support", "on", "color", "mass", "model"}
-    known |= {"z", "stackable", "container"}
+    known |= {"z", "stackable", "container", "wall"}
     extra = set(d) - known
     if extra:
         raise SceneError(
@@ -451,6 +468,16 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
         raise SceneError(f"{_where(source, oid, 'container')}: must be true or false")
     # A container is a support with walls.
     support = support or container
+    wall = d.get("wall", DEFAULT_WALL)
+    if "wall" in d and (
+        isinstance(wall, bool)
+        or not isinstance(wall, int | float)
+        or not 0 < wall < min(size[0] / 2, size[1] / 2, size[2])
+    ):
+        raise SceneError(
+            f"{_where(source, oid, 'wall')}: must be the wall thickness in metres, above 0, "
+            f"under half the length and width and under the height, got {wall!r}"
+        )
     return ObjectState(
         id=oid,
         label=label.strip(),
@@ -465,6 +492,7 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
         z=float(z),
         stackable=stackable,
         container=container,
+        wall=float(wall),
     )
 
 
@@ -491,7 +519,7 @@ def validate_scene(scene: Scene, *, source: str = "scene") -> None:
                 )
             if any(b.id == o.id for b in scene.chain_below(o)) or o.on == o.id:
                 raise SceneError(f"{_where(source, o.id, 'on')}: the `on` chain loops back to it")
-            if abs(o.z - scene.base_height(o)) > Z_TOLERANCE:
+            if abs(o.z - scene.base_height(o)) > Z_TOLERANCE and not _on_floor(o, below):
                 raise SceneError(
                     f"{_where(source, o.id, 'z')}: z {o.z:.3f} m is not the top of '{o.on}' "
                     f"({scene.base_height(o):.3f} m); fix z or leave it out"
@@ -518,6 +546,13 @@ def validate_scene(scene: Scene, *, source: str = "scene") -> None:
                     f"{_where(source, a.id, 'pose')}: overlaps '{b.id}'; move one of them "
                     f"or set 'on' if it rests on the other"
                 )
+
+
+def _on_floor(o: ObjectState, container: ObjectState) -> bool:
+    """SPEC: contents of a container rest between its floor (z + wall) and its rim."""
+    return container.container and (
+        container.z + container.wall - Z_TOLERANCE <= o.z <= container.top + Z_TOLERANCE
+    )
 
 
 def scene_from_dict(data: Any, *, source: str = "scene", validate: bool = True) -> Scene:

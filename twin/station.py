@@ -31,9 +31,9 @@ from twin.cell import MODELS_DIR, CellConfig, load_cell_config
 from twin.errors import SceneError
 from twin.objects import (
     REST_SPHERE_RADIUS,
+    object_geometries,
     object_inertia,
     object_pose,
-    object_shape,
     rest_points,
     set_object_poses,
 )
@@ -132,12 +132,14 @@ def _add_object(plant, obj: ObjectState, *, friction: float):
     from pydrake.multibody.plant import CoulombFriction
 
     instance = plant.AddModelInstance(obj.id)
-    shape = object_shape(obj)
+    # A container is its walls and floor (objects.object_geometries).
+    solids = object_geometries(obj)
     body = plant.AddRigidBody(obj.id, instance, object_inertia(obj))
     rgb = obj.color if obj.color is not None else _default_color(obj)
-    plant.RegisterVisualGeometry(
-        body, RigidTransform(), shape, f"{obj.id}_visual", np.array([*rgb, 1.0])
-    )
+    for suffix, X_OS, shape in solids:
+        plant.RegisterVisualGeometry(
+            body, X_OS, shape, f"{obj.id}_visual{suffix}", np.array([*rgb, 1.0])
+        )
     props = ProximityProperties()
     # Point contact, rigid: hydroelastic objects rest more faithfully but simulate ~25x
     # slower here.
@@ -146,7 +148,8 @@ def _add_object(plant, obj: ObjectState, *, friction: float):
         friction=CoulombFriction(friction, friction),
         properties=props,
     )
-    plant.RegisterCollisionGeometry(body, RigidTransform(), shape, f"{obj.id}_collision", props)
+    for suffix, X_OS, shape in solids:
+        plant.RegisterCollisionGeometry(body, X_OS, shape, f"{obj.id}_collision{suffix}", props)
     # Stacks rest on these points, not on one point of a face (see objects.rest_points).
     for k, p_OS in enumerate(rest_points(obj)):
         plant.RegisterCollisionGeometry(

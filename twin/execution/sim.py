@@ -122,7 +122,8 @@ def read_scene(station, context, scene: Scene) -> Scene:
             if sup.id == obj.id or not sup.is_stackable:
                 continue
             s_pose, s_z = poses[sup.id]
-            top = s_z + sup.height / 2
+            # What rests on it stands at its top, or on a container's floor (SPEC `wall`).
+            top = s_z - sup.height / 2 + sup.rest_height
             fp = sup.moved(s_pose).footprint()
             if (
                 point_in_polygon(np.array([pose.x, pose.y]), fp)

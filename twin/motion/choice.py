@@ -123,6 +123,11 @@ def _footprints(X_TG, opening: float) -> list[tuple[np.ndarray, float]]:
     return out
 
 
+def pad_footprints(X_TG, opening: float) -> list[np.ndarray]:
+    """Footprints in T of the two open finger pads (``_footprints``' first two)."""
+    return [fp for fp, _ in _footprints(X_TG, opening)[:2]]
+
+
 def _pad_gap(scene: Scene, obj: ObjectState, X_TO, grasp: Grasp, support: str | None) -> float:
     # Least footprint distance from the gripper's parts to a neighbour tall enough to
     # reach them (a cheap ranking; Drake's checker decides).

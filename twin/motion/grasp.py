@@ -89,6 +89,44 @@ def _axes(obj: ObjectState) -> list[tuple[str, float, float]]:
     return sorted(both, key=lambda a: a[1])
 
 
+# Rim grasps of a container (SPEC `wall`): the fingertips this far below its rim ...
+RIM_GRIP_DEPTH_M = 0.025
+# ... and at least this far above its floor; the opening this much wider than the wall
+# for the approach, the inner finger that far inside it.
+RIM_FLOOR_CLEARANCE_M = 0.005
+RIM_APPROACH_CLEARANCE_M = 0.02
+# Grasp points around a round rim (every 360/n deg), and along a box's wall (its middle,
+# and these fractions of the wall's length either side of it).
+RIM_POINTS = 8
+RIM_WALL_OFFSETS = (0.25,)
+
+
+# An object whose open fingers would not fit inside a container's walls at the floor is
+# let go with the fingertips this far above the rim, to drop (at most MAX_RELEASE_DROP_M)
+# and settle on the floor.
+RIM_RELEASE_CLEARANCE_M = 0.005
+MAX_RELEASE_DROP_M = 0.04
+
+
+def release_drop(
+    obj: ObjectState, container: ObjectState, tcp_above_bottom: float | None = None
+) -> float:
+    """How far above the container's floor obj's bottom is let go so that the fingertips
+    clear the rim by RIM_RELEASE_CLEARANCE_M (0: they already do)."""
+    tcp = grasp_height(obj) if tcp_above_bottom is None else tcp_above_bottom
+    tips = container.floor + tcp - FINGERTIP_DEPTH_M
+    return max(0.0, container.top + RIM_RELEASE_CLEARANCE_M - tips)
+
+
+def rim_graspable(obj: ObjectState) -> bool:
+    """Whether a container's rim can be held: one finger inside its wall, one outside,
+    the pads on its wall above the floor (SPEC `wall`)."""
+    if not obj.container:
+        return False
+    depth = obj.height - obj.wall - RIM_FLOOR_CLEARANCE_M
+    return depth >= MIN_PAD_CONTACT_M and _fits(obj.wall)
+
+
 def fit_problem(obj: ObjectState) -> str | None:
     """Why no grasp of the RG2 can hold obj (None when one can): too thin or too wide.
 
@@ -102,7 +140,7 @@ def fit_problem(obj: ObjectState) -> str | None:
             f"on and grip at least {MIN_PAD_CONTACT_M * 1000:.0f} mm of its side (it needs "
             f"{MIN_GRASP_HEIGHT_M * 1000:.0f} mm); slide it by hand or choose another object"
         )
-    if not any(_fits(across) for _, across, _ in _axes(obj)):
+    if not any(_fits(across) for _, across, _ in _axes(obj)) and not rim_graspable(obj):
         return (
             f"cannot grasp '{obj.id}': it is {length * 1000:.0f} x {width * 1000:.0f} mm and the "
             f"RG2 opens only {RG2_STROKE_M * 1000:.0f} mm; move a smaller object instead"
@@ -160,7 +198,64 @@ def grasp_candidates(obj: ObjectState) -> list[Grasp]:
                 width = across * math.sqrt(max(0.0, 1.0 - (2.0 * offset / along) ** 2))
             g = _grasp(obj, axis, width, offset)
             out += [g, flipped(g)]
-    return out
+    # A container is also held by its rim (the only way when it is wider than the stroke).
+    return out + rim_candidates(obj)
+
+
+def _rim_height(obj: ObjectState) -> float:
+    # TCP height above the bottom: the fingertips RIM_GRIP_DEPTH_M below the rim, at most
+    # down to RIM_FLOOR_CLEARANCE_M above the floor.
+    depth = min(RIM_GRIP_DEPTH_M, obj.height - obj.wall - RIM_FLOOR_CLEARANCE_M)
+    return obj.height - depth + FINGERTIP_DEPTH_M
+
+
+def rim_candidates(obj: ObjectState) -> list[Grasp]:
+    """Rim grasps of a container: the wall between the pads, the closing axis across it
+    (the outline's normal there), at points around a round rim or along a box's walls,
+    each with its flip. The nearest to the robot (+y) come first."""
+    if not rim_graspable(obj):
+        return []
+    length, width, _ = obj.size
+    t = obj.wall
+    a, b = length / 2 - t / 2, width / 2 - t / 2
+    points: list[tuple[float, float, float]] = []  # (x, y, normal angle) in O
+    if obj.shape == "box":
+        for nx, ny, half_along in ((0, 1, a), (0, -1, a), (1, 0, b), (-1, 0, b)):
+            for f in (0.0, *RIM_WALL_OFFSETS, *(-f for f in RIM_WALL_OFFSETS)):
+                d = f * 2 * half_along
+                if abs(d) + PAD_WIDTH_M / 2 + t > half_along:
+                    continue
+                x = nx * a if nx else d
+                y = ny * b if ny else d
+                points.append((x, y, math.atan2(ny, nx)))
+    else:
+        for k in range(RIM_POINTS):
+            th = 2 * math.pi * k / RIM_POINTS
+            x, y = a * math.cos(th), b * math.sin(th)
+            # The ellipse's outward normal.
+            points.append((x, y, math.atan2(y / (b * b), x / (a * a))))
+    z = _rim_height(obj) - obj.height / 2
+    out: list[Grasp] = []
+    for x, y, normal in points:
+        g = Grasp(
+            object_id=obj.id,
+            X_OG=RigidTransform(R_top_down(normal), [x, y, z]),
+            closing_width_m=t,
+            open_width_m=min(RG2_STROKE_M, t + 2 * RIM_APPROACH_CLEARANCE_M),
+            axis="rim",
+            force_n=GRIP_FORCE_N,
+            kind="rim",
+            angle_deg=math.degrees(math.atan2(y, x)),
+        )
+        out += [g, flipped(g)]
+    # The robot stands at +y: the rim's far side (in T) is nearer it, reached more easily.
+    yaw = obj.pose.yaw
+    return sorted(
+        out,
+        key=lambda g: (
+            -(math.sin(yaw) * g.X_OG.translation()[0] + math.cos(yaw) * g.X_OG.translation()[1])
+        ),
+    )
 
 
 def choose_grasp(obj: ObjectState, scene=None) -> Grasp:
@@ -184,6 +279,11 @@ def flipped(grasp: Grasp) -> Grasp:
 
 def describe(grasp: Grasp) -> str:
     """A grasp in words: "across its width (70 mm), 20 mm off centre, flipped"."""
+    if grasp.kind == "rim":
+        words = [
+            f"by its rim ({grasp.closing_width_m * 1000:.0f} mm wall) at {grasp.angle_deg:.0f} deg"
+        ]
+        return ", ".join(words + (["flipped"] if grasp.flipped else []))
     side = "width" if grasp.axis == "y" else "length"
     words = [f"across its {side} ({grasp.closing_width_m * 1000:.0f} mm)"]
     if abs(grasp.offset_m) > 1e-9:

@@ -186,6 +186,12 @@ def keyframe_poses(
     X_TO_goal = _raised(X_TO_goal, PLACE_DROP_M)
     X_TG_grasp = X_TO_start @ grasp.X_OG
     X_TG_place = X_TO_goal @ grasp.X_OG
+    drop = _release_drop(after, after.get(obj.id), grasp, X_TG_place)
+    if drop > 0.0:
+        # The open fingers do not fit inside the container's walls: let go from above the
+        # rim (the object settles on the floor).
+        X_TO_goal = _raised(X_TO_goal, drop)
+        X_TG_place = _raised(X_TG_place, drop)
     # Lift high enough that the object's bottom clears everything else by 4 cm
     tallest = max(
         (scene.base_height(o) + o.height for o in scene.objects if o.id != obj.id), default=0.0
@@ -205,6 +211,24 @@ def keyframe_poses(
         ("retreat", _raised(X_TG_place, APPROACH_HEIGHT_M)),
     ]
     return poses, X_TO_goal
+
+
+def _release_drop(after: Scene, obj: ObjectState, grasp: Grasp, X_TG_place) -> float:
+    # How far to raise the release in a container so that the open fingers clear its rim
+    # (0: they fit inside its walls, or it is no container).
+    from twin.motion.choice import MIN_FINGER_GAP_M, pad_footprints
+    from twin.motion.grasp import release_drop
+    from twin.relations import inside_inner
+
+    if obj.on is None or not after.has(obj.on) or not after.get(obj.on).container:
+        return 0.0
+    box = after.get(obj.on)
+    opening = min(grasp.closing_width_m + MIN_FINGER_GAP_M, grasp.open_width_m)
+    pads = pad_footprints(X_TG_place, opening)
+    if all(inside_inner(fp, box) for fp in pads):
+        return 0.0
+    tcp = X_TG_place.translation()[2] - obj.z
+    return release_drop(obj, box, tcp)
 
 
 def _solve_chain(station, poses, q_start, context) -> list[Keyframe] | str:

@@ -48,6 +48,12 @@ class Grasp:
     offset_m: float = 0.0
     # Whether it is turned 180 deg about the approach axis from its unflipped form.
     flipped: bool = False
+    # "box": the fingers either side of the whole object; "rim": a container's wall
+    # between them, one finger inside it, one outside (``angle_deg`` says where).
+    kind: str = "box"
+    # Rim grasps: where on the rim, the angle of the grasp point from the container's x
+    # axis in its frame, degrees.
+    angle_deg: float = 0.0
 
 
 @dataclass(frozen=True)

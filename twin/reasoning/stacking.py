@@ -27,12 +27,10 @@ import numpy as np
 from twin.geometry import wrap_angle
 from twin.reasoning import freespace
 from twin.reasoning.types import AsideMove, Placement, Refusal, StepProposal, StepRequest
-from twin.relations import Relation, footprint_inside, holds, validity_violations
+from twin.relations import Relation, fits_inside, holds, inside_inner, validity_violations
 from twin.scene import ObjectState, Pose2, Scene
 from twin.verification.stability import above, stack_bottom, stack_problems
 
-# A container's walls take this much of its footprint on every side, metres.
-CONTAINER_WALL_M = 0.005
 # Gap between an object taken off (or moved aside) and the stack it came from, metres.
 OFF_GAP_M = 0.04
 
@@ -135,29 +133,29 @@ def _square_yaws(target: ObjectState, base: ObjectState, turn: int = 0) -> list[
 
 
 def _inner_half(container: ObjectState) -> tuple[float, float]:
-    """Half extents of the container's inside: its footprint less the walls."""
+    """Half extents of the container's inside: its footprint less its walls (SPEC `wall`)."""
     return (
-        max(container.length / 2 - CONTAINER_WALL_M, 1e-4),
-        max(container.width / 2 - CONTAINER_WALL_M, 1e-4),
+        max(container.length / 2 - container.wall, 1e-4),
+        max(container.width / 2 - container.wall, 1e-4),
     )
 
 
 def inside_rim(points: np.ndarray, container: ObjectState) -> bool:
     """Whether points (N x 2, in T) lie inside the container's walls: an ellipse for a
     cylinder (a bowl, a mug), a rectangle for a box (a basket)."""
-    c, s = math.cos(-container.pose.yaw), math.sin(-container.pose.yaw)
-    d = np.asarray(points, float).reshape(-1, 2) - np.array([container.pose.x, container.pose.y])
-    lx = c * d[:, 0] - s * d[:, 1]
-    ly = s * d[:, 0] + c * d[:, 1]
-    a, b = _inner_half(container)
-    if container.shape == "cylinder":
-        return bool(((lx / a) ** 2 + (ly / b) ** 2 <= 1.0 + 1e-9).all())
-    return bool((np.abs(lx) <= a + 1e-9).all() and (np.abs(ly) <= b + 1e-9).all())
+    return inside_inner(points, container)
 
 
 def fingers_inside(obj: ObjectState, container: ObjectState) -> bool:
     """Whether the RG2's open fingers around obj (at its pose) stay inside the walls."""
     return inside_rim(freespace.finger_rects(obj), container)
+
+
+def _drops_in(obj: ObjectState, container: ObjectState) -> bool:
+    """Whether obj may be let go above the rim: a short drop onto the floor."""
+    from twin.motion.grasp import MAX_RELEASE_DROP_M, release_drop
+
+    return release_drop(obj, container) <= MAX_RELEASE_DROP_M
 
 
 def _finger_span(obj: ObjectState) -> float:
@@ -177,11 +175,13 @@ def _into_container(
     fingers_any = False
 
     def fits(cand: ObjectState) -> bool:
-        # The SPEC's rim (the footprint inside the container's) and the real walls.
-        return footprint_inside(cand, box) and inside_rim(cand.footprint(), box)
+        # SPEC: its real outline inside the inner outline (round in round).
+        return fits_inside(cand, box)
 
     def ok(cand: ObjectState) -> bool:
-        return fits(cand) and fingers_inside(cand, box)
+        # The open fingers fit inside the walls at the floor, or it is let go from just
+        # above the rim (motion does the same) and settles on the floor.
+        return fits(cand) and (fingers_inside(cand, box) or _drops_in(cand, box))
 
     ideals = []
     for yaw in _square_yaws(target, box, turn):

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from twin.geometry import point_in_polygon
-from twin.objects import object_pose, object_shape
+from twin.objects import object_geometries, object_pose
 from twin.scene import WORKSPACE_TOLERANCE, ObjectState, Scene
 
 # Two objects that do not rest on one another must be at least this far apart.
@@ -76,12 +76,14 @@ class GeometryTwin:
         self._names = {}
         for obj in scene.objects:
             frame = sg.RegisterFrame(src, GeometryFrame(obj.id))
-            gid = sg.RegisterGeometry(
-                src, frame, GeometryInstance(RigidTransform(), object_shape(obj), obj.id)
-            )
-            sg.AssignRole(src, gid, ProximityProperties())
+            # A container is its walls and floor (objects.object_geometries).
+            for suffix, X_OS, shape in object_geometries(obj):
+                gid = sg.RegisterGeometry(
+                    src, frame, GeometryInstance(X_OS, shape, f"{obj.id}{suffix}")
+                )
+                sg.AssignRole(src, gid, ProximityProperties())
+                self._names[gid] = obj.id
             self._frames[obj.id] = frame
-            self._names[gid] = obj.id
         sx, sy = scene.workspace.size_x, scene.workspace.size_y
         # The table top: larger than the workspace, its surface at z = 0.
         anchored = {
@@ -125,7 +127,7 @@ class GeometryTwin:
 def twin_key(scene: Scene) -> tuple:
     """What a geometry twin depends on: the workspace and each object's id, shape and size."""
     ws = (scene.workspace.size_x, scene.workspace.size_y)
-    return ws, tuple((o.id, o.shape, tuple(o.size)) for o in scene.objects)
+    return ws, tuple((o.id, o.shape, tuple(o.size), o.container and o.wall) for o in scene.objects)
 
 
 class GeometryTwinCache:
@@ -214,7 +216,9 @@ def geometry_problems(
         and any other object that is not their support (None when nothing is within 5 cm).
     """
     moved = set(moved)
-    pair = {(p.a, p.b): p.distance for p in twin.distances(after)}
+    pair: dict[tuple[str, str], float] = {}
+    for p in twin.distances(after):  # a container's walls and floor: the nearest counts
+        pair[(p.a, p.b)] = min(p.distance, pair.get((p.a, p.b), math.inf))
     problems: list[str] = []
     least: float | None = None
     for (a, b), d in sorted(pair.items(), key=lambda kv: kv[1]):

@@ -126,6 +126,11 @@ def aspect_problem(scene: Scene, obj: ObjectState) -> str | None:
     chain = scene.chain_below(obj)
     if not chain:
         return None
+    # SPEC: an object standing in a container is held by its walls, as long as its centre
+    # of mass is below the rim plus half its height; slenderness is for free stacks.
+    for below in chain:
+        if below.container and obj.z + obj.height / 2 <= below.top + obj.height / 2 + 1e-9:
+            return None
     bottom = chain[-1]
     height = obj.z + obj.height - bottom.z
     narrow = min(min(o.length, o.width) for o in [obj, *chain] if not o.support)

@@ -51,9 +51,9 @@ def settle_stacks(
 
     from twin.objects import (
         REST_SPHERE_RADIUS,
+        object_geometries,
         object_inertia,
         object_pose,
-        object_shape,
         rest_points,
     )
     from twin.station import CONTACT_APPROXIMATION
@@ -91,9 +91,10 @@ def settle_stacks(
         obj = scene.get(oid)
         instance = plant.AddModelInstance(f"stack_{oid}")
         body = plant.AddRigidBody(oid, instance, object_inertia(obj))
-        plant.RegisterCollisionGeometry(
-            body, RigidTransform(), object_shape(obj), f"{oid}_collision", material()
-        )
+        for suffix, X_OS, shape in object_geometries(obj):
+            plant.RegisterCollisionGeometry(
+                body, X_OS, shape, f"{oid}_collision{suffix}", material()
+            )
         for k, p_OS in enumerate(rest_points(obj)):
             plant.RegisterCollisionGeometry(
                 body, RigidTransform(p_OS), Sphere(REST_SPHERE_RADIUS), f"{oid}_rest{k}", material()
