@@ -8,12 +8,14 @@ otherwise nothing moves.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Protocol
 
 from twin.errors import TwinError
+from twin.geometry import wrap_angle
 from twin.reasoning.types import (
     ParsedClause,
     ParsedInstruction,
@@ -22,6 +24,7 @@ from twin.reasoning.types import (
     StepPlanner,
     StepRequest,
 )
+from twin.relations import KEEP_POSITION_TOL, KEEP_YAW_TOL_DEG
 from twin.result import (
     CheckOutcome,
     Move,
@@ -133,6 +136,9 @@ def _plan_clause(
         failures = tuple(c for c in checks if not c.ok)
         moves = tuple(Move(p.id, p.pose, p.on) for p in proposal.placements)
         if not failures:
+            # A relation that already holds costs no move: an object "put" where it stands
+            # is not picked up and put back.
+            moves = tuple(m for m in moves if not _stays(current, m))
             return StepResult(
                 instruction=clause.text,
                 moves=moves,
@@ -155,6 +161,18 @@ def _plan_clause(
         f"'{clause.text}': no proposal passed verification in {max_rounds} round(s); last: {last}",
         tuple(rejected),
     )
+
+
+def _stays(scene: Scene, move: Move) -> bool:
+    """Whether a move leaves its object where it is (SPEC's keep-pose tolerances)."""
+    if not scene.has(move.id):
+        return False
+    o = scene.get(move.id)
+    if o.on != move.on:
+        return False
+    d = math.hypot(o.pose.x - move.to.x, o.pose.y - move.to.y)
+    turn = abs(math.degrees(wrap_angle(o.pose.yaw - move.to.yaw)))
+    return d <= KEEP_POSITION_TOL and turn <= KEEP_YAW_TOL_DEG
 
 
 def plan_instruction(

@@ -22,7 +22,7 @@ FINGER_THICKNESS = 0.012
 FINGER_WIDTH = 0.020
 FINGER_OFFSET = 0.005
 # Margin around the pads when judging whether a neighbour is in their way.
-FINGER_MARGIN = 0.003
+FINGER_MARGIN = 0.002
 # The RG2's housing above the fingers: 95 mm along the closing axis, 58 mm across, its
 # bottom 55 mm above the TCP (a neighbour taller than that is in its way too).
 HOUSING_ALONG = 0.095

@@ -303,7 +303,14 @@ class StackPlanner:
             )
         # A stacking that already holds (a tower built part way, seen again after a
         # re-plan) costs nothing: its object stays where it is, while the rest is built.
+        # A pair whose base the clause still moves is not standing: it is built again there.
         standing = [r for r in stack if r.name == "on" and holds(scene, r)]
+        while True:
+            moving = {_rel_ids(scene, r)[0] for r in stack if r not in standing}
+            kept = [r for r in standing if _rel_ids(scene, r)[1] not in moving]
+            if kept == standing:
+                break
+            standing = kept
         if standing and (plain or len(standing) < len(stack)):
             stack = [r for r in stack if r not in standing]
         order = _order(scene, [*plain, *stack])
@@ -330,6 +337,15 @@ class StackPlanner:
                 if o.id not in {a.id for a in aside}
             ]
             riders.sort(key=lambda o: -o.z)
+            holder = working.get(oid)
+            if holder.container and riders and oid in moved and why_word.endswith("picked up"):
+                # Taking a container's contents out, unasked, and leaving them behind is
+                # not what "move the bowl" means; carrying them along is not planned yet.
+                held = ", ".join(o.id for o in riders)
+                return Refusal(
+                    f"{oid} holds {held}: the twin does not yet carry a container's contents "
+                    f"with it; take {held} out first, then move {oid}"
+                )
             for o in riders:
                 spot = _to_table(working, working.get(o.id))
                 if spot is None:

@@ -165,8 +165,10 @@ class _Reader:
             after = units[k + 1 : end]
             if phrase.kind == "tower_of":
                 targets, refs, used, too = self._objects(after), [], len(after), False
+                self._one_group = _one_group(after)
             else:
                 targets = self._targets(units[start:k], prev_targets)
+                self._one_group = _one_group(units[start:k])
                 refs, used, too = self._references(after, phrase, targets, earlier)
             if not targets:
                 raise ClauseError(
@@ -408,7 +410,9 @@ class _Reader:
             if not targets:
                 raise ClauseError(f"nothing is left to put {phrase.text} the reference")
         if kind in ("stack", "tower_of"):
-            return self._group("stack", targets, refs, ws), refs, targets[1:]
+            ordered = not self._one_group
+            rels = self._group("stack", targets, refs, ws, ordered=ordered)
+            return rels, refs, [self.scene.get(r.args[0]) for r in rels]
         if kind in ("together", "each_beside", "each_near", "each_far"):
             return self._group(kind, targets, refs, ws), refs, targets
         if kind == "together_with":
@@ -478,7 +482,12 @@ class _Reader:
                 return f"{colour} {label_text(obj)}"
         return obj.id.replace("_", " ")
 
-    def _group(self, kind: str, targets: list[ObjectState], refs, ws) -> list[Relation]:
+    # Whether the objects of the last tower phrase were named as one group (no order).
+    _one_group = False
+
+    def _group(
+        self, kind: str, targets: list[ObjectState], refs, ws, *, ordered: bool = True
+    ) -> list[Relation]:
         if len(targets) < 2:
             raise ClauseError(f"'{_text(ws)}' needs at least two objects")
         ids = [t.id for t in targets]
@@ -490,7 +499,11 @@ class _Reader:
             return [Relation("near", (ids[0], ids[1]))]
         if kind == "each_far":
             return [Relation("far_from", (a, b)) for a, b in itertools.combinations(ids, 2)]
-        # A tower: the first named is the base, each next one on the one before.
+        # A tower: the first named is the base, each next one on the one before; with no
+        # order stated ("stack the blocks": one group named at once) the biggest footprint
+        # goes at the bottom (equal ones in the scene's order).
+        if not ordered:
+            targets = sorted(targets, key=lambda o: -o.footprint_area)
         out = []
         for below, above in itertools.pairwise(targets):
             if not _can_hold(below):
@@ -511,8 +524,9 @@ class _Reader:
             out = [Relation("off", (o.id, o.on)) for o in resting]
             return Reading(tuple(out), tuple(o.id for o in resting), tuple(o.on for o in resting))
         if verbs & {"stack", "stacks", "stacking", "pile", "piles"} and len(objs) >= 2:
-            rels = self._group("stack", objs, [], ws)
-            return Reading(tuple(rels), tuple(o.id for o in objs[1:]), (objs[0].id,))
+            rels = self._group("stack", objs, [], ws, ordered=not _one_group(units))
+            base = rels[0].args[1]
+            return Reading(tuple(rels), tuple(r.args[0] for r in rels), (base,))
         # "then the potato (too)": the last placement again, for the objects named now.
         repeat = any(u.kind == "too" for u in units) or not self.verbs
         if repeat and objs and self.ctx.relations:
@@ -598,3 +612,10 @@ def read_clause(ws: list[str], scene: Scene, context: Context, nouns: Nouns) -> 
     if not ws:
         raise ClauseError("I did not understand the clause: say what to put where")
     return _Reader(scene, context, nouns).read(ws)
+
+
+def _one_group(units: list[Unit]) -> bool:
+    """Whether these units name their objects in one plural noun phrase ("the blocks",
+    "the three boxes"), which states no order."""
+    nps = [u for u in units if u.kind == "np"]
+    return len(nps) == 1 and nps[0].mention is not None and len(nps[0].mention.objects) > 1
