@@ -21,6 +21,13 @@ SUPPORTED = (
 )
 
 
+# "closest to", "furthest from" after a noun: the relation that picks one of its objects.
+SUPERLATIVES = {
+    **{(w, "to"): "near" for w in ("closest", "nearest", "closer", "nearer")},
+    **{(w, "from"): "far_from" for w in ("furthest", "farthest", "further", "farther")},
+}
+
+
 @dataclass
 class Unit:
     """One piece of a clause."""
@@ -85,8 +92,15 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
             continue
         if w in lexicon.NEGATIONS:
             raise ClauseError(f"'{w}': I do not act on negated instructions; say what to put where")
-        if w in phrases.UNSUPPORTED_VERBS and not (
-            units and units[-1].kind == "np" and nouns.knows(w)
+        prev = ws[i - 1] if i else ""
+        if w == "clear" and {"off", "from", "out"} & set(ws[i + 1 :]) and not units:
+            units.append(Unit("verb", ["remove"]))  # "clear everything off the mat"
+            i += 1
+            continue
+        if (
+            w in phrases.UNSUPPORTED_VERBS
+            and not (units and units[-1].kind == "np" and nouns.knows(w))
+            and not (prev in lexicon.DETERMINERS and w in lexicon.COLOR_ALIASES)
         ):
             raise ClauseError(
                 f"'{w}' is not a placement the twin supports: it only moves objects so that "
@@ -96,6 +110,20 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
         if n:
             units.append(Unit("except", ws[i : i + n]))
             i += n
+            continue
+        nxt = ws[i + 1] if i + 1 < len(ws) else ""
+        if units and units[-1].kind == "np" and (w, nxt) in SUPERLATIVES:
+            # "the block closest to the duck": a relation that picks the object.
+            kind = SUPERLATIVES[(w, nxt)]
+            units.append(Unit("that", [w]))
+            units.append(
+                Unit("rel", ws[i : i + 2], phrase=phrases.Phrase(kind, f"{w} {nxt}", "most"))
+            )
+            i += 2
+            continue
+        if w in ("that", "which", "whose") and units and units[-1].kind == "np":
+            units.append(Unit("that", [w]))  # "the can that's next to the bottle"
+            i += 1
             continue
         if w in lexicon.CONJUNCTIONS:
             units.append(Unit("conj", [w]))
@@ -148,8 +176,16 @@ def _in_np(ws: list[str], j: int, nouns: Nouns | None = None) -> bool:
         return False
     if w in lexicon.CONJUNCTIONS or w in lexicon.NEGATIONS or w in ("too", "also"):
         return False
+    if (w, ws[j + 1] if j + 1 < len(ws) else "") in SUPERLATIVES:
+        return False
     if w == "of":
-        return prev in lexicon.MEASURES or prev in lexicon.UNIVERSAL or prev in ("one", "two")
+        nxt = ws[j + 1] if j + 1 < len(ws) else ""
+        return (
+            prev in lexicon.MEASURES
+            or prev in lexicon.UNIVERSAL
+            or prev in ("one", "two")
+            or (prev, nxt) in nouns.of_joins
+        )
     if w in lexicon.DETERMINERS:
         return prev == "of" or prev in lexicon.UNIVERSAL
     if w in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL or _except_at(ws, j):
