@@ -98,8 +98,9 @@ def test_a_relation_that_already_holds_costs_no_motion():
     )
     result = _plan(scene, "put the eggplant near the plate", reference=BY_ID["lemon_near_glass"])
     _valid(scene, result)
-    to = result.steps[0].moves[0].to
-    assert math.hypot(to.x + 0.175, to.y) < 0.02
+    # Issue 23: no move at all (not a pick and a put back where it stood).
+    assert result.ok and result.steps[0].moves == ()
+    assert result.steps[0].state.get("eggplant").pose == scene.get("eggplant").pose
 
 
 def test_a_small_move_is_preferred_when_the_relation_needs_one():

@@ -158,3 +158,34 @@ def in_convex(points: np.ndarray, poly: np.ndarray, *, tol: float = 1e-9) -> np.
 def wrap_angle(a: float) -> float:
     """Angle wrapped to (-pi, pi]."""
     return math.atan2(math.sin(a), math.cos(a))
+
+
+def rim_points(
+    shape: str,
+    length: float,
+    width: float,
+    wall: float,
+    *,
+    round_points: int = 8,
+    wall_offsets: tuple[float, ...] = (0.25,),
+    pad_width: float = 0.02,
+) -> list[tuple[float, float, float]]:
+    """Where a container's rim may be held, in its frame O: (x, y, outward normal angle)
+    on the centre line of its wall; ``round_points`` around a round or elliptic rim, the
+    middle of each side of a box and ``wall_offsets`` of its length either side (where a
+    pad of ``pad_width`` still lies on the side)."""
+    a, b = length / 2 - wall / 2, width / 2 - wall / 2
+    out: list[tuple[float, float, float]] = []
+    if shape == "box":
+        for nx, ny, half_along in ((0, 1, a), (0, -1, a), (1, 0, b), (-1, 0, b)):
+            for f in (0.0, *wall_offsets, *(-f for f in wall_offsets)):
+                d = f * 2 * half_along
+                if abs(d) + pad_width / 2 + wall > half_along:
+                    continue
+                out.append((nx * a if nx else d, ny * b if ny else d, math.atan2(ny, nx)))
+        return out
+    for k in range(round_points):
+        th = 2 * math.pi * k / round_points
+        x, y = a * math.cos(th), b * math.sin(th)
+        out.append((x, y, math.atan2(y / (b * b), x / (a * a))))
+    return out

@@ -21,6 +21,7 @@ from twin.errors import PlanningError
 from twin.geometry import polygon_gap, rectangle
 from twin.motion.grasp import (
     FINGERTIP_DEPTH_M,
+    MAX_RELEASE_DROP_M,
     PAD_WIDTH_M,
     describe,
     fit_problem,
@@ -30,8 +31,10 @@ from twin.motion.types import Grasp, Keyframe
 from twin.objects import object_pose
 from twin.scene import ObjectState, Pose2, Scene
 
-# The fingers open at least this much wider than the object at the grasp and release.
+# The fingers open at least this much wider than the object at the grasp and release ...
 MIN_FINGER_GAP_M = 0.01
+# ... and at a release between a container's walls, where nothing wider fits, this much.
+MIN_RELEASE_GAP_M = 0.004
 # Finger thickness along the closing axis (the RG2 model's 12 mm pads).
 _PAD_THICKNESS_M = 0.012
 # The RG2 housing (x_G by y_G) and how far above the TCP its bottom is; the D435 beside
@@ -240,17 +243,44 @@ def _first_collision(model, scene, obj, goal, chain, grasp, on) -> GraspFailure 
         ),
         ("retreat", "release", after, dict(opening=narrow, ignore=obj.id), on),
     )
+    release = min(grasp.closing_width_m + MIN_RELEASE_GAP_M, grasp.open_width_m)
     for name, start, sc, kw, support in checks:
-        model.configure(sc, **kw)
         qs = [k[name]] if start is None else list(interpolate(k[start], k[name]))
-        for q in qs:
-            if not model.is_free(q):
-                where = obj.pose if name in _PICK else goal
-                carried = "carry" in kw
-                return _collision_failure(
-                    model, obj, grasp, name, q, kw["opening"], carried, support, where
-                )
+        # Letting go between a container's walls: the narrowest release opening if the
+        # usual one does not pass (the motion planner's ``_opening`` does the same).
+        openings = [kw["opening"]] + ([release] if name == "retreat" else [])
+        hit = None
+        for opening in openings:
+            model.configure(sc, **{**kw, "opening": opening})
+            hit = next((q for q in qs if not model.is_free(q)), None)
+            if hit is None:
+                break
+        if hit is not None:
+            where = obj.pose if name in _PICK else goal
+            carried = "carry" in kw
+            model.configure(sc, **kw)
+            return _collision_failure(
+                model, obj, grasp, name, hit, kw["opening"], carried, support, where
+            )
     return None
+
+
+def _release_failure(obj, grasp, goal, on, drop) -> GraspFailure:
+    return GraspFailure(
+        object_id=obj.id,
+        reason="collision",
+        phase="place",
+        keyframe="release",
+        obstacle=on,
+        robot_part="gripper:rg2_left_finger",
+        message=(
+            f"cannot put '{obj.id}' into '{on}' at ({goal.x:.3f}, {goal.y:.3f}): the RG2's "
+            f"open fingers (grasp {describe(grasp)}) do not fit inside its walls, and letting "
+            f"go above its rim would drop it {drop * 100:.0f} cm (at most "
+            f"{MAX_RELEASE_DROP_M * 100:.0f}); put it in a wider container"
+        ),
+        grasp=grasp,
+    )
 
 
 def _reach_failure(obj, grasp, name, goal) -> GraspFailure:
@@ -310,7 +340,7 @@ def grasp_options(
     Raises:
         GraspRefusal: none passes; its failure names the nearest miss.
     """
-    from twin.motion.ik import _solve_chain, keyframe_poses
+    from twin.motion.ik import _solve_chain, keyframe_poses, release_drop_of
 
     fit = fit_failure(obj) if grasps is None else None
     if fit is not None:
@@ -328,6 +358,10 @@ def grasp_options(
     failures: list[GraspFailure] = []
     for g in ranked:
         poses, _ = keyframe_poses(scene, obj, goal, grasp=g, on=on)
+        drop = release_drop_of(scene, obj, goal, grasp=g, on=on)
+        if drop > MAX_RELEASE_DROP_M:
+            failures.append(_release_failure(obj, g, goal, on, drop))
+            continue
         chain = _solve_chain(station, poses, q_start, context)
         if isinstance(chain, str):
             failures.append(_reach_failure(obj, g, chain, goal))

@@ -19,6 +19,7 @@ from pydrake.math import RigidTransform, RotationMatrix
 
 from twin.cell import MIN_APPROACH_CLEARANCE_M, RG2_STROKE_M
 from twin.errors import PlanningError
+from twin.geometry import rim_points
 from twin.motion.types import Grasp
 from twin.scene import ObjectState
 
@@ -215,25 +216,16 @@ def rim_candidates(obj: ObjectState) -> list[Grasp]:
     each with its flip. The nearest to the robot (+y) come first."""
     if not rim_graspable(obj):
         return []
-    length, width, _ = obj.size
     t = obj.wall
-    a, b = length / 2 - t / 2, width / 2 - t / 2
-    points: list[tuple[float, float, float]] = []  # (x, y, normal angle) in O
-    if obj.shape == "box":
-        for nx, ny, half_along in ((0, 1, a), (0, -1, a), (1, 0, b), (-1, 0, b)):
-            for f in (0.0, *RIM_WALL_OFFSETS, *(-f for f in RIM_WALL_OFFSETS)):
-                d = f * 2 * half_along
-                if abs(d) + PAD_WIDTH_M / 2 + t > half_along:
-                    continue
-                x = nx * a if nx else d
-                y = ny * b if ny else d
-                points.append((x, y, math.atan2(ny, nx)))
-    else:
-        for k in range(RIM_POINTS):
-            th = 2 * math.pi * k / RIM_POINTS
-            x, y = a * math.cos(th), b * math.sin(th)
-            # The ellipse's outward normal.
-            points.append((x, y, math.atan2(y / (b * b), x / (a * a))))
+    points = rim_points(
+        obj.shape,
+        obj.length,
+        obj.width,
+        t,
+        round_points=RIM_POINTS,
+        wall_offsets=RIM_WALL_OFFSETS,
+        pad_width=PAD_WIDTH_M,
+    )
     z = _rim_height(obj) - obj.height / 2
     out: list[Grasp] = []
     for x, y, normal in points:

@@ -213,17 +213,29 @@ def keyframe_poses(
     return poses, X_TO_goal
 
 
+def release_drop_of(
+    scene: Scene, obj: ObjectState, goal_pose: Pose2, *, grasp: Grasp, on: str | None
+) -> float:
+    """How far above a container's floor the object is let go with this grasp (0: at the
+    floor, its open fingers fit inside the walls; or no container)."""
+    after = scene.replaced(obj.moved(goal_pose, on=on))
+    moved = after.get(obj.id)
+    X_TG = _raised(object_pose(after, moved), PLACE_DROP_M) @ grasp.X_OG
+    return _release_drop(after, moved, grasp, X_TG)
+
+
 def _release_drop(after: Scene, obj: ObjectState, grasp: Grasp, X_TG_place) -> float:
     # How far to raise the release in a container so that the open fingers clear its rim
     # (0: they fit inside its walls, or it is no container).
-    from twin.motion.choice import MIN_FINGER_GAP_M, pad_footprints
+    from twin.motion.choice import MIN_RELEASE_GAP_M, pad_footprints
     from twin.motion.grasp import release_drop
     from twin.relations import inside_inner
 
     if obj.on is None or not after.has(obj.on) or not after.get(obj.on).container:
         return 0.0
     box = after.get(obj.on)
-    opening = min(grasp.closing_width_m + MIN_FINGER_GAP_M, grasp.open_width_m)
+    # The narrowest release opening motion may use there (choice, planner._opening).
+    opening = min(grasp.closing_width_m + MIN_RELEASE_GAP_M, grasp.open_width_m)
     pads = pad_footprints(X_TG_place, opening)
     if all(inside_inner(fp, box) for fp in pads):
         return 0.0

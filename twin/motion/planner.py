@@ -15,7 +15,7 @@ import time
 import numpy as np
 
 from twin.errors import PlanningError
-from twin.motion.choice import MIN_FINGER_GAP_M, grasp_options
+from twin.motion.choice import MIN_FINGER_GAP_M, MIN_RELEASE_GAP_M, grasp_options
 from twin.motion.ik import tcp_pose
 from twin.motion.model import CollisionModel
 from twin.motion.paths import interpolate, plan_path
@@ -84,12 +84,18 @@ def _segment(
     return seg, clearance
 
 
-def _opening(model: CollisionModel, scene: Scene, object_id: str, grasp, q_above, q_at) -> float:
+def _opening(
+    model: CollisionModel, scene: Scene, object_id: str, grasp, q_above, q_at, *, release=False
+) -> float:
     # The widest opening (up to the grasp's approach opening) at which the open fingers
     # pass between the neighbours on the vertical move between q_above and q_at; a close
-    # neighbour gets a narrower opening instead of a refused plan.
+    # neighbour gets a narrower opening instead of a refused plan (at a release, down to
+    # MIN_RELEASE_GAP_M: between a container's walls, as choice checks it).
     lo = min(grasp.closing_width_m + MIN_FINGER_GAP_M, grasp.open_width_m)
-    for width in np.linspace(grasp.open_width_m, lo, 5):
+    widths = list(np.linspace(grasp.open_width_m, lo, 5))
+    if release:
+        widths.append(min(grasp.closing_width_m + MIN_RELEASE_GAP_M, grasp.open_width_m))
+    for width in widths:
         model.configure(scene, opening=float(width), ignore=object_id)
         if all(model.is_free(q) for q in interpolate(q_above, q_at)):
             return float(width)
@@ -200,7 +206,9 @@ def _plan_with(
     move("transfer", k["lift"], k["pre_place"], straight=False, carrying=obj.id)
     model.configure(scene, opening=grasp.closing_width_m, carry=carry, resting_on=on or "table")
     move("lower", k["pre_place"], k["place"], straight=True, carrying=obj.id)
-    place_width = _opening(model, after, obj.id, grasp, k["retreat"].q, k["release"].q)
+    place_width = _opening(
+        model, after, obj.id, grasp, k["retreat"].q, k["release"].q, release=True
+    )
     commands.append(
         GripCommand(GripperCommand(place_width, grasp.force_n, "release"), obj.id, holds=False)
     )

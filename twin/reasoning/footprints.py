@@ -13,7 +13,7 @@ import math
 import numpy as np
 
 from twin.cell import MIN_APPROACH_CLEARANCE_M, RG2_STROKE_M
-from twin.geometry import rectangle, wrap_angle
+from twin.geometry import rectangle, rim_points, wrap_angle
 from twin.scene import ObjectState, Pose2
 
 # The RG2's fingers as footprints: each pad is 12 mm thick along the closing axis and
@@ -21,6 +21,9 @@ from twin.scene import ObjectState, Pose2
 FINGER_THICKNESS = 0.012
 FINGER_WIDTH = 0.020
 FINGER_OFFSET = 0.005
+# Letting go between a container's walls the pads may stand this close (motion's
+# MIN_RELEASE_GAP_M, halved).
+RELEASE_OFFSET = 0.002
 # Margin around the pads when judging whether a neighbour is in their way.
 FINGER_MARGIN = 0.002
 # The RG2's housing above the fingers: 95 mm along the closing axis, 58 mm across, its
@@ -43,8 +46,9 @@ def closing_along_y(obj: ObjectState) -> bool:
 
 
 def graspable(obj: ObjectState) -> bool:
-    """Whether the object fits the RG2's stroke along one of its axes."""
-    return min(obj.length, obj.width) <= GRASP_MAX_WIDTH
+    """Whether the object fits the RG2's stroke along one of its axes, or is a container
+    held by its rim."""
+    return min(obj.length, obj.width) <= GRASP_MAX_WIDTH or rim_graspable(obj)
 
 
 def grasp_axes(obj: ObjectState) -> list[bool]:
@@ -62,13 +66,14 @@ def finger_rects(
     *,
     margin: float = 0.0,
     along_y: bool | None = None,
+    offset: float = FINGER_OFFSET,
 ):
     """The two finger pads' footprints (2x4x2) around the object open for the grasp
-    (closing along its y or x; None: the axis motion tries first)."""
+    (closing along its y or x; None: the axis motion tries first), ``offset`` off its sides."""
     pose = pose or obj.pose
     along_y = closing_along_y(obj) if along_y is None else along_y
     half = (obj.width if along_y else obj.length) / 2
-    d = half + FINGER_OFFSET + FINGER_THICKNESS / 2
+    d = half + offset + FINGER_THICKNESS / 2
     axis = pose.yaw + (math.pi / 2 if along_y else 0.0)
     ux, uy = math.cos(axis), math.sin(axis)
     size_along, size_across = FINGER_THICKNESS + 2 * margin, FINGER_WIDTH + 2 * margin
@@ -134,6 +139,50 @@ def housing_rect(
     along_y = closing_along_y(obj) if along_y is None else along_y
     axis = pose.yaw + (math.pi / 2 if along_y else 0.0)
     return rectangle(pose.x, pose.y, HOUSING_ALONG + 2 * margin, HOUSING_ACROSS + 2 * margin, axis)
+
+
+# Rim grasps (motion's grasp.rim_candidates): the fingertips this far below the rim, at
+# least RIM_FLOOR_CLEARANCE above the floor; the approach opening this much either side.
+RIM_GRIP_DEPTH = 0.025
+RIM_FLOOR_CLEARANCE = 0.005
+RIM_APPROACH_CLEARANCE = 0.02
+
+
+def rim_graspable(obj: ObjectState) -> bool:
+    """Whether a container can be held by its rim (motion's ``rim_graspable``)."""
+    return (
+        obj.container
+        and obj.height - obj.wall - RIM_FLOOR_CLEARANCE >= 0.002
+        and obj.wall <= GRASP_MAX_WIDTH
+    )
+
+
+def rim_depth(obj: ObjectState) -> float:
+    """How far below the rim the fingertips reach in a rim grasp."""
+    return min(RIM_GRIP_DEPTH, obj.height - obj.wall - RIM_FLOOR_CLEARANCE)
+
+
+def rim_grasp_rects(
+    obj: ObjectState, *, margin: float = 0.0
+) -> list[tuple[np.ndarray, np.ndarray]]:
+    """For each rim grasp of a container at its pose: its two pads' footprints (2x4x2), one
+    inside the wall and one outside, open for the approach, and the housing's (4x2)."""
+    if not rim_graspable(obj):
+        return []
+    c, s = math.cos(obj.pose.yaw), math.sin(obj.pose.yaw)
+    d = obj.wall / 2 + RIM_APPROACH_CLEARANCE + FINGER_THICKNESS / 2
+    out = []
+    for x, y, normal in rim_points(obj.shape, obj.length, obj.width, obj.wall):
+        px, py = obj.pose.x + c * x - s * y, obj.pose.y + s * x + c * y
+        axis = obj.pose.yaw + normal
+        ux, uy = math.cos(axis), math.sin(axis)
+        size = (FINGER_THICKNESS + 2 * margin, FINGER_WIDTH + 2 * margin)
+        pads = np.stack(
+            [rectangle(px + k * d * ux, py + k * d * uy, *size, axis) for k in (1.0, -1.0)]
+        )
+        housing = rectangle(px, py, HOUSING_ALONG + 2 * margin, HOUSING_ACROSS + 2 * margin, axis)
+        out.append((pads, housing))
+    return out
 
 
 # --- the yaws a search tries ---------------------------------------------------------------

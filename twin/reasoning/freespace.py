@@ -44,6 +44,7 @@ from twin.reasoning.footprints import (  # noqa: F401  (the search's public name
     HOUSING_ABOVE_TCP,
     HOUSING_ACROSS,
     HOUSING_ALONG,
+    RELEASE_OFFSET,
     _turn,
     centre_on,
     closing_along_y,
@@ -52,6 +53,9 @@ from twin.reasoning.footprints import (  # noqa: F401  (the search's public name
     grasp_axes,
     graspable,
     housing_rect,
+    rim_depth,
+    rim_grasp_rects,
+    rim_graspable,
     wholly_on,
     yaw_options,
 )

@@ -120,6 +120,25 @@ def finger_blockers(
                 or (top > housing_z and (freespace.rect_gaps(housing[None], fp) <= 0.0).any())
             )
         )
+    # A container may be held by its rim instead: its pads and housing higher up, one
+    # finger inside its wall (what it holds is for the collision checker).
+    rim_tips = probe.base_height(probe.get(obj.id)) + placed.height - freespace.rim_depth(placed)
+    rim_housing_z = rim_tips + TCP_ABOVE_TIPS + freespace.HOUSING_ABOVE_TCP - HOUSING_SLACK
+    for rects, housing in freespace.rim_grasp_rects(placed, margin=freespace.FINGER_MARGIN):
+        per_axis.append(
+            tuple(
+                oid
+                for oid, top, fp in near
+                if top > rim_tips
+                and (
+                    (freespace.rect_gaps(rects, fp) <= 0.0).any()
+                    or (
+                        top > rim_housing_z
+                        and (freespace.rect_gaps(housing[None], fp) <= 0.0).any()
+                    )
+                )
+            )
+        )
     if any_axis:
         return tuple(dict.fromkeys(oid for ids in per_axis for oid in ids))
     # The fewest; on a tie the axis motion tries first.

@@ -147,8 +147,15 @@ def inside_rim(points: np.ndarray, container: ObjectState) -> bool:
 
 
 def fingers_inside(obj: ObjectState, container: ObjectState) -> bool:
-    """Whether the RG2's open fingers around obj (at its pose) stay inside the walls."""
-    return inside_rim(freespace.finger_rects(obj), container)
+    """Whether the RG2's fingers around obj (at its pose), opened to let it go, stay
+    inside the walls along one of the closing axes motion may grasp it by."""
+    return any(
+        inside_rim(
+            freespace.finger_rects(obj, along_y=along_y, offset=freespace.RELEASE_OFFSET),
+            container,
+        )
+        for along_y in freespace.grasp_axes(obj)
+    )
 
 
 def _drops_in(obj: ObjectState, container: ObjectState) -> bool:
@@ -167,9 +174,72 @@ def _finger_span(obj: ObjectState) -> float:
     return float(proj.max() - proj.min())
 
 
+def _pack_offsets(box: ObjectState, objs: Sequence[ObjectState]) -> list[list[tuple[float, float]]]:
+    """Layouts to try for several objects going into one container, each a list of
+    offsets (in T) of their ideal spots from its centre: in a row along each of its axes
+    (each turned narrow side along the row, spread over the slack), then on a ring, each
+    as far out as its own size lets it."""
+    a, b = _inner_half(box)
+    n = len(objs)
+    c, s = math.cos(box.pose.yaw), math.sin(box.pose.yaw)
+    out = []
+    for along_x in (True, False) if a >= b else (False, True):
+        half = a if along_x else b
+        sizes = [min(o.length, o.width) for o in objs]
+        total = sum(sizes)
+        # The row's spots: packed from one wall to the other, spread over the slack.
+        slack = max(0.0, 2 * half - total) / (n + 1)
+        pos, spots = -half, []
+        for size in sizes:
+            pos += slack
+            spots.append(pos + size / 2)
+            pos += size
+        layout = []
+        for d in spots:
+            lx, ly = (d, 0.0) if along_x else (0.0, d)
+            layout.append((c * lx - s * ly, s * lx + c * ly))
+        out.append(layout)
+    for phase in (math.pi / 2, 0.0):
+        layout = []
+        for k, o in enumerate(objs):
+            th = phase + 2 * math.pi * k / n
+            r = max(0.0, min(a, b) - max(o.length, o.width) / 2 - 0.003)
+            lx, ly = r * math.cos(th) * a / min(a, b), r * math.sin(th) * b / min(a, b)
+            layout.append((c * lx - s * ly, s * lx + c * ly))
+        out.append(layout)
+    return out
+
+
+def _pack(
+    scene: Scene, objs: Sequence[ObjectState], box: ObjectState, turn: int = 0
+) -> list[ObjectState] | Refusal:
+    """Several objects placed into one container together: the first layout of
+    ``_pack_offsets`` in which every one of them finds its place (one by one, as
+    ``_into_container`` places it), else the refusal of the best try."""
+    best: Refusal | None = None
+    for layout in _pack_offsets(box, objs):
+        working, placed = scene, []
+        for obj, offset in zip(objs, layout, strict=True):
+            got = _into_container(working, working.get(obj.id), box, turn, offset=offset)
+            if isinstance(got, Refusal):
+                best = best or got
+                break
+            working = working.replaced(got)
+            placed.append(working.get(obj.id))
+        else:
+            return placed
+    return best if best is not None else Refusal(f"no room in {box.id}")
+
+
 def _into_container(
-    scene: Scene, target: ObjectState, box: ObjectState, turn: int = 0
+    scene: Scene,
+    target: ObjectState,
+    box: ObjectState,
+    turn: int = 0,
+    *,
+    offset: tuple[float, float] = (0.0, 0.0),
 ) -> ObjectState | Refusal:
+    """target into the container, its ideal spot the centre (or ``offset`` from it)."""
     a, b = _inner_half(box)
     fits_any = False
     fingers_any = False
@@ -188,7 +258,7 @@ def _into_container(
         cand = target.moved(Pose2(box.pose.x, box.pose.y, yaw), on=box.id)
         fits_any |= fits(cand)
         fingers_any |= ok(cand)
-        ideals.append(cand.pose)
+        ideals.append(Pose2(box.pose.x + offset[0], box.pose.y + offset[1], yaw))
     inside = f"{2 * a * 100:.1f} x {2 * b * 100:.1f} cm inside its walls"
     if not fits_any:
         return Refusal(
@@ -389,6 +459,7 @@ class StackPlanner:
                 placements.append(Placement(p.id, p.pose, p.on))
             if done.notes:
                 notes.append(done.notes)
+        packed: dict[str, ObjectState] = {}
         for r in [r for r in order if r in stack]:
             t, b = _rel_ids(working, r)
             target, base = working.get(t), working.get(b)
@@ -404,7 +475,23 @@ class StackPlanner:
             elif t == b:
                 return Refusal(f"{t} cannot be put on itself")
             elif base.container:
-                placed = _into_container(working, target, base, len(request.feedback))
+                if t not in packed:
+                    # Every object of the clause going into this container, packed together.
+                    group = [
+                        working.get(_rel_ids(working, q)[0])
+                        for q in order
+                        if q in stack and q.name == "on" and _rel_ids(working, q)[1] == b
+                    ]
+                    if len(group) > 1:
+                        got = _pack(working, group, base, len(request.feedback))
+                        if isinstance(got, Refusal):
+                            return got
+                        packed.update({o.id: o for o in got})
+                placed = (
+                    packed[t]
+                    if t in packed
+                    else _into_container(working, target, base, len(request.feedback))
+                )
                 notes.append(f"{t} into {b}")
             elif base.support:
                 placed = _on_support(working, target, base)
