@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import weakref
+from dataclasses import replace
 
 import numpy as np
 from pydrake.math import RigidTransform
@@ -229,6 +230,7 @@ def _release_drop(after: Scene, obj: ObjectState, grasp: Grasp, X_TG_place) -> f
     # (0: they fit inside its walls, or it is no container).
     from twin.motion.choice import MIN_RELEASE_GAP_M, pad_footprints
     from twin.motion.grasp import release_drop
+    from twin.motion.model import ENV_PADDING_M
     from twin.relations import inside_inner
 
     if obj.on is None or not after.has(obj.on) or not after.get(obj.on).container:
@@ -237,7 +239,9 @@ def _release_drop(after: Scene, obj: ObjectState, grasp: Grasp, X_TG_place) -> f
     # The narrowest release opening motion may use there (choice, planner._opening).
     opening = min(grasp.closing_width_m + MIN_RELEASE_GAP_M, grasp.open_width_m)
     pads = pad_footprints(X_TG_place, opening)
-    if all(inside_inner(fp, box) for fp in pads):
+    # Inside the walls by the collision checker's padding, as it will judge them.
+    padded = replace(box, wall=box.wall + ENV_PADDING_M)
+    if all(inside_inner(fp, padded) for fp in pads):
         return 0.0
     tcp = X_TG_place.translation()[2] - obj.z
     return release_drop(obj, box, tcp)

@@ -151,7 +151,12 @@ def fingers_inside(obj: ObjectState, container: ObjectState) -> bool:
     inside the walls along one of the closing axes motion may grasp it by."""
     return any(
         inside_rim(
-            freespace.finger_rects(obj, along_y=along_y, offset=freespace.RELEASE_OFFSET),
+            freespace.finger_rects(
+                obj,
+                along_y=along_y,
+                offset=freespace.RELEASE_OFFSET,
+                margin=freespace.FINGER_MARGIN,  # the collision checker's padding
+            ),
             container,
         )
         for along_y in freespace.grasp_axes(obj)
