@@ -5,11 +5,12 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from typing import Any
 
-from twin.result import CheckOutcome, Move, PlanResult
+from twin.plan import Move
+from twin.result import CheckOutcome, PlanResult
 
 
 def _move(m: Move) -> str:
-    x, y, yaw = m.to.to_list()
+    x, y, yaw = m.pose.to_list()
     on = f" on {m.on}" if m.on else ""
     return f"{m.id} -> ({x:.3f}, {y:.3f}, {yaw:.0f} deg){on}"
 
@@ -43,7 +44,8 @@ def _readings(step) -> list[str]:
     error = getattr(step, "parse_error", None)
     read = () if error else tuple(step.relations)
     if not claimed or {(r.name, r.args) for r in claimed} == {(r.name, r.args) for r in read}:
-        return []
+        # The reading in words, always.
+        return [f"    reading: {'; '.join(map(str, read))}"] if read else []
     offline = "; ".join(map(str, read)) if read else f"not understood ({error})"
     return [
         f"    offline reading: {offline}",
@@ -77,7 +79,7 @@ def format_checks(plan_result: PlanResult) -> str:
         lines.extend(_readings(step))
         lines.extend(_rejected_rounds(rj.to_json() for rj in step.repairs))
         for a in getattr(step, "moved_aside", ()):
-            lines.append(f"    moved aside first: {_move(a.as_move())}: {a.why}")
+            lines.append(f"    moved aside first: {_move(a)}: {a.why}")
         lines.append(f"    round {step.rounds} accepted: {', '.join(map(_move, step.moves))}")
         lines.extend(_checks(step.checks))
     rejected = r.extra.get("rejected")

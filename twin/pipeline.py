@@ -17,10 +17,10 @@ from typing import Protocol
 from twin.errors import TwinError
 from twin.geometry import wrap_angle
 from twin.input_limits import MAX_STEPS, instruction_too_long
-from twin.reasoning.types import (
+from twin.plan import (
+    Move,
     ParsedClause,
     ParsedInstruction,
-    Placement,
     Refusal,
     StepPlanner,
     StepRequest,
@@ -28,8 +28,6 @@ from twin.reasoning.types import (
 from twin.relations import KEEP_POSITION_TOL, KEEP_YAW_TOL_DEG
 from twin.result import (
     CheckOutcome,
-    Move,
-    MovedAside,
     PlanResult,
     Rejection,
     StepResult,
@@ -38,6 +36,7 @@ from twin.result import (
 )
 from twin.scene import Scene
 from twin.verification.base import Verifier
+from twin.verification.relations import RelationVerifier
 from twin.verification.sanity import with_sanity
 
 DEFAULT_MAX_ROUNDS = 3
@@ -51,7 +50,7 @@ class Retriever(Protocol):
     def retrieve(self, text: str) -> object | None: ...
 
 
-def apply_placements(scene: Scene, placements: Sequence[Placement]) -> Scene:
+def apply_placements(scene: Scene, placements: Sequence[Move]) -> Scene:
     """The scene with each placed object at its goal pose (and support)."""
     return scene.replaced(*(scene.get(p.id).moved(p.pose, on=p.on) for p in placements))
 
@@ -135,7 +134,7 @@ def _plan_clause(
                 ),
             )
         failures = tuple(c for c in checks if not c.ok)
-        moves = tuple(Move(p.id, p.pose, p.on) for p in proposal.placements)
+        moves = tuple(proposal.placements)
         if not failures:
             # A relation that already holds costs no move: an object "put" where it stands
             # is not picked up and put back.
@@ -149,9 +148,7 @@ def _plan_clause(
                 rounds=round_no,
                 reference=proposal.reference,
                 repairs=tuple(rejected),
-                moved_aside=tuple(
-                    MovedAside(a.id, a.pose, a.why, a.on) for a in proposal.moved_aside
-                ),
+                moved_aside=tuple(proposal.moved_aside),
                 claimed=proposal.relations,
                 parse_error=clause.error,
             )
@@ -171,8 +168,8 @@ def _stays(scene: Scene, move: Move) -> bool:
     o = scene.get(move.id)
     if o.on != move.on:
         return False
-    d = math.hypot(o.pose.x - move.to.x, o.pose.y - move.to.y)
-    turn = abs(math.degrees(wrap_angle(o.pose.yaw - move.to.yaw)))
+    d = math.hypot(o.pose.x - move.pose.x, o.pose.y - move.pose.y)
+    turn = abs(math.degrees(wrap_angle(o.pose.yaw - move.pose.yaw)))
     return d <= KEEP_POSITION_TOL and turn <= KEEP_YAW_TOL_DEG
 
 
@@ -206,8 +203,6 @@ def plan_instruction(
         ``failed`` with a reason and nothing moved.
     """
     if verifier is None:
-        from twin.verification.relations import RelationVerifier
-
         verifier = RelationVerifier()
     verifier = with_sanity(verifier)
     t0 = time.perf_counter()

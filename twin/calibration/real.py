@@ -18,11 +18,14 @@ from typing import Any
 
 import numpy as np
 
-from twin.calibration.board import detect_board, make_board
+from twin.calibration.board import board_pose_on_table, detect_board, make_board
 from twin.calibration.solve import HandEyeSolution, View, board_pose_in_camera, solve_hand_eye
 from twin.calibration.tour import Tour, plan_tour
 from twin.errors import CalibrationError
+from twin.motion.paths import plan_path
 from twin.perception.camera import intrinsics_from_cell
+from twin.result import PlanResult
+from twin.station import build_station
 
 
 @dataclass(frozen=True, eq=False)
@@ -43,9 +46,9 @@ class RealCalibration:
 
 def _tour_plan(tour: Tour, station):
     """The tour as one MotionPlan (a move per view, and back to the look pose)."""
+    # Imported here for start-up time: it loads pydrake.
     from twin.motion.timing import time_path
     from twin.motion.types import MotionPlan, MoveCommand, PickPlace
-    from twin.result import PlanResult
 
     moves = []
     for k, path in enumerate(tour.paths):
@@ -58,8 +61,8 @@ def _tour_plan(tour: Tour, station):
 
 def _with_return(tour: Tour, station) -> Tour:
     # Append the checked move from the last view back to the look pose.
+    # Imported here for start-up time: it loads pydrake.
     from twin.motion.model import CollisionModel
-    from twin.motion.paths import plan_path
 
     model = CollisionModel(station)
     model.configure(station.scene, opening=station.cell.gripper.max_opening_m)
@@ -97,13 +100,13 @@ def calibrate_on_cell(
         ExecutionError: a move was refused or failed, or not confirmed.
         CalibrationError: the board is not seen, too few views, or the solve failed.
     """
+    # Imported here for start-up time: it loads pydrake.
     from twin.execution.real import (
         at_look_pose,
         look_move,
         read_arm_q,
         run_real,
     )
-    from twin.station import build_station
 
     report = report or (lambda line: None)
     board = make_board(cell.calibration_board)
@@ -128,7 +131,6 @@ def calibrate_on_cell(
     )
     if not options.execute:
         # Where the board should lie; the executed run re-plans around where it is seen.
-        from twin.calibration.board import board_pose_on_table
 
         X_TB = board_pose_on_table(cell.calibration_board)
         tour = _with_return(
@@ -161,8 +163,12 @@ def calibrate_on_cell(
     whole = _tour_plan(tour, station)
     # The whole tour through the gates once (nothing moves), then one question.
     run_real(
-        replace(options, execute=False), plan_result=whole.plan_result, motion_plan=whole, **gates
+        replace(options, execute=False),
+        plan_result=whole.plan_result,
+        motion_plan=whole,
+        **gates,
     )
+    # Imported here for start-up time: it loads pydrake.
     from twin.execution.real import _ask
 
     _ask(

@@ -43,6 +43,9 @@ from twin.calibration.tour import Tour, plan_tour
 from twin.cell import CellConfig
 from twin.errors import CalibrationError
 from twin.perception.camera import Intrinsics, intrinsics_from_cell
+from twin.perception.render import render_station
+from twin.scene import Scene, Workspace
+from twin.station import build_station
 
 # How far the twin's camera sits from its nominal mount: metres and degrees (each
 # run draws a direction from its seed).
@@ -177,9 +180,6 @@ def calibrate_in_twin(
         CalibrationError: the board is not seen from the look pose, too few views, or
             the solve failed.
     """
-    from twin.perception.render import render_station
-    from twin.scene import Scene, Workspace
-    from twin.station import build_station
 
     if noise_px < 0:
         raise CalibrationError(f"--noise-px must be non-negative, got {noise_px}")

@@ -72,6 +72,7 @@ def save_hand_eye(path: str | Path, X_FC: Any, *, notes: tuple[str, ...] = ()) -
     """
     import yaml
 
+    # Imported here for start-up time: it loads shapely.
     from twin.scene import write_atomically
 
     M = np.asarray(X_FC.GetAsMatrix4() if hasattr(X_FC, "GetAsMatrix4") else X_FC, float)

@@ -22,19 +22,26 @@ from twin.geometry import polygon_gap, rectangle
 from twin.motion.grasp import (
     FINGERTIP_DEPTH_M,
     MAX_RELEASE_DROP_M,
+    MIN_RELEASE_GAP_M,
     PAD_WIDTH_M,
     describe,
     fit_problem,
     grasp_candidates,
 )
+from twin.motion.ik import (
+    infer_support,
+    keyframe_poses,
+    release_drop_of,
+    solve_chain,
+    tcp_pose,
+)
+from twin.motion.paths import interpolate
 from twin.motion.types import Grasp, Keyframe
 from twin.objects import object_pose
 from twin.scene import ObjectState, Pose2, Scene
 
 # The fingers open at least this much wider than the object at the grasp and release ...
 MIN_FINGER_GAP_M = 0.01
-# ... and at a release between a container's walls, where nothing wider fits, this much.
-MIN_RELEASE_GAP_M = 0.004
 # Finger thickness along the closing axis (the RG2 model's 12 mm pads).
 _PAD_THICKNESS_M = 0.012
 # The RG2 housing (x_G by y_G) and how far above the TCP its bottom is; the D435 beside
@@ -126,11 +133,6 @@ def _footprints(X_TG, opening: float) -> list[tuple[np.ndarray, float]]:
     return out
 
 
-def pad_footprints(X_TG, opening: float) -> list[np.ndarray]:
-    """Footprints in T of the two open finger pads (``_footprints``' first two)."""
-    return [fp for fp, _ in _footprints(X_TG, opening)[:2]]
-
-
 def _pad_gap(scene: Scene, obj: ObjectState, X_TO, grasp: Grasp, support: str | None) -> float:
     # Least footprint distance from the gripper's parts to a neighbour tall enough to
     # reach them (a cheap ranking; Drake's checker decides).
@@ -216,7 +218,6 @@ def _collision_failure(model, obj, grasp, name, q, opening, carried, support, wh
 
 def _first_collision(model, scene, obj, goal, chain, grasp, on) -> GraspFailure | None:
     # Each keyframe and each straight move between them, checked as the planner runs it.
-    from twin.motion.paths import interpolate
 
     after = scene.replaced(obj.moved(goal, on=on))
     narrow = min(grasp.closing_width_m + MIN_FINGER_GAP_M, grasp.open_width_m)
@@ -340,8 +341,6 @@ def grasp_options(
     Raises:
         GraspRefusal: none passes; its failure names the nearest miss.
     """
-    from twin.motion.ik import _solve_chain, keyframe_poses, release_drop_of
-
     fit = fit_failure(obj) if grasps is None else None
     if fit is not None:
         raise GraspRefusal(fit)
@@ -362,7 +361,7 @@ def grasp_options(
         if drop > MAX_RELEASE_DROP_M:
             failures.append(_release_failure(obj, g, goal, on, drop))
             continue
-        chain = _solve_chain(station, poses, q_start, context)
+        chain = solve_chain(station, poses, q_start, context)
         if isinstance(chain, str):
             failures.append(_reach_failure(obj, g, chain, goal))
             continue
@@ -380,3 +379,62 @@ def grasp_options(
         best = max(failures, key=lambda f: f.progress)  # the first of the nearest misses
         raise GraspRefusal(best, tuple(failures))
     return sorted(options, key=lambda o: (-min(o.pad_clearance_m, CLEARANCE_CAP_M), o.travel_rad))
+
+
+_INFER = object()
+
+
+def keyframes_for(
+    station,
+    scene: Scene,
+    obj: ObjectState | str,
+    goal_pose: Pose2,
+    *,
+    on=_INFER,
+    q_start: np.ndarray | None = None,
+    grasp: Grasp | None = None,
+    context=None,
+    collisions=None,
+) -> list[Keyframe]:
+    """The keyframes look, pre_grasp, grasp, lift, pre_place, place, release, retreat.
+
+    Args:
+        station: The Drake station.
+        scene: The scene before the move.
+        obj: The object moved (or its id).
+        goal_pose: Where its centre goes, in T.
+        on: The support it is put on (None: the table); by default the support under
+            goal_pose's centre.
+        q_start: The arm configuration before the move (default: the cell's look pose).
+        grasp: Only this grasp (default: the best of ``grasp_candidates``, see
+            ``twin.motion.choice``).
+        context: A station context (see ``solve_tcp_pose``).
+        collisions: A ``twin.motion.model.CollisionModel`` of the scene's twin: when
+            given, each keyframe and the straight moves between them must also be
+            collision-free as the plan will use them.
+
+    Returns:
+        Eight keyframes; "look" is q_start with its TCP pose.
+
+    Raises:
+        PlanningError: no grasp fits the RG2, or every candidate has a keyframe out of
+            reach or (with ``collisions``) in collision (a ``GraspRefusal`` naming it).
+    """
+    if isinstance(obj, str):
+        obj = scene.get(obj)
+    if on is _INFER:
+        on = infer_support(scene, obj, goal_pose)
+    q_look = np.asarray(station.cell.look_q if q_start is None else q_start, float)
+    look = Keyframe(name="look", X_TG=tcp_pose(station, q_look, context=context), q=q_look)
+    best = grasp_options(
+        station,
+        scene,
+        obj,
+        goal_pose,
+        on=on,
+        q_start=q_look,
+        collisions=collisions,
+        context=context,
+        grasps=None if grasp is None else [grasp],
+    )[0]
+    return [look, *best.keyframes]

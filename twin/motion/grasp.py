@@ -17,9 +17,11 @@ from dataclasses import replace
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
+from twin import footprints
 from twin.cell import MIN_APPROACH_CLEARANCE_M, RG2_STROKE_M
 from twin.errors import PlanningError
-from twin.geometry import rim_points
+from twin.footprints import MAX_RELEASE_DROP_M, RIM_RELEASE_CLEARANCE_M  # noqa: F401
+from twin.geometry import rectangle, rim_points
 from twin.motion.types import Grasp
 from twin.scene import ObjectState
 
@@ -102,21 +104,33 @@ RIM_POINTS = 8
 RIM_WALL_OFFSETS = (0.25,)
 
 
-# An object whose open fingers would not fit inside a container's walls at the floor is
-# let go with the fingertips this far above the rim, to drop (at most MAX_RELEASE_DROP_M)
-# and settle on the floor.
-RIM_RELEASE_CLEARANCE_M = 0.005
-MAX_RELEASE_DROP_M = 0.04
+# At a release between a container's walls, where nothing wider fits, the fingers open
+# this much wider than the object (elsewhere choice's MIN_FINGER_GAP_M).
+MIN_RELEASE_GAP_M = 0.004
+# Finger pad thickness along the closing axis (the RG2 model's 12 mm pads).
+PAD_THICKNESS_M = 0.012
+
+
+def pad_footprints(X_TG, opening: float) -> list[np.ndarray]:
+    """Footprints in T (4x2 each) of the two finger pads opened to ``opening`` at X_TG."""
+    p = X_TG.translation()
+    R = X_TG.rotation().matrix()
+    x, y = R[:2, 0], R[:2, 1]
+    yaw = math.atan2(x[1], x[0])
+    d = opening / 2.0 + PAD_THICKNESS_M / 2.0
+    out = []
+    for s in (1.0, -1.0):
+        c = p[:2] + s * d * y
+        out.append(rectangle(float(c[0]), float(c[1]), PAD_WIDTH_M, PAD_THICKNESS_M, yaw))
+    return out
 
 
 def release_drop(
     obj: ObjectState, container: ObjectState, tcp_above_bottom: float | None = None
 ) -> float:
-    """How far above the container's floor obj's bottom is let go so that the fingertips
-    clear the rim by RIM_RELEASE_CLEARANCE_M (0: they already do)."""
+    """``footprints.release_drop`` with motion's grasp height (``grasp_height``)."""
     tcp = grasp_height(obj) if tcp_above_bottom is None else tcp_above_bottom
-    tips = container.floor + tcp - FINGERTIP_DEPTH_M
-    return max(0.0, container.top + RIM_RELEASE_CLEARANCE_M - tips)
+    return footprints.release_drop(obj, container, tcp)
 
 
 def rim_graspable(obj: ObjectState) -> bool:

@@ -20,10 +20,14 @@ from pydrake.math import RigidTransform
 from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.solvers import Solve
 
-from twin.motion.grasp import grasp_candidates
+from twin.geometry import point_in_polygon
+from twin.motion.grasp import MIN_RELEASE_GAP_M, grasp_candidates, pad_footprints, release_drop
+from twin.motion.model import ENV_PADDING_M
 from twin.motion.types import Grasp, Keyframe
 from twin.objects import object_pose
-from twin.scene import ObjectState, Pose2, Scene
+from twin.relations import inside_inner
+from twin.scene import ObjectState, Pose2, Scene, Workspace
+from twin.station import build_station
 
 # TCP tolerances of a solved keyframe.
 POSITION_TOLERANCE_M = 2e-4
@@ -38,8 +42,6 @@ PLACE_DROP_M = 0.003
 # seed counts as a branch flip (the base and the last wrist joint may turn freely).
 MAX_SEED_JUMP_RAD = math.radians(120)
 _BRANCH_JOINTS = [1, 2, 3, 4]
-
-_INFER = object()
 
 
 class _IkState:
@@ -74,8 +76,6 @@ _kinematic: dict[str, object] = {}
 
 
 def _kinematic_station(station):
-    from twin.scene import Scene, Workspace
-    from twin.station import build_station
 
     if not station.objects:
         return station
@@ -164,7 +164,6 @@ def solve_tcp_pose(
 
 def infer_support(scene: Scene, obj: ObjectState, goal: Pose2) -> str | None:
     """The support under goal's centre (other than obj), or None for the table."""
-    from twin.geometry import point_in_polygon
 
     for o in scene.objects:
         if o.id != obj.id and o.support and o.on != obj.id:
@@ -228,11 +227,6 @@ def release_drop_of(
 def _release_drop(after: Scene, obj: ObjectState, grasp: Grasp, X_TG_place) -> float:
     # How far to raise the release in a container so that the open fingers clear its rim
     # (0: they fit inside its walls, or it is no container).
-    from twin.motion.choice import MIN_RELEASE_GAP_M, pad_footprints
-    from twin.motion.grasp import release_drop
-    from twin.motion.model import ENV_PADDING_M
-    from twin.relations import inside_inner
-
     if obj.on is None or not after.has(obj.on) or not after.get(obj.on).container:
         return 0.0
     box = after.get(obj.on)
@@ -247,7 +241,9 @@ def _release_drop(after: Scene, obj: ObjectState, grasp: Grasp, X_TG_place) -> f
     return release_drop(obj, box, tcp)
 
 
-def _solve_chain(station, poses, q_start, context) -> list[Keyframe] | str:
+def solve_chain(station, poses, q_start, context) -> list[Keyframe] | str:
+    """IK of each named TCP pose in turn, each seeded by the last (release keeps place's q):
+    the keyframes, or the name of the first pose out of reach."""
     out: list[Keyframe] = []
     q_prev = q_start
     for name, X in poses:
@@ -260,64 +256,6 @@ def _solve_chain(station, poses, q_start, context) -> list[Keyframe] | str:
         out.append(Keyframe(name=name, X_TG=X, q=q))
         q_prev = q
     return out
-
-
-def keyframes_for(
-    station,
-    scene: Scene,
-    obj: ObjectState | str,
-    goal_pose: Pose2,
-    *,
-    on=_INFER,
-    q_start: np.ndarray | None = None,
-    grasp: Grasp | None = None,
-    context=None,
-    collisions=None,
-) -> list[Keyframe]:
-    """The keyframes look, pre_grasp, grasp, lift, pre_place, place, release, retreat.
-
-    Args:
-        station: The Drake station.
-        scene: The scene before the move.
-        obj: The object moved (or its id).
-        goal_pose: Where its centre goes, in T.
-        on: The support it is put on (None: the table); by default the support under
-            goal_pose's centre.
-        q_start: The arm configuration before the move (default: the cell's look pose).
-        grasp: Only this grasp (default: the best of ``grasp_candidates``, see
-            ``twin.motion.choice``).
-        context: A station context (see ``solve_tcp_pose``).
-        collisions: A ``twin.motion.model.CollisionModel`` of the scene's twin: when
-            given, each keyframe and the straight moves between them must also be
-            collision-free as the plan will use them.
-
-    Returns:
-        Eight keyframes; "look" is q_start with its TCP pose.
-
-    Raises:
-        PlanningError: no grasp fits the RG2, or every candidate has a keyframe out of
-            reach or (with ``collisions``) in collision (a ``GraspRefusal`` naming it).
-    """
-    from twin.motion.choice import grasp_options
-
-    if isinstance(obj, str):
-        obj = scene.get(obj)
-    if on is _INFER:
-        on = infer_support(scene, obj, goal_pose)
-    q_look = np.asarray(station.cell.look_q if q_start is None else q_start, float)
-    look = Keyframe(name="look", X_TG=tcp_pose(station, q_look, context=context), q=q_look)
-    best = grasp_options(
-        station,
-        scene,
-        obj,
-        goal_pose,
-        on=on,
-        q_start=q_look,
-        collisions=collisions,
-        context=context,
-        grasps=None if grasp is None else [grasp],
-    )[0]
-    return [look, *best.keyframes]
 
 
 def grasp_of(keyframes: list[Keyframe], scene: Scene, obj: ObjectState) -> Grasp:

@@ -25,8 +25,8 @@ from dataclasses import replace
 import numpy as np
 
 from twin.geometry import wrap_angle
+from twin.plan import Move, MovedAside, Refusal, StepProposal, StepRequest
 from twin.reasoning import freespace
-from twin.reasoning.types import AsideMove, Placement, Refusal, StepProposal, StepRequest
 from twin.relations import Relation, fits_inside, holds, inside_inner, validity_violations
 from twin.scene import ObjectState, Pose2, Scene
 from twin.verification.stability import above, stack_bottom, stack_problems
@@ -165,9 +165,7 @@ def fingers_inside(obj: ObjectState, container: ObjectState) -> bool:
 
 def _drops_in(obj: ObjectState, container: ObjectState) -> bool:
     """Whether obj may be let go above the rim: a short drop onto the floor."""
-    from twin.motion.grasp import MAX_RELEASE_DROP_M, release_drop
-
-    return release_drop(obj, container) <= MAX_RELEASE_DROP_M
+    return freespace.release_drop(obj, container) <= freespace.MAX_RELEASE_DROP_M
 
 
 def _finger_span(obj: ObjectState) -> float:
@@ -393,8 +391,8 @@ class StackPlanner:
             return order
         moved = {_rel_ids(scene, r)[0] for r in [*plain, *stack]}
         working = scene
-        aside: list[AsideMove] = []
-        placements: list[Placement] = []
+        aside: list[MovedAside] = []
+        placements: list[Move] = []
         notes: list[str] = []
 
         # Where each of the clause's stacked objects comes in the order (plain ones first).
@@ -429,7 +427,7 @@ class StackPlanner:
                 why = f"{o.id} was on {under}: it is moved out of the way so that {why_word}"
                 if o.id in moved:
                     why += "; it goes to its own place after"
-                aside.append(AsideMove(id=o.id, pose=spot.pose, on=None, why=why))
+                aside.append(MovedAside(id=o.id, pose=spot.pose, on=None, why=why))
                 working = working.replaced(spot)
             return None
 
@@ -461,7 +459,7 @@ class StackPlanner:
                 working = working.replaced(working.get(a.id).moved(a.pose, on=a.on))
             for p in done.placements:
                 working = working.replaced(working.get(p.id).moved(p.pose, on=p.on))
-                placements.append(Placement(p.id, p.pose, p.on))
+                placements.append(Move(p.id, p.pose, p.on))
             if done.notes:
                 notes.append(done.notes)
         packed: dict[str, ObjectState] = {}
@@ -511,7 +509,7 @@ class StackPlanner:
             if isinstance(placed, Refusal):
                 return placed
             working = working.replaced(placed)
-            placements.append(Placement(placed.id, placed.pose, placed.on))
+            placements.append(Move(placed.id, placed.pose, placed.on))
         for r in relations:
             if not holds(working, r):
                 return Refusal(f"{r} cannot hold together with the clause's other placements")

@@ -6,7 +6,7 @@ JSON lines, and answers with the offline planner's placement for that reading. U
 ``FakeOllama`` (``FakeOllama(reply=PromptOracle())``), it checks that the prompts carry
 everything a correct answer needs, and it measures the LLM path's plumbing (prompts, JSON,
 HTTP, cassette) end to end without a model. It is not a language model: it understands
-only the prompts of ``twin.llm.prompts``.
+only the prompts of ``twin.reasoning.prompts``.
 """
 
 from __future__ import annotations
@@ -17,8 +17,11 @@ import re
 from dataclasses import replace
 from typing import Any
 
+from twin.plan import Refusal, StepRequest
+from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.language.lexicon import COLORS
-from twin.reasoning.types import Refusal, StepRequest
+from twin.reasoning.memory import Experience
+from twin.reasoning.offline import OfflinePlanner
 from twin.relations import Relation
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 
@@ -116,7 +119,6 @@ class PromptOracle:
     """Answers objects-involved, similarity and placement prompts (a FakeOllama reply)."""
 
     def __init__(self) -> None:
-        from twin.reasoning.offline import OfflinePlanner
 
         self._planner = OfflinePlanner()
         # Requests answered, by prompt kind.
@@ -148,7 +150,7 @@ class PromptOracle:
 
     def objects_involved(self, text: str) -> dict[str, list[str]]:
         instruction = re.search(r"^Instruction: (.*)$", text, re.M).group(1)
-        listed = re.findall(r"^- ([a-z0-9_]+) \(a (.*)\)$", text, re.M)
+        listed = re.findall(r"^- ([a-z0-9_]+) \(a ([^)]*)\)", text, re.M)
         words = _words(instruction)
         involved = []
         for oid, described in listed:
@@ -175,7 +177,6 @@ class PromptOracle:
 
     def reference_of(self, text: str):
         """The reference experience a placement prompt shows, or None."""
-        from twin.reasoning.memory import Experience
 
         if "A similar past arrangement" not in text:
             return None
@@ -200,7 +201,6 @@ class PromptOracle:
         )
 
     def placement(self, text: str, later_turns: list[str]) -> dict[str, Any]:
-        from twin.reasoning.instruction import parse_instruction
 
         scene = self.scene_of(text)
         instruction = re.search(r"^The whole instruction: (.*)$", text, re.M).group(1)

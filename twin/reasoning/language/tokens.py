@@ -51,6 +51,31 @@ def _drop_symbols(text: str) -> str:
     )
 
 
+# Said of a stack: the biggest at the bottom.
+BIGGEST_FIRST = "biggest_first"
+_COLOUR = "|".join(sorted(set(lexicon.COLORS) | set(lexicon.COLOR_ALIASES), key=len, reverse=True))
+_DISTRIBUTIVE = re.compile(
+    rf"\b(?P<det>the |all the |both the )?(?P<cols>(?:(?:{_COLOUR})(?: ,| and| , and| or)? )+)"
+    rf"(?P<noun>[a-z]+s)\b"
+)
+
+
+def _distribute(t: str) -> str:
+    """ "the red, blue and green blocks" -> "the red block , the blue block and the green
+    block" (a colour list before a plural noun: one of each)."""
+
+    def one(m: re.Match) -> str:
+        cols = [c for c in re.split(r"\s+|,", m.group("cols")) if c and c not in ("and", "or")]
+        if len(cols) < 2:
+            return m.group(0)
+        noun = m.group("noun")
+        single = noun[:-2] if noun.endswith(("ches", "shes", "xes", "sses")) else noun[:-1]
+        parts = [f"the {c} {single}" for c in cols]
+        return " , ".join(parts[:-1]) + f" and {parts[-1]}"
+
+    return _DISTRIBUTIVE.sub(one, t)
+
+
 def normalise(text: str) -> str:
     """Lower case, plain quotes and spaces, contractions spelled out, "left-hand" -> "left";
     emoji and other symbols dropped."""
@@ -70,12 +95,22 @@ def normalise(text: str) -> str:
         r"\b(?:would|will|is|could) it be (?:possible|ok|okay|alright) (?:for you )?to\b", "", t
     )
     t = _TIME.sub(" ", t)
+    # "but leave the play-doh and the crayons out": an exception.
+    t = re.sub(r"(?:,\s*)?\b(?:but )?leave (.+?) out\b", r" except \1", t)
+    t = re.sub(r"(?:,\s*)?\b(?:but )?leave out\b", " except ", t)
+    # "stack the blocks, biggest at the bottom": the biggest first.
+    t = re.sub(
+        r"(?:,\s*)?\b(?:with )?(?:the )?(?:biggest|largest|big|large)(?: one| block| box)? "
+        r"(?:at the bottom|on the bottom|first|underneath)",
+        f" {BIGGEST_FIRST} ",
+        t,
+    )
     t = _WRITE.sub(lambda m: f"all the {m.group(1)[:-1]}ing things", t)
     t = re.sub(r"\b(?:gonna|going to)\b", " gonna ", t)
     t = re.sub(r"(\d)\s*(cm|mm|m|in)\b", r"\1 \2", t)
     t = re.sub(r"\s*([,;:])\s*", r" \1 ", t)
     t = re.sub(r"(?<!\d)\.|\.(?!\d)", " . ", t)  # a full stop, not a decimal point
-    return re.sub(r"\s+", " ", t).strip(" ,.")
+    return _distribute(re.sub(r"\s+", " ", t)).strip(" ,.")
 
 
 def words(text: str) -> list[str]:
@@ -95,6 +130,11 @@ def _joiner_at(ws: list[str], i: int) -> int:
         if ws[i : i + len(j)] == j:
             return len(j)
     return 0
+
+
+def places(ws: list[str]) -> bool:
+    """Whether words contain a placement phrase of the bank (any kind but a bare side)."""
+    return _places(ws)
 
 
 def _places(ws: list[str]) -> bool:
@@ -132,9 +172,51 @@ def _takes_out(current: list[str], ws: list[str], k: int) -> bool:
     )
 
 
+_CORRECTIONS = (
+    ("sorry", ",", "i", "meant"), ("sorry", "i", "meant"), ("sorry", ",", "i", "mean"),
+    ("sorry", "i", "mean"), ("i", "meant"), ("no", "wait", ","), ("no", ",", "wait", ","),
+)  # fmt: skip
+
+
+def _modifier_kind(w: str) -> str | None:
+    if lexicon.COLOR_ALIASES.get(w, w) in lexicon.COLORS:
+        return "colour"
+    if w in lexicon.SIZES:
+        return "size"
+    if w in lexicon.POSITIONS:
+        return "position"
+    return None
+
+
+def _corrected(ws: list[str]) -> list[str]:
+    """ "put the clear tumbler on the tray, sorry, I meant the blue one": the correction's
+    modifier replaces the one word of the same kind said before ("the blue tumbler"). Left
+    as it is (and so not understood) when none or several words of that kind were said, or
+    the correction is more than "the <modifier> one"."""
+    for marker in _CORRECTIONS:
+        n = len(marker)
+        at = next((i for i in range(len(ws) - n + 1) if tuple(ws[i : i + n]) == marker), None)
+        if at is None:
+            continue
+        before = ws[:at]
+        while before and before[-1] in (",", "."):
+            before = before[:-1]
+        fix = [w for w in ws[at + n :] if w not in (",", ".")]
+        if fix[:1] == ["the"]:
+            fix = fix[1:]
+        if len(fix) != 2 or fix[1] != "one" or _modifier_kind(fix[0]) is None:
+            return ws
+        kind = _modifier_kind(fix[0])
+        said = [i for i, w in enumerate(before) if _modifier_kind(w) == kind]
+        if len(said) != 1:
+            return ws
+        return [*before[: said[0]], fix[0], *before[said[0] + 1 :]]
+    return ws
+
+
 def split_words(text: str) -> list[list[str]]:
     """The clauses of an instruction, as word lists."""
-    ws = normalise(text).split()
+    ws = _corrected(normalise(text).split())
     clauses: list[list[str]] = []
     current: list[str] = []
     i = 0
