@@ -13,7 +13,8 @@ from twin.bench.methods import Method
 from twin.bench.scoring import TaskScore, score_plan
 from twin.bench.tasks import Task
 from twin.errors import TwinError
-from twin.pipeline import plan_instruction
+from twin.pipeline import plan_instruction, plan_with_memory
+from twin.reasoning.preferences.memory import memory_from_scene_files
 from twin.result import PlanResult, failed
 from twin.scene import Scene, write_atomically
 from twin.station import build_station
@@ -112,15 +113,32 @@ def run_task(
     if not make_room:
         kw["make_room"] = False
     try:
-        result = plan_instruction(
-            task.scene,
-            task.instruction,
-            planner=method.planner,
-            parse=method.parse,
-            retriever=method.retriever,
-            verifier=method.verifier,
-            **kw,
-        )
+        if task.memory:
+            # SPEC: the task's memory, recorded oldest first in a memory of its own.
+            memory = memory_from_scene_files(task.memory, today=task.today)
+            rules = getattr(method, "preference_rules", None)
+            if rules is not None:
+                memory.rule_source = rules
+            result = plan_with_memory(
+                task.scene,
+                task.instruction,
+                memory=memory,
+                planner=method.planner,
+                parse=method.parse,
+                retriever=method.retriever,
+                verifier=method.verifier,
+                **kw,
+            )
+        else:
+            result = plan_instruction(
+                task.scene,
+                task.instruction,
+                planner=method.planner,
+                parse=method.parse,
+                retriever=method.retriever,
+                verifier=method.verifier,
+                **kw,
+            )
     except Exception as e:  # a bug in one task is that task's failure; the run goes on
         result = failed(
             task.instruction, f"unexpected error: {type(e).__name__}: {e}", initial=task.scene
