@@ -105,3 +105,19 @@ def test_a_recorded_oracle_session_replays_offline_from_the_cassette(store, tmp_
     assert [s.state.to_state() for s in replayed.steps] == [
         s.state.to_state() for s in recorded.steps
     ]
+
+
+def test_a_later_step_keeps_the_pronoun_of_an_earlier_one_that_no_longer_reads():
+    # "take the highlighter out of the tray, then put the blue pen in it": re-read after the
+    # first step, "take ... out of the tray" no longer reads (it is out); "it" is still the
+    # tray, as the earlier step named it.
+    blind = Path(__file__).resolve().parents[2] / "benchmarks" / "language" / "blind"
+    task = load_task(blind / "office-17.yaml")
+    with FakeOllama(reply=PromptOracle()) as srv:
+        planner = LLMPlanner(OllamaLLM("oracle", host=srv.url, max_retries=0))
+        llm = plan_instruction(
+            task.scene, task.instruction, planner=planner, parse=parse_instruction
+        )
+    assert not srv.errors
+    assert llm.status == "ok", llm.reason
+    assert score_plan(task, llm).satisfied

@@ -115,6 +115,33 @@ def similarity(a: str, b: str) -> float:
     return round(100.0 * len(wa & wb) / max(1, len(wa | wb)), 1)
 
 
+def _read_after(clause, earlier, scene: Scene):
+    """The clause read in the context of what earlier (done) clauses name: their first noun
+    phrase as what they placed, the others as their references."""
+    from twin.reasoning.instruction import parse_clause
+    from twin.reasoning.language import tokens
+    from twin.reasoning.language.mentions import ClauseError, Nouns, ground
+    from twin.reasoning.language.reader import Context
+    from twin.reasoning.language.units import cut
+
+    nouns = Nouns(scene)
+    targets: tuple[str, ...] = ()
+    refs: tuple[str, ...] = ()
+    for c in earlier:
+        try:
+            nps = [u for u in cut(tokens.words(c.text), nouns) if u.kind == "np"]
+            named = [tuple(o.id for o in ground(u.words, nouns).objects) for u in nps]
+        except ClauseError:
+            continue
+        if named:
+            targets, refs = named[0], tuple(i for ids in named[1:] for i in ids)
+    if not targets:
+        return clause
+    ctx = Context(targets=targets, references=refs, mentioned=(*targets, *refs))
+    again = parse_clause(clause.text, scene, context=ctx)
+    return clause if again.error else again
+
+
 class PromptOracle:
     """Answers objects-involved, similarity and placement prompts (a FakeOllama reply)."""
 
@@ -212,6 +239,11 @@ class PromptOracle:
             clause = next((c for c in parsed.clauses if c.text == wanted), clause)
         # What the earlier clauses placed stays (the prompt lists those steps as done).
         earlier = parsed.clauses[: parsed.clauses.index(clause)]
+        if clause.error and any(c.error for c in earlier):
+            # An earlier step read again after it was done ("take the highlighter out of the
+            # tray" once it is out) no longer reads, so its pronouns lose their antecedent;
+            # the step is read with what the earlier steps named instead.
+            clause = _read_after(clause, earlier, scene)
         placed_earlier = tuple(dict.fromkeys(m for c in earlier for m in c.moved))
         hint = re.search(r"^The objects this step moves: (.*)$", text, re.M)
         if hint is not None:
