@@ -14,6 +14,7 @@ from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.llm_planner import LLMPlanner, with_involved_objects
 from twin.reasoning.llm_retrieval import LLMScoreRetriever
 from twin.reasoning.offline import OfflinePlanner
+from twin.reasoning.preferences.rules import llm_rule_source
 from twin.reasoning.retrieval import EmbeddingRetriever
 from twin.scene import Scene
 
@@ -34,6 +35,9 @@ class Reasoning:
     llm: object | None
     # The experience memory (also where successes are recorded).
     store: ExperienceStore | None = None
+    # Rules for objects the remembered arrangements have not seen, from the language model
+    # (TidyBot's summarisation; None offline: the taxonomy and embedding rules alone).
+    preference_rules: Callable | None = None
 
 
 def build_reasoning(
@@ -93,4 +97,11 @@ def build_reasoning(
             retriever = EmbeddingRetriever(store)
         else:
             retriever = LLMScoreRetriever(store, model, batched=retrieval == "llm-batched")
-    return Reasoning(planner=planner, retriever=retriever, parse=parse, llm=model, store=store)
+    return Reasoning(
+        planner=planner,
+        retriever=retriever,
+        parse=parse,
+        llm=model,
+        store=store,
+        preference_rules=llm_rule_source(model),
+    )
