@@ -8,12 +8,14 @@ otherwise nothing moves.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import Protocol
 
 from twin.errors import TwinError
+from twin.geometry import wrap_angle
 from twin.input_limits import MAX_STEPS, instruction_too_long
 from twin.plan import (
     Move,
@@ -30,6 +32,7 @@ from twin.reasoning.preferences.memory import (
     reading_words,
     with_memory,
 )
+from twin.relations import KEEP_POSITION_TOL, KEEP_YAW_TOL_DEG
 from twin.result import (
     CheckOutcome,
     PlanResult,
@@ -140,6 +143,9 @@ def _plan_clause(
         failures = tuple(c for c in checks if not c.ok)
         moves = tuple(proposal.placements)
         if not failures:
+            # A relation that already holds costs no move: an object "put" where it stands
+            # is not picked up and put back.
+            moves = tuple(m for m in moves if not _stays(current, m))
             return StepResult(
                 instruction=clause.text,
                 moves=moves,
@@ -160,6 +166,18 @@ def _plan_clause(
         f"'{clause.text}': no proposal passed verification in {max_rounds} round(s); last: {last}",
         tuple(rejected),
     )
+
+
+def _stays(scene: Scene, move: Move) -> bool:
+    """Whether a move leaves its object where it is (SPEC's keep-pose tolerances)."""
+    if not scene.has(move.id):
+        return False
+    o = scene.get(move.id)
+    if o.on != move.on:
+        return False
+    d = math.hypot(o.pose.x - move.pose.x, o.pose.y - move.pose.y)
+    turn = abs(math.degrees(wrap_angle(o.pose.yaw - move.pose.yaw)))
+    return d <= KEEP_POSITION_TOL and turn <= KEEP_YAW_TOL_DEG
 
 
 def plan_instruction(
