@@ -206,3 +206,14 @@ def test_experiences_add_arrangement_bad_input_is_one_line(tmp_path, capsys):
     )  # fmt: skip
     err = capsys.readouterr().err
     assert code != 0 and len(err.strip().splitlines()) == 1
+
+
+def test_the_kind_of_a_label_is_a_category_word_or_none():
+    from twin.reasoning.preferences.rules import coarse_kind, fine_kind
+
+    assert coarse_kind("apple") == "fruit" and coarse_kind("orange") == "fruit"
+    assert fine_kind("pen") == fine_kind("highlighter") == "writing thing"
+    assert fine_kind("stapler") is None
+    for label in ("hair dryer", "wallet", "cotton buds", "glue", "teapot"):
+        kind = coarse_kind(label)
+        assert kind is None or isinstance(kind, str), (label, kind)

@@ -60,7 +60,9 @@ class Unknown:
     why: str
 
     def sentence(self) -> str:
-        return f"I don't know where the {self.label} belongs ({self.why})"
+        plural = self.label.endswith("s") and not self.label.endswith("ss")
+        verb = "belong" if plural else "belongs"
+        return f"I don't know where the {self.label} {verb} ({self.why})"
 
 
 @dataclass(frozen=True)

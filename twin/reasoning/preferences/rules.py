@@ -84,7 +84,8 @@ def coarse_kind(label: str) -> str | None:
         if key in members:
             return name
     taxonomy = {k: v for k, v in TAXONOMY.items() if k != "berry"}
-    return category_of(label.replace("_", " "), taxonomy)
+    category, sure = category_of(label.replace("_", " "), taxonomy)
+    return category if sure else None
 
 
 def _place(o: ObjectState) -> str | None:
