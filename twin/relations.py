@@ -29,40 +29,57 @@ TOGETHER_MAX_GAP = 0.06
 KEEP_POSITION_TOL = 0.002
 KEEP_YAW_TOL_DEG = 1.0
 
-# Unit vectors of the directional relations, from the person's point of view.
-DIRECTIONS = {
-    "left_of": np.array([-1.0, 0.0]),
-    "right_of": np.array([1.0, 0.0]),
-    "in_front_of": np.array([0.0, -1.0]),
-    "behind": np.array([0.0, 1.0]),
-}
-# Number of object arguments of each relation (None: two or more).
-ARITY = {
-    "left_of": 2,
-    "right_of": 2,
-    "in_front_of": 2,
-    "behind": 2,
-    "on": 2,
-    "beside": 2,
-    "near": 2,
-    "far_from": 2,
-    "between": 3,
-    "together": None,
-    "off": 2,
-}
-RELATION_WORDS = {
-    "left_of": "to the left of",
-    "right_of": "to the right of",
-    "in_front_of": "in front of",
-    "behind": "behind",
-    "on": "on",
-    "beside": "beside",
-    "near": "near",
-    "far_from": "far from",
-    "between": "between",
-    "together": "together with",
-    "off": "off",
-}
+
+@dataclass(frozen=True)
+class RelationKind:
+    """One SPEC relation: its arguments, its words, and how a planner places it."""
+
+    # SPEC name ("left_of").
+    name: str
+    # Number of object arguments (None: two or more).
+    arity: int | None
+    # The words between an object and its reference in messages ("to the left of").
+    words: str
+    # How a person usually says it: the phrasing a refusal suggests ("next to").
+    said: str
+    # How the offline planner searches a goal: "side" (on the relation's own side of the
+    # reference, at a gap), "around" (any side, at a gap), "far" (the shortest move far
+    # enough), "on" (over the support), "between" (along the segment), "together" (a
+    # cluster round an anchor) or "off" (off what it rests on).
+    strategy: str
+    # The footprint gap of a placement without an experience, metres (None: no gap).
+    canonical_gap: float | None = None
+    # A gap copied from an experience is kept inside these bounds, metres.
+    gap_bounds: tuple[float, float] | None = None
+    # The unit vector of a directional relation, from the person's point of view.
+    direction: tuple[float, float] | None = None
+
+
+_SIDE_BOUNDS = (0.01, 0.10)
+# The one relation table: every module reads a relation's arity, words, gaps and search
+# strategy here.
+RELATIONS: dict[str, RelationKind] = {
+    k.name: k
+    for k in (
+        RelationKind("left_of", 2, "to the left of", "to the left of", "side", 0.04, _SIDE_BOUNDS, (-1.0, 0.0)),
+        RelationKind("right_of", 2, "to the right of", "to the right of", "side", 0.04, _SIDE_BOUNDS, (1.0, 0.0)),
+        RelationKind("in_front_of", 2, "in front of", "in front of", "side", 0.04, _SIDE_BOUNDS, (0.0, -1.0)),
+        RelationKind("behind", 2, "behind", "behind", "side", 0.04, _SIDE_BOUNDS, (0.0, 1.0)),
+        RelationKind("on", 2, "on", "on", "on"),
+        RelationKind("beside", 2, "beside", "next to", "around", 0.03, (0.01, 0.07)),
+        RelationKind("near", 2, "near", "near", "around", 0.04, _SIDE_BOUNDS),
+        RelationKind("far_from", 2, "far from", "far from", "far", 0.25, (FAR_MIN_GAP + 0.03, 0.45)),
+        RelationKind("between", 3, "between", "between", "between"),
+        RelationKind("together", None, "together with", "together", "together", 0.02, (0.01, 0.04)),
+        RelationKind("off", 2, "off", "off", "off"),
+    )
+}  # fmt: skip
+
+
+def direction_of(name: str) -> np.ndarray | None:
+    """The unit vector of a directional relation (None for the others)."""
+    d = RELATIONS[name].direction if name in RELATIONS else None
+    return None if d is None else np.array(d)
 
 
 @dataclass(frozen=True)
@@ -76,9 +93,9 @@ class Relation:
     args: tuple[str, ...]
 
     def __post_init__(self) -> None:
-        if self.name not in ARITY:
-            raise ValueError(f"unknown relation '{self.name}'; known: {', '.join(ARITY)}")
-        n = ARITY[self.name]
+        if self.name not in RELATIONS:
+            raise ValueError(f"unknown relation '{self.name}'; known: {', '.join(RELATIONS)}")
+        n = RELATIONS[self.name].arity
         if (n is not None and len(self.args) != n) or (n is None and len(self.args) < 1):
             raise ValueError(f"relation '{self.name}' takes {n or 'one or more'} objects")
         object.__setattr__(self, "args", tuple(self.args))
@@ -96,7 +113,7 @@ class Relation:
             return f"{self.args[0]} between {self.args[1]} and {self.args[2]}"
         if self.name == "together":
             return f"{' and '.join(self.args)} together"
-        return f"{self.args[0]} {RELATION_WORDS[self.name]} {self.args[1]}"
+        return f"{self.args[0]} {RELATIONS[self.name].words} {self.args[1]}"
 
 
 @dataclass(frozen=True)
@@ -140,20 +157,20 @@ def _where(o: ObjectState) -> str:
 
 def _check_pair(name: str, a: ObjectState, b: ObjectState) -> tuple[bool, str]:
     if a.id == b.id:
-        return False, f"{a.id} cannot be {RELATION_WORDS[name]} itself"
-    if name in DIRECTIONS:
-        angle = _angle_to(a, b, DIRECTIONS[name])
+        return False, f"{a.id} cannot be {RELATIONS[name].words} itself"
+    if direction_of(name) is not None:
+        angle = _angle_to(a, b, direction_of(name))
         g = gap(a, b)
         if overlaps(a, b):
             return False, f"{a.id} at {_where(a)} overlaps {b.id}"
         if angle > DIRECTION_TOLERANCE_DEG:
             return False, (
-                f"{a.id} at {_where(a)} is not {RELATION_WORDS[name]} {b.id} at {_where(b)}: "
+                f"{a.id} at {_where(a)} is not {RELATIONS[name].words} {b.id} at {_where(b)}: "
                 f"its direction from {b.id} is {angle:.0f} deg off (at most 45)"
             )
         if g > DIRECTIONAL_MAX_GAP:
             return False, f"{a.id} is {g:.2f} m from {b.id} (at most {DIRECTIONAL_MAX_GAP:.2f})"
-        return True, f"{a.id} {RELATION_WORDS[name]} {b.id} (gap {g:.3f} m, {angle:.0f} deg off)"
+        return True, f"{a.id} {RELATIONS[name].words} {b.id} (gap {g:.3f} m, {angle:.0f} deg off)"
     if name == "on":
         return _check_on(a, b)
     if name == "off":

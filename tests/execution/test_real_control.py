@@ -105,7 +105,6 @@ class _NoGrip:
 
 def test_a_blended_stretch_streams_servoj_through_ur_rtde(emu, tmp_path):
     from tests.execution.test_real_stream import stretch_plan
-
     from twin.execution.gripper import NoOpGripper
 
     plan = stretch_plan()

@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from twin.errors import ConfigError, SceneError
-from twin.relations import ARITY, Relation, resolve
+from twin.relations import RELATIONS, Relation, resolve
 from twin.scene import Scene, load_scene, read_yaml
 
 CATEGORIES = ("single", "multiple", "sequential")
@@ -68,9 +68,9 @@ def _relation(item: Any, *, where: str, scene: Scene) -> Relation:
     # YAML 1.1 reads a bare `on` as the boolean True.
     if name is True:
         name = "on"
-    if name not in ARITY:
+    if name not in RELATIONS:
         raise ConfigError(
-            f"{where}: unknown relation {name!r}; use one of {', '.join(ARITY)} "
+            f"{where}: unknown relation {name!r}; use one of {', '.join(RELATIONS)} "
             '(quote "on" in YAML)'
         )
     args = []

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from twin.errors import ConfigError
-from twin.relations import RELATION_WORDS, Relation
+from twin.relations import RELATIONS, Relation
 from twin.scene import ObjectState, object_from_dict
 
 SOURCES = ("human", "robot")
@@ -218,4 +218,4 @@ def sentence_for(relation: Relation, scene: Any) -> str:
         return f"put {', '.join(names[:-1])} and {names[-1]} together"
     if relation.name == "between":
         return f"put {name(a[0])} between {name(a[1])} and {name(a[2])}"
-    return f"put {name(a[0])} {RELATION_WORDS[relation.name]} {name(a[1])}"
+    return f"put {name(a[0])} {RELATIONS[relation.name].words} {name(a[1])}"

@@ -18,6 +18,7 @@ from twin.reasoning.language import lexicon, phrases, tokens
 from twin.reasoning.language.mentions import ClauseError, Nouns, ground, singular_forms
 from twin.reasoning.language.reader import Context, Reading, read_clause
 from twin.reasoning.language.units import cut
+from twin.relations import RELATIONS
 from twin.scene import Scene
 
 __all__ = [
@@ -63,7 +64,7 @@ def relation_hint(text: str) -> str | None:
         m = phrases.match(ws, i)
         if m is not None:
             kind = _HINT.get(m[0].kind, m[0].kind)
-            if kind in phrases.CANONICAL:
+            if kind in RELATIONS:
                 return kind
             i = m[1]
         else:

@@ -31,9 +31,9 @@ from twin.relations import (
     BETWEEN_MAX_OFFSET,
     DIRECTION_TOLERANCE_DEG,
     DIRECTIONAL_MAX_GAP,
-    DIRECTIONS,
     FAR_MIN_GAP,
     NEAR_MAX_GAP,
+    RELATIONS,
     TOGETHER_MAX_GAP,
     Relation,
     direction_deg,
@@ -43,36 +43,17 @@ from twin.relations import (
 )
 from twin.scene import ObjectState, Pose2, Scene
 
-# Canonical placements (no experience): gaps between footprints, metres.
-CANONICAL_GAP = {
-    "left_of": 0.04,
-    "right_of": 0.04,
-    "in_front_of": 0.04,
-    "behind": 0.04,
-    "beside": 0.03,
-    "near": 0.04,
-    "far_from": 0.25,
-}
-# A copied gap is kept inside these bounds so the relation keeps a margin to its threshold.
-GAP_BOUNDS = {
-    "left_of": (0.01, 0.10),
-    "right_of": (0.01, 0.10),
-    "in_front_of": (0.01, 0.10),
-    "behind": (0.01, 0.10),
-    "beside": (0.01, 0.07),
-    "near": (0.01, 0.10),
-    "far_from": (FAR_MIN_GAP + 0.03, 0.45),
-}
 # A copied direction stays within this of the relation's axis (SPEC allows 45 deg).
 MAX_DIRECTION_OFFSET = math.radians(25.0)
 # Least clearance to other objects after one, two rejected proposals (the RG2's open
 # fingers need about 2 cm on each side).
 RETRY_CLEARANCES = (0.025, 0.04)
-TOGETHER_GAP_BOUNDS = (0.01, 0.04)
-TOGETHER_CANONICAL_GAP = 0.02
 BETWEEN_FRACTION_BOUNDS = (0.3, 0.7)
 BETWEEN_OFFSET_BOUND = 0.05
-_AXIS_ANGLE = {name: math.atan2(v[1], v[0]) for name, v in DIRECTIONS.items()}
+# The axis angle of each directional relation (RELATIONS' directions).
+_AXIS_ANGLE = {
+    k.name: math.atan2(k.direction[1], k.direction[0]) for k in RELATIONS.values() if k.direction
+}
 # Cost weights per relation: where the relation names no side (near, beside, far), the
 # least motion counts most, so a relation that already holds after a small move (or at
 # the object's pose) is kept there.
@@ -106,15 +87,16 @@ def _template(relation: Relation, experience: object | None) -> _Template:
     exp_rel = getattr(experience, "relation", None)
     if experience is None or exp_rel is None or exp_rel.name != relation.name:
         return _Template()
-    if len(exp_rel.args) != len(relation.args) and relation.name != "together":
+    name = relation.name
+    strategy = RELATIONS[name].strategy
+    if len(exp_rel.args) != len(relation.args) and strategy != "together":
         return _Template()
     try:
         objs = experience.arguments()
     except (KeyError, AttributeError):
         return _Template()
     src = f"experience {experience.id}"
-    name = relation.name
-    if name == "on":
+    if strategy == "on":
         t, s = objs
         dx, dy = t.pose.x - s.pose.x, t.pose.y - s.pose.y
         c, sn = math.cos(-s.pose.yaw), math.sin(-s.pose.yaw)
@@ -122,7 +104,7 @@ def _template(relation: Relation, experience: object | None) -> _Template:
         fx = _clip(lx / (s.length / 2), -0.5, 0.5)
         fy = _clip(ly / (s.width / 2), -0.5, 0.5)
         return _Template(fraction=(fx, fy), source=src)
-    if name == "between":
+    if strategy == "between":
         t, b, c_ = objs
         pb, pc, p = (np.array([o.pose.x, o.pose.y]) for o in (b, c_, t))
         seg = pc - pb
@@ -138,11 +120,11 @@ def _template(relation: Relation, experience: object | None) -> _Template:
             offset=_clip(off, -BETWEEN_OFFSET_BOUND, BETWEEN_OFFSET_BOUND),
             source=src,
         )
-    if name == "together":
+    if strategy == "together":
         a, b = objs[0], objs[1]
         return _Template(
             angle=math.radians(direction_deg(b, a)),
-            gap=_clip(gap(a, b), *TOGETHER_GAP_BOUNDS),
+            gap=_clip(gap(a, b), *RELATIONS["together"].gap_bounds),
             source=src,
         )
     t, r = objs
@@ -152,7 +134,7 @@ def _template(relation: Relation, experience: object | None) -> _Template:
             wrap_angle(angle - _AXIS_ANGLE[name]), -MAX_DIRECTION_OFFSET, MAX_DIRECTION_OFFSET
         )
         angle = _AXIS_ANGLE[name] + off
-    return _Template(angle=angle, gap=_clip(gap(t, r), *GAP_BOUNDS[name]), source=src)
+    return _Template(angle=angle, gap=_clip(gap(t, r), *RELATIONS[name].gap_bounds), source=src)
 
 
 # Margins kept inside the SPEC thresholds, so that a few millimetres of execution or
@@ -214,10 +196,10 @@ def _necessary_region(name: str, target: ObjectState, refs: list[ObjectState]):
             return (along >= cos_tol * d - 1e-9) & (d <= reach + DIRECTIONAL_MAX_GAP)
 
         return region
-    if name in ("beside", "near"):
+    if RELATIONS[name].strategy == "around":
         limit = reach + (BESIDE_MAX_GAP if name == "beside" else NEAR_MAX_GAP)
         return lambda x, y: dist(x, y) <= limit
-    if name == "between":
+    if RELATIONS[name].strategy == "between":
         b, c = refs
         sx, sy = c.pose.x - b.pose.x, c.pose.y - b.pose.y
         length2 = max(sx * sx + sy * sy, 1e-12)
@@ -334,7 +316,7 @@ class OfflinePlanner:
         for relation in parsed.relations:
             template = _template(relation, reference)
             notes.append(f"{relation}: {template.source}")
-            if relation.name == "together":
+            if RELATIONS[relation.name].strategy == "together":
                 outcome = self._together(
                     working, relation, template, parsed.moved, excluded, clearance
                 )
@@ -434,12 +416,13 @@ class OfflinePlanner:
             trial = scene.replaced(cand)
             return all(_with_margin(trial, r) for r in all_relations)
 
-        on = refs[0].id if name == "on" else None
+        strategy = RELATIONS[name].strategy
+        on = refs[0].id if strategy == "on" else None
         fallback = None
         region = None
         ideals: list[Pose2] = []
         max_distance = None
-        if name == "on":
+        if strategy == "on":
             support = refs[0]
             fx, fy = template.fraction
             rx = max(support.length / 2 - freespace.half_extent(target, (1.0, 0.0)), 0.0)
@@ -470,7 +453,7 @@ class OfflinePlanner:
                 def fallback(cand: ObjectState) -> bool:
                     # Overhanging, but with its centre over the support's real top.
                     return freespace.centre_on(cand, support) and loose(cand)
-        elif name == "between":
+        elif strategy == "between":
             b, c_ = refs
             pb = np.array([b.pose.x, b.pose.y])
             seg = np.array([c_.pose.x, c_.pose.y]) - pb
@@ -480,7 +463,7 @@ class OfflinePlanner:
             max_distance = 0.5 * float(np.linalg.norm(seg)) + 0.1
         else:
             ref = refs[0]
-            g = template.gap if template.gap is not None else CANONICAL_GAP[name]
+            g = template.gap if template.gap is not None else RELATIONS[name].canonical_gap
             if template.angle is not None:
                 preferred = template.angle
             elif name in _AXIS_ANGLE:
@@ -489,13 +472,13 @@ class OfflinePlanner:
                 # beside / near / far: keep to the side the object already is on.
                 dx, dy = target.pose.x - ref.pose.x, target.pose.y - ref.pose.y
                 preferred = math.atan2(dy, dx) if math.hypot(dx, dy) > 1e-6 else 0.0
-            if name in _AXIS_ANGLE:
+            if RELATIONS[name].strategy == "side":
                 angles = [preferred]
             else:
                 angles = _candidate_angles(preferred)
             for a in angles:
                 ideals.append(pose_for_gap(target, ref, angle=a, gap=g))
-            if name == "far_from" and template.angle is None:
+            if RELATIONS[name].strategy == "far" and template.angle is None:
                 # No experience: the nearest spot far enough, i.e. the shortest move.
                 ideals.insert(0, target.pose)
                 ideals = ideals[:1]
@@ -532,7 +515,7 @@ class OfflinePlanner:
         cluster = [anchor]
         out: list[ObjectState] = []
         working = scene
-        g = template.gap if template.gap is not None else TOGETHER_CANONICAL_GAP
+        g = template.gap if template.gap is not None else RELATIONS["together"].canonical_gap
         for m in members:
             if m.id == anchor.id or m.id not in moved:
                 if m.id != anchor.id:

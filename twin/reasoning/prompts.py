@@ -20,7 +20,7 @@ from typing import Any
 
 from twin.llm.base import Message
 from twin.reasoning.language.lexicon import color_name
-from twin.relations import ARITY
+from twin.relations import RELATIONS
 from twin.scene import ObjectState, Scene, Workspace
 
 
@@ -46,7 +46,7 @@ FRAME_CONVENTIONS = (
     "along the object's own x axis, width h along its y axis, turned by theta degrees."
 )
 
-RELATION_NAMES = tuple(ARITY)
+RELATION_NAMES = tuple(RELATIONS)
 
 
 def _r(v: float) -> float:

@@ -17,6 +17,7 @@ import numpy as np
 
 from twin.reasoning.encoder import embed
 from twin.reasoning.language import phrases
+from twin.relations import RELATIONS
 
 # Thresholds (cosine similarity), chosen on the dev part of benchmarks/language only.
 NOUN_MIN = 0.72
@@ -90,13 +91,9 @@ def category_of(label: str, taxonomy: dict[str, frozenset[str]]) -> tuple[str | 
     return (keys[order[0]] if best >= CATEGORY_MIN else None), ok
 
 
-_RELATION_KINDS = ("left_of", "right_of", "in_front_of", "behind", "on", "beside", "near")
-_RELATION_KINDS += ("far_from", "between", "off")
-
-
 @lru_cache(maxsize=1)
 def _relation_options() -> tuple[tuple[str, str], ...]:
-    return tuple((kind, text) for kind in _RELATION_KINDS for text in phrases.phrases_of(kind)[:12])
+    return tuple((kind, text) for kind in RELATIONS for text in phrases.phrases_of(kind)[:12])
 
 
 def nearest_relation(words: str) -> tuple[str | None, str]:
@@ -109,7 +106,7 @@ def nearest_relation(words: str) -> tuple[str | None, str]:
         import difflib
 
         near = difflib.get_close_matches(words, texts, n=1, cutoff=0.0)
-        return None, near[0] if near else phrases.CANONICAL["beside"]
+        return None, near[0] if near else RELATIONS["beside"].said
     sims = np.array([float(np.dot(vs[0], v)) for v in vs[1:]])
     order = np.argsort(sims)[::-1]
     best_kind, best_text = options[order[0]]

@@ -162,20 +162,6 @@ JOINERS = (
     "when done", "and finally", "finally", "and next", "next", "after which", "and later",
     "later", "and lastly", "lastly", "followed by",
 )  # fmt: skip
-# How each relation is usually said, for refusals that suggest a phrasing.
-CANONICAL = {
-    "left_of": "to the left of",
-    "right_of": "to the right of",
-    "in_front_of": "in front of",
-    "behind": "behind",
-    "on": "on",
-    "beside": "next to",
-    "near": "near",
-    "far_from": "far from",
-    "between": "between",
-    "together": "together",
-    "off": "off",
-}
 # Intensifiers allowed before any phrase ("just behind", "right next to").
 INTENSIFIERS = frozenset({"just", "right", "directly", "immediately", "somewhere", "exactly"})
 

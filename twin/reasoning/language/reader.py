@@ -27,7 +27,7 @@ from twin.reasoning.language.mentions import (
     label_text,
 )
 from twin.reasoning.language.units import SUPPORTED, Unit, cut, drop_from, except_first
-from twin.relations import DIRECTIONS, Relation, gap, holds
+from twin.relations import RELATIONS, Relation, direction_of, gap, holds
 from twin.scene import ObjectState, Scene
 
 # Relations that can pick an object ("the cup next to the teapot").
@@ -395,7 +395,7 @@ class _Reader:
                     continue
                 raise ClauseError(
                     f"'{u.phrase.text}' of what? say which object it should be "
-                    f"{phrases.CANONICAL[_side_kind(u.phrase.detail)]}"
+                    f"{RELATIONS[_side_kind(u.phrase.detail)].said}"
                 )
             out.append(u)
         return out
@@ -433,7 +433,8 @@ class _Reader:
             phrase = phrases.Phrase(kind, text, "embedding")
             start, end = left + 1, left + 1 + len(span)
             return [*units[:start], Unit("rel", said, phrase=phrase), *units[end:]]
-        suggestion = phrases.CANONICAL.get(_kind_of(near), near)
+        kind = _kind_of(near)
+        suggestion = RELATIONS[kind].said if kind in RELATIONS else near
         raise ClauseError(
             f"I did not understand '{text}' in '{_text(ws)}': did you mean '{suggestion}'?"
         )
@@ -736,10 +737,10 @@ class _Reader:
         if set(self.indefinite[0].group) != {a, b}:
             return relations
         first = next((r for r in relations if r.args[0] == a), None)
-        if first is None or first.name not in DIRECTIONS:
+        if first is None or direction_of(first.name) is None:
             return relations
         ref = self.scene.get(first.args[1])
-        d = DIRECTIONS[first.name]
+        d = direction_of(first.name)
 
         def score(i: str) -> float:
             o = self.scene.get(i)
@@ -779,7 +780,7 @@ def _side_kind(side: str) -> str:
 
 
 def _kind_of(text: str) -> str:
-    for kind in phrases.CANONICAL:
+    for kind in RELATIONS:
         if text in phrases.phrases_of(kind):
             return kind
     return ""
