@@ -16,6 +16,7 @@ from typing import Protocol
 from twin.errors import TwinError
 from twin.input_limits import MAX_STEPS, instruction_too_long
 from twin.plan import (
+    Finding,
     Move,
     ParsedClause,
     ParsedInstruction,
@@ -90,6 +91,7 @@ def _plan_clause(
     if reason is not None:
         return _ClauseRefused(f"'{clause.text}': {reason}")
     feedback: list[str] = []
+    findings: list[tuple[Finding, ...]] = []
     rejected: list[Rejection] = []
     for round_no in range(1, max_rounds + 1):
         request = StepRequest(
@@ -99,6 +101,7 @@ def _plan_clause(
             parsed=clause,
             reference=reference,
             feedback=tuple(feedback),
+            findings=tuple(findings),
             make_room=make_room,
             placed_earlier=placed_earlier,
         )
@@ -148,6 +151,7 @@ def _plan_clause(
             )
         rejected.append(Rejection(round=round_no, moves=moves, failed=failures))
         feedback.append(feedback_text(failures))
+        findings.append(tuple(c.finding for c in failures if c.finding is not None))
     last = feedback[-1] if feedback else "no round was allowed (max_rounds < 1)"
     return _ClauseRefused(
         f"'{clause.text}': no proposal passed verification in {max_rounds} round(s); last: {last}",

@@ -42,6 +42,46 @@ class MovedAside(Move):
 
 
 @dataclass(frozen=True)
+class Finding:
+    """What a failed check found, as data: planners and making room read these fields,
+    never the check's words (``CheckOutcome.detail`` is for people and LLM prompts)."""
+
+    # The object picked or placed when the check failed (None: the step as a whole).
+    object_id: str | None = None
+    # What went wrong: "fit" (no grasp holds it), "reach" (IK), "collision", "slides"
+    # (a stack does not stand), ...
+    reason: str | None = None
+    # "pick" or "place" (None where it does not apply).
+    phase: str | None = None
+    # The keyframe that failed ("grasp", "place"), or None.
+    keyframe: str | None = None
+    # What is hit: an object id, "table", "arm:<link>", "gripper:<link>" or "camera".
+    obstacle: str | None = None
+    # What of the robot hits it: "gripper:<link>", "arm:<link>", "camera", "carried:<id>".
+    robot_part: str | None = None
+    # Numbers the check measured, (name, value) in SI units ("slide_m", "turn_deg").
+    numbers: tuple[tuple[str, float], ...] = ()
+
+    @property
+    def blocking(self) -> tuple[str, ...]:
+        """The objects in the way (an obstacle that is an object), for making room."""
+        o = self.obstacle
+        if o is None or o in ("table", "camera") or ":" in o:
+            return ()
+        return (o,)
+
+    @property
+    def open_gripper_hit(self) -> bool:
+        """Whether the open gripper hit a neighbour at a pick: closing along the other axis
+        may clear it."""
+        if self.reason != "collision":
+            return False
+        return (self.robot_part or "").startswith("gripper:") or (
+            self.phase == "pick" and bool(self.blocking)
+        )
+
+
+@dataclass(frozen=True)
 class ParsedClause:
     """One clause of an instruction ("..., then ...") as the offline parser read it."""
 
@@ -114,8 +154,11 @@ class StepRequest:
     parsed: ParsedClause
     # The retrieved experience used as template, or None (no-reference ablation).
     reference: object | None = None
-    # Reasons earlier rounds failed verification, oldest first.
+    # Reasons earlier rounds failed verification, oldest first, in words (for LLM prompts).
     feedback: Sequence[str] = field(default_factory=tuple)
+    # What each earlier round's failed checks found, as data, oldest round first (one
+    # tuple per round, aligned with feedback): what the planners and making room read.
+    findings: Sequence[tuple[Finding, ...]] = field(default_factory=tuple)
     # Whether bystanders may be moved aside to make room (False: refuse, naming them).
     make_room: bool = True
     # Objects earlier steps of the same instruction placed: part of the user's request

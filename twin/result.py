@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from twin.plan import Move, MovedAside
+from twin.plan import Finding, Move, MovedAside
 from twin.relations import Relation
 from twin.scene import Scene
 
@@ -22,6 +22,8 @@ class CheckOutcome:
     ok: bool
     # What was found, in words.
     detail: str
+    # What a failed check found, as data (None: passed, or nothing more to say).
+    finding: Finding | None = None
 
     def to_json(self) -> dict[str, Any]:
         return {"check": self.name, "ok": self.ok, "detail": self.detail}

@@ -262,3 +262,28 @@ def test_scene_dict_round_trip_keeps_what_rests_on_what():
     scene = saucer_taken()
     again = scene_from_dict(scene.to_yaml())
     assert again.get("cup").on == "saucer"
+
+
+def test_making_room_reads_the_verifiers_findings_not_its_words():
+    from twin.plan import Finding
+    from twin.reasoning.make_room_step import feedback_blockers
+
+    hit = Finding("pen", "collision", "pick", "grasp", "box", "gripper:rg2_left_finger")
+    table = Finding("pen", "collision", "pick", "grasp", "table", "gripper:rg2_base_link")
+    place = Finding("pen", "collision", "place", "place", "cup", "gripper:rg2_left_finger")
+    assert feedback_blockers([(hit, table), (place,)]) == {"pen": {"box"}}
+    assert feedback_blockers([]) == {}
+
+
+def test_no_planner_reads_the_words_of_a_failed_check():
+    # Feedback text is for people and LLM prompts; planners count rounds (len) and read
+    # ``request.findings``. The LLM planner sends the words to the model as they are.
+    import re
+
+    root = Path(__file__).resolve().parents[2] / "twin" / "reasoning"
+    for path in sorted(root.rglob("*.py")):
+        if path.name in ("llm_planner.py", "prompts.py"):
+            continue
+        text = path.read_text()
+        uses = re.findall(r"[^\n]*request\.feedback[^\n]*", text)
+        assert all(re.search(r"len\(request\.feedback", u) for u in uses), (path.name, uses)

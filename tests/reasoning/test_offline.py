@@ -13,7 +13,7 @@ import pytest
 
 from tests.support import obj as _obj
 from tests.support import offline_plan
-from twin.plan import ParsedClause, Refusal, StepRequest
+from twin.plan import Finding, ParsedClause, Refusal, StepRequest
 from twin.reasoning.instruction import parse_instruction
 from twin.reasoning.memory import load_experiences
 from twin.reasoning.offline import OfflinePlanner
@@ -176,14 +176,31 @@ def test_finger_feedback_turns_the_object_and_widens_clearance():
     clause = parse_instruction("put the stapler in front of the mug", scene).clauses[0]
     planner = OfflinePlanner()
     first = planner.propose(StepRequest(scene, clause.text, clause.text, clause))
+    hit = Finding(
+        object_id="stapler",
+        reason="collision",
+        phase="place",
+        keyframe="place",
+        obstacle="plate",
+        robot_part="gripper:rg2_left_finger",
+    )
+    # The planner reads the finding, not the words: a message without "finger" turns it...
     turned = planner.propose(
         StepRequest(
             scene, clause.text, clause.text, clause,
-            feedback=("reachability check failed: the RG2's fingers ... would hit plate",),
+            feedback=("reachability check failed: something went wrong",), findings=((hit,),),
         )
     )  # fmt: skip
     a, b = first.placements[0].pose, turned.placements[0].pose
     assert abs(math.sin(b.yaw - a.yaw)) > 0.5  # turned by about a quarter
+    # ...and other words with the same finding give the same proposal.
+    reworded = planner.propose(
+        StepRequest(
+            scene, clause.text, clause.text, clause,
+            feedback=("the RG2's fingers would hit plate",), findings=((hit,),),
+        )
+    )  # fmt: skip
+    assert reworded.placements == turned.placements
     after = scene.replaced(scene.get("stapler").moved(b))
     assert gap(after.get("stapler"), after.get("mug")) >= 0.025
     assert check(after, clause.relations[0]).ok

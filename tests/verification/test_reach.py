@@ -117,6 +117,15 @@ def test_the_open_fingers_must_pass_the_neighbours_at_the_place(verifier):
     # ... but not for a finger: Drake's collision pair names the block, at the place.
     assert not r.ok and "placing it" in r.detail and "finger would hit 'block'" in r.detail
     assert "farther from 'block'" in r.detail
+    # The same failure as data, for the planners and making room.
+    f = r.finding
+    assert (f.object_id, f.reason, f.phase, f.obstacle) == (
+        "eggplant",
+        "collision",
+        "place",
+        "block",
+    )
+    assert f.robot_part.startswith("gripper:") and f.blocking == ("block",) and f.open_gripper_hit
     roomy = _checks(verifier, s, Move("eggplant", Pose2(-0.18, 0.095 - 0.03 - 0.035)), near)
     assert roomy["reachability"].ok, roomy["reachability"].detail
     assert "fingers and the carried object clear everything" in roomy["reachability"].detail

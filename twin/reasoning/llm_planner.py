@@ -227,7 +227,7 @@ def in_the_way(request: StepRequest) -> tuple[tuple[str, str], ...]:
     parsed = request.parsed
     can = make_room.movable(scene, fixed=make_room.fixed_ids(request))
     out: dict[str, str] = {}
-    forced = feedback_blockers(request.feedback)
+    forced = feedback_blockers(request.findings)
     for oid in parsed.moved:
         if not scene.has(oid):
             continue

@@ -9,31 +9,25 @@ free it clears the cheapest goal with the fewest bystanders. With making room of
 
 from __future__ import annotations
 
-import re
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import replace
 
 from twin.footprints import finger_blockers
-from twin.plan import MovedAside, Refusal, StepProposal, StepRequest
+from twin.plan import Finding, MovedAside, Refusal, StepProposal, StepRequest
 from twin.reasoning import make_room
 from twin.scene import ObjectState, Scene
 
-# The reachability check's words when the open fingers hit a neighbour at a pick.
-_PICK_HIT = (
-    re.compile(r"would hit ([a-z0-9_]+) when picking ([a-z0-9_]+)"),
-    re.compile(r"cannot move '([a-z0-9_]+)': picking it at [^;]*? would hit '([a-z0-9_]+)'"),
-)
 NO_ROOM_HINT = "making room is off (--no-make-room): move it aside first, or allow making room"
 
 
-def feedback_blockers(feedback) -> dict[str, set[str]]:
-    """Per object, the neighbours the verifier found in the fingers' way at its pick."""
+def feedback_blockers(findings: Iterable[Iterable[Finding]]) -> dict[str, set[str]]:
+    """Per object, the neighbours the verifier found in the robot's way at its pick (the
+    earlier rounds' findings, read as data)."""
     out: dict[str, set[str]] = {}
-    for text in feedback:
-        pairs = _PICK_HIT[0].findall(text) + [(h, t) for t, h in _PICK_HIT[1].findall(text)]
-        for hit, target in pairs:
-            if hit != "something":
-                out.setdefault(target, set()).add(hit)
+    for found in findings:
+        for f in found:
+            if f.reason == "collision" and f.phase == "pick" and f.object_id is not None:
+                out.setdefault(f.object_id, set()).update(f.blocking)
     return out
 
 
@@ -51,7 +45,7 @@ class RoomMaker:
         # Where the clause's objects stand now: a moved-aside object keeps clear of them
         # (the aside moves happen before any of the clause's own moves).
         self.protect: list[ObjectState] = [scene.get(m) for m in parsed.moved if scene.has(m)]
-        self.forced = feedback_blockers(request.feedback)
+        self.forced = feedback_blockers(request.findings)
         # Each rejected round keeps the moved-aside objects farther from the fingers.
         margins = make_room.KEEP_OUT_MARGINS
         self.keep_out_margin = margins[min(len(request.feedback), len(margins) - 1)]

@@ -9,7 +9,7 @@ gap and row direction for together. Without a usable experience (the paper's
 no-reference ablation) it uses the relation's canonical placement. The pose is then
 checked with ``twin.relations`` and SPEC validity; when it collides or leaves the
 workspace the nearest free pose that keeps the relation is searched
-(``twin.reasoning.freespace``). Rejected proposals (``request.feedback``) are not
+(``twin.reasoning.freespace``). Rejected proposals (one per ``request.findings`` round) are not
 proposed again. When nothing fits, it refuses with the reason.
 """
 
@@ -282,7 +282,9 @@ class OfflinePlanner:
                 min(round_no, len(RETRY_CLEARANCES))
             ]
             # The open fingers hit a neighbour: close them along the other axis next time.
-            fingers = sum("finger" in f for f in request.feedback[:round_no])
+            fingers = sum(
+                any(f.open_gripper_hit for f in found) for found in request.findings[:round_no]
+            )
             turn = math.pi / 2 if fingers % 2 else 0.0
             wide = clearance > freespace.MIN_CLEARANCE
             result = self._propose_once(request, excluded, clearance, turn, allow_room=not wide)

@@ -17,7 +17,7 @@ from collections import OrderedDict
 import numpy as np
 
 from twin.errors import PlanningError
-from twin.plan import StepProposal
+from twin.plan import Finding, StepProposal
 from twin.result import CheckOutcome
 from twin.scene import Scene
 from twin.station import build_station
@@ -101,7 +101,9 @@ class ReachabilityChecker:
                     enough=1,  # one feasible grasp proves the move; planning compares more
                 )[0]
             except PlanningError as e:
-                return CheckOutcome("reachability", False, str(e))
+                failure = getattr(e, "failure", None)  # a GraspRefusal's nearest miss
+                found = None if failure is None else finding_of(failure)
+                return CheckOutcome("reachability", False, str(e), finding=found)
             widths.append(f"{obj.id} grasped {describe(best.grasp)}")
             current = current.replaced(obj.moved(p.pose, on=p.on))
         fingers = (
@@ -113,6 +115,21 @@ class ReachabilityChecker:
             f"{'; '.join(widths)}; IK solved for pre-grasp, grasp, lift, pre-place, place "
             f"and retreat{fingers}",
         )
+
+
+def finding_of(failure) -> Finding:
+    """A motion GraspFailure (object, reason, phase, keyframe, obstacle, robot part) as the
+    verifier's typed finding."""
+    numbers = () if failure.opening_m is None else (("opening_m", float(failure.opening_m)),)
+    return Finding(
+        object_id=failure.object_id,
+        reason=failure.reason,
+        phase=failure.phase,
+        keyframe=failure.keyframe,
+        obstacle=failure.obstacle,
+        robot_part=failure.robot_part,
+        numbers=numbers,
+    )
 
 
 def refusal_before_proposing(scene: Scene, ids) -> str | None:

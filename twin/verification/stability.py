@@ -24,6 +24,7 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
+from twin.plan import Finding
 from twin.result import CheckOutcome
 from twin.scene import ObjectState, Scene
 from twin.verification.stability_sim import (
@@ -243,6 +244,11 @@ class StabilityVerifier:
                         f"within {self.settle_s:.1f} s (at most "
                         f"{SETTLE_TOLERANCE_M * 1000:.0f} mm and {SETTLE_TOLERANCE_DEG:.0f} deg): "
                         "it would not stand there",
+                        finding=Finding(
+                            object_id=oid,
+                            reason="slides",
+                            numbers=(("slide_m", d), ("turn_deg", turn)),
+                        ),
                     ),
                 )
         d, turn = (worst[1], worst[2]) if worst else (0.0, 0.0)

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
+from dataclasses import replace
 
 from twin.plan import ParsedClause, StepProposal
 from twin.relations import Relation
@@ -155,7 +156,7 @@ class TwinVerifier:
         out = list(sanity)
         for c in self._timed("relations", lambda: self._relations.verify(**kw)):
             if not c.ok and c.name == "validity":
-                c = CheckOutcome(c.name, False, c.detail + hint)
+                c = replace(c, detail=c.detail + hint)
             out.append(c)
         out.append(self._timed("geometry", lambda: self.check_geometry(after, proposal, hint)))
         if passed(out):
