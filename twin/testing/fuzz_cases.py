@@ -12,8 +12,7 @@ import random
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from twin.reasoning.language.phrases import CANONICAL
-from twin.relations import Relation, check, gap, validity_violations
+from twin.relations import RELATIONS, Relation, check, gap, validity_violations
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 
 # Reply kinds that must never end in an accepted step.
@@ -56,7 +55,7 @@ _SUPPORTS = (
 )
 # How an instruction says each two-object relation the cases sample (the reader's phrasing).
 PHRASES = {
-    name: CANONICAL[name]
+    name: RELATIONS[name].said
     for name in ("left_of", "right_of", "in_front_of", "behind", "on", "beside", "near", "far_from")
 }
 
