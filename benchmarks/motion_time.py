@@ -70,7 +70,7 @@ def bound_s(stretch: dict, limits) -> float:
 
 def measure_pick(pick, stats: dict, cell, fraction: float) -> dict:
     from twin.motion.smooth import MotionLimits
-    from twin.motion.timing import DEFAULT_ACCELERATION, time_path
+    from twin.motion.timing import time_path
 
     lim = MotionLimits.from_cell(cell, velocity_fraction=fraction)
     full = MotionLimits.from_cell(cell, velocity_fraction=1.0)
@@ -81,9 +81,7 @@ def measure_pick(pick, stats: dict, cell, fraction: float) -> dict:
         violations += int(np.any(np.array(st["peak_a"]) > a * (1 + 1e-6)))
         violations += int(np.any(np.array(st["peak_j"]) > j * (1 + 1e-6)))
     old = sum(
-        time_path(
-            list(w), name=n, velocity_fraction=fraction, acceleration=DEFAULT_ACCELERATION
-        ).duration
+        time_path(list(w), name=n, velocity_fraction=fraction).duration
         for n, w, _ in stats["paths"]
     )
     new = sum(s.duration for s in pick.segments)

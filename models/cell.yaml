@@ -18,6 +18,13 @@ gripper:
   force_n: 20.0
   tcp_offset_m: 0.190
   length_m: 0.205
+  # Pads and housing as models/rg2/rg2.urdf draws them (tests/cell/test_models.py checks).
+  finger_thickness_m: 0.012
+  finger_width_m: 0.020
+  housing_along_m: 0.095
+  housing_across_m: 0.058
+  housing_above_tcp_m: 0.055
+  min_approach_clearance_m: 0.006
 camera:
   width: 640
   height: 480
@@ -33,7 +40,7 @@ camera:
   clipping_far_m: 10.0
   mount_xyz: [-0.075, 0.0, 0.100]
   mount_rpy_deg: [0.0, 0.0, 90.0]
-  fps: 10.0
+  body_size_m: [0.090, 0.025, 0.025]
 home_q: [-0.72710, -2.22923, 1.56818, -0.91041, -1.57156, -0.72811]
 look_q: [-0.40387, -1.49484, 0.51534, -0.59187, -1.57032, 1.16626]
 velocity_limits: [3.1416, 3.1416, 3.1416, 3.1416, 3.1416, 3.1416]

@@ -48,19 +48,13 @@ class TableConfig:
     height: float = 0.75
 
 
-# The RG2's stroke: the largest opening between its fingertip pads, metres (OnRobot RG2
-# datasheet: 0-110 mm).
-RG2_STROKE_M = 0.110
-# The fingers must open at least this much wider than an object to pass around it.
-MIN_APPROACH_CLEARANCE_M = 0.006
-
-
 @dataclass(frozen=True)
 class GripperConfig:
     """The OnRobot RG2 on the flange."""
 
-    # Largest opening between the fingertip pads, metres (the RG2's stroke).
-    max_opening_m: float = RG2_STROKE_M
+    # Largest opening between the fingertip pads, metres (the RG2's stroke: OnRobot's
+    # datasheet gives 0-110 mm).
+    max_opening_m: float = 0.110
     # Smallest opening, metres.
     min_opening_m: float = 0.0
     # Default grip force, newtons (RG2: 3..40 N).
@@ -69,6 +63,26 @@ class GripperConfig:
     tcp_offset_m: float = 0.190
     # Distance from the flange to the fingertips along the tool axis.
     length_m: float = 0.205
+    # A finger pad's thickness along the closing axis and its width across it, metres.
+    finger_thickness_m: float = 0.012
+    finger_width_m: float = 0.020
+    # The housing above the fingers: along the closing axis, across it, and how far its
+    # bottom (the end nearer the fingertips) stands above the TCP, metres.
+    housing_along_m: float = 0.095
+    housing_across_m: float = 0.058
+    housing_above_tcp_m: float = 0.055
+    # The fingers open at least this much wider than an object to pass around it.
+    min_approach_clearance_m: float = 0.006
+
+    @property
+    def tips_below_tcp_m(self) -> float:
+        """How far the fingertips reach beyond the TCP along the tool axis."""
+        return self.length_m - self.tcp_offset_m
+
+    @property
+    def grasp_max_width_m(self) -> float:
+        """The widest object the open fingers pass around."""
+        return self.max_opening_m - self.min_approach_clearance_m
 
 
 @dataclass(frozen=True)
@@ -103,8 +117,9 @@ class CameraConfig:
     # long side along the closing axis; looking along the tool axis.
     mount_xyz: tuple[float, ...] = (-0.075, 0.0, 0.100)
     mount_rpy_deg: tuple[float, ...] = (0.0, 0.0, 90.0)
-    # Camera frame rate, Hz, when simulated.
-    fps: float = 10.0
+    # The D435 body's size along its own x (long side), y and z, metres
+    # (models/d435/d435.sdf's box).
+    body_size_m: tuple[float, ...] = (0.090, 0.025, 0.025)
 
     @property
     def fov_x_rad(self) -> float:
@@ -266,8 +281,25 @@ def _validate(cell: CellConfig, source: str) -> None:
         raise ConfigError(f"{source}: gripper openings must satisfy 0 <= min < max")
 
 
+def cell_file() -> Path:
+    """The cell file of this process: ``TWIN_CELL`` when set (an edited copy of
+    models/cell.yaml, say), else the shipped ``models/cell.yaml``."""
+    return Path(os.environ.get("TWIN_CELL") or DEFAULT_CELL_FILE)
+
+
+@cache
+def _cell_at(path: str) -> CellConfig:
+    return load_cell_config(path)
+
+
+def cell_config() -> CellConfig:
+    """The cell of this process (``cell_file()``), read once: the stroke, finger and
+    housing geometry, camera mount and limits the planners and checks use."""
+    return _cell_at(str(cell_file()))
+
+
 def load_cell_config(path: str | os.PathLike | None = None) -> CellConfig:
-    """Load the cell configuration (default ``models/cell.yaml``).
+    """Load the cell configuration (default ``cell_file()``: ``models/cell.yaml``).
 
     Raises:
         ConfigError: the file is missing, not YAML, has an unknown field, or a value is
@@ -275,7 +307,7 @@ def load_cell_config(path: str | os.PathLike | None = None) -> CellConfig:
     """
     from pydrake.common.yaml import yaml_load_typed
 
-    path = Path(path) if path is not None else DEFAULT_CELL_FILE
+    path = Path(path) if path is not None else cell_file()
     text = read_text_file(path, what="cell config")
     # Drake's parser has no bounds of its own (aliases, depth).
     check_yaml_bounds(text, source=str(path))

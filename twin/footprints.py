@@ -12,25 +12,17 @@ import math
 
 import numpy as np
 
-from twin.cell import MIN_APPROACH_CLEARANCE_M, RG2_STROKE_M
+from twin.cell import GripperConfig, cell_config
 from twin.geometry import rect_gaps, rectangle, wrap_angle
 from twin.plan import StepProposal
 from twin.scene import ObjectState, Pose2, Scene
 
-# The RG2's fingers as footprints: each pad is 12 mm thick along the closing axis and
-# 20 mm wide across it; open, they stand 5 mm off the object (motion's narrowest opening).
-FINGER_THICKNESS = 0.012
-FINGER_WIDTH = 0.020
+# The RG2's fingers and housing as footprints, from the cell (models/cell.yaml's gripper:
+# pad thickness and width, housing size and height above the TCP, stroke); open, the pads
+# stand this far off the object (motion's narrowest opening), metres.
 FINGER_OFFSET = 0.005
 # Margin around the pads when judging whether a neighbour is in their way.
 FINGER_MARGIN = 0.003
-# The RG2's housing above the fingers: 95 mm along the closing axis, 58 mm across, its
-# bottom 55 mm above the TCP (a neighbour taller than that is in its way too).
-HOUSING_ALONG = 0.095
-HOUSING_ACROSS = 0.058
-HOUSING_ABOVE_TCP = 0.055
-# The TCP sits this far above the fingertips (the RG2 pads' lower ends).
-TCP_ABOVE_TIPS = 0.015
 # Grasp this far below an object's top, not below half its height, the TCP at least
 # MIN_TCP_HEIGHT above what it rests on (motion's grasp rule).
 TOP_OFFSET = 0.03
@@ -40,8 +32,11 @@ HOUSING_SLACK = 0.01
 # Clearance a placed object keeps to its neighbours when the table allows it (a
 # bystander closer than this to a goal footprint is in its way).
 PREFERRED_CLEARANCE = 0.015
-# The stroke the grasp must fit (RG2 110 mm less the 6 mm approach clearance).
-GRASP_MAX_WIDTH = RG2_STROKE_M - MIN_APPROACH_CLEARANCE_M
+
+
+def gripper() -> GripperConfig:
+    """The cell's RG2 (read once, see ``twin.cell.cell_config``)."""
+    return cell_config().gripper
 
 
 # --- the gripper's fingers ------------------------------------------------------------------
@@ -50,13 +45,13 @@ GRASP_MAX_WIDTH = RG2_STROKE_M - MIN_APPROACH_CLEARANCE_M
 def closing_along_y(obj: ObjectState) -> bool:
     """Whether the RG2 closes along the object's own y (across its width), as motion grasps."""
     if obj.length >= obj.width:
-        return obj.width <= GRASP_MAX_WIDTH or obj.length > GRASP_MAX_WIDTH
-    return obj.length > GRASP_MAX_WIDTH
+        return obj.width <= gripper().grasp_max_width_m or obj.length > gripper().grasp_max_width_m
+    return obj.length > gripper().grasp_max_width_m
 
 
 def graspable(obj: ObjectState) -> bool:
     """Whether the object fits the RG2's stroke along one of its axes."""
-    return min(obj.length, obj.width) <= GRASP_MAX_WIDTH
+    return min(obj.length, obj.width) <= gripper().grasp_max_width_m
 
 
 def grasp_axes(obj: ObjectState) -> list[bool]:
@@ -64,7 +59,7 @@ def grasp_axes(obj: ObjectState) -> list[bool]:
     then the other where the width across it fits the stroke."""
     first = closing_along_y(obj)
     other = not first
-    fits = (obj.width if other else obj.length) <= GRASP_MAX_WIDTH
+    fits = (obj.width if other else obj.length) <= gripper().grasp_max_width_m
     return [first, other] if fits else [first]
 
 
@@ -80,10 +75,13 @@ def finger_rects(
     pose = pose or obj.pose
     along_y = closing_along_y(obj) if along_y is None else along_y
     half = (obj.width if along_y else obj.length) / 2
-    d = half + FINGER_OFFSET + FINGER_THICKNESS / 2
+    d = half + FINGER_OFFSET + gripper().finger_thickness_m / 2
     axis = pose.yaw + (math.pi / 2 if along_y else 0.0)
     ux, uy = math.cos(axis), math.sin(axis)
-    size_along, size_across = FINGER_THICKNESS + 2 * margin, FINGER_WIDTH + 2 * margin
+    size_along, size_across = (
+        gripper().finger_thickness_m + 2 * margin,
+        gripper().finger_width_m + 2 * margin,
+    )
     return np.stack(
         [
             rectangle(pose.x + s * d * ux, pose.y + s * d * uy, size_along, size_across, axis)
@@ -145,7 +143,13 @@ def housing_rect(
     pose = pose or obj.pose
     along_y = closing_along_y(obj) if along_y is None else along_y
     axis = pose.yaw + (math.pi / 2 if along_y else 0.0)
-    return rectangle(pose.x, pose.y, HOUSING_ALONG + 2 * margin, HOUSING_ACROSS + 2 * margin, axis)
+    return rectangle(
+        pose.x,
+        pose.y,
+        gripper().housing_along_m + 2 * margin,
+        gripper().housing_across_m + 2 * margin,
+        axis,
+    )
 
 
 # --- the yaws a search tries ---------------------------------------------------------------
@@ -175,7 +179,7 @@ def fingertip_height(scene: Scene, obj: ObjectState) -> float:
     """Height above the table of the RG2's fingertips when it grasps ``obj`` where it is."""
     h = obj.height
     tcp = min(max(max(h - TOP_OFFSET, h / 2), MIN_TCP_HEIGHT), h)
-    return scene.base_height(obj) + tcp - TCP_ABOVE_TIPS
+    return scene.base_height(obj) + tcp - gripper().tips_below_tcp_m
 
 
 def _exempt(scene: Scene, obj: ObjectState) -> set[str]:
@@ -202,7 +206,7 @@ def finger_blockers(
     placed = obj if pose is None else obj.moved(pose, on=on)
     probe = scene.replaced(placed) if scene.has(obj.id) else scene
     tips = fingertip_height(probe, probe.get(obj.id))
-    housing_z = tips + TCP_ABOVE_TIPS + HOUSING_ABOVE_TCP - HOUSING_SLACK
+    housing_z = tips + gripper().tips_below_tcp_m + gripper().housing_above_tcp_m - HOUSING_SLACK
     exempt = _exempt(probe, probe.get(obj.id))
     tops = {o.id: probe.base_height(o) + o.height for o in probe.objects}
     # What stands above the fingertips, with its footprint.

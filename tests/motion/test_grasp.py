@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from twin.errors import PlanningError
-from twin.motion.grasp import RG2_STROKE_M, R_top_down, choose_grasp, flipped, grasp_height
+from twin.motion.grasp import R_top_down, choose_grasp, flipped, grasp_height, gripper
 from twin.scene import ObjectState, Pose2
 
 
@@ -52,7 +52,7 @@ def test_alternative_axis_when_only_the_length_fits():
     assert g.axis == "x" and g.closing_width_m == pytest.approx(0.09)
     g = choose_grasp(_obj((0.12, 0.10, 0.05)))
     assert g.axis == "y" and g.closing_width_m == pytest.approx(0.10)
-    assert g.open_width_m <= RG2_STROKE_M
+    assert g.open_width_m <= gripper().max_opening_m
 
 
 def test_too_wide_both_ways_is_refused_with_the_sizes():

@@ -5,7 +5,8 @@ import math
 import numpy as np
 import pytest
 
-from twin.motion.timing import UR5E_MAX_VELOCITY, time_path
+from twin.cell import cell_config
+from twin.motion.timing import time_path
 
 
 def test_velocity_and_acceleration_limits_hold_and_waypoints_are_hit():
@@ -15,7 +16,7 @@ def test_velocity_and_acceleration_limits_hold_and_waypoints_are_hit():
         np.array([1.5, 0.3, 0.2, 0.1, 0, -1.0]),
     ]
     seg = time_path(wps, name="t", velocity_fraction=0.5, acceleration=3.0)
-    v_lim = 0.5 * UR5E_MAX_VELOCITY
+    v_lim = 0.5 * min(cell_config().velocity_limits)
     assert np.max(np.abs(seg.velocities)) <= v_lim + 1e-9
     # Finite differences of the samples agree with the limits too.
     dq = np.diff(seg.positions, axis=0) / np.diff(seg.times)[:, None]

@@ -10,7 +10,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
-from twin.cell import RG2_STROKE_M
+from twin.cell import cell_config
 from twin.errors import ExecutionError
 
 # The RG2's force range (OnRobot RG2 datasheet: 3-40 N).
@@ -57,10 +57,11 @@ class GripperState:
 
 def check_gripper_command(width_m: float, force_n: float) -> None:
     """Raise ExecutionError when a command is outside the RG2's stroke or force range."""
-    if not 0.0 <= width_m <= RG2_STROKE_M + 1e-9:
+    stroke = cell_config().gripper.max_opening_m
+    if not 0.0 <= width_m <= stroke + 1e-9:
         raise ExecutionError(
             f"gripper width {width_m * 1000:.1f} mm is outside the RG2 stroke "
-            f"0-{RG2_STROKE_M * 1000:.0f} mm; the motion plan is wrong, re-plan"
+            f"0-{stroke * 1000:.0f} mm; the motion plan is wrong, re-plan"
         )
     if not RG2_MIN_FORCE_N - 1e-9 <= force_n <= RG2_MAX_FORCE_N + 1e-9:
         raise ExecutionError(
@@ -111,8 +112,8 @@ class NoOpGripper:
     # It cannot tell whether it holds anything, so executors skip the grip check.
     senses_grip = False
 
-    def __init__(self, width_m: float = RG2_STROKE_M) -> None:
-        self._width = width_m
+    def __init__(self, width_m: float | None = None) -> None:
+        self._width = cell_config().gripper.max_opening_m if width_m is None else width_m
         self.commands: list[tuple[float, float]] = []
 
     def move(self, width_m: float, force_n: float) -> None:

@@ -27,7 +27,7 @@ import time
 
 import numpy as np
 
-from twin.cell import RG2_STROKE_M
+from twin.cell import cell_config
 from twin.errors import ExecutionError
 from twin.execution.base import ExecutionResult, LogEntry
 from twin.execution.timeline import Timeline, Window, build_timeline
@@ -207,7 +207,7 @@ class SimExecutor:
         wall0 = time.perf_counter()
         first_open = next(
             (c.command.width_m for c in motion_plan.commands() if isinstance(c, GripCommand)),
-            RG2_STROKE_M,
+            (self.cell or cell_config()).gripper.max_opening_m,
         )
         tl = build_timeline(motion_plan, initial_width=first_open, slip=self.slip)
         station = self._build(scene, tl)

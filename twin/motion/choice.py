@@ -17,11 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from twin.cell import cell_config
 from twin.errors import PlanningError
 from twin.geometry import polygon_gap, rectangle
 from twin.motion.grasp import (
-    FINGERTIP_DEPTH_M,
-    PAD_WIDTH_M,
     describe,
     fit_problem,
     grasp_candidates,
@@ -34,15 +33,8 @@ from twin.scene import ObjectState, Pose2, Scene
 
 # The fingers open at least this much wider than the object at the grasp and release.
 MIN_FINGER_GAP_M = 0.01
-# Finger thickness along the closing axis (the RG2 model's 12 mm pads).
-_PAD_THICKNESS_M = 0.012
-# The RG2 housing (x_G by y_G) and how far above the TCP its bottom is; the D435 beside
-# it (centre along x_G, size, bottom above the TCP): from the cell's models.
-_HOUSING_M = (0.058, 0.095)
-_HOUSING_ABOVE_TCP_M = 0.055
-_CAMERA_X_M = -0.075
-_CAMERA_M = (0.03, 0.095)
-_CAMERA_ABOVE_TCP_M = 0.075
+# The D435's footprint is ranked this much larger on each side than its body, metres.
+_CAMERA_MARGIN_M = 0.0025
 # Pad clearances beyond this count the same when ranking, metres.
 CLEARANCE_CAP_M = 0.02
 # Collision-free candidates compared before the best is taken (a grasp and its flip).
@@ -117,11 +109,19 @@ def _footprints(X_TG, opening: float) -> list[tuple[np.ndarray, float]]:
         c = p[:2] + dx * x + dy * y
         return rectangle(float(c[0]), float(c[1]), size_x, size_y, yaw)
 
-    d = opening / 2.0 + _PAD_THICKNESS_M / 2.0
-    tips = p[2] - FINGERTIP_DEPTH_M
-    out = [(at(0.0, s * d, PAD_WIDTH_M, _PAD_THICKNESS_M), tips) for s in (1.0, -1.0)]
-    out.append((at(0.0, 0.0, *_HOUSING_M), p[2] + _HOUSING_ABOVE_TCP_M))
-    out.append((at(_CAMERA_X_M, 0.0, *_CAMERA_M), p[2] + _CAMERA_ABOVE_TCP_M))
+    # The pads, housing and camera as the cell places them (x_G across the closing axis
+    # y_G; the D435's long side along y_G, mounted on tool0's -x).
+    cell = cell_config()
+    g, cam = cell.gripper, cell.camera
+    d = opening / 2.0 + g.finger_thickness_m / 2.0
+    tips = p[2] - g.tips_below_tcp_m
+    pad = (g.finger_width_m, g.finger_thickness_m)
+    out = [(at(0.0, s * d, *pad), tips) for s in (1.0, -1.0)]
+    out.append((at(0.0, 0.0, g.housing_across_m, g.housing_along_m), p[2] + g.housing_above_tcp_m))
+    m = 2 * _CAMERA_MARGIN_M
+    size = (cam.body_size_m[1] + m, cam.body_size_m[0] + m)
+    above = g.tcp_offset_m - cam.mount_xyz[2] - cam.body_size_m[2] / 2 - _CAMERA_MARGIN_M
+    out.append((at(cam.mount_xyz[0], 0.0, *size), p[2] + above))
     return out
 
 

@@ -17,7 +17,7 @@ from dataclasses import replace
 import numpy as np
 from pydrake.math import RigidTransform, RotationMatrix
 
-from twin.cell import MIN_APPROACH_CLEARANCE_M, RG2_STROKE_M
+from twin.cell import GripperConfig, cell_config
 from twin.errors import PlanningError
 from twin.motion.types import Grasp
 from twin.scene import ObjectState
@@ -26,9 +26,6 @@ from twin.scene import ObjectState
 APPROACH_CLEARANCE_M = 0.03
 # Grasp this far below the top of tall objects (but not below half height).
 TOP_OFFSET_M = 0.03
-# The fingertips reach this far beyond the TCP along the approach axis (the RG2 model's
-# tcp frame is 15 mm back from the tips).
-FINGERTIP_DEPTH_M = 0.015
 # The fingertips stay this far above the surface the object rests on when the object
 # is tall enough ...
 PREFERRED_FINGERTIP_CLEARANCE_M = 0.005
@@ -37,21 +34,26 @@ PREFERRED_FINGERTIP_CLEARANCE_M = 0.005
 FINGERTIP_CLEARANCE_M = 0.003
 # The pads must cover at least this much of the object's side to hold it.
 MIN_PAD_CONTACT_M = 0.002
-# Width of a finger pad across the closing axis, metres (the RG2 model's 20 mm).
-PAD_WIDTH_M = 0.020
 # Objects at least this long across the pads also get off-centre grasps, at these
 # fractions of their length either side of the centroid (the outer ones only when the
 # pads still sit OFFSET_MARGIN_M inside the end).
 MIN_OFFSET_LENGTH_M = 0.06
 OFFSET_FRACTIONS = (0.25, 0.4)
 OFFSET_MARGIN_M = 0.005
-# Default grip force, newtons (the RG2 gives up to 40 N).
-GRIP_FORCE_N = 20.0
 
-# The TCP height above the object's bottom for which the fingertips just clear its support.
-MIN_TCP_HEIGHT_M = FINGERTIP_DEPTH_M + FINGERTIP_CLEARANCE_M
 # The thinnest object the pads can hold.
 MIN_GRASP_HEIGHT_M = FINGERTIP_CLEARANCE_M + MIN_PAD_CONTACT_M
+
+
+def gripper() -> GripperConfig:
+    """The cell's RG2 (stroke, force, pads, fingertips): read once from models/cell.yaml."""
+    return cell_config().gripper
+
+
+def min_tcp_height_m() -> float:
+    """The TCP height above the object's bottom for which the fingertips just clear its
+    support."""
+    return gripper().tips_below_tcp_m + FINGERTIP_CLEARANCE_M
 
 
 def R_top_down(closing_angle: float) -> RotationMatrix:
@@ -72,14 +74,14 @@ def grasp_height(obj: ObjectState) -> float:
     below half height), the fingertips 5 mm above the surface it rests on; for a flat one
     lower, down to FINGERTIP_CLEARANCE_M, so that the pads still grip its side."""
     h = obj.height
-    z = max(h - TOP_OFFSET_M, h / 2.0, FINGERTIP_DEPTH_M + PREFERRED_FINGERTIP_CLEARANCE_M)
+    z = max(h - TOP_OFFSET_M, h / 2.0, gripper().tips_below_tcp_m + PREFERRED_FINGERTIP_CLEARANCE_M)
     # The pads still cover MIN_PAD_CONTACT_M of the side.
-    z = min(z, h + FINGERTIP_DEPTH_M - MIN_PAD_CONTACT_M)
-    return max(z, MIN_TCP_HEIGHT_M)
+    z = min(z, h + gripper().tips_below_tcp_m - MIN_PAD_CONTACT_M)
+    return max(z, min_tcp_height_m())
 
 
 def _fits(width: float) -> bool:
-    return width + MIN_APPROACH_CLEARANCE_M <= RG2_STROKE_M
+    return width + gripper().min_approach_clearance_m <= gripper().max_opening_m
 
 
 def _axes(obj: ObjectState) -> list[tuple[str, float, float]]:
@@ -105,7 +107,7 @@ def fit_problem(obj: ObjectState) -> str | None:
     if not any(_fits(across) for _, across, _ in _axes(obj)):
         return (
             f"cannot grasp '{obj.id}': it is {length * 1000:.0f} x {width * 1000:.0f} mm and the "
-            f"RG2 opens only {RG2_STROKE_M * 1000:.0f} mm; move a smaller object instead"
+            f"RG2 opens only {gripper().max_opening_m * 1000:.0f} mm; move a smaller object instead"
         )
     return None
 
@@ -124,9 +126,9 @@ def _grasp(obj: ObjectState, axis: str, across: float, offset: float) -> Grasp:
         object_id=obj.id,
         X_OG=RigidTransform(R_top_down(angle_O), p_OG),
         closing_width_m=across,
-        open_width_m=min(RG2_STROKE_M, across + APPROACH_CLEARANCE_M),
+        open_width_m=min(gripper().max_opening_m, across + APPROACH_CLEARANCE_M),
         axis=axis,
-        force_n=GRIP_FORCE_N,
+        force_n=gripper().force_n,
         offset_m=offset,
     )
 
@@ -151,7 +153,7 @@ def grasp_candidates(obj: ObjectState) -> list[Grasp]:
         if along >= MIN_OFFSET_LENGTH_M:
             for f in OFFSET_FRACTIONS:
                 d = f * along
-                if d + PAD_WIDTH_M / 2 + OFFSET_MARGIN_M <= along / 2:
+                if d + gripper().finger_width_m / 2 + OFFSET_MARGIN_M <= along / 2:
                     offsets += [d, -d]
         for offset in offsets:
             width = across

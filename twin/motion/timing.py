@@ -15,15 +15,11 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from twin.cell import cell_config
 from twin.motion.types import TrajectorySegment
 
-# UR5e joint speed limit (all six joints): 180 deg/s.
-UR5E_MAX_VELOCITY = math.pi
 # Fraction of the speed limit planned by default (the real executor scales further).
 DEFAULT_VELOCITY_FRACTION = 0.5
-# Joint acceleration used for planning, rad/s^2 (UR's movej default is 1.4; the arm allows
-# far more).
-DEFAULT_ACCELERATION = 3.0
 # Sample period of timed segments, seconds.
 SAMPLE_DT = 0.01
 
@@ -63,7 +59,7 @@ def time_path(
     carrying: str | None = None,
     sampled: bool = False,
     velocity_fraction: float = DEFAULT_VELOCITY_FRACTION,
-    acceleration: float = DEFAULT_ACCELERATION,
+    acceleration: float | None = None,
     dt: float = SAMPLE_DT,
 ) -> TrajectorySegment:
     """Time a joint-space polyline, stopping at each waypoint.
@@ -73,8 +69,10 @@ def time_path(
         name: The segment's name.
         carrying: Id of the object held during the move, or None.
         sampled: Whether the path came from a sampling planner.
-        velocity_fraction: Fraction of the UR5e's 180 deg/s used.
-        acceleration: Joint acceleration limit, rad/s^2.
+        velocity_fraction: Fraction of each joint's speed limit used (the cell's
+            ``velocity_limits``).
+        acceleration: Joint acceleration limit, rad/s^2 (default: the cell's
+            ``acceleration_limits``).
         dt: Sample period, seconds.
 
     Returns:
@@ -82,8 +80,13 @@ def time_path(
     """
     wps = [np.asarray(w, float) for w in waypoints]
     n = len(wps[0])
-    v_max = np.full(n, UR5E_MAX_VELOCITY * velocity_fraction)
-    a_max = np.full(n, acceleration)
+    cell = cell_config()
+    v_max = np.asarray(cell.velocity_limits, float)[:n] * velocity_fraction
+    a_max = (
+        np.asarray(cell.acceleration_limits, float)[:n]
+        if acceleration is None
+        else np.full(n, acceleration)
+    )
     times, qs, vs = [0.0], [wps[0]], [np.zeros(n)]
     t0 = 0.0
     for qa, qb in zip(wps[:-1], wps[1:], strict=True):

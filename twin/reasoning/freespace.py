@@ -31,12 +31,6 @@ import numpy as np
 from twin.footprints import (  # noqa: F401  (the search's public names)
     FINGER_MARGIN,
     FINGER_OFFSET,
-    FINGER_THICKNESS,
-    FINGER_WIDTH,
-    GRASP_MAX_WIDTH,
-    HOUSING_ABOVE_TCP,
-    HOUSING_ACROSS,
-    HOUSING_ALONG,
     PREFERRED_CLEARANCE,
     _turn,
     centre_on,
@@ -45,6 +39,7 @@ from twin.footprints import (  # noqa: F401  (the search's public names)
     fits_on,
     grasp_axes,
     graspable,
+    gripper,
     housing_rect,
     wholly_on,
     yaw_options,
@@ -342,13 +337,22 @@ def _rank(
         axis, d = _finger_axis(obj, yaw)
         # The two pads' centres; each pad a rectangle turned to the closing axis.
         pads = [(x + sgn * d * math.cos(axis), y + sgn * d * math.sin(axis)) for sgn in (1.0, -1.0)]
-        pad_size = (FINGER_THICKNESS + 2 * FINGER_MARGIN, FINGER_WIDTH + 2 * FINGER_MARGIN)
+        pad_size = (
+            gripper().finger_thickness_m + 2 * FINGER_MARGIN,
+            gripper().finger_width_m + 2 * FINGER_MARGIN,
+        )
         ok = np.ones(len(x), bool)
         clear = np.full(len(x), np.inf)
         finger_hit = np.zeros(len(x), bool)
         blocked_by: list[list[str]] = [[] for _ in range(len(x))]
         r_obj = math.hypot(obj.length, obj.width) / 2
-        reach = r_obj + FINGER_OFFSET + FINGER_THICKNESS + FINGER_WIDTH + PREFERRED_CLEARANCE
+        reach = (
+            r_obj
+            + FINGER_OFFSET
+            + gripper().finger_thickness_m
+            + gripper().finger_width_m
+            + PREFERRED_CLEARANCE
+        )
         for oid, fp, radius, centre in obstacles:
             near = np.hypot(x - centre[0], y - centre[1]) <= radius + reach
             if not near.any():
@@ -437,7 +441,9 @@ def _finger_axis(obj: ObjectState, yaw: float) -> tuple[float, float]:
     """The closing axis's angle in T at this yaw and the pads' centre distance from the object."""
     along_y = closing_along_y(obj)
     half = (obj.width if along_y else obj.length) / 2
-    return yaw + (math.pi / 2 if along_y else 0.0), half + FINGER_OFFSET + FINGER_THICKNESS / 2
+    return yaw + (
+        math.pi / 2 if along_y else 0.0
+    ), half + FINGER_OFFSET + gripper().finger_thickness_m / 2
 
 
 def search(
