@@ -11,7 +11,7 @@ import yaml
 
 from tests.support import ROOT, obj
 from twin.cell import DEFAULT_CELL_FILE, cell_config, load_cell_config
-from twin.scene import Pose2, Scene, Workspace
+from twin.scene import Scene, Workspace
 
 RG2 = ROOT / "models" / "rg2" / "rg2.urdf"
 
