@@ -8,12 +8,14 @@ otherwise nothing moves.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Protocol
 
 from twin.errors import TwinError
+from twin.geometry import wrap_angle
 from twin.input_limits import MAX_STEPS, instruction_too_long
 from twin.plan import (
     Finding,
@@ -24,6 +26,14 @@ from twin.plan import (
     StepPlanner,
     StepRequest,
 )
+from twin.reasoning.preferences.memory import (
+    MemoryPlanner,
+    RestoreClause,
+    memory_json,
+    reading_words,
+    with_memory,
+)
+from twin.relations import KEEP_POSITION_TOL, KEEP_YAW_TOL_DEG
 from twin.result import (
     CheckOutcome,
     PlanResult,
@@ -136,6 +146,9 @@ def _plan_clause(
         failures = tuple(c for c in checks if not c.ok)
         moves = tuple(proposal.placements)
         if not failures:
+            # A relation that already holds costs no move: an object "put" where it stands
+            # is not picked up and put back.
+            moves = tuple(m for m in moves if not _stays(current, m))
             return StepResult(
                 instruction=clause.text,
                 moves=moves,
@@ -157,6 +170,18 @@ def _plan_clause(
         f"'{clause.text}': no proposal passed verification in {max_rounds} round(s); last: {last}",
         tuple(rejected),
     )
+
+
+def _stays(scene: Scene, move: Move) -> bool:
+    """Whether a move leaves its object where it is (SPEC's keep-pose tolerances)."""
+    if not scene.has(move.id):
+        return False
+    o = scene.get(move.id)
+    if o.on != move.on:
+        return False
+    d = math.hypot(o.pose.x - move.pose.x, o.pose.y - move.pose.y)
+    turn = abs(math.degrees(wrap_angle(o.pose.yaw - move.pose.yaw)))
+    return d <= KEEP_POSITION_TOL and turn <= KEEP_YAW_TOL_DEG
 
 
 def plan_instruction(
@@ -257,3 +282,23 @@ def plan_instruction(
         method=planner.name,
         initial=scene,
     )
+
+
+def plan_with_memory(scene: Scene, instruction: str, *, memory, planner, parse, **kw):
+    """``plan_instruction`` with the memory's restore reading; the result's JSON gains a
+    ``memory`` section (which arrangement, the reading, rules, unknown objects) when used."""
+    memory.last_clause = None
+    wrapped_parse = with_memory(parse, memory)
+    result = plan_instruction(
+        scene, instruction, planner=MemoryPlanner(planner, memory), parse=wrapped_parse, **kw
+    )
+    clause = memory.last_clause
+    if isinstance(clause, RestoreClause) and clause.ask is not None:
+        section: dict = {"kind": clause.ask.kind, "said": clause.ask.said}
+        if clause.goal is not None:
+            reading = reading_words(clause.goal, scene, clause.ask)
+            section = memory_json(clause.goal, clause.ask, reading)
+        if clause.error:
+            section["refused"] = clause.error
+        result = replace(result, extra={**result.extra, "memory": section})
+    return result

@@ -31,7 +31,9 @@ import numpy as np
 from twin.footprints import (  # noqa: F401  (the search's public names)
     FINGER_MARGIN,
     FINGER_OFFSET,
+    MAX_RELEASE_DROP_M,
     PREFERRED_CLEARANCE,
+    RELEASE_OFFSET,
     _turn,
     centre_on,
     closing_along_y,
@@ -41,6 +43,10 @@ from twin.footprints import (  # noqa: F401  (the search's public names)
     graspable,
     gripper,
     housing_rect,
+    release_drop,
+    rim_depth,
+    rim_grasp_rects,
+    rim_graspable,
     wholly_on,
     yaw_options,
 )
