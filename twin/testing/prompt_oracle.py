@@ -18,8 +18,12 @@ from dataclasses import replace
 from typing import Any
 
 from twin.plan import Refusal, StepRequest
-from twin.reasoning.instruction import parse_instruction
+from twin.reasoning.instruction import parse_clause, parse_instruction
+from twin.reasoning.language import tokens
 from twin.reasoning.language.lexicon import COLORS
+from twin.reasoning.language.mentions import ClauseError, Nouns, ground
+from twin.reasoning.language.reader import Context
+from twin.reasoning.language.units import cut
 from twin.reasoning.memory import Experience
 from twin.reasoning.offline import OfflinePlanner
 from twin.reasoning.preferences.rules import rules_from_listing
@@ -119,11 +123,6 @@ def similarity(a: str, b: str) -> float:
 def _read_after(clause, earlier, scene: Scene):
     """The clause read in the context of what earlier (done) clauses name: their first noun
     phrase as what they placed, the others as their references."""
-    from twin.reasoning.instruction import parse_clause
-    from twin.reasoning.language import tokens
-    from twin.reasoning.language.mentions import ClauseError, Nouns, ground
-    from twin.reasoning.language.reader import Context
-    from twin.reasoning.language.units import cut
 
     nouns = Nouns(scene)
     targets: tuple[str, ...] = ()

@@ -32,7 +32,7 @@ from twin.plan import Move, Refusal
 from twin.reasoning import freespace
 from twin.reasoning.preferences.arrangement import Arrangement
 from twin.reasoning.preferences.rules import Rule, rule_for
-from twin.relations import DIRECTIONS, Relation, direction_deg, gap, holds
+from twin.relations import RELATIONS, Relation, direction_deg, gap, holds
 from twin.scene import ObjectState, Pose2, Scene, overlaps, rests_on
 
 # An object within these of its remembered place (shifted) is left where it is.
@@ -48,7 +48,11 @@ TOGETHER_GAP = 0.055
 NEIGHBOURS = 2
 # How far from its remembered place a taken spot may send an object.
 SEARCH_DISTANCE = 0.25
-_AXIS = {name: math.degrees(math.atan2(v[1], v[0])) for name, v in DIRECTIONS.items()}
+_AXIS = {
+    k.name: math.degrees(math.atan2(k.direction[1], k.direction[0]))
+    for k in RELATIONS.values()
+    if k.direction is not None
+}
 
 
 @dataclass(frozen=True)
