@@ -90,3 +90,43 @@ def test_release_above_the_rim_when_the_fingers_do_not_fit_inside():
     assert 0.0 < drop <= MAX_RELEASE_DROP_M
     tall = ObjectState("bottle", "b", "cylinder", (0.06, 0.06, 0.2), Pose2(0, 0.1), on="bowl")
     assert release_drop(tall, bowl) == 0.0  # its fingertips are above the rim already
+
+
+def test_the_sim_reads_contents_on_the_floor_and_boxes_on_sheets():
+    from twin.execution.sim import read_scene
+    from twin.station import build_station
+
+    big = ObjectState(
+        "big",
+        "bowl",
+        "cylinder",
+        (0.2, 0.2, 0.09),
+        Pose2(-0.2, 0.1),
+        support=True,
+        container=True,
+        wall=0.006,
+    )
+    small = ObjectState(
+        "small",
+        "bowl",
+        "cylinder",
+        (0.12, 0.12, 0.06),
+        Pose2(-0.2, 0.1),
+        support=True,
+        container=True,
+        wall=0.004,
+        on="big",
+    )
+    paper = ObjectState(
+        "paper", "paper", "box", (0.2, 0.15, 0.001), Pose2(0.15, -0.1), support=True
+    )
+    crayons = ObjectState(
+        "crayons", "crayons", "box", (0.12, 0.09, 0.02), Pose2(0.15, -0.1), on="paper"
+    )
+    scene = Scene("t", Workspace(0.8, 0.55), (big, small, paper, crayons))
+    assert scene.get("small").z == pytest.approx(0.006)  # on big's floor
+    station = build_station(scene)
+    read = read_scene(station, station.create_default_context(), scene)
+    # The bowl in the bowl rests on its floor; the big one (under it) rests on nothing.
+    assert read.get("small").on == "big" and read.get("big").on is None
+    assert read.get("crayons").on == "paper"

@@ -128,8 +128,9 @@ def read_scene(station, context, scene: Scene) -> Scene:
             if (
                 point_in_polygon(np.array([pose.x, pose.y]), fp)
                 and abs(bottom - top) <= REST_GAP_M
-                # It stands under the object (a bowl on a bowl's floor carries nothing).
-                and s_z - sup.height / 2 < bottom - 1e-3
+                # It stands under the object (a bowl on a bowl's floor carries nothing; a
+                # 1 mm sheet under a box does).
+                and s_z - sup.height / 2 < bottom - 2e-5
                 and top > best_top
             ):
                 on, best_top = sup.id, top
