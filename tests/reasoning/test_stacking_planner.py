@@ -275,3 +275,15 @@ def test_a_tower_built_part_way_is_finished_without_moving_what_already_stands()
     p = propose(s2, ("on", "green", "red"), ("on", "blue", "green"), ("on", "white", "blue"))
     assert not isinstance(p, Refusal), p
     assert [x.id for x in p.placements] == ["white"]
+
+
+def test_a_pair_standing_on_a_base_that_moves_is_built_again_up_there():
+    # Issue 23 ("make a tower with the three boxes", the small box already on the middle
+    # one): the middle one goes on the big one, so the small one comes off first, then
+    # back onto it; not a circular order, not left behind on the table.
+    s = blocks()
+    s = s.replaced(s.get("blue").moved(Pose2(0.0, -0.10), on="green"))
+    p = propose(s, ("on", "green", "red"), ("on", "blue", "green"))
+    assert not isinstance(p, Refusal), p
+    assert [a.id for a in p.moved_aside] == ["blue"]
+    assert [(x.id, x.on) for x in p.placements] == [("green", "red"), ("blue", "green")]

@@ -82,9 +82,14 @@ def _order(scene: Scene, relations: Sequence[Relation]) -> list[Relation] | Refu
             # The base must be in its place before anything goes on it.
             after[i] |= set(target_of.get(a[1], [])) - {i}
         if scene.has(a[0]):
-            # Whatever the clause moves off the top of this object goes first.
+            # Whatever the clause moves off the top of this object goes first, unless it
+            # goes back onto this object (it is moved aside, then put on it up there).
             for o in above(scene, a[0]):
-                after[i] |= set(target_of.get(o.id, [])) - {i}
+                after[i] |= {
+                    j
+                    for j in target_of.get(o.id, [])
+                    if j != i and not (relations[j].name == "on" and ids[j][1] == a[0])
+                }
     order: list[int] = []
     done: set[int] = set()
     while len(order) < n:
