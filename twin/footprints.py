@@ -12,25 +12,20 @@ import math
 
 import numpy as np
 
-from twin.cell import MIN_APPROACH_CLEARANCE_M, RG2_STROKE_M
-from twin.geometry import rect_gaps, rectangle, wrap_angle
+from twin.cell import GripperConfig, cell_config
+from twin.geometry import rect_gaps, rectangle, rim_points, wrap_angle
 from twin.plan import StepProposal
 from twin.scene import ObjectState, Pose2, Scene
 
-# The RG2's fingers as footprints: each pad is 12 mm thick along the closing axis and
-# 20 mm wide across it; open, they stand 5 mm off the object (motion's narrowest opening).
-FINGER_THICKNESS = 0.012
-FINGER_WIDTH = 0.020
+# The RG2's fingers and housing as footprints, from the cell (models/cell.yaml's gripper:
+# pad thickness and width, housing size and height above the TCP, stroke); open, the pads
+# stand this far off the object (motion's narrowest opening), metres.
 FINGER_OFFSET = 0.005
+# Letting go between a container's walls the pads may stand this close (motion's
+# MIN_RELEASE_GAP_M, halved).
+RELEASE_OFFSET = 0.002
 # Margin around the pads when judging whether a neighbour is in their way.
-FINGER_MARGIN = 0.003
-# The RG2's housing above the fingers: 95 mm along the closing axis, 58 mm across, its
-# bottom 55 mm above the TCP (a neighbour taller than that is in its way too).
-HOUSING_ALONG = 0.095
-HOUSING_ACROSS = 0.058
-HOUSING_ABOVE_TCP = 0.055
-# The TCP sits this far above the fingertips (the RG2 pads' lower ends).
-TCP_ABOVE_TIPS = 0.015
+FINGER_MARGIN = 0.002
 # Grasp this far below an object's top, not below half its height, the TCP at least
 # MIN_TCP_HEIGHT above what it rests on (motion's grasp rule).
 TOP_OFFSET = 0.03
@@ -40,8 +35,11 @@ HOUSING_SLACK = 0.01
 # Clearance a placed object keeps to its neighbours when the table allows it (a
 # bystander closer than this to a goal footprint is in its way).
 PREFERRED_CLEARANCE = 0.015
-# The stroke the grasp must fit (RG2 110 mm less the 6 mm approach clearance).
-GRASP_MAX_WIDTH = RG2_STROKE_M - MIN_APPROACH_CLEARANCE_M
+
+
+def gripper() -> GripperConfig:
+    """The cell's RG2 (read once, see ``twin.cell.cell_config``)."""
+    return cell_config().gripper
 
 
 # --- the gripper's fingers ------------------------------------------------------------------
@@ -50,13 +48,14 @@ GRASP_MAX_WIDTH = RG2_STROKE_M - MIN_APPROACH_CLEARANCE_M
 def closing_along_y(obj: ObjectState) -> bool:
     """Whether the RG2 closes along the object's own y (across its width), as motion grasps."""
     if obj.length >= obj.width:
-        return obj.width <= GRASP_MAX_WIDTH or obj.length > GRASP_MAX_WIDTH
-    return obj.length > GRASP_MAX_WIDTH
+        return obj.width <= gripper().grasp_max_width_m or obj.length > gripper().grasp_max_width_m
+    return obj.length > gripper().grasp_max_width_m
 
 
 def graspable(obj: ObjectState) -> bool:
-    """Whether the object fits the RG2's stroke along one of its axes."""
-    return min(obj.length, obj.width) <= GRASP_MAX_WIDTH
+    """Whether the object fits the RG2's stroke along one of its axes, or is a container
+    held by its rim."""
+    return min(obj.length, obj.width) <= gripper().grasp_max_width_m or rim_graspable(obj)
 
 
 def grasp_axes(obj: ObjectState) -> list[bool]:
@@ -64,7 +63,7 @@ def grasp_axes(obj: ObjectState) -> list[bool]:
     then the other where the width across it fits the stroke."""
     first = closing_along_y(obj)
     other = not first
-    fits = (obj.width if other else obj.length) <= GRASP_MAX_WIDTH
+    fits = (obj.width if other else obj.length) <= gripper().grasp_max_width_m
     return [first, other] if fits else [first]
 
 
@@ -74,16 +73,20 @@ def finger_rects(
     *,
     margin: float = 0.0,
     along_y: bool | None = None,
+    offset: float = FINGER_OFFSET,
 ):
     """The two finger pads' footprints (2x4x2) around the object open for the grasp
-    (closing along its y or x; None: the axis motion tries first)."""
+    (closing along its y or x; None: the axis motion tries first), ``offset`` off its sides."""
     pose = pose or obj.pose
     along_y = closing_along_y(obj) if along_y is None else along_y
     half = (obj.width if along_y else obj.length) / 2
-    d = half + FINGER_OFFSET + FINGER_THICKNESS / 2
+    d = half + offset + gripper().finger_thickness_m / 2
     axis = pose.yaw + (math.pi / 2 if along_y else 0.0)
     ux, uy = math.cos(axis), math.sin(axis)
-    size_along, size_across = FINGER_THICKNESS + 2 * margin, FINGER_WIDTH + 2 * margin
+    size_along, size_across = (
+        gripper().finger_thickness_m + 2 * margin,
+        gripper().finger_width_m + 2 * margin,
+    )
     return np.stack(
         [
             rectangle(pose.x + s * d * ux, pose.y + s * d * uy, size_along, size_across, axis)
@@ -145,7 +148,63 @@ def housing_rect(
     pose = pose or obj.pose
     along_y = closing_along_y(obj) if along_y is None else along_y
     axis = pose.yaw + (math.pi / 2 if along_y else 0.0)
-    return rectangle(pose.x, pose.y, HOUSING_ALONG + 2 * margin, HOUSING_ACROSS + 2 * margin, axis)
+    return rectangle(
+        pose.x,
+        pose.y,
+        gripper().housing_along_m + 2 * margin,
+        gripper().housing_across_m + 2 * margin,
+        axis,
+    )
+
+
+# Rim grasps (motion's grasp.rim_candidates): the fingertips this far below the rim, at
+# least RIM_FLOOR_CLEARANCE above the floor; the approach opening this much either side.
+RIM_GRIP_DEPTH = 0.025
+RIM_FLOOR_CLEARANCE = 0.005
+RIM_APPROACH_CLEARANCE = 0.02
+
+
+def rim_graspable(obj: ObjectState) -> bool:
+    """Whether a container can be held by its rim (motion's ``rim_graspable``)."""
+    return (
+        obj.container
+        and obj.height - obj.wall - RIM_FLOOR_CLEARANCE >= 0.002
+        and obj.wall <= gripper().grasp_max_width_m
+    )
+
+
+def rim_depth(obj: ObjectState) -> float:
+    """How far below the rim the fingertips reach in a rim grasp."""
+    return min(RIM_GRIP_DEPTH, obj.height - obj.wall - RIM_FLOOR_CLEARANCE)
+
+
+def rim_grasp_rects(
+    obj: ObjectState, *, margin: float = 0.0
+) -> list[tuple[np.ndarray, np.ndarray]]:
+    """For each rim grasp of a container at its pose: its two pads' footprints (2x4x2), one
+    inside the wall and one outside, open for the approach, and the housing's (4x2)."""
+    if not rim_graspable(obj):
+        return []
+    c, s = math.cos(obj.pose.yaw), math.sin(obj.pose.yaw)
+    d = obj.wall / 2 + RIM_APPROACH_CLEARANCE + gripper().finger_thickness_m / 2
+    out = []
+    for x, y, normal in rim_points(obj.shape, obj.length, obj.width, obj.wall):
+        px, py = obj.pose.x + c * x - s * y, obj.pose.y + s * x + c * y
+        axis = obj.pose.yaw + normal
+        ux, uy = math.cos(axis), math.sin(axis)
+        size = (gripper().finger_thickness_m + 2 * margin, gripper().finger_width_m + 2 * margin)
+        pads = np.stack(
+            [rectangle(px + k * d * ux, py + k * d * uy, *size, axis) for k in (1.0, -1.0)]
+        )
+        housing = rectangle(
+            px,
+            py,
+            gripper().housing_along_m + 2 * margin,
+            gripper().housing_across_m + 2 * margin,
+            axis,
+        )
+        out.append((pads, housing))
+    return out
 
 
 # --- the yaws a search tries ---------------------------------------------------------------
@@ -171,11 +230,34 @@ def _turn(a: float, b: float) -> float:
 # --- who stands where the fingers go (making room) ---------------------------------------
 
 
+# An object whose open fingers would not fit inside a container's walls at the floor is
+# let go with the fingertips this far above the rim, to drop (at most MAX_RELEASE_DROP_M)
+# and settle on the floor (planner and motion alike).
+RIM_RELEASE_CLEARANCE_M = 0.005
+MAX_RELEASE_DROP_M = 0.04
+
+
+def release_drop(
+    obj: ObjectState, container: ObjectState, tcp_above_bottom: float | None = None
+) -> float:
+    """How far above the container's floor obj's bottom is let go so that the fingertips
+    clear the rim by RIM_RELEASE_CLEARANCE_M (0: they already do); the TCP that far above
+    obj's bottom (None: the grasp height ``fingertip_height`` assumes)."""
+    h = obj.height
+    tcp = (
+        min(max(max(h - TOP_OFFSET, h / 2), MIN_TCP_HEIGHT), h)
+        if tcp_above_bottom is None
+        else tcp_above_bottom
+    )
+    tips = container.floor + tcp - gripper().tips_below_tcp_m
+    return max(0.0, container.top + RIM_RELEASE_CLEARANCE_M - tips)
+
+
 def fingertip_height(scene: Scene, obj: ObjectState) -> float:
     """Height above the table of the RG2's fingertips when it grasps ``obj`` where it is."""
     h = obj.height
     tcp = min(max(max(h - TOP_OFFSET, h / 2), MIN_TCP_HEIGHT), h)
-    return scene.base_height(obj) + tcp - TCP_ABOVE_TIPS
+    return scene.base_height(obj) + tcp - gripper().tips_below_tcp_m
 
 
 def _exempt(scene: Scene, obj: ObjectState) -> set[str]:
@@ -202,7 +284,7 @@ def finger_blockers(
     placed = obj if pose is None else obj.moved(pose, on=on)
     probe = scene.replaced(placed) if scene.has(obj.id) else scene
     tips = fingertip_height(probe, probe.get(obj.id))
-    housing_z = tips + TCP_ABOVE_TIPS + HOUSING_ABOVE_TCP - HOUSING_SLACK
+    housing_z = tips + gripper().tips_below_tcp_m + gripper().housing_above_tcp_m - HOUSING_SLACK
     exempt = _exempt(probe, probe.get(obj.id))
     tops = {o.id: probe.base_height(o) + o.height for o in probe.objects}
     # What stands above the fingertips, with its footprint.
@@ -221,6 +303,24 @@ def finger_blockers(
                 for oid, top, fp in near
                 if (rect_gaps(rects, fp) <= 0.0).any()
                 or (top > housing_z and (rect_gaps(housing[None], fp) <= 0.0).any())
+            )
+        )
+    # A container may be held by its rim instead: its pads and housing higher up, one
+    # finger inside its wall (what it holds is for the collision checker).
+    rim_tips = probe.base_height(probe.get(obj.id)) + placed.height - rim_depth(placed)
+    rim_housing_z = (
+        rim_tips + gripper().tips_below_tcp_m + gripper().housing_above_tcp_m - HOUSING_SLACK
+    )
+    for rects, housing in rim_grasp_rects(placed, margin=FINGER_MARGIN):
+        per_axis.append(
+            tuple(
+                oid
+                for oid, top, fp in near
+                if top > rim_tips
+                and (
+                    (rect_gaps(rects, fp) <= 0.0).any()
+                    or (top > rim_housing_z and (rect_gaps(housing[None], fp) <= 0.0).any())
+                )
             )
         )
     if any_axis:

@@ -111,6 +111,17 @@ class ObjectState:
         return self.z + self.size[2]
 
     @property
+    def rest_height(self) -> float:
+        """Height above its bottom where what rests on it stands: a container's floor
+        (its `wall`, SPEC), else its top."""
+        return self.wall if self.container else self.size[2]
+
+    @property
+    def floor(self) -> float:
+        """Height above the table where what rests on it stands (``rest_height`` up)."""
+        return self.z + self.rest_height
+
+    @property
     def length(self) -> float:
         return self.size[0]
 
@@ -265,13 +276,13 @@ class Scene:
         return replace(self, objects=tuple(new.get(o.id, o) for o in self.objects)).settled()
 
     def base_height(self, obj: ObjectState) -> float:
-        """Height above the table of obj's bottom: the top of the `on` chain below it, or its
-        own `z` when it rests on nothing."""
+        """Height above the table of obj's bottom: the top of the `on` chain below it (a
+        container's floor, SPEC), or its own `z` when it rests on nothing."""
         height, seen, cur = 0.0, {obj.id}, obj
         while cur.on is not None and cur.on not in seen and self.has(cur.on):
             seen.add(cur.on)
             cur = self.get(cur.on)
-            height += cur.height
+            height += cur.rest_height
         return height + cur.z
 
     def settled(self) -> Scene:

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import math
 import weakref
+from dataclasses import replace
 
 import numpy as np
 from pydrake.math import RigidTransform
@@ -20,9 +21,11 @@ from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.solvers import Solve
 
 from twin.geometry import point_in_polygon
-from twin.motion.grasp import grasp_candidates
+from twin.motion.grasp import MIN_RELEASE_GAP_M, grasp_candidates, pad_footprints, release_drop
+from twin.motion.model import ENV_PADDING_M
 from twin.motion.types import Grasp, Keyframe
 from twin.objects import object_pose
+from twin.relations import inside_inner
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 from twin.station import build_station
 
@@ -183,6 +186,12 @@ def keyframe_poses(
     X_TO_goal = _raised(X_TO_goal, PLACE_DROP_M)
     X_TG_grasp = X_TO_start @ grasp.X_OG
     X_TG_place = X_TO_goal @ grasp.X_OG
+    drop = _release_drop(after, after.get(obj.id), grasp, X_TG_place)
+    if drop > 0.0:
+        # The open fingers do not fit inside the container's walls: let go from above the
+        # rim (the object settles on the floor).
+        X_TO_goal = _raised(X_TO_goal, drop)
+        X_TG_place = _raised(X_TG_place, drop)
     # Lift high enough that the object's bottom clears everything else by 4 cm
     tallest = max(
         (scene.base_height(o) + o.height for o in scene.objects if o.id != obj.id), default=0.0
@@ -202,6 +211,34 @@ def keyframe_poses(
         ("retreat", _raised(X_TG_place, APPROACH_HEIGHT_M)),
     ]
     return poses, X_TO_goal
+
+
+def release_drop_of(
+    scene: Scene, obj: ObjectState, goal_pose: Pose2, *, grasp: Grasp, on: str | None
+) -> float:
+    """How far above a container's floor the object is let go with this grasp (0: at the
+    floor, its open fingers fit inside the walls; or no container)."""
+    after = scene.replaced(obj.moved(goal_pose, on=on))
+    moved = after.get(obj.id)
+    X_TG = _raised(object_pose(after, moved), PLACE_DROP_M) @ grasp.X_OG
+    return _release_drop(after, moved, grasp, X_TG)
+
+
+def _release_drop(after: Scene, obj: ObjectState, grasp: Grasp, X_TG_place) -> float:
+    # How far to raise the release in a container so that the open fingers clear its rim
+    # (0: they fit inside its walls, or it is no container).
+    if obj.on is None or not after.has(obj.on) or not after.get(obj.on).container:
+        return 0.0
+    box = after.get(obj.on)
+    # The narrowest release opening motion may use there (choice, planner._opening).
+    opening = min(grasp.closing_width_m + MIN_RELEASE_GAP_M, grasp.open_width_m)
+    pads = pad_footprints(X_TG_place, opening)
+    # Inside the walls by the collision checker's padding, as it will judge them.
+    padded = replace(box, wall=box.wall + ENV_PADDING_M)
+    if all(inside_inner(fp, padded) for fp in pads):
+        return 0.0
+    tcp = X_TG_place.translation()[2] - obj.z
+    return release_drop(obj, box, tcp)
 
 
 def solve_chain(station, poses, q_start, context) -> list[Keyframe] | str:

@@ -27,12 +27,10 @@ import numpy as np
 from twin.geometry import wrap_angle
 from twin.plan import Move, MovedAside, Refusal, StepProposal, StepRequest
 from twin.reasoning import freespace
-from twin.relations import Relation, footprint_inside, holds, validity_violations
+from twin.relations import Relation, fits_inside, holds, inside_inner, validity_violations
 from twin.scene import ObjectState, Pose2, Scene
 from twin.verification.stability import above, stack_bottom, stack_problems
 
-# A container's walls take this much of its footprint on every side, metres.
-CONTAINER_WALL_M = 0.005
 # Gap between an object taken off (or moved aside) and the stack it came from, metres.
 OFF_GAP_M = 0.04
 
@@ -84,9 +82,14 @@ def _order(scene: Scene, relations: Sequence[Relation]) -> list[Relation] | Refu
             # The base must be in its place before anything goes on it.
             after[i] |= set(target_of.get(a[1], [])) - {i}
         if scene.has(a[0]):
-            # Whatever the clause moves off the top of this object goes first.
+            # Whatever the clause moves off the top of this object goes first, unless it
+            # goes back onto this object (it is moved aside, then put on it up there).
             for o in above(scene, a[0]):
-                after[i] |= set(target_of.get(o.id, [])) - {i}
+                after[i] |= {
+                    j
+                    for j in target_of.get(o.id, [])
+                    if j != i and not (relations[j].name == "on" and ids[j][1] == a[0])
+                }
     order: list[int] = []
     done: set[int] = set()
     while len(order) < n:
@@ -135,29 +138,39 @@ def _square_yaws(target: ObjectState, base: ObjectState, turn: int = 0) -> list[
 
 
 def _inner_half(container: ObjectState) -> tuple[float, float]:
-    """Half extents of the container's inside: its footprint less the walls."""
+    """Half extents of the container's inside: its footprint less its walls (SPEC `wall`)."""
     return (
-        max(container.length / 2 - CONTAINER_WALL_M, 1e-4),
-        max(container.width / 2 - CONTAINER_WALL_M, 1e-4),
+        max(container.length / 2 - container.wall, 1e-4),
+        max(container.width / 2 - container.wall, 1e-4),
     )
 
 
 def inside_rim(points: np.ndarray, container: ObjectState) -> bool:
     """Whether points (N x 2, in T) lie inside the container's walls: an ellipse for a
     cylinder (a bowl, a mug), a rectangle for a box (a basket)."""
-    c, s = math.cos(-container.pose.yaw), math.sin(-container.pose.yaw)
-    d = np.asarray(points, float).reshape(-1, 2) - np.array([container.pose.x, container.pose.y])
-    lx = c * d[:, 0] - s * d[:, 1]
-    ly = s * d[:, 0] + c * d[:, 1]
-    a, b = _inner_half(container)
-    if container.shape == "cylinder":
-        return bool(((lx / a) ** 2 + (ly / b) ** 2 <= 1.0 + 1e-9).all())
-    return bool((np.abs(lx) <= a + 1e-9).all() and (np.abs(ly) <= b + 1e-9).all())
+    return inside_inner(points, container)
 
 
 def fingers_inside(obj: ObjectState, container: ObjectState) -> bool:
-    """Whether the RG2's open fingers around obj (at its pose) stay inside the walls."""
-    return inside_rim(freespace.finger_rects(obj), container)
+    """Whether the RG2's fingers around obj (at its pose), opened to let it go, stay
+    inside the walls along one of the closing axes motion may grasp it by."""
+    return any(
+        inside_rim(
+            freespace.finger_rects(
+                obj,
+                along_y=along_y,
+                offset=freespace.RELEASE_OFFSET,
+                margin=freespace.FINGER_MARGIN,  # the collision checker's padding
+            ),
+            container,
+        )
+        for along_y in freespace.grasp_axes(obj)
+    )
+
+
+def _drops_in(obj: ObjectState, container: ObjectState) -> bool:
+    """Whether obj may be let go above the rim: a short drop onto the floor."""
+    return freespace.release_drop(obj, container) <= freespace.MAX_RELEASE_DROP_M
 
 
 def _finger_span(obj: ObjectState) -> float:
@@ -169,26 +182,91 @@ def _finger_span(obj: ObjectState) -> float:
     return float(proj.max() - proj.min())
 
 
+def _pack_offsets(box: ObjectState, objs: Sequence[ObjectState]) -> list[list[tuple[float, float]]]:
+    """Layouts to try for several objects going into one container, each a list of
+    offsets (in T) of their ideal spots from its centre: in a row along each of its axes
+    (each turned narrow side along the row, spread over the slack), then on a ring, each
+    as far out as its own size lets it."""
+    a, b = _inner_half(box)
+    n = len(objs)
+    c, s = math.cos(box.pose.yaw), math.sin(box.pose.yaw)
+    out = []
+    for along_x in (True, False) if a >= b else (False, True):
+        half = a if along_x else b
+        sizes = [min(o.length, o.width) for o in objs]
+        total = sum(sizes)
+        # The row's spots: packed from one wall to the other, spread over the slack.
+        slack = max(0.0, 2 * half - total) / (n + 1)
+        pos, spots = -half, []
+        for size in sizes:
+            pos += slack
+            spots.append(pos + size / 2)
+            pos += size
+        layout = []
+        for d in spots:
+            lx, ly = (d, 0.0) if along_x else (0.0, d)
+            layout.append((c * lx - s * ly, s * lx + c * ly))
+        out.append(layout)
+    for phase in (math.pi / 2, 0.0):
+        layout = []
+        for k, o in enumerate(objs):
+            th = phase + 2 * math.pi * k / n
+            r = max(0.0, min(a, b) - max(o.length, o.width) / 2 - 0.003)
+            lx, ly = r * math.cos(th) * a / min(a, b), r * math.sin(th) * b / min(a, b)
+            layout.append((c * lx - s * ly, s * lx + c * ly))
+        out.append(layout)
+    return out
+
+
+def _pack(
+    scene: Scene, objs: Sequence[ObjectState], box: ObjectState, turn: int = 0
+) -> list[ObjectState] | Refusal:
+    """Several objects placed into one container together: the first layout of
+    ``_pack_offsets`` in which every one of them finds its place (one by one, as
+    ``_into_container`` places it), else the refusal of the best try."""
+    best: Refusal | None = None
+    for layout in _pack_offsets(box, objs):
+        working, placed = scene, []
+        for obj, offset in zip(objs, layout, strict=True):
+            got = _into_container(working, working.get(obj.id), box, turn, offset=offset)
+            if isinstance(got, Refusal):
+                best = best or got
+                break
+            working = working.replaced(got)
+            placed.append(working.get(obj.id))
+        else:
+            return placed
+    return best if best is not None else Refusal(f"no room in {box.id}")
+
+
 def _into_container(
-    scene: Scene, target: ObjectState, box: ObjectState, turn: int = 0
+    scene: Scene,
+    target: ObjectState,
+    box: ObjectState,
+    turn: int = 0,
+    *,
+    offset: tuple[float, float] = (0.0, 0.0),
 ) -> ObjectState | Refusal:
+    """target into the container, its ideal spot the centre (or ``offset`` from it)."""
     a, b = _inner_half(box)
     fits_any = False
     fingers_any = False
 
     def fits(cand: ObjectState) -> bool:
-        # The SPEC's rim (the footprint inside the container's) and the real walls.
-        return footprint_inside(cand, box) and inside_rim(cand.footprint(), box)
+        # SPEC: its real outline inside the inner outline (round in round).
+        return fits_inside(cand, box)
 
     def ok(cand: ObjectState) -> bool:
-        return fits(cand) and fingers_inside(cand, box)
+        # The open fingers fit inside the walls at the floor, or it is let go from just
+        # above the rim (motion does the same) and settles on the floor.
+        return fits(cand) and (fingers_inside(cand, box) or _drops_in(cand, box))
 
     ideals = []
     for yaw in _square_yaws(target, box, turn):
         cand = target.moved(Pose2(box.pose.x, box.pose.y, yaw), on=box.id)
         fits_any |= fits(cand)
         fingers_any |= ok(cand)
-        ideals.append(cand.pose)
+        ideals.append(Pose2(box.pose.x + offset[0], box.pose.y + offset[1], yaw))
     inside = f"{2 * a * 100:.1f} x {2 * b * 100:.1f} cm inside its walls"
     if not fits_any:
         return Refusal(
@@ -303,7 +381,14 @@ class StackPlanner:
             )
         # A stacking that already holds (a tower built part way, seen again after a
         # re-plan) costs nothing: its object stays where it is, while the rest is built.
+        # A pair whose base the clause still moves is not standing: it is built again there.
         standing = [r for r in stack if r.name == "on" and holds(scene, r)]
+        while True:
+            moving = {_rel_ids(scene, r)[0] for r in stack if r not in standing}
+            kept = [r for r in standing if _rel_ids(scene, r)[1] not in moving]
+            if kept == standing:
+                break
+            standing = kept
         if standing and (plain or len(standing) < len(stack)):
             stack = [r for r in stack if r not in standing]
         order = _order(scene, [*plain, *stack])
@@ -330,6 +415,15 @@ class StackPlanner:
                 if o.id not in {a.id for a in aside}
             ]
             riders.sort(key=lambda o: -o.z)
+            holder = working.get(oid)
+            if holder.container and riders and oid in moved and why_word.endswith("picked up"):
+                # Taking a container's contents out, unasked, and leaving them behind is
+                # not what "move the bowl" means; carrying them along is not planned yet.
+                held = ", ".join(o.id for o in riders)
+                return Refusal(
+                    f"{oid} holds {held}: the twin does not yet carry a container's contents "
+                    f"with it; take {held} out first, then move {oid}"
+                )
             for o in riders:
                 spot = _to_table(working, working.get(o.id))
                 if spot is None:
@@ -373,6 +467,7 @@ class StackPlanner:
                 placements.append(Move(p.id, p.pose, p.on))
             if done.notes:
                 notes.append(done.notes)
+        packed: dict[str, ObjectState] = {}
         for r in [r for r in order if r in stack]:
             t, b = _rel_ids(working, r)
             target, base = working.get(t), working.get(b)
@@ -388,7 +483,23 @@ class StackPlanner:
             elif t == b:
                 return Refusal(f"{t} cannot be put on itself")
             elif base.container:
-                placed = _into_container(working, target, base, len(request.feedback))
+                if t not in packed:
+                    # Every object of the clause going into this container, packed together.
+                    group = [
+                        working.get(_rel_ids(working, q)[0])
+                        for q in order
+                        if q in stack and q.name == "on" and _rel_ids(working, q)[1] == b
+                    ]
+                    if len(group) > 1:
+                        got = _pack(working, group, base, len(request.feedback))
+                        if isinstance(got, Refusal):
+                            return got
+                        packed.update({o.id: o for o in got})
+                placed = (
+                    packed[t]
+                    if t in packed
+                    else _into_container(working, target, base, len(request.feedback))
+                )
                 notes.append(f"{t} into {b}")
             elif base.support:
                 placed = _on_support(working, target, base)

@@ -24,6 +24,7 @@ from collections.abc import Iterable, Sequence
 
 import numpy as np
 
+from twin.plan import Finding
 from twin.result import CheckOutcome
 from twin.scene import ObjectState, Scene
 from twin.verification.stability_sim import (
@@ -126,6 +127,11 @@ def aspect_problem(scene: Scene, obj: ObjectState) -> str | None:
     chain = scene.chain_below(obj)
     if not chain:
         return None
+    # SPEC: an object standing in a container is held by its walls, as long as its centre
+    # of mass is below the rim plus half its height; slenderness is for free stacks.
+    for below in chain:
+        if below.container and obj.z + obj.height / 2 <= below.top + obj.height / 2 + 1e-9:
+            return None
     bottom = chain[-1]
     height = obj.z + obj.height - bottom.z
     # The narrowest part that is not a support (a plate under a tower is wide); a stack of
@@ -243,6 +249,11 @@ class StabilityVerifier:
                         f"within {self.settle_s:.1f} s (at most "
                         f"{SETTLE_TOLERANCE_M * 1000:.0f} mm and {SETTLE_TOLERANCE_DEG:.0f} deg): "
                         "it would not stand there",
+                        finding=Finding(
+                            object_id=oid,
+                            reason="slides",
+                            numbers=(("slide_m", d), ("turn_deg", turn)),
+                        ),
                     ),
                 )
         d, turn = (worst[1], worst[2]) if worst else (0.0, 0.0)

@@ -25,12 +25,14 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from twin.geometry import wrap_angle
+import numpy as np
+
+from twin.geometry import in_convex, wrap_angle
 from twin.plan import Move, Refusal
 from twin.reasoning import freespace
 from twin.reasoning.preferences.arrangement import Arrangement
 from twin.reasoning.preferences.rules import Rule, rule_for
-from twin.relations import DIRECTIONS, Relation, direction_deg, gap, holds
+from twin.relations import RELATIONS, Relation, direction_deg, gap, holds
 from twin.scene import ObjectState, Pose2, Scene, overlaps, rests_on
 
 # An object within these of its remembered place (shifted) is left where it is.
@@ -46,7 +48,11 @@ TOGETHER_GAP = 0.055
 NEIGHBOURS = 2
 # How far from its remembered place a taken spot may send an object.
 SEARCH_DISTANCE = 0.25
-_AXIS = {name: math.degrees(math.atan2(v[1], v[0])) for name, v in DIRECTIONS.items()}
+_AXIS = {
+    k.name: math.degrees(math.atan2(k.direction[1], k.direction[0]))
+    for k in RELATIONS.values()
+    if k.direction is not None
+}
 
 
 @dataclass(frozen=True)
@@ -367,6 +373,13 @@ def build_goal(
                 return False
             return all(holds(trial, r) for r in mine)
 
+        if goal.on is not None:
+            # Into or onto a support: the free spot nearest the remembered one, on a fine
+            # grid (contents stand close together).
+            near = _search_on_support(work, oid, work.get(goal.on), accept, ideal=goal.pose)
+            if near is not None:
+                placed[oid] = near
+                continue
         found = freespace.rank(
             work,
             oid,
@@ -376,6 +389,11 @@ def build_goal(
             max_distance=SEARCH_DISTANCE,
             min_clearance=clearance,
         )
+        if not found and goal.on is not None:
+            inside = _search_on_support(work, oid, work.get(goal.on), accept)
+            if inside is not None:
+                placed[oid] = inside
+                continue
         if not found:
             what = " and ".join(str(r) for r in mine) or "its remembered place"
             return Refusal(f"no free place for {oid} where {what} holds on the table as it is now")
@@ -469,4 +487,46 @@ def _stuck(scene, final_scene, source, present, anchor, placed) -> str | None:
                     f"{oid} is not where it belongs ({name.replace('_', ' ')} {other.id}) "
                     f"and cannot be moved: {problem}"
                 )
+    return None
+
+
+# The grid of the fallback search over a support's top, metres.
+SUPPORT_GRID = 0.005
+
+
+# How far from its remembered spot on a support the first, fine search looks, metres.
+NEAR_SPOT = 0.04
+
+
+def _search_on_support(
+    work: Scene, oid: str, support: ObjectState, accept, *, ideal: Pose2 | None = None
+) -> ObjectState | None:
+    """A pose on (in) a support where ``accept`` holds, by a fine grid: within NEAR_SPOT of
+    ``ideal`` (nearest first, its yaw then a quarter turn), else over the whole top nearest
+    its centre (a crowded container where the general search's coarser grid finds no gap)."""
+    obj = work.get(oid)
+    if ideal is not None:
+        cx, cy, radius = ideal.x, ideal.y, NEAR_SPOT
+        yaws = (ideal.yaw, ideal.yaw + math.pi / 2)
+    else:
+        cx, cy = support.pose.x, support.pose.y
+        radius = max(support.length, support.width) / 2
+        yaws = (support.pose.yaw, support.pose.yaw + math.pi / 2)
+    steps = int(radius / SUPPORT_GRID)
+    offsets = sorted(
+        ((i * SUPPORT_GRID, j * SUPPORT_GRID) for i in range(-steps, steps + 1)
+         for j in range(-steps, steps + 1)),
+        key=lambda d: math.hypot(*d),
+    )  # fmt: skip
+    fp = support.footprint()
+    for yaw in yaws:
+        for dx, dy in offsets:
+            x, y = cx + dx, cy + dy
+            cand = obj.moved(Pose2(x, y, yaw), on=support.id)
+            if not in_convex(np.array([[x, y]]), fp, tol=1e-9)[0]:
+                continue
+            if not work.workspace.contains(cand):
+                continue
+            if accept(cand):
+                return cand
     return None
