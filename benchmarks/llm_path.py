@@ -146,7 +146,8 @@ def main(argv: list[str] | None = None) -> int:
         print(
             f"{task.id:<{w}}{r['status']:<9}{'yes' if r['satisfied'] else 'no':<5}"
             f"{r['prompt_chars']:>13}{r['prompt_chars'] // 4:>9}{r['calls_embedding']:>10}"
-            f"{r['calls_llm-batched']:>12}{r['calls_llm']:>10}{r['s_embedding']:>8.2f}"
+            f"{r.get('calls_llm-batched', '-'):>12}{r.get('calls_llm', '-'):>10}"
+            f"{r['s_embedding']:>8.2f}"
         )
     n = len(tasks)
     sat = sum(bool(rows[t.id]["satisfied"]) for t in tasks)
