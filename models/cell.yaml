@@ -18,6 +18,8 @@ gripper:
   force_n: 20.0
   tcp_offset_m: 0.190
   length_m: 0.205
+  pad_friction: 1.0
+  hold_margin: 1.5
 camera:
   width: 640
   height: 480

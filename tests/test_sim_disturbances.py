@@ -129,6 +129,8 @@ def test_a_slipped_grasp_is_seen_and_the_object_picked_again(capsys, tmp_path):
     assert any("grasp of eggplant slips" in e["event"] for e in ex["log"])
     first = ex["looks"][0]
     assert first["action"] == "replan" and first["deviations"][0]["id"] == "eggplant"
+    # The simulation saw the object leave the fingers, and the look that followed says so.
+    assert [s["id"] for s in first["slips"]] == ["eggplant"] and ex["slips"][0]["drift_m"] > 0.005
     # It fell back near where it was taken, far from where the plan put it.
     assert first["deviations"][0]["distance_m"] > 0.2
     assert ex["loop"] == "done" and ex["satisfied"] is True

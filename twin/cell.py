@@ -67,6 +67,12 @@ class GripperConfig:
     tcp_offset_m: float = 0.190
     # Distance from the flange to the fingertips along the tool axis.
     length_m: float = 0.205
+    # Coulomb coefficient of the fingertip pads' rubber (combined with an object's own as
+    # Drake does: twin.materials.pair_friction).
+    pad_friction: float = 1.0
+    # A grasp is verified only when friction can carry this many times the object's
+    # weight (lift accelerations, an off-centre hold): mu * 2 F >= m g hold_margin.
+    hold_margin: float = 1.5
 
 
 @dataclass(frozen=True)

@@ -31,6 +31,8 @@ OVERLAP_FRACTION = 0.02
 Z_TOLERANCE = 0.005
 # Shapes with a flat top: stackable unless marked `stackable: false` (SPEC).
 FLAT_TOP_SHAPES = ("box", "cylinder")
+# The largest Coulomb coefficient a scene may give an object (SPEC: 0..1.5).
+MAX_FRICTION = 1.5
 
 
 @dataclass(frozen=True)
@@ -78,8 +80,10 @@ class ObjectState:
     on: str | None = None
     # Display colour, r g b in 0..1.
     color: tuple[float, float, float] | None = None
-    # Mass in kg (None: estimated from the volume).
+    # Mass in kg (None: the default of its label, see twin.objects.MATERIALS).
     mass: float | None = None
+    # Coulomb friction coefficient of its surface, 0..1.5 (None: its label's default).
+    friction: float | None = None
     # A catalog model name, when one exists.
     model: str | None = None
     # Height of the object's bottom above the table surface, metres (the top of what it
@@ -136,15 +140,10 @@ class ObjectState:
         return replace(self, pose=pose, on=on, z=float(z))
 
     def estimated_mass(self) -> float:
-        """Mass in kg: the given one, or a vegetable-like density of 600 kg/m^3."""
-        if self.mass is not None:
-            return self.mass
-        volume = self.size[0] * self.size[1] * self.size[2]
-        if self.shape == "cylinder":
-            volume *= math.pi / 4
-        elif self.shape == "ellipsoid":
-            volume *= math.pi / 6
-        return max(0.02, 600.0 * volume)
+        """Mass in kg: the given one, or its label's density (``twin.materials``)."""
+        from twin.materials import object_mass
+
+        return object_mass(self)
 
     def to_state(self) -> dict[str, Any]:
         """The SPEC plan-result `state` entry."""
@@ -181,6 +180,8 @@ class ObjectState:
             d["color"] = [round(c, 3) for c in self.color]
         if self.mass is not None:
             d["mass"] = self.mass
+        if self.friction is not None:
+            d["friction"] = self.friction
         if self.model is not None:
             d["model"] = self.model
         return d
@@ -399,7 +400,7 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
             f"{_where(source, None, 'id')}: objects[{index}] needs an id of [a-z0-9_]+, got {oid!r}"
         )
     known = {"id", "label", "shape", "size", "pose", "support", "on", "color", "mass", "model"}
-    known |= {"z", "stackable", "container"}
+    known |= {"friction", "z", "stackable", "container"}
     extra = set(d) - known
     if extra:
         raise SceneError(
@@ -437,6 +438,18 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
         if isinstance(mass, bool) or not isinstance(mass, int | float) or not mass > 0:
             raise SceneError(f"{_where(source, oid, 'mass')}: must be a positive number of kg")
         mass = float(mass)
+    friction = d.get("friction")
+    if friction is not None:
+        if (
+            isinstance(friction, bool)
+            or not isinstance(friction, int | float)
+            or not 0 <= friction <= MAX_FRICTION
+        ):
+            raise SceneError(
+                f"{_where(source, oid, 'friction')}: must be a Coulomb coefficient in "
+                f"0..{MAX_FRICTION}, got {friction!r}"
+            )
+        friction = float(friction)
     model = d.get("model")
     if model is not None and not isinstance(model, str):
         raise SceneError(f"{_where(source, oid, 'model')}: must be a catalog name")
@@ -461,6 +474,7 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
         on=on,
         color=color,
         mass=mass,
+        friction=friction,
         model=model,
         z=float(z),
         stackable=stackable,

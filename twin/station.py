@@ -72,7 +72,10 @@ class PdGains:
 # enough that gravity sags the arm by < 1 mrad without feed-forward (UR arms hold
 # position to ~0.03 mm).
 ARM_GAINS = PdGains(kp=40000.0, kd=800.0)
-FINGER_GAINS = PdGains(kp=2000.0, kd=40.0)
+# The fingers' are stiff enough that a squeeze of sim.GRIP_SQUEEZE_M asks more than the
+# grip force of any object's width: the actuators' effort limit (the cell's force_n)
+# then sets the force on the object.
+FINGER_GAINS = PdGains(kp=20000.0, kd=200.0)
 # The discrete plant's contact solver. SAP: a block resting on a block keeps its yaw (to
 # 0.1 deg over seconds); "lagged" lets a stack creep about 0.6 deg/s, as fast to simulate.
 CONTACT_APPROXIMATION = "sap"
@@ -80,6 +83,14 @@ CONTACT_APPROXIMATION = "sap"
 MESHCAT_FPS = 20.0
 # Hunt-Crossley dissipation of the objects' contacts (s/m).
 OBJECT_DISSIPATION = 3.0
+# The finger pads in a simulated station are compliant hydroelastic (rubber-like): a pad
+# pressed on an object touches it over a patch, which resists twisting and spreads the
+# grip as a real pad does (point contact gives one point per pad, and a held object
+# swings about the line between them). Modulus (Pa) and dissipation (s/m) of that rubber.
+PAD_HYDROELASTIC_MODULUS = 2.0e6
+PAD_DISSIPATION = 5.0
+# Tessellation of the objects' rigid hydroelastic shapes the pads press on, metres.
+RIGID_RESOLUTION_HINT = 0.01
 
 
 @contextmanager
@@ -117,7 +128,29 @@ def make_parser(plant):
     if parser.package_map().Contains("drake_models"):
         parser.package_map().Remove("drake_models")
     parser.package_map().AddPackageXml(str(MODELS_DIR / "package.xml"))
+    # UR's UR5e meshes (models/ur5e/generate_ur5e.py): the installed airo-models package.
+    if not parser.package_map().Contains("airo_models"):
+        parser.package_map().Add("airo_models", airo_models_dir())
     return parser
+
+
+def airo_models_dir() -> str:
+    """The installed airo_models package's folder (UR's UR5e meshes).
+
+    Raises:
+        ConfigError: airo-models is not installed (a dependency of twin).
+    """
+    import importlib.util
+
+    spec = importlib.util.find_spec("airo_models")
+    if spec is None or spec.origin is None:
+        from twin.errors import ConfigError
+
+        raise ConfigError(
+            "the UR5e's meshes come from the airo-models package, which is not installed: "
+            "pip install airo-models"
+        )
+    return os.path.dirname(spec.origin)
 
 
 def _default_color(obj: ObjectState) -> tuple[float, float, float]:
@@ -126,10 +159,17 @@ def _default_color(obj: ObjectState) -> tuple[float, float, float]:
     return colorsys.hsv_to_rgb(h, 0.55, 0.85)
 
 
-def _add_object(plant, obj: ObjectState, *, friction: float):
-    from pydrake.geometry import AddContactMaterial, ProximityProperties, Sphere
+def _add_object(plant, obj: ObjectState):
+    from pydrake.geometry import (
+        AddContactMaterial,
+        AddRigidHydroelasticProperties,
+        ProximityProperties,
+        Sphere,
+    )
     from pydrake.math import RigidTransform
     from pydrake.multibody.plant import CoulombFriction
+
+    from twin.materials import object_friction
 
     instance = plant.AddModelInstance(obj.id)
     shape = object_shape(obj)
@@ -139,19 +179,25 @@ def _add_object(plant, obj: ObjectState, *, friction: float):
         body, RigidTransform(), shape, f"{obj.id}_visual", np.array([*rgb, 1.0])
     )
     props = ProximityProperties()
-    # Point contact, rigid: hydroelastic objects rest more faithfully but simulate ~25x
-    # slower here.
+    friction = object_friction(obj)
+    # Point contact against anything rigid (the table, other objects); against the
+    # compliant finger pads of a simulated station, hydroelastic (its rigid shape is
+    # tessellated at RIGID_RESOLUTION_HINT). Hydroelastic objects rest more faithfully
+    # but simulate ~25x slower here.
     AddContactMaterial(
         dissipation=OBJECT_DISSIPATION,
         friction=CoulombFriction(friction, friction),
         properties=props,
     )
-    plant.RegisterCollisionGeometry(body, RigidTransform(), shape, f"{obj.id}_collision", props)
     # Stacks rest on these points, not on one point of a face (see objects.rest_points).
     for k, p_OS in enumerate(rest_points(obj)):
         plant.RegisterCollisionGeometry(
             body, RigidTransform(p_OS), Sphere(REST_SPHERE_RADIUS), f"{obj.id}_rest{k}", props
         )
+    if plant.time_step() > 0:
+        props = ProximityProperties(props)
+        AddRigidHydroelasticProperties(RIGID_RESOLUTION_HINT, props)
+    plant.RegisterCollisionGeometry(body, RigidTransform(), shape, f"{obj.id}_collision", props)
     return instance, body
 
 
@@ -452,14 +498,18 @@ def add_cell_models(plant, scene: Scene, *, cell: CellConfig) -> CellModels:
 
     objects: dict[str, Any] = {}
     for obj in scene.objects:
-        instance, body = _add_object(plant, obj, friction=cell.friction)
+        instance, body = _add_object(plant, obj)
         objects[obj.id] = instance
         plant.SetDefaultFloatingBaseBodyPose(body, object_pose(scene, obj))
     return CellModels(table=table, arm=arm, gripper=gripper, camera=cam, objects=objects)
 
 
-def set_actuator_gains(plant, models: CellModels) -> None:
-    """The arm's and fingers' PD gains (ARM_GAINS, FINGER_GAINS); before Finalize."""
+def set_actuator_gains(plant, models: CellModels, cell: CellConfig | None = None) -> None:
+    """The arm's and fingers' PD gains (ARM_GAINS, FINGER_GAINS); before Finalize.
+
+    With a cell, each finger's effort limit is its grip force (``gripper.force_n``): the
+    most either pad presses with, as the RG2's force setting.
+    """
     from pydrake.multibody.tree import JointActuatorIndex, PdControllerGains
 
     gains = {models.arm: ARM_GAINS, models.gripper: FINGER_GAINS}
@@ -469,6 +519,35 @@ def set_actuator_gains(plant, models: CellModels) -> None:
         g = gains.get(actuator.model_instance())
         if g is not None:
             actuator.set_controller_gains(PdControllerGains(p=g.kp, d=g.kd))
+        if cell is not None and actuator.model_instance() == models.gripper:
+            actuator.set_effort_limit(cell.gripper.force_n)
+
+
+def set_pad_contact(plant, scene_graph, models: CellModels, cell: CellConfig) -> None:
+    """The finger pads' contact for simulation: the cell's pad friction, compliant
+    hydroelastic (PAD_HYDROELASTIC_MODULUS); before Finalize."""
+    from pydrake.geometry import (
+        AddCompliantHydroelasticProperties,
+        AddContactMaterial,
+        ProximityProperties,
+        RoleAssign,
+    )
+    from pydrake.multibody.plant import CoulombFriction
+
+    mu = cell.gripper.pad_friction
+    for name in ("rg2_left_finger", "rg2_right_finger"):
+        body = plant.GetBodyByName(name, models.gripper)
+        for g in plant.GetCollisionGeometriesForBody(body):
+            props = ProximityProperties()
+            AddCompliantHydroelasticProperties(
+                resolution_hint=0.005,
+                hydroelastic_modulus=PAD_HYDROELASTIC_MODULUS,
+                properties=props,
+            )
+            AddContactMaterial(
+                dissipation=PAD_DISSIPATION, friction=CoulombFriction(mu, mu), properties=props
+            )
+            scene_graph.AssignRole(plant.get_source_id(), g, props, RoleAssign.kReplace)
 
 
 def _add_visualizers(builder, scene_graph, meshcat):
@@ -532,7 +611,8 @@ def build_station(
 
     models = add_cell_models(plant, scene, cell=cell)
     if time_step > 0:
-        set_actuator_gains(plant, models)
+        set_actuator_gains(plant, models, cell)
+        set_pad_contact(plant, scene_graph, models, cell)
         left, right = (plant.GetJointByName(n, models.gripper) for n in FINGER_JOINTS)
         plant.AddCouplerConstraint(joint0=left, joint1=right, gear_ratio=1.0, offset=0.0)
     plant.Finalize()

@@ -364,9 +364,11 @@ def _run_sim(args, cell, truth, result, motion_plan, reasoning, extra, *, meshca
                     file=sys.stderr,
                 )
 
+        for slip in execution.slips:
+            print(f"twin run: {slip.describe()}", file=sys.stderr)
         # Nobody looked: the plant's own final state decides what is remembered.
         holds = relations_hold(execution.final, final_relations(result))
-        if execution.completed and execution.collision_free and holds:
+        if execution.completed and execution.collision_free and holds and not execution.slips:
             extra["remembered"] = _remember(args, reasoning, result)
         if meshcat is not None:
             from twin.viz import save_static_html

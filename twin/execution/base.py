@@ -23,6 +23,32 @@ class LogEntry:
 
 
 @dataclass(frozen=True)
+class Slip:
+    """A held object that moved in the grip by more than the executor's tolerance."""
+
+    object_id: str
+    # When it first went past the tolerance, seconds since the execution started.
+    t: float
+    # The worst drift of its pose in the TCP frame over the hold, metres, and turn, degrees.
+    drift_m: float
+    turn_deg: float
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "id": self.object_id,
+            "t": round(self.t, 3),
+            "drift_m": round(self.drift_m, 4),
+            "turn_deg": round(self.turn_deg, 1),
+        }
+
+    def describe(self) -> str:
+        return (
+            f"the grasp of {self.object_id} slipped ({self.drift_m * 1000:.0f} mm, "
+            f"{self.turn_deg:.0f} deg in the fingers)"
+        )
+
+
+@dataclass(frozen=True)
 class ExecutionResult:
     """The outcome of running a MotionPlan."""
 
@@ -44,6 +70,8 @@ class ExecutionResult:
     completed: bool = True
     # Contacts of the robot with something other than the grasped object, in words.
     contacts: tuple[str, ...] = field(default_factory=tuple)
+    # Held objects that slipped in the grip (the simulation watches; empty on the robot).
+    slips: tuple[Slip, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
         """The `executed` section of `twin run --json`."""
@@ -56,6 +84,7 @@ class ExecutionResult:
             "wall_s": round(self.wall_s, 3),
             "completed": self.completed,
             "contacts": list(self.contacts),
+            "slips": [s.to_json() for s in self.slips],
             "log": [e.to_json() for e in self.log],
         }
 

@@ -178,12 +178,15 @@ class Look:
     # CPU time of this process over the same step (on a shared machine the wall time
     # also counts waiting for a core), seconds.
     cpu_seconds: float = 0.0
+    # The grasps the execution before this look reported slipping (twin.execution.base.Slip).
+    slips: tuple = ()
 
     def to_json(self) -> dict[str, Any]:
         return {
             "pick": self.pick,
             "moved": self.object_id,
             "deviations": [d.to_json() for d in self.deviations],
+            "slips": [s.to_json() for s in self.slips],
             "seconds": round(self.seconds, 3),
             "cpu_seconds": round(self.cpu_seconds, 3),
             "action": self.action,
@@ -238,6 +241,7 @@ class LoopResult:
             log=tuple(log),
             completed=self.status == "done" and all(e.completed for e in runs),
             contacts=tuple(c for e in runs for c in e.contacts),
+            slips=tuple(s for e in runs for s in e.slips),
         )
 
     def difference(self) -> list[Deviation]:
@@ -360,6 +364,7 @@ def run_closed_loop(
             executions.append(arm.execute(motion, scene=believed, replanned=replanned))
             replanned = False
             seen = look(setup, expected, pick=len(executions) - 1, object_id=move.id)
+            seen = replace(seen, slips=executions[-1].slips)
             action, reason = _decide(seen, replans, config)
             looks.append(replace(seen, action=action))
             if setup.on_look is not None:
@@ -405,11 +410,17 @@ def run_closed_loop(
 
 
 def _decide(seen: Look, replans: int, config: LoopConfig) -> tuple[str, str | None]:
+    # A grasp that slipped but left its object within tolerance needs nothing more; one that
+    # left it off the plan is said first in the reason.
     if not seen.deviations:
         return "continue", None
     worst = seen.deviations[0]
+    why = worst.describe()
+    slipped = [s for s in seen.slips if any(d.object_id == s.object_id for d in seen.deviations)]
+    if slipped:
+        why = f"{slipped[0].describe()}: {why}"
     if worst.vanished:
-        return "stop", f"{worst.describe()}: stopping; nothing further was moved"
+        return "stop", f"{why}: stopping; nothing further was moved"
     if replans >= config.max_replans:
-        return "stop", f"{worst.describe()} after {replans} re-plan(s): stopping"
+        return "stop", f"{why} after {replans} re-plan(s): stopping"
     return "replan", None

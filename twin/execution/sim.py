@@ -1,23 +1,28 @@
 """Running a MotionPlan in a Drake Simulator: the twin's own pick-and-place.
 
-The station is built discrete (``time_step`` 1 ms, SAP contact). The arm's and fingers'
-position-controlled actuators (the station's PD gains) track the plan: a
+The station is built discrete (``time_step`` TIME_STEP, SAP contact). The arm's and
+fingers' position-controlled actuators (the station's PD gains) track the plan: a
 ``TrajectorySource`` of the whole plan's joint trajectory (and another of the finger
 opening) feeds the plant's desired-state inputs, and Drake's ``InverseDynamics`` in
 gravity-compensation mode feeds the actuation input, so the PD only corrects errors.
 
-Grasping is a documented kinematic attachment: when the fingers have closed, the pose of
-the object in the TCP frame is read from the simulated state and, until the release,
-the object's free body is set to follow the TCP every 5 ms, with the TCP's velocity;
-meanwhile the gripper's geometry does not collide with it (the pads would only fight
-the attachment) until the gripper has retreated. At the release the object is let go at
-rest and falls the last few millimetres onto its support under contact and gravity; the final poses are read from the simulated plant
-after it has settled, not copied from the plan. Objects at rest sleep (their floating
-joints locked) until grasped or touched: see SETTLE_S. A released object wakes what lies
-under it, so that a stack carries it under real contact; after the last release, a scene
-with a stack is left awake for STACK_HOLD_S before it is read back, so a tower must stand. Every 5 ms the contact results are
-checked for any contact between the robot and anything but the grasped object, and the
-robot's clearance to the rest of the scene is measured every 20 ms.
+Grasping is physical: the fingers close on the object and are then driven narrower than
+it (``GRIP_SQUEEZE_M``); their actuators' effort limit is the cell's grip force
+(models/cell.yaml ``gripper.force_n``), so that is what presses on the object, and only
+friction (the object's ``friction`` against the pads' ``pad_friction``, under Drake's
+contact) holds it up. An object too heavy or too slippery slides out; one held off its
+centre of mass turns in the fingers. The pads touch objects through hydroelastic contact
+(a pressure patch, so a grip resists twisting as a rubber pad does); everything else is
+point contact (see twin.station). While an object is held, its pose in the TCP frame is
+compared with the one it had when the grip closed: a drift over SLIP_TOLERANCE_M or a
+turn over SLIP_TOLERANCE_DEG is a slip, reported in ``ExecutionResult.slips``.
+
+At the release the fingers open and the object settles under contact and gravity; the
+final poses are read from the simulated plant, not copied from the plan. Nothing sleeps
+and nothing is attached. After the last release, a scene with a stack is left to stand
+for STACK_HOLD_S before it is read back, so a tower must stand. Every 5 ms the contact
+results are checked for any contact between the robot and anything but the grasped
+object, and the robot's clearance to the rest of the scene is measured every 20 ms.
 """
 
 from __future__ import annotations
@@ -29,52 +34,37 @@ import numpy as np
 
 from twin.cell import RG2_STROKE_M
 from twin.errors import ExecutionError
-from twin.execution.base import ExecutionResult, LogEntry
+from twin.execution.base import ExecutionResult, LogEntry, Slip
 from twin.execution.timeline import Timeline, Window, build_timeline
 from twin.motion.types import GripCommand, MotionPlan
 from twin.scene import Scene
 from twin.verification.stability import stacked_ids
 
-# Simulation time step, seconds.
-TIME_STEP = 1e-3
-# Period of the attachment update and contact check, seconds.
+# Simulation time step, seconds. Measured on the eggplant pick-and-place (8.8 s simulated,
+# CPU seconds): attachment + sleeping at 1 ms 4.4 s; friction grasps with point-contact
+# pads 9.9 s at 1 ms, 6.1 s at 2 ms; hydroelastic pads 27.6 s at 1 ms (objects'
+# rigid meshes at 5 mm), 20.9 s (10 mm), 10.8 s at 2 ms (10 mm), placing within 1 mm and
+# 0.1 deg each time. SAP's implicit PD keeps the stiff arm gains stable at 2 ms.
+TIME_STEP = 2e-3
+# Period of the slip watch and contact check, seconds.
 CONTROL_DT = 5e-3
 # Period of the clearance measurement, seconds.
 CLEARANCE_DT = 2e-2
-# A released (or pushed) object is left to settle this long, then sleeps once it moves
-# slower than REST_SPEED (m/s) and REST_ANGULAR_SPEED (rad/s): its floating joint is
-# locked until the gripper takes it again or the robot touches it. Point contact gives a
-# resting ellipsoid no torsional friction, so without sleeping a released vegetable keeps
-# creeping about its vertical axis (about 0.2 deg/s) for the rest of the run.
-SETTLE_S = 0.3
-REST_SPEED = 0.005
-REST_ANGULAR_SPEED = 0.05
+# The fingers are driven this much narrower than the object while they hold it: the PD
+# then asks for more than the effort limit (the grip force) at any object width, so the
+# force on the object is the limit's.
+GRIP_SQUEEZE_M = 0.02
+# A held object whose pose in the TCP frame drifts further than this (metres) or turns
+# further than this (degrees) from where the closed grip had it has slipped.
+SLIP_TOLERANCE_M = 0.005
+SLIP_TOLERANCE_DEG = 5.0
 # Distances beyond this are not measured for the clearance figure, metres.
 CLEARANCE_RANGE_M = 0.10
 # After the last release, stacks (anything resting on another object) are left awake under
 # real contact this long, then read back: a tower must still stand.
 STACK_HOLD_S = 2.0
-# A released object wakes the objects whose centres lie this close to its own (horizontally),
-# so that the stack under it carries it under contact rather than as locked bodies.
-WAKE_RADIUS_M = 0.12
 # An object rests on another when its bottom is within this of the other's top, metres.
 REST_GAP_M = 0.01
-
-
-def _floating_joint(plant, instance):
-    for j in plant.GetJointIndices(instance):
-        joint = plant.get_joint(j)
-        if joint.num_positions() == 7:
-            return joint
-    raise ExecutionError("an object of the twin has no floating joint; rebuild the station")
-
-
-def _at_rest(plant, plant_context, body) -> bool:
-    V = plant.EvalBodySpatialVelocityInWorld(plant_context, body)
-    return (
-        float(np.linalg.norm(V.translational())) < REST_SPEED
-        and float(np.linalg.norm(V.rotational())) < REST_ANGULAR_SPEED
-    )
 
 
 def _zero_velocity():
@@ -143,7 +133,8 @@ class SimExecutor:
         meshcat: Draw (and record) the run in this Meshcat; see ``html``.
         html: Write the recorded run as a static HTML page here (needs meshcat).
         time_step: The plant's time step, seconds.
-        slip: Id of an object whose grasp slips (a disturbance, to test recovery).
+        slip: Id of an object whose grasp slips (a disturbance, to test recovery): the
+            fingers open during its lift.
     """
 
     def __init__(
@@ -211,7 +202,9 @@ class SimExecutor:
             (c.command.width_m for c in motion_plan.commands() if isinstance(c, GripCommand)),
             RG2_STROKE_M,
         )
-        tl = build_timeline(motion_plan, initial_width=first_open, slip=self.slip)
+        tl = build_timeline(
+            motion_plan, initial_width=first_open, slip=self.slip, squeeze_m=GRIP_SQUEEZE_M
+        )
         station = self._build(scene, tl)
         context = station.diagram.CreateDefaultContext()
         station.set_arm_q(context, motion_plan.start_q)
@@ -234,8 +227,6 @@ class SimExecutor:
                 run.tick(t)
             stacks = stacked_ids(read_scene(station, context, scene))
             if stacks:
-                # Real contact through the whole stack: none of it sleeps while it must stand.
-                run.wake(stacks)
                 end = t + STACK_HOLD_S
                 while t < end - 1e-9:
                     t = min(t + CONTROL_DT, end)
@@ -258,14 +249,15 @@ class SimExecutor:
             log=tuple(sorted(run.log, key=lambda e: e.t)),
             completed=True,
             contacts=tuple(run.contacts),
+            slips=tuple(run.slips),
         )
 
 
 class _SimRun:
     """The state of one simulated run, advanced every CONTROL_DT by ``tick``.
 
-    Holds the grasp attachment, which objects sleep, the transient collision filter
-    between the fingers and the held object, and what was seen (contacts, clearance).
+    Watches each held object's pose in the TCP frame (slips) and what was seen (contacts,
+    clearance).
     """
 
     def __init__(self, station, context, timeline: Timeline) -> None:
@@ -285,124 +277,87 @@ class _SimRun:
             body = plant.GetBodyFromFrameId(inspector.GetFrameId(g))
             if body is not None:
                 self.body_of_geom[g] = body
-        self.filters = station.scene_graph.collision_filter_manager(
-            station.scene_graph.GetMyMutableContextFromRoot(context)
-        )
-        self.finger_filter = None  # (declaration id, end time)
         self.log = [LogEntry(t, e) for t, e in timeline.events]
         self.contacts: list[str] = []
+        self.slips: list[Slip] = []
         self.min_clearance = CLEARANCE_RANGE_M
-        self.attached: tuple[object, object] | None = None  # (body, X_GO)
+        # The hold being watched: (window, body, X_GO when the grip closed, worst drift m,
+        # worst turn deg, time of the worst).
+        self.held: list | None = None
         self.window_i = 0
         self.next_clear = 0.0
-        # Objects at rest sleep: their floating joints are locked (see REST_SPEED).
-        self.joints = {oid: _floating_joint(plant, inst) for oid, inst in station.objects.items()}
-        for j in self.joints.values():
-            j.Lock(self.pc)
-        self.wake_until: dict[str, float] = {}  # object id -> earliest time it may sleep again
 
     def tick(self, t: float) -> None:
         """Everything done between two simulator steps, at simulated time t."""
-        self._sleep_settled(t)
         w = self.tl.holds[self.window_i] if self.window_i < len(self.tl.holds) else None
-        if self.attached is None and w is not None and w.start <= t < w.end:
-            self._attach(w, t)
-        if self.attached is not None and w is not None and t >= w.end:
-            self._release(w, t)
-        if self.finger_filter is not None and self.attached is None and t >= self.finger_filter[1]:
-            self.filters.RemoveDeclaration(self.finger_filter[0])
-            self.finger_filter = None
-        if self.attached is not None:
-            self._follow_tcp()
+        if self.held is None and w is not None and w.start <= t < w.end:
+            self._grip_closed(w, t)
+        if self.held is not None:
+            self._watch_hold(t)
+            if t >= self.held[0].end:
+                self._grip_opened(t)
         self._check_contacts(t)
         if t >= self.next_clear:
             self.next_clear = t + CLEARANCE_DT
             self.min_clearance = min(self.min_clearance, self._clearance(t))
 
-    def _sleep_settled(self, t: float) -> None:
-        for oid, t_sleep in list(self.wake_until.items()):
-            if t >= t_sleep and _at_rest(self.plant, self.pc, self.station.object_body(oid)):
-                self.joints[oid].Lock(self.pc)
-                del self.wake_until[oid]
+    def _X_GO(self, body):
+        X_WG = self.station.tcp_frame.CalcPoseInWorld(self.pc)
+        return X_WG.inverse() @ self.plant.EvalBodyPoseInWorld(self.pc, body)
 
-    def _attach(self, w: Window, t: float) -> None:
-        from pydrake.geometry import CollisionFilterDeclaration, GeometrySet
-
-        plant, pc = self.plant, self.pc
+    def _grip_closed(self, w: Window, t: float) -> None:
         body = self.station.object_body(w.object_id)
-        self.joints[w.object_id].Unlock(pc)
-        self.wake_until.pop(w.object_id, None)
-        X_WG = self.station.tcp_frame.CalcPoseInWorld(pc)
-        self.attached = (body, X_WG.inverse() @ plant.EvalBodyPoseInWorld(pc, body))
+        self.held = [w, body, self._X_GO(body), 0.0, 0.0, t]
         self.log.append(LogEntry(t, f"grasped {w.object_id}"))
-        # The held object rides on the TCP; the gripper's geometry stops colliding with it
-        # (the pads would only fight the attachment) until the gripper has retreated.
-        fingers = GeometrySet(
-            [
-                g
-                for i in plant.GetBodyIndices(self.station.gripper)
-                for g in plant.GetCollisionGeometriesForBody(plant.get_body(i))
-            ]
-        )
-        held = GeometrySet(plant.GetCollisionGeometriesForBody(body))
-        fid = self.filters.ApplyTransient(
-            CollisionFilterDeclaration().ExcludeBetween(fingers, held)
-        )
-        end = next(
-            (
-                u.end
-                for u in self.tl.touches
-                if u.object_id == w.object_id and u.start >= w.end - 1e-9
-            ),
-            w.end,
-        )
-        self.finger_filter = (fid, end)
 
-    def wake(self, ids) -> None:
-        """Unlock these objects for the rest of the run (they never sleep again)."""
-        for oid in ids:
-            joint = self.joints[oid]
-            if joint.is_locked(self.pc):
-                joint.Unlock(self.pc)
-            self.wake_until[oid] = float("inf")
+    def _watch_hold(self, t: float) -> None:
+        w, body, X0, drift, turn, _ = self.held
+        X = self._X_GO(body)
+        d = float(np.linalg.norm(X.translation() - X0.translation()))
+        a = math.degrees(abs(X0.rotation().inverse().multiply(X.rotation()).ToAngleAxis().angle()))
+        if d > drift or a > turn:
+            self.held[3], self.held[4], self.held[5] = max(d, drift), max(a, turn), t
+        if (d > SLIP_TOLERANCE_M or a > SLIP_TOLERANCE_DEG) and not (
+            self.slips and self.slips[-1].object_id == w.object_id and self.slips[-1].t >= w.start
+        ):
+            self.log.append(
+                LogEntry(t, f"{w.object_id} slipped in the grip ({d * 1000:.0f} mm, {a:.0f} deg)")
+            )
+            self.slips.append(Slip(w.object_id, t, d, a))
 
-    def _release(self, w: Window, t: float) -> None:
-        # Let go at rest: the arm stands still while the fingers open (a slipping grasp
-        # lets go wherever the object is, and it falls).
-        self.plant.SetFreeBodySpatialVelocity(self.pc, self.attached[0], _zero_velocity())
-        self.wake_until[w.object_id] = t + SETTLE_S
-        # What it lands on carries it under contact too (a stack, not locked bodies).
-        p = self.plant.EvalBodyPoseInWorld(self.pc, self.attached[0]).translation()
-        for oid, joint in self.joints.items():
-            if oid == w.object_id:
-                continue
-            q = self.plant.EvalBodyPoseInWorld(self.pc, self.station.object_body(oid)).translation()
-            if math.hypot(q[0] - p[0], q[1] - p[1]) <= WAKE_RADIUS_M and q[2] < p[2]:
-                if joint.is_locked(self.pc):
-                    joint.Unlock(self.pc)
-                self.wake_until[oid] = max(self.wake_until.get(oid, 0.0), t + SETTLE_S)
-        self.attached = None
+    def _grip_opened(self, t: float) -> None:
+        w, _, _, drift, turn, _ = self.held
+        # The slip record carries the worst of the whole hold.
+        if self.slips and self.slips[-1].object_id == w.object_id and self.slips[-1].t >= w.start:
+            first = self.slips[-1]
+            self.slips[-1] = Slip(w.object_id, first.t, drift, turn)
+        self.held = None
         self.window_i += 1
         self.log.append(LogEntry(t, f"released {w.object_id}"))
-
-    def _follow_tcp(self) -> None:
-        body, X_GO = self.attached
-        tcp = self.station.tcp_frame
-        self.plant.SetFreeBodyPose(self.pc, body, tcp.CalcPoseInWorld(self.pc) @ X_GO)
-        self.plant.SetFreeBodySpatialVelocity(
-            self.pc, body, tcp.CalcSpatialVelocityInWorld(self.pc)
-        )
 
     def _check_contacts(self, t: float) -> None:
         # Contacts between the robot and anything but the held object.
         from pydrake.multibody.tree import BodyIndex
 
         plant = self.plant
-        held_index = int(self.attached[0].index()) if self.attached is not None else None
+        held_index = int(self.held[1].index()) if self.held is not None else None
         results = plant.get_contact_results_output_port().Eval(self.pc)
-        for k in range(results.num_point_pair_contacts()):
-            info = results.point_pair_contact_info(k)
-            a, b = int(info.bodyA_index()), int(info.bodyB_index())
+        pairs = [
+            (
+                int(results.point_pair_contact_info(k).bodyA_index()),
+                int(results.point_pair_contact_info(k).bodyB_index()),
+            )
+            for k in range(results.num_point_pair_contacts())
+        ]
+        inspector = self.station.scene_graph.model_inspector()
+        for k in range(results.num_hydroelastic_contacts()):
+            info = results.hydroelastic_contact_info(k)
+            surface = info.contact_surface()
+            pairs.append(
+                tuple(int(self.body_of_geom[g].index()) for g in (surface.id_M(), surface.id_N()))
+            )
+        del inspector
+        for a, b in pairs:
             if (a in self.robot_bodies) == (b in self.robot_bodies):
                 continue
             other = b if a in self.robot_bodies else a
@@ -411,10 +366,6 @@ class _SimRun:
                 continue
             robot_name = plant.get_body(BodyIndex(a if a in self.robot_bodies else b)).name()
             what = f"{robot_name}-{other_name}"
-            if other_name in self.joints:  # an object pushed: it moves under contact
-                if self.joints[other_name].is_locked(self.pc):
-                    self.joints[other_name].Unlock(self.pc)
-                self.wake_until[other_name] = t + SETTLE_S
             if not any(what in c for c in self.contacts):
                 self.contacts.append(f"{what} at t={t:.2f} s")
                 self.log.append(LogEntry(t, f"contact {what}"))
@@ -424,7 +375,7 @@ class _SimRun:
         # grasped) object; robot-robot pairs are left out.
         sg = self.station.scene_graph
         query = sg.get_query_output_port().Eval(sg.GetMyContextFromRoot(self.context))
-        held = self.attached[0].name() if self.attached is not None else None
+        held = self.held[1].name() if self.held is not None else None
         skip = held or self.tl.grasp_phase(t, margin=CONTROL_DT)
         best = CLEARANCE_RANGE_M
         for pair in query.ComputeSignedDistancePairwiseClosestPoints(CLEARANCE_RANGE_M):

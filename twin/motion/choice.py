@@ -67,7 +67,8 @@ class GraspFailure:
     """Why one grasp candidate (or the object itself) cannot be used."""
 
     object_id: str
-    # "fit" (no candidate can hold it), "reach" (IK) or "collision".
+    # "fit" (no candidate can hold it), "hold" (friction cannot carry it: see ``hold``),
+    # "reach" (IK) or "collision".
     reason: str
     # "pick" or "place" (None for "fit").
     phase: str | None
@@ -84,6 +85,8 @@ class GraspFailure:
     q: np.ndarray | None = None
     opening_m: float | None = None
     carried: bool = False
+    # For "hold": the friction-against-weight figures (twin.motion.hold.HoldCheck).
+    hold: object | None = None
 
     @property
     def progress(self) -> int:
@@ -275,6 +278,24 @@ def fit_failure(obj: ObjectState) -> GraspFailure | None:
     return GraspFailure(obj.id, "fit", None, None, None, None, problem)
 
 
+def _holding(obj: ObjectState, candidates: list[Grasp], cell) -> list[Grasp]:
+    """The candidates whose grip friction carries obj (centred and turned: twin.motion.hold).
+
+    Raises:
+        GraspRefusal: none does; its failure ("hold") carries the figures.
+    """
+    from twin.motion.hold import hold_check
+
+    checks = [hold_check(obj, cell, offset_m=g.offset_m) for g in candidates]
+    kept = [g for g, c in zip(candidates, checks, strict=True) if c.ok]
+    if kept or not candidates:
+        return kept
+    worst = min(checks, key=lambda c: abs(c.offset_m))
+    raise GraspRefusal(
+        GraspFailure(obj.id, "hold", None, None, None, None, worst.describe(), hold=worst)
+    )
+
+
 def grasp_options(
     station,
     scene: Scene,
@@ -311,6 +332,7 @@ def grasp_options(
     if fit is not None:
         raise GraspRefusal(fit)
     candidates = grasp_candidates(obj) if grasps is None else list(grasps)
+    candidates = _holding(obj, candidates, station.cell)
     after = scene.replaced(obj.moved(goal, on=on))
     X_pick, X_place = object_pose(scene, obj), object_pose(after, after.get(obj.id))
 

@@ -113,14 +113,19 @@ class ReachabilityChecker:
         )
 
 
-def refusal_before_proposing(scene: Scene, ids) -> str | None:
-    """Why one of these objects cannot be picked by any grasp (too thin, too wide), so
-    that no planning round is spent on it; None when each may be."""
+def refusal_before_proposing(scene: Scene, ids, cell=None) -> str | None:
+    """Why one of these objects cannot be picked by any grasp (too thin, too wide, too
+    heavy or slippery for the grip: ``twin.motion.hold``), so that no planning round is
+    spent on it; None when each may be."""
     from twin.motion.grasp import fit_problem
+    from twin.motion.hold import hold_problem
 
     for oid in ids:
         if scene.has(oid):
             problem = fit_problem(scene.get(oid))
             if problem is not None:
                 return problem
+            held = hold_problem(scene.get(oid), cell)
+            if held is not None:
+                return held.describe()
     return None

@@ -172,7 +172,7 @@ class TwinVerifier:
             return None
         from twin.verification.reach import refusal_before_proposing
 
-        return refusal_before_proposing(scene, ids)
+        return refusal_before_proposing(scene, ids, self.cell)
 
     def check_geometry(self, after: Scene, proposal: StepProposal, hint: str = "") -> CheckOutcome:
         """The proposed state on the Drake geometry twin."""
