@@ -42,10 +42,13 @@ from twin.verification.stability import stacked_ids
 
 # Simulation time step, seconds. Measured on the eggplant pick-and-place (8.8 s simulated,
 # CPU seconds): attachment + sleeping at 1 ms 4.4 s; friction grasps with point-contact
-# pads 9.9 s at 1 ms, 6.1 s at 2 ms; hydroelastic pads 27.6 s at 1 ms (objects'
-# rigid meshes at 5 mm), 20.9 s (10 mm), 10.8 s at 2 ms (10 mm), placing within 1 mm and
-# 0.1 deg each time. SAP's implicit PD keeps the stiff arm gains stable at 2 ms.
-TIME_STEP = 2e-3
+# pads 9.9 s at 1 ms, 6.1 s at 2 ms; hydroelastic pads 27.6 s at 1 ms (objects' rigid
+# meshes at 5 mm), 20.9 s (10 mm), 10.8 s at 2 ms (10 mm), each placing within 1 mm and
+# 0.1 deg. But at 2 ms a 9 mm phone held by 4 mm of its sides falls out of the fingers
+# (at the lift or in the transfer, with pad moduli 0.5, 2 and 10 MPa); at 1 ms it is
+# placed within 0.1 mm. So 1 ms: SAP's implicit PD keeps the stiff arm gains stable at
+# either.
+TIME_STEP = 1e-3
 # Period of the slip watch and contact check, seconds.
 CONTROL_DT = 5e-3
 # Period of the clearance measurement, seconds.

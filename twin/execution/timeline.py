@@ -49,7 +49,7 @@ class Timeline:
     arm_v: np.ndarray
     grip_times: np.ndarray
     grip_width: np.ndarray
-    # When the fingers hold the object (from the close's end to the release, or a slip).
+    # When the fingers hold the object (from the close's end to the release).
     holds: tuple[Window, ...]
     # When the open fingers straddle an object (descend + close, release + retreat).
     touches: tuple[Window, ...]
@@ -179,8 +179,9 @@ def build_timeline(
                 touches.append(Window(cmd.object_id, touch_start, t0 + dur))
             touch_start = None
         elif held is not None:
-            end = t0 if slip_at is None or held[0] != slip else min(t0, slip_at)
-            holds.append(Window(held[0], held[1], end))
+            # A slipping grasp's window still runs to the release: the simulation watches
+            # the object leave the opened fingers as it would a grip that fails.
+            holds.append(Window(held[0], held[1], t0))
             held, slip_at = None, None
             touch_start = t0
     if held is not None:
