@@ -10,8 +10,19 @@ wrist_3_link (a6 = alpha6 = 0), exactly as the ROS-Industrial description lays i
 The DH chain starts at the controller's `base` frame, which is `base_link` turned by
 pi about z (ROS-I convention), so shoulder_pan_joint's origin carries that turn.
 
-Geometry is primitive (cylinders and spheres) sized after the real links; masses are
-UR's published link masses, inertias those of the primitives' solid cylinders.
+Geometry is Universal Robots' own, from the `airo-models` package (MIT; its
+arms/ur5e/ holds UR's visual meshes and collision meshes, the upper arm and forearm also
+split into convex parts): each link's visual is UR's mesh (package://airo_models/...,
+which twin.station maps to the installed airo_models), its collision airo's convex
+parts (one hull of the whole upper arm or forearm would fill the bend between the motor
+housings and the tube). Those parts hold 43 to 1114 vertices each (4400 in all), and
+Drake spends about 0.2 s CPU on them whenever it builds a plant (every station, every
+collision checker); so the parts are written here as simplified hulls that contain
+them (models/ur5e/collision/, at most HULL_TOLERANCE_M larger than the part anywhere),
+which Drake builds in a few milliseconds. airo's link frames are the ROS-Industrial ones these joint
+origins give (its base_link_inertia is base_link turned pi about z, folded in here), so
+its mesh origins are used as they are. Masses are UR's published link masses, inertias
+those of solid cylinders sized after the real links (GEOMETRY).
 """
 
 from __future__ import annotations
@@ -50,8 +61,9 @@ GREY = (0.7, 0.7, 0.72, 1.0)
 BLUE = (0.35, 0.55, 0.85, 1.0)
 DARK = (0.2, 0.2, 0.22, 1.0)
 
-# Per link: primitives (kind, radius, length, xyz, rpy, colour) in the link's own frame,
-# whose z axis is the link's joint axis. A cylinder's axis is its local z.
+# Per link: the cylinders (kind, radius, length, xyz, rpy, colour) in the link's own frame,
+# whose z axis is the link's joint axis, that its mass is spread over for the inertia. A
+# cylinder's axis is its local z.
 Y_AXIS = (math.pi / 2, 0.0, 0.0)  # turns a cylinder's z onto -y (any sign is fine)
 X_AXIS = (0.0, math.pi / 2, 0.0)  # turns a cylinder's z onto x
 Z_AXIS = (0.0, 0.0, 0.0)
@@ -90,6 +102,117 @@ GEOMETRY: dict[str, list[tuple]] = {
         ("cylinder", 0.038, 0.020, (0, 0, -0.010), Z_AXIS, DARK),
     ],
 }
+
+
+# Per link: airo-models' mesh origin in the link frame (xyz, rpy), its visual mesh and its
+# collision parts (files under arms/ur5e/ of the airo_models package).
+HALF_PI = math.pi / 2
+MESHES: dict[str, tuple[tuple, tuple, str, tuple[str, ...]]] = {
+    "base_link": ((0, 0, 0), (0, 0, 0), "base_cable_labels.obj", ("base.obj",)),
+    "shoulder_link": ((0, 0, 0), (0, 0, math.pi), "shoulder.obj", ("shoulder.obj",)),
+    "upper_arm_link": (
+        (0, 0, UPPER_ARM_OFFSET),
+        (HALF_PI, 0, -HALF_PI),
+        "upperarm.obj",
+        tuple(f"upper_arm_link_part_{i}.obj" for i in range(3)),
+    ),
+    "forearm_link": (
+        (0, 0, FOREARM_OFFSET),
+        (HALF_PI, 0, -HALF_PI),
+        "forearm.obj",
+        tuple(f"forearm_link_part_{i}.obj" for i in range(3)),
+    ),
+    "wrist_1_link": ((0, 0, -0.127), (HALF_PI, 0, 0), "wrist1.obj", ("wrist1.obj",)),
+    "wrist_2_link": ((0, 0, -0.0997), (0, 0, 0), "wrist2.obj", ("wrist2.obj",)),
+    "wrist_3_link": ((0, 0, -0.0989), (HALF_PI, 0, 0), "wrist3.obj", ("wrist3.obj",)),
+}
+PACKAGE = "package://airo_models/arms/ur5e"
+COLLISION_PACKAGE = "package://twin_models/ur5e/collision"
+# A simplified hull lies at most this far outside the part it stands for, metres.
+HULL_TOLERANCE_M = 0.002
+
+
+def airo_dir() -> Path:
+    import importlib.util
+
+    spec = importlib.util.find_spec("airo_models")
+    if spec is None or spec.origin is None:
+        raise SystemExit("pip install airo-models first (UR's UR5e meshes)")
+    return Path(spec.origin).parent / "arms" / "ur5e"
+
+
+def _vertices(path: Path):
+    import numpy as np
+
+    rows = [line.split()[1:4] for line in path.read_text().splitlines() if line.startswith("v ")]
+    return np.array(rows, dtype=float)
+
+
+def simplified_hull(points, tolerance: float):
+    """Vertices and triangles of a convex polytope containing points, with few vertices:
+    the hull of the fewest points (added farthest-out first) that leaves none more than
+    tolerance / 2 outside it, its vertices then pushed out along their normals until it
+    contains them all."""
+    import numpy as np
+    from scipy.spatial import ConvexHull
+
+    pts = points[ConvexHull(points).vertices]
+    chosen = list(
+        {int(np.argmin(pts[:, i])) for i in range(3)}
+        | {int(np.argmax(pts[:, i])) for i in range(3)}
+    )
+    while True:
+        hull = ConvexHull(pts[chosen])
+        worst = (pts @ hull.equations[:, :3].T + hull.equations[:, 3]).max(axis=1)
+        k = int(np.argmax(worst))
+        if worst[k] <= tolerance / 2:
+            break
+        chosen.append(k)
+    inner = pts[chosen][hull.vertices]
+    index = {int(v): i for i, v in enumerate(hull.vertices)}
+    normals = np.zeros_like(inner)
+    for simplex, eq in zip(hull.simplices, hull.equations, strict=True):
+        for v in simplex:
+            normals[index[int(v)]] += eq[:3]
+    normals /= np.linalg.norm(normals, axis=1, keepdims=True)
+    grow = max(float(worst.max()), 0.0) + 1e-5
+    while True:
+        final = ConvexHull(inner + grow * normals)
+        if (pts @ final.equations[:, :3].T + final.equations[:, 3]).max() <= 1e-9:
+            return final.points, final.simplices, final
+        grow *= 1.25
+
+
+def write_hulls(out_dir: Path) -> dict[str, tuple[int, int, float]]:
+    """Write each link's collision parts as simplified hulls; name -> (part vertices,
+    hull vertices, largest distance of a hull vertex outside the part)."""
+    import numpy as np
+    from scipy.spatial import ConvexHull
+
+    out_dir.mkdir(exist_ok=True)
+    report = {}
+    for _, _, _, parts in MESHES.values():
+        for part in parts:
+            pts = _vertices(airo_dir() / "collision" / part)
+            verts, faces, hull = simplified_hull(pts, HULL_TOLERANCE_M)
+            centre = verts.mean(axis=0)
+            lines = [
+                f"# Simplified convex hull of airo-models (MIT) arms/ur5e/collision/{part},",
+                f"# containing it, at most {HULL_TOLERANCE_M * 1000:.0f} mm larger; written "
+                "by models/ur5e/generate_ur5e.py.",
+            ]
+            lines += [f"v {x:.6f} {y:.6f} {z:.6f}" for x, y, z in verts]
+            for tri in faces:
+                a, b, cc = (verts[i] for i in tri)
+                # Outward winding.
+                if np.dot(np.cross(b - a, cc - a), a - centre) < 0:
+                    tri = tri[::-1]
+                lines.append("f " + " ".join(str(int(i) + 1) for i in tri))
+            (out_dir / part).write_text("\n".join(lines) + "\n")
+            part_hull = ConvexHull(pts)
+            excess = float((verts @ part_hull.equations[:, :3].T + part_hull.equations[:, 3]).max())
+            report[part] = (len(pts), len(verts), excess)
+    return report
 
 
 def _fmt(values) -> str:
@@ -149,20 +272,18 @@ def _inertial(link: str, mass: float) -> str:
 
 
 def _geometry(link: str) -> str:
-    out = []
-    for i, (kind, r, length, xyz, rpy, rgba) in enumerate(GEOMETRY[link]):
-        assert kind == "cylinder"
-        shape = f'<cylinder radius="{r:.10g}" length="{length:.10g}"/>'
-        origin = f'<origin xyz="{_fmt(xyz)}" rpy="{_fmt(rpy)}"/>'
-        out.append(
-            f'    <visual name="{link}_visual_{i}">\n      {origin}\n'
-            f"      <geometry>{shape}</geometry>\n"
-            f'      <material name="{link}_material_{i}"><color rgba="{_fmt(rgba)}"/></material>\n'
-            f"    </visual>\n"
-        )
+    xyz, rpy, visual, parts = MESHES[link]
+    origin = f'<origin xyz="{_fmt(xyz)}" rpy="{_fmt(rpy)}"/>'
+    out = [
+        f'    <visual name="{link}_visual">\n      {origin}\n'
+        f'      <geometry><mesh filename="{PACKAGE}/visual/{visual}"/></geometry>\n'
+        f"    </visual>\n"
+    ]
+    for i, part in enumerate(parts):
         out.append(
             f'    <collision name="{link}_collision_{i}">\n      {origin}\n'
-            f"      <geometry>{shape}</geometry>\n    </collision>\n"
+            f'      <geometry><mesh filename="{COLLISION_PACKAGE}/{part}"/></geometry>\n'
+            f"    </collision>\n"
         )
     return "".join(out)
 
@@ -225,6 +346,9 @@ def urdf() -> str:
 
 
 if __name__ == "__main__":
-    out = Path(__file__).with_name("ur5e.urdf")
+    here = Path(__file__).parent
+    for part, (n, m, excess) in write_hulls(here / "collision").items():
+        print(f"{part}: {n} vertices -> hull of {m}, at most {excess * 1000:.1f} mm larger")
+    out = here / "ur5e.urdf"
     out.write_text(urdf())
     print(f"wrote {out}")

@@ -7,14 +7,13 @@
       <mass value="4"/>
       <inertia ixx="0.00824133" ixy="0" ixz="0" iyy="0.00824133" iyz="0" izz="0.011552"/>
     </inertial>
-    <visual name="base_link_visual_0">
-      <origin xyz="0 0 0.043" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.076" length="0.086"/></geometry>
-      <material name="base_link_material_0"><color rgba="0.7 0.7 0.72 1"/></material>
+    <visual name="base_link_visual">
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="package://airo_models/arms/ur5e/visual/base_cable_labels.obj"/></geometry>
     </visual>
     <collision name="base_link_collision_0">
-      <origin xyz="0 0 0.043" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.076" length="0.086"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 0"/>
+      <geometry><mesh filename="package://twin_models/ur5e/collision/base.obj"/></geometry>
     </collision>
   </link>
   <link name="shoulder_link">
@@ -23,23 +22,13 @@
       <mass value="3.761"/>
       <inertia ixx="0.0113565" ixy="0" ixz="0" iyy="0.0075226" iyz="0.000774465" izz="0.0106037"/>
     </inertial>
-    <visual name="shoulder_link_visual_0">
-      <origin xyz="0 0 -0.015" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.12"/></geometry>
-      <material name="shoulder_link_material_0"><color rgba="0.35 0.55 0.85 1"/></material>
+    <visual name="shoulder_link_visual">
+      <origin xyz="0 0 0" rpy="0 0 3.141592654"/>
+      <geometry><mesh filename="package://airo_models/arms/ur5e/visual/shoulder.obj"/></geometry>
     </visual>
     <collision name="shoulder_link_collision_0">
-      <origin xyz="0 0 -0.015" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.12"/></geometry>
-    </collision>
-    <visual name="shoulder_link_visual_1">
-      <origin xyz="0 -0.055 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.13"/></geometry>
-      <material name="shoulder_link_material_1"><color rgba="0.35 0.55 0.85 1"/></material>
-    </visual>
-    <collision name="shoulder_link_collision_1">
-      <origin xyz="0 -0.055 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.13"/></geometry>
+      <origin xyz="0 0 0" rpy="0 0 3.141592654"/>
+      <geometry><mesh filename="package://twin_models/ur5e/collision/shoulder.obj"/></geometry>
     </collision>
   </link>
   <link name="upper_arm_link">
@@ -48,32 +37,21 @@
       <mass value="8.058"/>
       <inertia ixx="0.0193608" ixy="0" ixz="-0.0311927" iyy="0.234762" iyz="0" izz="0.225807"/>
     </inertial>
-    <visual name="upper_arm_link_visual_0">
-      <origin xyz="0 0 0.138" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.08"/></geometry>
-      <material name="upper_arm_link_material_0"><color rgba="0.7 0.7 0.72 1"/></material>
+    <visual name="upper_arm_link_visual">
+      <origin xyz="0 0 0.138" rpy="1.570796327 0 -1.570796327"/>
+      <geometry><mesh filename="package://airo_models/arms/ur5e/visual/upperarm.obj"/></geometry>
     </visual>
     <collision name="upper_arm_link_collision_0">
-      <origin xyz="0 0 0.138" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.06" length="0.08"/></geometry>
+      <origin xyz="0 0 0.138" rpy="1.570796327 0 -1.570796327"/>
+      <geometry><mesh filename="package://twin_models/ur5e/collision/upper_arm_link_part_0.obj"/></geometry>
     </collision>
-    <visual name="upper_arm_link_visual_1">
-      <origin xyz="-0.2125 0 0.138" rpy="0 1.570796327 0"/>
-      <geometry><cylinder radius="0.045" length="0.3"/></geometry>
-      <material name="upper_arm_link_material_1"><color rgba="0.7 0.7 0.72 1"/></material>
-    </visual>
     <collision name="upper_arm_link_collision_1">
-      <origin xyz="-0.2125 0 0.138" rpy="0 1.570796327 0"/>
-      <geometry><cylinder radius="0.045" length="0.3"/></geometry>
+      <origin xyz="0 0 0.138" rpy="1.570796327 0 -1.570796327"/>
+      <geometry><mesh filename="package://twin_models/ur5e/collision/upper_arm_link_part_1.obj"/></geometry>
     </collision>
-    <visual name="upper_arm_link_visual_2">
-      <origin xyz="-0.425 0 0.072" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.052" length="0.14"/></geometry>
-      <material name="upper_arm_link_material_2"><color rgba="0.35 0.55 0.85 1"/></material>
-    </visual>
     <collision name="upper_arm_link_collision_2">
-      <origin xyz="-0.425 0 0.072" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.052" length="0.14"/></geometry>
+      <origin xyz="0 0 0.138" rpy="1.570796327 0 -1.570796327"/>
+      <geometry><mesh filename="package://twin_models/ur5e/collision/upper_arm_link_part_2.obj"/></geometry>
     </collision>
   </link>
   <link name="forearm_link">
@@ -82,23 +60,21 @@
       <mass value="2.846"/>
       <inertia ixx="0.0058297" ixy="0" ixz="0.00813867" iyy="0.0427736" iyz="0" izz="0.0392958"/>
     </inertial>
-    <visual name="forearm_link_visual_0">
-      <origin xyz="-0.2011 0 0.007" rpy="0 1.570796327 0"/>
-      <geometry><cylinder radius="0.038" length="0.3"/></geometry>
-      <material name="forearm_link_material_0"><color rgba="0.7 0.7 0.72 1"/></material>
+    <visual name="forearm_link_visual">
+      <origin xyz="0 0 0.007" rpy="1.570796327 0 -1.570796327"/>
+      <geometry><mesh filename="package://airo_models/arms/ur5e/visual/forearm.obj"/></geometry>
     </visual>
     <collision name="forearm_link_collision_0">
-      <origin xyz="-0.2011 0 0.007" rpy="0 1.570796327 0"/>
-      <geometry><cylinder radius="0.038" length="0.3"/></geometry>
+      <origin xyz="0 0 0.007" rpy="1.570796327 0 -1.570796327"/>
+      <geometry><mesh filename="package://twin_models/ur5e/collision/forearm_link_part_0.obj"/></geometry>
     </collision>
-    <visual name="forearm_link_visual_1">
-      <origin xyz="-0.3922 0 0.072" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.12"/></geometry>
-      <material name="forearm_link_material_1"><color rgba="0.35 0.55 0.85 1"/></material>
-    </visual>
     <collision name="forearm_link_collision_1">
-      <origin xyz="-0.3922 0 0.072" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.12"/></geometry>
+      <origin xyz="0 0 0.007" rpy="1.570796327 0 -1.570796327"/>
+      <geometry><mesh filename="package://twin_models/ur5e/collision/forearm_link_part_1.obj"/></geometry>
+    </collision>
+    <collision name="forearm_link_collision_2">
+      <origin xyz="0 0 0.007" rpy="1.570796327 0 -1.570796327"/>
+      <geometry><mesh filename="package://twin_models/ur5e/collision/forearm_link_part_2.obj"/></geometry>
     </collision>
   </link>
   <link name="wrist_1_link">
@@ -107,14 +83,13 @@
       <mass value="1.37"/>
       <inertia ixx="0.00207498" ixy="0" ixz="0" iyy="0.00138713" iyz="4.21189e-20" izz="0.00207498"/>
     </inertial>
-    <visual name="wrist_1_link_visual_0">
-      <origin xyz="0 -0.0947 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.11"/></geometry>
-      <material name="wrist_1_link_material_0"><color rgba="0.35 0.55 0.85 1"/></material>
+    <visual name="wrist_1_link_visual">
+      <origin xyz="0 0 -0.127" rpy="1.570796327 0 0"/>
+      <geometry><mesh filename="package://airo_models/arms/ur5e/visual/wrist1.obj"/></geometry>
     </visual>
     <collision name="wrist_1_link_collision_0">
-      <origin xyz="0 -0.0947 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.11"/></geometry>
+      <origin xyz="0 0 -0.127" rpy="1.570796327 0 0"/>
+      <geometry><mesh filename="package://twin_models/ur5e/collision/wrist1.obj"/></geometry>
     </collision>
   </link>
   <link name="wrist_2_link">
@@ -123,14 +98,13 @@
       <mass value="1.3"/>
       <inertia ixx="0.0018525" ixy="0" ixz="0" iyy="0.00131625" iyz="3.28358e-20" izz="0.0018525"/>
     </inertial>
-    <visual name="wrist_2_link_visual_0">
-      <origin xyz="0 0.0271 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.105"/></geometry>
-      <material name="wrist_2_link_material_0"><color rgba="0.35 0.55 0.85 1"/></material>
+    <visual name="wrist_2_link_visual">
+      <origin xyz="0 0 -0.0997" rpy="0 0 0"/>
+      <geometry><mesh filename="package://airo_models/arms/ur5e/visual/wrist2.obj"/></geometry>
     </visual>
     <collision name="wrist_2_link_collision_0">
-      <origin xyz="0 0.0271 0" rpy="1.570796327 0 0"/>
-      <geometry><cylinder radius="0.045" length="0.105"/></geometry>
+      <origin xyz="0 0 -0.0997" rpy="0 0 0"/>
+      <geometry><mesh filename="package://twin_models/ur5e/collision/wrist2.obj"/></geometry>
     </collision>
   </link>
   <link name="wrist_3_link">
@@ -139,14 +113,13 @@
       <mass value="0.365"/>
       <inertia ixx="0.000143932" ixy="0" ixz="0" iyy="0.000143932" iyz="0" izz="0.00026353"/>
     </inertial>
-    <visual name="wrist_3_link_visual_0">
-      <origin xyz="0 0 -0.01" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.038" length="0.02"/></geometry>
-      <material name="wrist_3_link_material_0"><color rgba="0.2 0.2 0.22 1"/></material>
+    <visual name="wrist_3_link_visual">
+      <origin xyz="0 0 -0.0989" rpy="1.570796327 0 0"/>
+      <geometry><mesh filename="package://airo_models/arms/ur5e/visual/wrist3.obj"/></geometry>
     </visual>
     <collision name="wrist_3_link_collision_0">
-      <origin xyz="0 0 -0.01" rpy="0 0 0"/>
-      <geometry><cylinder radius="0.038" length="0.02"/></geometry>
+      <origin xyz="0 0 -0.0989" rpy="1.570796327 0 0"/>
+      <geometry><mesh filename="package://twin_models/ur5e/collision/wrist3.obj"/></geometry>
     </collision>
   </link>
   <joint name="shoulder_pan_joint" type="revolute">
