@@ -97,7 +97,11 @@ def main(argv=None) -> int:
             f"{case.name:28s} {case.kind:10s} verified={check.ok!s:5s} placed={placed!s:5s} "
             f"slip={slip!s:5s} err={run.position_error_m * 1000:6.1f} mm "
             f"{run.yaw_error_deg:5.1f} deg"
-            + (f" grip drift {worst.drift_m * 1000:.0f} mm {worst.turn_deg:.0f} deg" if worst else "")
+            + (
+                f" grip drift {worst.drift_m * 1000:.0f} mm {worst.turn_deg:.0f} deg"
+                if worst
+                else ""
+            )
             + f" ({time.perf_counter() - w0:.0f} s wall, {time.process_time() - p0:.0f} s CPU)",
             flush=True,
         )

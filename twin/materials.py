@@ -13,7 +13,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from twin.scene import ObjectState
+# Objects are twin.scene.ObjectState values; this module imports none of twin (twin.scene's
+# ``estimated_mass`` reads it), so it sits in the domain's lowest layer.
 
 
 @dataclass(frozen=True)
@@ -61,7 +62,7 @@ MATERIALS: dict[str, Material] = {
 MIN_MASS_KG = 0.02
 
 
-def material(obj: ObjectState) -> Material:
+def material(obj) -> Material:
     """The material of obj's label (its last word: "small bowl" is a bowl), or the default."""
     label = obj.label.strip().lower()
     if label in MATERIALS:
@@ -70,7 +71,7 @@ def material(obj: ObjectState) -> Material:
     return MATERIALS.get(last, DEFAULT_MATERIAL)
 
 
-def solid_volume(obj: ObjectState) -> float:
+def solid_volume(obj) -> float:
     """Volume of the object's solid (box, elliptic cylinder or ellipsoid), m^3."""
     volume = obj.size[0] * obj.size[1] * obj.size[2]
     if obj.shape == "cylinder":
@@ -80,14 +81,14 @@ def solid_volume(obj: ObjectState) -> float:
     return volume
 
 
-def object_mass(obj: ObjectState) -> float:
+def object_mass(obj) -> float:
     """Mass in kg: the scene's ``mass``, or the label's density times the solid's volume."""
     if obj.mass is not None:
         return obj.mass
     return max(MIN_MASS_KG, material(obj).density * solid_volume(obj))
 
 
-def object_friction(obj: ObjectState) -> float:
+def object_friction(obj) -> float:
     """Coulomb coefficient of obj's surface: the scene's ``friction``, or its label's."""
     if obj.friction is not None:
         return obj.friction

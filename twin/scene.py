@@ -1,4 +1,4 @@
-"""The scene model of shared/SPEC.md: objects on a tabletop, in the table frame T.
+"""The scene model of docs/spec.md: objects on a tabletop, in the table frame T.
 
 Files store yaw in degrees; code uses radians. Everything here is a frozen value:
 a changed scene is a new ``Scene``.
@@ -19,6 +19,8 @@ import yaml
 
 from twin.errors import SceneError
 from twin.geometry import intersection_area, polygon_area, rectangle
+from twin.input_limits import quote, read_yaml_file
+from twin.materials import object_mass
 
 SHAPES = ("box", "cylinder", "ellipsoid")
 _ID_RE = re.compile(r"^[a-z0-9_]+$")
@@ -29,6 +31,8 @@ WORKSPACE_TOLERANCE = 0.005
 OVERLAP_FRACTION = 0.02
 # SPEC 3D: an object's `z` matches the top of what it rests on within this, metres.
 Z_TOLERANCE = 0.005
+# SPEC: a container's wall and floor thickness when the scene gives none, metres.
+DEFAULT_WALL = 0.005
 # Shapes with a flat top: stackable unless marked `stackable: false` (SPEC).
 FLAT_TOP_SHAPES = ("box", "cylinder")
 # The largest Coulomb coefficient a scene may give an object (SPEC: 0..1.5).
@@ -94,6 +98,8 @@ class ObjectState:
     stackable: bool | None = None
     # A support with walls (bowl, box, mug): what goes in must fit inside its footprint.
     container: bool = False
+    # SPEC: a container's wall and floor thickness, metres.
+    wall: float = DEFAULT_WALL
 
     @property
     def is_stackable(self) -> bool:
@@ -141,8 +147,6 @@ class ObjectState:
 
     def estimated_mass(self) -> float:
         """Mass in kg: the given one, or its label's density (``twin.materials``)."""
-        from twin.materials import object_mass
-
         return object_mass(self)
 
     def to_state(self) -> dict[str, Any]:
@@ -170,6 +174,8 @@ class ObjectState:
             d["support"] = True
         if self.container:
             d["container"] = True
+            if self.wall != DEFAULT_WALL:
+                d["wall"] = self.wall
         if self.stackable is not None:
             d["stackable"] = self.stackable
         if self.z != 0.0:
@@ -336,11 +342,11 @@ def _where(source: str, obj_id: str | None, fld: str | None) -> str:
 
 def _numbers(value: Any, n: int, where: str, what: str) -> list[float]:
     if not isinstance(value, list | tuple) or len(value) != n:
-        raise SceneError(f"{where}: must be {what} ({n} numbers), got {value!r}")
+        raise SceneError(f"{where}: must be {what} ({n} numbers), got {quote(value)}")
     out = []
     for v in value:
         if isinstance(v, bool) or not isinstance(v, int | float) or not math.isfinite(v):
-            raise SceneError(f"{where}: must be {what} ({n} finite numbers), got {value!r}")
+            raise SceneError(f"{where}: must be {what} ({n} finite numbers), got {quote(value)}")
         out.append(float(v))
     return out
 
@@ -348,6 +354,11 @@ def _numbers(value: Any, n: int, where: str, what: str) -> list[float]:
 # What a tabletop object can measure, in metres: beyond these a size is in the wrong unit
 # (millimetres read as metres) or not an object the cell can handle.
 MIN_OBJECT_SIZE_M = 0.002
+# A real object may be thinner than that in height when it lies flat: a sheet of paper
+# (0.1 mm), a placemat, a drawing under the crayons. It cannot be picked (the RG2's
+# fingertips need a side to grip: motion.grasp.fit_problem says so) but it is a support or
+# an obstacle like any other object.
+MIN_SHEET_THICKNESS_M = 0.00005
 MAX_OBJECT_FOOTPRINT_M = 1.0
 MAX_OBJECT_HEIGHT_M = 1.0
 # A yaw beyond this many degrees is garbage, not an angle to normalise.
@@ -356,10 +367,16 @@ MAX_YAW_DEG = 3600.0
 
 def _check_size(size: list[float], where: str) -> None:
     length, width, height = size
-    if min(size) < MIN_OBJECT_SIZE_M:
+    if min(length, width) < MIN_OBJECT_SIZE_M:
         raise SceneError(
-            f"{where}: {min(size):g} m is smaller than {MIN_OBJECT_SIZE_M * 1000:g} mm; "
-            f"sizes are in metres [length, width, height], got {size}"
+            f"{where}: {min(length, width):g} m is smaller than {MIN_OBJECT_SIZE_M * 1000:g} mm "
+            f"across; sizes are in metres [length, width, height], got {size}"
+        )
+    if height < MIN_SHEET_THICKNESS_M:
+        raise SceneError(
+            f"{where}: {height:g} m is thinner than a sheet of paper "
+            f"({MIN_SHEET_THICKNESS_M * 1000:g} mm); sizes are in metres "
+            f"[length, width, height], got {size}"
         )
     if max(length, width) > MAX_OBJECT_FOOTPRINT_M:
         raise SceneError(
@@ -385,7 +402,7 @@ def _normalised_yaw_deg(yaw_deg: float, where: str) -> float:
 def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> ObjectState:
     """An ObjectState from a SPEC scene-file entry; SceneError naming the field otherwise."""
     if not isinstance(d, Mapping):
-        raise SceneError(f"{source}: objects[{index}] must be a mapping, got {d!r}")
+        raise SceneError(f"{source}: objects[{index}] must be a mapping, got {quote(d)}")
     # YAML 1.1 (PyYAML) reads a bare `on:` key as the boolean True.
     d = {("on" if k is True else k): v for k, v in d.items()}
     oid = d.get("id")
@@ -393,14 +410,14 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
         kind = "number" if isinstance(oid, int | float) else type(oid).__name__
         raise SceneError(
             f"{_where(source, None, 'id')}: objects[{index}] id must be a string of [a-z0-9_]+, "
-            f'got {oid!r}, which YAML reads as a {kind}; quote it: id: "{oid}"'
+            f'got {quote(oid)}, which YAML reads as a {kind}; quote it: id: "{oid}"'
         )
     if not isinstance(oid, str) or not _ID_RE.match(oid):
         raise SceneError(
-            f"{_where(source, None, 'id')}: objects[{index}] needs an id of [a-z0-9_]+, got {oid!r}"
+            f"{_where(source, None, 'id')}: objects[{index}] needs an id of [a-z0-9_]+, got {quote(oid)}"
         )
     known = {"id", "label", "shape", "size", "pose", "support", "on", "color", "mass", "model"}
-    known |= {"friction", "z", "stackable", "container"}
+    known |= {"friction", "z", "stackable", "container", "wall"}
     extra = set(d) - known
     if extra:
         raise SceneError(
@@ -413,7 +430,7 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
     shape = d.get("shape")
     if shape not in SHAPES:
         raise SceneError(
-            f"{_where(source, oid, 'shape')}: unknown shape {shape!r}; use one of {', '.join(SHAPES)}"
+            f"{_where(source, oid, 'shape')}: unknown shape {quote(shape)}; use one of {', '.join(SHAPES)}"
         )
     size = _numbers(d.get("size"), 3, _where(source, oid, "size"), "[length, width, height]")
     if any(s <= 0 for s in size):
@@ -455,7 +472,9 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
         raise SceneError(f"{_where(source, oid, 'model')}: must be a catalog name")
     z = d.get("z", 0.0)
     if isinstance(z, bool) or not isinstance(z, int | float) or not math.isfinite(z) or z < 0:
-        raise SceneError(f"{_where(source, oid, 'z')}: must be a height >= 0 in metres, got {z!r}")
+        raise SceneError(
+            f"{_where(source, oid, 'z')}: must be a height >= 0 in metres, got {quote(z)}"
+        )
     stackable = d.get("stackable")
     if stackable is not None and not isinstance(stackable, bool):
         raise SceneError(f"{_where(source, oid, 'stackable')}: must be true or false")
@@ -464,6 +483,16 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
         raise SceneError(f"{_where(source, oid, 'container')}: must be true or false")
     # A container is a support with walls.
     support = support or container
+    wall = d.get("wall", DEFAULT_WALL)
+    if "wall" in d and (
+        isinstance(wall, bool)
+        or not isinstance(wall, int | float)
+        or not 0 < wall < min(size[0] / 2, size[1] / 2, size[2])
+    ):
+        raise SceneError(
+            f"{_where(source, oid, 'wall')}: must be the wall thickness in metres, above 0, "
+            f"under half the length and width and under the height, got {wall!r}"
+        )
     return ObjectState(
         id=oid,
         label=label.strip(),
@@ -479,6 +508,7 @@ def object_from_dict(d: Any, *, source: str = "scene", index: int = 0) -> Object
         z=float(z),
         stackable=stackable,
         container=container,
+        wall=float(wall),
     )
 
 
@@ -505,7 +535,7 @@ def validate_scene(scene: Scene, *, source: str = "scene") -> None:
                 )
             if any(b.id == o.id for b in scene.chain_below(o)) or o.on == o.id:
                 raise SceneError(f"{_where(source, o.id, 'on')}: the `on` chain loops back to it")
-            if abs(o.z - scene.base_height(o)) > Z_TOLERANCE:
+            if abs(o.z - scene.base_height(o)) > Z_TOLERANCE and not _on_floor(o, below):
                 raise SceneError(
                     f"{_where(source, o.id, 'z')}: z {o.z:.3f} m is not the top of '{o.on}' "
                     f"({scene.base_height(o):.3f} m); fix z or leave it out"
@@ -534,10 +564,19 @@ def validate_scene(scene: Scene, *, source: str = "scene") -> None:
                 )
 
 
+def _on_floor(o: ObjectState, container: ObjectState) -> bool:
+    """SPEC: contents of a container rest between its floor (z + wall) and its rim."""
+    return container.container and (
+        container.z + container.wall - Z_TOLERANCE <= o.z <= container.top + Z_TOLERANCE
+    )
+
+
 def scene_from_dict(data: Any, *, source: str = "scene", validate: bool = True) -> Scene:
     """A Scene from the SPEC YAML structure; SceneError naming file, object and field."""
     if not isinstance(data, Mapping):
-        raise SceneError(f"{source}: a scene file must be a mapping with 'objects', got {data!r}")
+        raise SceneError(
+            f"{source}: a scene file must be a mapping with 'objects' (format: docs/spec.md), got {quote(data)}"
+        )
     name = data.get("name", Path(source).stem)
     ws = data.get("workspace", {"size": [0.70, 0.50]})
     if not isinstance(ws, Mapping):
@@ -567,18 +606,8 @@ def scene_from_dict(data: Any, *, source: str = "scene", validate: bool = True) 
 
 def read_yaml(path: str | os.PathLike, *, what: str, error: type[Exception] = SceneError) -> Any:
     """A YAML file's data; ``error`` naming the file (and ``what`` it is) when it cannot be
-    read or parsed."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as e:
-        raise error(f"{path}: cannot read {what} ({e.strerror or e})") from None
-    except UnicodeDecodeError:
-        raise error(f"{path}: not a text file; a {what} is YAML text (UTF-8)") from None
-    try:
-        return yaml.safe_load(text)
-    except yaml.YAMLError as e:
-        raise error(f"{path}: not valid YAML ({e})") from None
+    read or parsed, or breaks the bounds of ``twin.input_limits`` (size, depth, aliases)."""
+    return read_yaml_file(path, what=what, error=error)
 
 
 def load_scene(path: str | os.PathLike, *, validate: bool = True) -> Scene:
@@ -597,12 +626,23 @@ def dump_scene(scene: Scene) -> str:
     return yaml.safe_dump(scene.to_yaml(), sort_keys=False, default_flow_style=None)
 
 
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
 def write_atomically(path: str | os.PathLike, text: str) -> None:
-    """Write text to path so that a crash leaves either the old or the new file."""
+    """Write text to path so that a crash leaves either the old or the new file.
+
+    The file gets the permissions a plain ``open`` would give it (0666 less the umask), not
+    the temporary file's 0600.
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
     try:
+        os.fchmod(fd, 0o666 & ~_umask())
         with os.fdopen(fd, "w") as f:
             f.write(text)
             f.flush()

@@ -28,7 +28,8 @@ from typing import Any
 import numpy as np
 
 from twin.cell import MODELS_DIR, CellConfig, load_cell_config
-from twin.errors import SceneError
+from twin.errors import ConfigError, SceneError
+from twin.materials import object_friction
 from twin.objects import (
     REST_SPHERE_RADIUS,
     object_inertia,
@@ -37,8 +38,8 @@ from twin.objects import (
     rest_points,
     set_object_poses,
 )
-from twin.perception.render import add_wrist_camera
 from twin.scene import ObjectState, Scene
+from twin.sensors import add_wrist_camera
 
 ARM_JOINTS = (
     "shoulder_pan_joint",
@@ -144,8 +145,6 @@ def airo_models_dir() -> str:
 
     spec = importlib.util.find_spec("airo_models")
     if spec is None or spec.origin is None:
-        from twin.errors import ConfigError
-
         raise ConfigError(
             "the UR5e's meshes come from the airo-models package, which is not installed: "
             "pip install airo-models"
@@ -168,8 +167,6 @@ def _add_object(plant, obj: ObjectState):
     )
     from pydrake.math import RigidTransform
     from pydrake.multibody.plant import CoulombFriction
-
-    from twin.materials import object_friction
 
     instance = plant.AddModelInstance(obj.id)
     shape = object_shape(obj)

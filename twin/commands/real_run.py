@@ -12,6 +12,35 @@ from __future__ import annotations
 import sys
 
 
+def terminal_confirm():
+    """A confirmation typed at the terminal, or None when there is no terminal to ask."""
+    if sys.stdin is None or not sys.stdin.isatty():
+        return None
+
+    def confirm(question: str) -> bool:
+        print(question, end="", file=sys.stderr, flush=True)
+        return sys.stdin.readline().strip().lower() == "yes"
+
+    return confirm
+
+
+def check_camera_library(args) -> None:
+    """A camera asked for by serial needs pyrealsense2: say what to install before anything.
+
+    Raises:
+        ConfigError: pyrealsense2 cannot be loaded (one line naming what to install).
+    """
+    if args.no_look or not args.camera_serial:
+        return
+    from twin.errors import ConfigError
+    from twin.perception.realsense import realsense_missing
+
+    try:
+        import pyrealsense2  # noqa: F401
+    except ImportError as e:
+        raise ConfigError(f"--camera-serial {args.camera_serial}: {realsense_missing(e)}") from None
+
+
 def open_camera(args):
     """The opened live D435, or (None, why not) when there is none to use."""
     if args.no_look:
@@ -92,8 +121,6 @@ def look_at_start(args, options, *, cell, scene, q, camera, report, confirm):
 
 def wait_for_a_look(done, report) -> None:
     """Keep a dry run's Meshcat up until the user has looked (it lives with this process)."""
-    from twin.commands.run import terminal_confirm
-
     if not done.executed and done.started_view and terminal_confirm() is not None:
         report("press Enter to close the Meshcat view")
         sys.stdin.readline()

@@ -36,9 +36,13 @@ from twin.cell import RG2_STROKE_M
 from twin.errors import ExecutionError
 from twin.execution.base import ExecutionResult, LogEntry, Slip
 from twin.execution.timeline import Timeline, Window, build_timeline
+from twin.geometry import point_in_polygon
 from twin.motion.types import GripCommand, MotionPlan
-from twin.scene import Scene
+from twin.objects import object_pose
+from twin.scene import Pose2, Scene
+from twin.station import build_station
 from twin.verification.stability import stacked_ids
+from twin.viz import start_recording, stop_and_save
 
 # Simulation time step, seconds. Measured on the eggplant pick-and-place (8.8 s simulated,
 # CPU seconds): attachment + sleeping at 1 ms 4.4 s; friction grasps with point-contact
@@ -77,7 +81,6 @@ def _zero_velocity():
 
 
 def _set_object_poses(station, plant_context, scene: Scene) -> None:
-    from twin.objects import object_pose
 
     for obj in scene.objects:
         body = station.object_body(obj.id)
@@ -97,9 +100,6 @@ def read_scene(station, context, scene: Scene) -> Scene:
     `z` is its bottom's measured height.
     """
     from dataclasses import replace
-
-    from twin.geometry import point_in_polygon
-    from twin.scene import Pose2
 
     poses = {}
     for obj in scene.objects:
@@ -161,8 +161,6 @@ class SimExecutor:
         from pydrake.systems.primitives import MatrixGain, TrajectorySource
         from pydrake.trajectories import PiecewisePolynomial
 
-        from twin.station import build_station
-
         arm_traj = PiecewisePolynomial.CubicHermite(
             timeline.arm_times, timeline.arm_q.T.copy(), timeline.arm_v.T.copy()
         )
@@ -217,8 +215,6 @@ class SimExecutor:
         simulator.set_target_realtime_rate(0.0)
         drawing = self.meshcat is not None and station.visualizer is not None
         if drawing:
-            from twin.viz import start_recording
-
             start_recording(station)
         run = _SimRun(station, context, tl)
         t = 0.0
@@ -239,8 +235,6 @@ class SimExecutor:
         except RuntimeError as e:
             raise ExecutionError(f"the simulation failed at t={t:.2f} s: {e}") from None
         if drawing:
-            from twin.viz import stop_and_save
-
             stop_and_save(station, self.html)
         return ExecutionResult(
             final=read_scene(station, context, scene),

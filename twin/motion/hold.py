@@ -14,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
+from twin.cell import load_cell_config
 from twin.materials import object_friction, object_mass, pair_friction
 from twin.scene import ObjectState
 
@@ -104,8 +105,6 @@ class HoldCheck:
 def hold_check(obj: ObjectState, cell=None, *, offset_m: float = 0.0) -> HoldCheck:
     """Friction against weight for a grasp of obj offset_m off its centre."""
     if cell is None:
-        from twin.cell import load_cell_config
-
         cell = load_cell_config()
     g = cell.gripper
     return HoldCheck(

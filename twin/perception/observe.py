@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from twin.cell import load_cell_config
 from twin.geometry import wrap_angle
 from twin.perception.camera import (
     Intrinsics,
@@ -38,7 +39,7 @@ from twin.perception.measure import (
 )
 from twin.perception.merged import split_merged_regions
 from twin.perception.partial import agrees_with, occluded_by, partial_views
-from twin.perception.render import RenderedImages
+from twin.perception.render import RenderedImages, render_scene, render_station, robot_mask
 from twin.perception.segment import DepthSegmenter
 from twin.perception.support import (
     Rest,
@@ -49,11 +50,14 @@ from twin.perception.support import (
     with_hidden_parts,
 )
 from twin.scene import ObjectState, Pose2, Scene, Workspace
+from twin.station import build_station
 
 # A footprint this much longer than wide has a measurable yaw.
 ELONGATED = 1.15
 # Nouns of things other objects may be put on or in (SPEC `support`).
 SUPPORT_WORDS = frozenset({"plate", "bowl", "tray", "box", "basket", "dish"})
+# What the default depth segmenter cannot tell from the table (see DepthSegmenter).
+FLAT_HEIGHT_M = 0.005
 # A partial view whose footprint is this much smaller than the twin's is truncated.
 TRUNCATED_M = 0.006
 # A region whose centre is further than this outside the workspace is not on the tabletop.
@@ -225,6 +229,19 @@ def observe_images(
         objects.append(prior.get(oid))
         observed.append(ObservedObject(oid, None, True, None, False, prior.get(oid).z, top))
     missing = list(tower.missing)
+    if prior is not None:
+        # A sheet lying flat (paper, a placemat) is no higher above the table than depth can
+        # tell: not seeing it says nothing, so it stays where the twin has it.
+        flat = getattr(segmenter, "min_height_m", FLAT_HEIGHT_M)
+        for oid in [o for o in missing if prior.get(o).height <= flat]:
+            missing.remove(oid)
+            objects.append(prior.get(oid))
+            observed.append(ObservedObject(oid, None, True, None, False))
+            warnings = [w for w in warnings if not w.startswith(f"{oid} not seen")]
+            warnings.append(
+                f"{oid} is {prior.get(oid).height * 1000:g} mm thin, too flat for the depth "
+                f"camera to tell from the table ({flat * 1000:g} mm): kept where the twin has it"
+            )
     if keep_missing and prior is not None:
         for oid in missing:
             objects.append(prior.get(oid))
@@ -463,12 +480,8 @@ def observe_scene(
         q: Arm joint angles for the camera (default cell.look_q).
         X_TC: Render from this camera pose instead of the arm's camera (no arm drawn).
     """
-    from twin.perception.render import render_scene, render_station, robot_mask
 
     if X_TC is None:
-        from twin.cell import load_cell_config
-        from twin.station import build_station
-
         cell = cell if cell is not None else load_cell_config()
         station = build_station(scene, cell=cell, camera=True)
         context = station.create_default_context()
@@ -478,8 +491,6 @@ def observe_scene(
     else:
         ignore = None
         if cell is None:
-            from twin.cell import load_cell_config
-
             cell = load_cell_config()
         images = render_scene(scene, intrinsics=intrinsics_from_cell(cell), X_TC=X_TC)
     obs = observe_images(

@@ -27,6 +27,8 @@ from typing import Any
 import yaml
 
 from twin.errors import ConfigError
+from twin.input_limits import parse_yaml, quote, read_text_file
+from twin.package_data import EXPERIENCES, data_dir
 from twin.reasoning.experience import (
     Experience,
     experience_from_dict,
@@ -34,6 +36,7 @@ from twin.reasoning.experience import (
     same_experience,
     sentence_for,
 )
+from twin.reasoning.language.mentions import singular_forms
 from twin.relations import Relation
 from twin.scene import write_atomically
 
@@ -53,8 +56,9 @@ def shipped_experiences_dir() -> Path:
     return REPOSITORY_EXPERIENCES
 
 
-# The project's own folder of shipped experiences, next to the ``twin`` package.
-REPOSITORY_EXPERIENCES = Path(__file__).resolve().parents[2] / "experiences"
+# The project's own folder of shipped experiences: ``experiences/`` beside the ``twin``
+# package in the source tree, package data in a wheel.
+REPOSITORY_EXPERIENCES = data_dir(EXPERIENCES)
 
 
 def user_data_dir() -> Path:
@@ -131,8 +135,21 @@ class ExperienceStore:
         for e in self.experiences:
             if e.id == experience_id:
                 return e
-        known = ", ".join(e.id for e in self.experiences) or "none"
-        raise ConfigError(f"no experience '{experience_id}' in {self.where()} (known: {known})")
+        raise ConfigError(
+            f"no experience {quote(experience_id)} in {self.where()} ({self._known(experience_id)}; "
+            "twin experiences list shows them all)"
+        )
+
+    def _known(self, wanted: str, shown: int = 3) -> str:
+        """A few ids, nearest in spelling to ``wanted`` first, and how many there are."""
+        import difflib
+
+        ids = [e.id for e in self.experiences]
+        if not ids:
+            return "it holds none"
+        near = difflib.get_close_matches(wanted, ids, n=shown, cutoff=0.0)
+        more = f" and {len(ids) - len(near)} more" if len(ids) > len(near) else ""
+        return f"{len(ids)} known: {', '.join(near)}{more}"
 
     def where(self) -> str:
         """The store's folders, for messages."""
@@ -220,7 +237,8 @@ def _load_folder(store: ExperienceStore, directory: Path, *, shipped: bool = Fal
             )
             continue
         try:
-            data = yaml.safe_load(path.read_text())
+            text = read_text_file(path, what="experience file", name=path.name)
+            data = parse_yaml(text, source=path.name)
             exp = experience_from_dict(data, source=path.name)
             if any(e.id == exp.id for e in store.experiences):
                 raise ConfigError(f"{path.name}: id '{exp.id}' is used by another file")
@@ -296,8 +314,6 @@ def experience_from_step(
             ids.append(o.on)
             after += (step.state.get(o.on),)
     prior = tuple(before.get(i) for i in ids) if before is not None else None
-    from twin.reasoning.instruction import singular_forms
-
     text = step.instruction
     words = set(re.findall(r"[a-z0-9_]+", text.lower()))
     words |= {s for w in list(words) for s in singular_forms(w)}

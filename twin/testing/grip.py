@@ -39,6 +39,7 @@ def one_move(obj: ObjectState, goal: Pose2) -> tuple[Scene, PlanResult]:
 @contextmanager
 def grasps_at(offset_m: float | None):
     """While planning, only grasp candidates this far off centre (None: every one)."""
+    # Imported here for start-up time: it loads pydrake.
     import twin.motion.choice as choice
 
     original = choice.grasp_candidates
@@ -65,6 +66,7 @@ def run_grip(
     """Plan the move of ``believed`` to goal, simulate it on ``truth`` (same id and pose)."""
     import math
 
+    # Imported here for start-up time: they load pydrake.
     from twin.execution.sim import SimExecutor
     from twin.geometry import wrap_angle
     from twin.motion.planner import plan_motion

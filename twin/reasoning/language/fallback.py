@@ -15,6 +15,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from twin.reasoning.encoder import embed
 from twin.reasoning.language import phrases
 
 # Thresholds (cosine similarity), chosen on the dev part of benchmarks/language only.
@@ -34,8 +35,6 @@ def _vectors(texts: list[str]) -> list[np.ndarray] | None:
     missing = [t for t in dict.fromkeys(texts) if t not in _CACHE]
     if missing:
         try:
-            from twin.reasoning.memory import embed
-
             rows = embed(missing)
         except Exception:  # no model files, no package: no fallback, a refusal instead
             return None
@@ -66,8 +65,9 @@ def similar_label(noun: str, labels: list[str]) -> str | None:
     return labels[i] if sim >= NOUN_MIN and margin >= NOUN_MARGIN else None
 
 
-def category_of(label: str, taxonomy: dict[str, frozenset[str]]) -> str | None:
-    """The taxonomy category of a label the taxonomy lacks, when the model is sure enough.
+def category_of(label: str, taxonomy: dict[str, frozenset[str]]) -> tuple[str | None, bool]:
+    """(the nearest taxonomy category of a label the taxonomy lacks, whether the model is
+    sure enough); (None, False) without the model.
 
     A category's score is the mean similarity of the label to its three most similar
     members (prototypes), which the small model judges far better than the bare word.
@@ -76,7 +76,7 @@ def category_of(label: str, taxonomy: dict[str, frozenset[str]]) -> str | None:
     members = [sorted(n.replace("_", " ") for n in taxonomy[k]) for k in keys]
     vs = _vectors([label, *(m for ms in members for m in ms)])
     if vs is None:
-        return None
+        return None, False
     q, rest = vs[0], vs[1:]
     scores, at = [], 0
     for ms in members:
@@ -86,7 +86,8 @@ def category_of(label: str, taxonomy: dict[str, frozenset[str]]) -> str | None:
     order = np.argsort(scores)[::-1]
     best, second = scores[order[0]], scores[order[1]]
     ok = best >= CATEGORY_MIN and best - second >= CATEGORY_MARGIN
-    return keys[order[0]] if ok else None
+    # Below the threshold it is no member of any; above it without the margin, unsure.
+    return (keys[order[0]] if best >= CATEGORY_MIN else None), ok
 
 
 _RELATION_KINDS = ("left_of", "right_of", "in_front_of", "behind", "on", "beside", "near")
