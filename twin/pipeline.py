@@ -8,14 +8,17 @@ otherwise nothing moves.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Protocol
 
 from twin.errors import TwinError
+from twin.geometry import wrap_angle
 from twin.input_limits import MAX_STEPS, instruction_too_long
 from twin.plan import (
+    Finding,
     Move,
     ParsedClause,
     ParsedInstruction,
@@ -23,6 +26,14 @@ from twin.plan import (
     StepPlanner,
     StepRequest,
 )
+from twin.reasoning.preferences.memory import (
+    MemoryPlanner,
+    RestoreClause,
+    memory_json,
+    reading_words,
+    with_memory,
+)
+from twin.relations import KEEP_POSITION_TOL, KEEP_YAW_TOL_DEG
 from twin.result import (
     CheckOutcome,
     PlanResult,
@@ -90,6 +101,7 @@ def _plan_clause(
     if reason is not None:
         return _ClauseRefused(f"'{clause.text}': {reason}")
     feedback: list[str] = []
+    findings: list[tuple[Finding, ...]] = []
     rejected: list[Rejection] = []
     for round_no in range(1, max_rounds + 1):
         request = StepRequest(
@@ -99,6 +111,7 @@ def _plan_clause(
             parsed=clause,
             reference=reference,
             feedback=tuple(feedback),
+            findings=tuple(findings),
             make_room=make_room,
             placed_earlier=placed_earlier,
         )
@@ -133,6 +146,9 @@ def _plan_clause(
         failures = tuple(c for c in checks if not c.ok)
         moves = tuple(proposal.placements)
         if not failures:
+            # A relation that already holds costs no move: an object "put" where it stands
+            # is not picked up and put back.
+            moves = tuple(m for m in moves if not _stays(current, m))
             return StepResult(
                 instruction=clause.text,
                 moves=moves,
@@ -148,11 +164,24 @@ def _plan_clause(
             )
         rejected.append(Rejection(round=round_no, moves=moves, failed=failures))
         feedback.append(feedback_text(failures))
+        findings.append(tuple(c.finding for c in failures if c.finding is not None))
     last = feedback[-1] if feedback else "no round was allowed (max_rounds < 1)"
     return _ClauseRefused(
         f"'{clause.text}': no proposal passed verification in {max_rounds} round(s); last: {last}",
         tuple(rejected),
     )
+
+
+def _stays(scene: Scene, move: Move) -> bool:
+    """Whether a move leaves its object where it is (SPEC's keep-pose tolerances)."""
+    if not scene.has(move.id):
+        return False
+    o = scene.get(move.id)
+    if o.on != move.on:
+        return False
+    d = math.hypot(o.pose.x - move.pose.x, o.pose.y - move.pose.y)
+    turn = abs(math.degrees(wrap_angle(o.pose.yaw - move.pose.yaw)))
+    return d <= KEEP_POSITION_TOL and turn <= KEEP_YAW_TOL_DEG
 
 
 def plan_instruction(
@@ -253,3 +282,23 @@ def plan_instruction(
         method=planner.name,
         initial=scene,
     )
+
+
+def plan_with_memory(scene: Scene, instruction: str, *, memory, planner, parse, **kw):
+    """``plan_instruction`` with the memory's restore reading; the result's JSON gains a
+    ``memory`` section (which arrangement, the reading, rules, unknown objects) when used."""
+    memory.last_clause = None
+    wrapped_parse = with_memory(parse, memory)
+    result = plan_instruction(
+        scene, instruction, planner=MemoryPlanner(planner, memory), parse=wrapped_parse, **kw
+    )
+    clause = memory.last_clause
+    if isinstance(clause, RestoreClause) and clause.ask is not None:
+        section: dict = {"kind": clause.ask.kind, "said": clause.ask.said}
+        if clause.goal is not None:
+            reading = reading_words(clause.goal, scene, clause.ask)
+            section = memory_json(clause.goal, clause.ask, reading)
+        if clause.error:
+            section["refused"] = clause.error
+        result = replace(result, extra={**result.extra, "memory": section})
+    return result

@@ -32,9 +32,9 @@ from twin.errors import ConfigError, SceneError
 from twin.materials import object_friction
 from twin.objects import (
     REST_SPHERE_RADIUS,
+    object_geometries,
     object_inertia,
     object_pose,
-    object_shape,
     rest_points,
     set_object_poses,
 )
@@ -169,12 +169,14 @@ def _add_object(plant, obj: ObjectState):
     from pydrake.multibody.plant import CoulombFriction
 
     instance = plant.AddModelInstance(obj.id)
-    shape = object_shape(obj)
+    # A container is its walls and floor (objects.object_geometries).
+    solids = object_geometries(obj)
     body = plant.AddRigidBody(obj.id, instance, object_inertia(obj))
     rgb = obj.color if obj.color is not None else _default_color(obj)
-    plant.RegisterVisualGeometry(
-        body, RigidTransform(), shape, f"{obj.id}_visual", np.array([*rgb, 1.0])
-    )
+    for suffix, X_OS, shape in solids:
+        plant.RegisterVisualGeometry(
+            body, X_OS, shape, f"{obj.id}_visual{suffix}", np.array([*rgb, 1.0])
+        )
     props = ProximityProperties()
     friction = object_friction(obj)
     # Point contact against anything rigid (the table, other objects); against the
@@ -194,7 +196,8 @@ def _add_object(plant, obj: ObjectState):
     if plant.time_step() > 0:
         props = ProximityProperties(props)
         AddRigidHydroelasticProperties(RIGID_RESOLUTION_HINT, props)
-    plant.RegisterCollisionGeometry(body, RigidTransform(), shape, f"{obj.id}_collision", props)
+    for suffix, X_OS, shape in solids:
+        plant.RegisterCollisionGeometry(body, X_OS, shape, f"{obj.id}_collision{suffix}", props)
     return instance, body
 
 

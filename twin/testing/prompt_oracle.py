@@ -18,10 +18,15 @@ from dataclasses import replace
 from typing import Any
 
 from twin.plan import Refusal, StepRequest
-from twin.reasoning.instruction import parse_instruction
+from twin.reasoning.instruction import parse_clause, parse_instruction
+from twin.reasoning.language import tokens
 from twin.reasoning.language.lexicon import COLORS
+from twin.reasoning.language.mentions import ClauseError, Nouns, ground
+from twin.reasoning.language.reader import Context
+from twin.reasoning.language.units import cut
 from twin.reasoning.memory import Experience
 from twin.reasoning.offline import OfflinePlanner
+from twin.reasoning.preferences.rules import rules_from_listing
 from twin.relations import Relation
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 
@@ -115,6 +120,28 @@ def similarity(a: str, b: str) -> float:
     return round(100.0 * len(wa & wb) / max(1, len(wa | wb)), 1)
 
 
+def _read_after(clause, earlier, scene: Scene):
+    """The clause read in the context of what earlier (done) clauses name: their first noun
+    phrase as what they placed, the others as their references."""
+
+    nouns = Nouns(scene)
+    targets: tuple[str, ...] = ()
+    refs: tuple[str, ...] = ()
+    for c in earlier:
+        try:
+            nps = [u for u in cut(tokens.words(c.text), nouns) if u.kind == "np"]
+            named = [tuple(o.id for o in ground(u.words, nouns).objects) for u in nps]
+        except ClauseError:
+            continue
+        if named:
+            targets, refs = named[0], tuple(i for ids in named[1:] for i in ids)
+    if not targets:
+        return clause
+    ctx = Context(targets=targets, references=refs, mentioned=(*targets, *refs))
+    again = parse_clause(clause.text, scene, context=ctx)
+    return clause if again.error else again
+
+
 class PromptOracle:
     """Answers objects-involved, similarity and placement prompts (a FakeOllama reply)."""
 
@@ -141,12 +168,43 @@ class PromptOracle:
             one = re.search(r"^Instruction 1: (.*)$", first, re.M).group(1)
             two = re.search(r"^Instruction 2: (.*)$", first, re.M).group(1)
             kind, reply = "similarity", {"score": similarity(one, two)}
+        elif "rules" in props:
+            kind, reply = "rules", {"rules": self.preference_rules(first)}
         elif "moved" in props:
             kind, reply = "objects", self.objects_involved(first)
         else:
             raise ValueError("the oracle does not know this prompt")
         self.answered[kind] = self.answered.get(kind, 0) + 1
         return json.dumps(reply)
+
+    def preference_rules(self, text: str) -> list[dict[str, Any]]:
+        """Prompt 5 (where unseen objects belong): the offline rules over the prompt's listing."""
+
+        def section(header: str) -> list[str]:
+            block = text.split(header, 1)[1] if header in text else ""
+            lines = []
+            for line in block.splitlines()[1:]:
+                if not line.startswith("- "):
+                    break
+                lines.append(line[2:])
+            return lines
+
+        remembered = []
+        for line in section("Remembered placements:"):
+            m = re.match(r"([a-z0-9_]+) \((.*)\): (?:on/in ([a-z0-9_]+)|on the table)$", line)
+            if m:
+                remembered.append((m.group(1), m.group(2), m.group(3)))
+        unseen = []
+        for line in section("Objects never seen before:"):
+            m = re.match(r"([a-z0-9_]+) \((.*)\)$", line)
+            if m:
+                unseen.append((m.group(1), m.group(2)))
+        supports = set()
+        for line in section("Supports and containers on the table now:"):
+            m = re.match(r"([a-z0-9_]+) \(", line)
+            if m:
+                supports.add(m.group(1))
+        return rules_from_listing(remembered, unseen, supports)
 
     def objects_involved(self, text: str) -> dict[str, list[str]]:
         instruction = re.search(r"^Instruction: (.*)$", text, re.M).group(1)
@@ -212,6 +270,11 @@ class PromptOracle:
             clause = next((c for c in parsed.clauses if c.text == wanted), clause)
         # What the earlier clauses placed stays (the prompt lists those steps as done).
         earlier = parsed.clauses[: parsed.clauses.index(clause)]
+        if clause.error and any(c.error for c in earlier):
+            # An earlier step read again after it was done ("take the highlighter out of the
+            # tray" once it is out) no longer reads, so its pronouns lose their antecedent;
+            # the step is read with what the earlier steps named instead.
+            clause = _read_after(clause, earlier, scene)
         placed_earlier = tuple(dict.fromkeys(m for c in earlier for m in c.moved))
         hint = re.search(r"^The objects this step moves: (.*)$", text, re.M)
         if hint is not None:
