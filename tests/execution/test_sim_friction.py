@@ -118,3 +118,15 @@ def test_the_simulated_grip_holds_by_friction_and_a_slip_is_reported(truth, offs
         assert run.position_error_m < 0.01 and run.yaw_error_deg < 5.0
     if slips and offset is not None:
         assert run.result.slips[0].turn_deg > 5.0
+
+
+def test_the_verifiers_finding_of_a_grip_too_weak_carries_its_figures():
+    from twin.motion.choice import GraspFailure
+    from twin.verification.reach import finding_of
+
+    check = hold_check(replace(EGGPLANT, mass=1.5, friction=0.1), load_cell_config())
+    failure = GraspFailure("eggplant", "hold", None, None, None, None, check.describe(), hold=check)
+    found = dict(finding_of(failure).numbers)
+    assert finding_of(failure).reason == "hold"
+    assert found["mass_kg"] == 1.5 and found["carry_n"] == pytest.approx(check.carry_n)
+    assert found["weight_n"] == pytest.approx(1.5 * 9.81)

@@ -121,6 +121,13 @@ def finding_of(failure) -> Finding:
     """A motion GraspFailure (object, reason, phase, keyframe, obstacle, robot part) as the
     verifier's typed finding."""
     numbers = () if failure.opening_m is None else (("opening_m", float(failure.opening_m)),)
+    hold = getattr(failure, "hold", None)
+    if hold is not None:
+        # A grip friction cannot carry (twin.motion.hold): its figures.
+        numbers += tuple(
+            (name, float(getattr(hold, name)))
+            for name in ("mass_kg", "friction", "force_n", "weight_n", "carry_n", "torque_nm")
+        ) + (("torsion_nm", float(hold.torsion_nm)), ("offset_m", float(hold.offset_m)))
     return Finding(
         object_id=failure.object_id,
         reason=failure.reason,
