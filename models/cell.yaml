@@ -25,6 +25,8 @@ gripper:
   housing_across_m: 0.058
   housing_above_tcp_m: 0.055
   min_approach_clearance_m: 0.006
+  pad_friction: 1.0
+  hold_margin: 1.5
 camera:
   width: 640
   height: 480

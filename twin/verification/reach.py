@@ -121,6 +121,13 @@ def finding_of(failure) -> Finding:
     """A motion GraspFailure (object, reason, phase, keyframe, obstacle, robot part) as the
     verifier's typed finding."""
     numbers = () if failure.opening_m is None else (("opening_m", float(failure.opening_m)),)
+    hold = getattr(failure, "hold", None)
+    if hold is not None:
+        # A grip friction cannot carry (twin.motion.hold): its figures.
+        numbers += tuple(
+            (name, float(getattr(hold, name)))
+            for name in ("mass_kg", "friction", "force_n", "weight_n", "carry_n", "torque_nm")
+        ) + (("torsion_nm", float(hold.torsion_nm)), ("offset_m", float(hold.offset_m)))
     return Finding(
         object_id=failure.object_id,
         reason=failure.reason,
@@ -132,15 +139,20 @@ def finding_of(failure) -> Finding:
     )
 
 
-def refusal_before_proposing(scene: Scene, ids) -> str | None:
-    """Why one of these objects cannot be picked by any grasp (too thin, too wide), so
-    that no planning round is spent on it; None when each may be."""
+def refusal_before_proposing(scene: Scene, ids, cell=None) -> str | None:
+    """Why one of these objects cannot be picked by any grasp (too thin, too wide, too
+    heavy or slippery for the grip: ``twin.motion.hold``), so that no planning round is
+    spent on it; None when each may be."""
     # Imported here for start-up time: it loads pydrake.
     from twin.motion.grasp import fit_problem
+    from twin.motion.hold import hold_problem
 
     for oid in ids:
         if scene.has(oid):
             problem = fit_problem(scene.get(oid))
             if problem is not None:
                 return problem
+            held = hold_problem(scene.get(oid), cell)
+            if held is not None:
+                return held.describe()
     return None
