@@ -1,6 +1,6 @@
 """The offline reader on the language benchmark: read correctly, refused, read wrongly.
 
-For every task of benchmarks/language/{dev,test,fresh,blind} the instruction is read by
+For every task of benchmarks/language/{dev,test,fresh,blind,blind2} the instruction is read by
 ``twin.reasoning.instruction.parse_instruction`` and compared with the task's ``expect``:
 *correct* when it has one clause per expected step and each clause's relations are exactly
 one alternative of that step (objects and relations alike; labels in ``expect`` stand for
@@ -14,6 +14,7 @@ Parse time is the wall time of parse_instruction per instruction.
 
     .venv/bin/python benchmarks/language.py            # every part
     .venv/bin/python benchmarks/language.py --part blind  # written blind (issue 22)
+    .venv/bin/python benchmarks/language.py --part blind2  # a second blind set
     .venv/bin/python benchmarks/language.py --part dev --show   # list what is not correct
 
 End to end (read, planned, verified and scored by the SPEC): ``twin bench
@@ -127,12 +128,12 @@ def run_part(part: str) -> dict:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument(
-        "--part", choices=("dev", "test", "fresh", "blind", "both", "all"), default="all"
+        "--part", choices=("dev", "test", "fresh", "blind", "blind2", "both", "all"), default="all"
     )
     p.add_argument("--show", action="store_true", help="list the tasks not read correctly")
     p.add_argument("--json", type=Path, help="write the figures (and every row) here")
     args = p.parse_args(argv)
-    parts = {"both": ("dev", "test"), "all": ("dev", "test", "fresh", "blind")}.get(
+    parts = {"both": ("dev", "test"), "all": ("dev", "test", "fresh", "blind", "blind2")}.get(
         args.part, (args.part,)
     )
     results = [run_part(part) for part in parts]

@@ -1,7 +1,7 @@
 """The language benchmark's parts as a regression test (benchmarks/language.py): no part is
 ever read wrongly, no must-refuse instruction is read, and none reads fewer correctly than
 it did when last measured. `blind` is the set written by an author who never read the
-code (issue 22)."""
+code (issue 22), `blind2` a second such set (63 tasks, 4 tables)."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 # Read correctly when last measured (placements); a change that reads fewer fails.
-FLOORS = {"dev": 160, "test": 142, "fresh": 44, "blind": 78}
+FLOORS = {"dev": 160, "test": 142, "fresh": 44, "blind": 78, "blind2": 22}
 
 
 @pytest.fixture(scope="module")

@@ -86,6 +86,9 @@ class _Reader:
         self._everything = False
         self.ignored: list[str] = []
         self.modified: dict[str, str] = {}
+        # "take the beaker that's in the tray and put it ...": (object, what it rests on),
+        # picked out by what it rests on; leaving it there is not what was asked.
+        self.taken_from: list[tuple[str, str]] = []
 
     # --- mentions ---------------------------------------------------------------------
 
@@ -221,6 +224,9 @@ class _Reader:
                 continue
             chosen = self._pick_by(u, cands, rel.phrase, ref_units)
             u.mention = Mention(" ".join(u.words), (chosen,))
+            under = self._rests_on(chosen)
+            if rel.phrase.kind == "on" and under is not None:
+                self.taken_from.append((chosen.id, under))
             self.mentioned.append(chosen.id)
             self.last_label = label_text(chosen)
             out.append(u)
@@ -361,6 +367,14 @@ class _Reader:
                 )
             else:
                 start = k + 1 + used
+        if set(ws) & lexicon.TAKE_VERBS:
+            # "take the beaker that's in the tray and put it in front of the burner": off the
+            # tray too, unless the clause already puts it on something or takes it off.
+            for obj, under in self.taken_from:
+                if obj in moved and not any(
+                    r.name in ("on", "off") and r.args[0] == obj for r in out
+                ):
+                    out.append(Relation("off", (obj, under)))
         out = self._other_assignment(out)
         return Reading(
             tuple(dict.fromkeys(out)),

@@ -96,6 +96,8 @@ def normalise(text: str) -> str:
         r"\b(?:would|will|is|could) it be (?:possible|ok|okay|alright) (?:for you )?to\b", "", t
     )
     t = _TIME.sub(" ", t)
+    # "can you put ...": a modal before "you" is a request, never the noun "can".
+    t = re.sub(r"(?<!the )(?<!a )(?<!that )\b(?:can|could|would|will) (?=you\b|u\b)", " ", t)
     # "but leave the play-doh and the crayons out": an exception.
     t = re.sub(r"(?:,\s*)?\b(?:but )?leave (.+?) out\b", r" except \1", t)
     t = re.sub(r"(?:,\s*)?\b(?:but )?leave out\b", " except ", t)
