@@ -111,6 +111,8 @@ def _filler(ws: list[str]) -> bool:
 def _remark(ws: list[str]) -> bool:
     """A remark, not a step: a word of remark ("careful", "ugh", "gonna"), no placement
     phrase, no negation, no "too"."""
+    if ws and ws[0] == _ASIDE:
+        return True
     return (
         bool(set(ws) & lexicon.REMARK_WORDS)
         and not tokens.places(ws)
@@ -123,7 +125,7 @@ def _remarks_apart(pieces: list[list[str]]) -> list[list[str]]:
     """ "ok so guests are coming, could you ...": the remark before the comma apart."""
     out = []
     for ws in pieces:
-        if "," in ws:
+        if "," in ws and ws[0] != _ASIDE:
             k = ws.index(",")
             if _remark(ws[:k]) and not _remark(ws[k + 1 :]):
                 out += [ws[:k], ws[k + 1 :]]
@@ -132,8 +134,104 @@ def _remarks_apart(pieces: list[list[str]]) -> list[list[str]]:
     return out
 
 
+# Marks a piece found to be a remark (a story, a feeling) before the request.
+_ASIDE = "\u2042aside"
+# "See the blue pot? Move it ...": a question that only points at an object.
+_POINTING = frozenset({"see", "notice", "spot", "look", "remember"})
+# Words that tell a story or a feeling rather than ask ("my sister is coming", "I'm tired").
+_NARRATION = frozenset(
+    "i we she he they my our her his their am is are was were said says always".split()
+)
+_ASKING = frozenset({"want", "wanted", "need", "needs", "like", "let", "please"})
+
+
+def _first_word(ws: list[str]) -> int:
+    k = 0
+    while k < len(ws) and (ws[k] in lexicon.FILLER or ws[k] == ","):
+        k += 1
+    return k
+
+
+def _imperative(ws: list[str]) -> bool:
+    """Words shaped like a command: a verb first, or any word then a noun phrase ("nest the
+    beakers", "group the three cups")."""
+    k = _first_word(ws)
+    if k >= len(ws):
+        return False
+    w = ws[k]
+    if w in lexicon.PLACE_VERBS or w in lexicon.TAKE_VERBS:
+        return True
+    if w in lexicon.DETERMINERS or w in _NARRATION:
+        return False
+    nxt = ws[k + 1] if k + 1 < len(ws) else ""
+    return nxt in lexicon.DETERMINERS or nxt in lexicon.UNIVERSAL or nxt in lexicon.NUMBERS
+
+
+def _story(ws: list[str]) -> bool:
+    """A story or a feeling before the request ("my sister is coming with her book club",
+    "safety first, my old teacher would have a fit"): words of narration, not a command,
+    nothing asked, no negation."""
+    return (
+        bool(set(ws) & _NARRATION)
+        and not _imperative(ws)
+        and not set(ws) & _ASKING
+        and not set(ws) & lexicon.NEGATIONS
+    )
+
+
+def _pointed(ws: list[str]) -> list[str] | None:
+    """The noun phrase of "see the blue pot" or of a bare "the cup that's on the saucer"
+    (a sentence that only names an object), else None."""
+    k = _first_word(ws)
+    if k < len(ws) and ws[k] in _POINTING:
+        k += 1
+    if k >= len(ws) or ws[k] not in lexicon.DETERMINERS or tokens.places(ws[k:]):
+        return None
+    if any(w in lexicon.PLACE_VERBS or w in lexicon.TAKE_VERBS for w in ws[k:]):
+        return None
+    return ws[k:]
+
+
+def _asides_apart(pieces: list[list[str]]) -> list[list[str]]:
+    """A sentence that points at an object stands for the next one's first "it" ("See the
+    blue pot? Move it behind ..." reads "move the blue pot behind ..."); a story before
+    ", so" or "anyway" or a colon, when what follows places, is a remark."""
+    out: list[list[str]] = []
+    i = 0
+    while i < len(pieces):
+        ws = pieces[i]
+        nxt = pieces[i + 1] if i + 1 < len(pieces) else None
+        np = _pointed(ws)
+        if np is not None and nxt is not None and tokens.places(nxt):
+            pro = [k for k, w in enumerate(nxt) if w in ("it", "them")]
+            if pro:
+                k = pro[0]
+                pieces[i + 1] = [*nxt[:k], *np, *nxt[k + 1 :]]
+                i += 1
+                continue
+        for k in range(len(ws) - 1, 0, -1):
+            if ws[k - 1] == "," and ws[k] in ("so", "anyway"):
+                before, after = ws[: k - 1], ws[k + 1 :]
+                if _story(before) and (tokens.places(after) or not after and nxt is not None):
+                    out.append([_ASIDE, *before])
+                    ws = after
+                break
+        if (
+            nxt is not None
+            and _story(ws)
+            and tokens.places(nxt)
+            and (not tokens.places(ws) or (nxt and nxt[0] == "anyway"))
+        ):
+            ws = [_ASIDE, *ws]
+        if ws:
+            out.append(ws)
+        i += 1
+    return out
+
+
 def _named(ws: list[str], scene: Scene, nouns: Nouns) -> tuple[str, ...]:
     """The first object a remark names (its subject), if any."""
+    ws = [w for w in ws if w != _ASIDE]
     try:
         units = cut(ws, nouns)
     except ClauseError:
@@ -167,7 +265,7 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
     nouns = Nouns(scene)
     ctx = Context()
     clauses = []
-    pieces = _remarks_apart(pieces)
+    pieces = _remarks_apart(_asides_apart(pieces))
     steps = [ws for ws in pieces if not _remark(ws) and not _filler(ws)]
     for ws in pieces:
         if steps and (_remark(ws) or _filler(ws)):

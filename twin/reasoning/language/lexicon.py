@@ -97,7 +97,7 @@ FILLER = frozenset(
     ok okay hey thanks thank love so that which who such sure try let us lets me for also
     well go ahead really maybe perhaps somewhere exactly precisely directly immediately
     if possible right away here again instead rather actually there's whilst while
-    pls plz please ta cheers
+    pls plz please ta cheers fine anyway anyhow alright much
     """.replace("?", "").split()
 ) - {"across"}
 # Determiners and quantifiers of a noun phrase.
@@ -352,7 +352,8 @@ MASS_CATEGORIES = frozenset(
 # is a mess"): such a sentence, with no placement phrase and no negation, is not a step;
 # the objects it names are what a later "them" or "him" may mean.
 REMARK_WORDS = frozenset(
-    "careful ugh oops mess messy gonna guests hmm argh yikes whoa phew sigh hurry".split()
+    """careful ugh oops mess messy gonna guests hmm argh yikes whoa phew sigh hurry tired
+    exhausted sorry ha haha lol""".split()
 )
 # Other tabletop nouns the reader knows: said of an object the scene lacks, they are
 # refused at once ("there is no cup on the table") instead of matched by meaning.

@@ -20,7 +20,20 @@ _CONTRACTIONS = {
     "that's": "that is", "it's": "it is", "there's": "there is", "i'd": "i would",
     "i'm": "i am", "you're": "you are", "let's": "let us", "we'd": "we would",
     "you'd": "you would", "i've": "i have", "you've": "you have", "what's": "what is",
+    "we're": "we are", "they're": "they are", "he's": "he is", "she's": "she is",
 }  # fmt: skip
+# Politeness wrappers and asides that say nothing about where things go ("would you be so
+# kind as to put ...", "if it's not too much trouble, ...": no negation of the request), a
+# leading address ("robot put ...") and "any one, I don't care which" (any will do).
+_WRAPPERS = re.compile(
+    r"\b(?:(?:would|could|will) you )?be so kind as to\b"
+    r"|\bif it is not (?:too much )?(?:trouble|a bother|a problem)\b"
+    r"|\bif you do not mind\b"
+    r"|^(?:hey |ok |okay )?(?:robot|bot)\b"
+    r"|(?:,\s*)?\bi do not (?:really )?care which(?: one)?\b"
+)
+# "Dr. Patel": a title's full stop ends no sentence.
+_TITLE = re.compile(r"\b(dr|mr|mrs|ms|prof|st)\.")
 _HAND = re.compile(r"\b(left|right)[\s-]*hand(ed)?\b")
 
 
@@ -88,6 +101,7 @@ def normalise(text: str) -> str:
     for short, long in _CONTRACTIONS.items():
         t = re.sub(rf"\b{re.escape(short)}\b", long, t)
     t = re.sub(r"\b(\w+)n't\b", r"\1 not", t)
+    t = _WRAPPERS.sub(" ", _TITLE.sub(r"\1", t))
     t = re.sub(r"'s\b", "", t)  # "the table's middle", "my mum's cup": the noun is enough
     t = t.replace("'", " ")
     t = _HAND.sub(r"\1", t)

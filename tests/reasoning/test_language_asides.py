@@ -1,0 +1,67 @@
+"""Remarks, stories and politeness around a request (blind2's first-run misses), on free
+phrasings not taken from benchmarks/language."""
+
+import pytest
+
+from twin.reasoning.instruction import parse_instruction
+from twin.scene import ObjectState, Pose2, Scene, Workspace
+
+
+def _obj(oid, label, shape, size, x, y, rgb=None, **kw):
+    return ObjectState(oid, label, shape, size, Pose2(x, y), color=rgb, **kw)
+
+
+@pytest.fixture(scope="module")
+def desk():
+    return Scene(
+        "desk",
+        Workspace(),
+        (
+            _obj("tray", "tray", "box", (0.2, 0.14, 0.02), 0.2, 0.12, support=True),
+            _obj("box_a", "box", "box", (0.06, 0.06, 0.06), -0.2, -0.15, (0.8, 0.1, 0.1),
+                 support=True),
+            _obj("box_b", "box", "box", (0.05, 0.05, 0.05), -0.2, -0.15, (0.1, 0.6, 0.2),
+                 on="box_a"),
+            _obj("phone", "phone", "box", (0.07, 0.14, 0.01), 0.2, -0.12, (0.05, 0.05, 0.05)),
+            _obj("lychee", "lychee", "ellipsoid", (0.03, 0.03, 0.03), 0.02, -0.1),
+        ),
+    )  # fmt: skip
+
+
+def _read(text, scene):
+    parsed = parse_instruction(text, scene)
+    return [(sorted(r.to_list() for r in c.relations), c.error) for c in parsed.clauses]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "can you put the lychee on the tray",
+        "would you be so kind as to put the lychee on the tray?",
+        "If it's not too much trouble, put the lychee on the tray. Thank you so much.",
+        "robot put the lychee on the tray!!",
+        "ugh, fine, just put the lychee on the tray",
+        "See the lychee? Put it on the tray.",
+        "the lychee... put it on the tray. please. I'm so tired.",
+        "My boss is visiting after lunch and Dr. Smith hates a mess, so put the lychee on the tray",
+        "Our cat knocks everything over: put the lychee on the tray.",
+        "My mum always said fruit left out goes bad. Anyway, put the lychee on the tray.",
+    ],
+)
+def test_asides_around_a_request_are_skipped(desk, text):
+    assert _read(text, desk) == [([["on", "lychee", "tray"]], None)]
+
+
+def test_a_story_does_not_hide_a_command_the_reader_cannot_read(desk):
+    # "nest" is no placement the reader knows: the clause is refused, not skipped.
+    out = _read("My boss is visiting. Nest the boxes.", desk)
+    assert any(e for _, e in out)
+
+
+def test_a_negated_request_is_still_refused(desk):
+    assert _read("don't put the lychee on the tray", desk)[0][1]
+
+
+def test_taking_it_from_what_it_rests_on_takes_it_off(desk):
+    out = _read("take the box that's on the red box and put it next to the phone", desk)
+    assert out == [([["beside", "box_b", "phone"], ["off", "box_b", "box_a"]], None)]
