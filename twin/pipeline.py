@@ -32,7 +32,7 @@ from twin.reasoning.preferences.memory import (
     reading_words,
     with_memory,
 )
-from twin.relations import KEEP_POSITION_TOL, KEEP_YAW_TOL_DEG
+from twin.relations import KEEP_POSITION_TOL, KEEP_YAW_TOL_DEG, holds
 from twin.result import (
     CheckOutcome,
     PlanResult,
@@ -42,7 +42,7 @@ from twin.result import (
     refused,
 )
 from twin.scene import Scene
-from twin.verification.base import Verifier
+from twin.verification.base import AcceptFirstVerifier, Verifier
 from twin.verification.relations import RelationVerifier
 from twin.verification.sanity import with_sanity
 
@@ -93,6 +93,30 @@ def _plan_clause(
     placed_earlier: tuple[str, ...] = (),
 ) -> StepResult | _ClauseRefused:
     """Propose, verify and repair one clause for up to max_rounds rounds."""
+    # The paper's baselines, scored raw (verification off, behind the sanity check).
+    raw = isinstance(getattr(verifier, "verifier", verifier), AcceptFirstVerifier)
+    if (
+        not raw
+        and clause.relations
+        and not clause.error
+        and all(holds(current, r) for r in clause.relations)
+    ):
+        # What the clause asks already holds: it costs no move at all (a needless pick and
+        # place is none the user asked for).
+        return StepResult(
+            instruction=clause.text,
+            moves=(),
+            state=current,
+            relations=clause.relations,
+            checks=(
+                CheckOutcome(
+                    "relations", True, "already holds: " + ", ".join(map(str, clause.relations))
+                ),
+            ),
+            rounds=0,
+            claimed=clause.relations,
+            parse_error=clause.error,
+        )
     # An object that no grasp can hold (too thin, too wide) is refused before any round
     # is spent on it: no goal a planner proposes changes that.
     unmovable = getattr(verifier, "refusal_before_proposing", None)

@@ -81,7 +81,7 @@ def test_plan_refusal_exit_code_and_summary(capsys):
     assert code == 3 and data["status"] == "refused" and "no moon" in data["reason"]
     assert data["steps"] == []
     code = main(
-        ["plan", "--scene", path, "--instruction", "put the eggplant near the plate",
+        ["plan", "--scene", path, "--instruction", "put the eggplant on the plate",
          "--no-reference", "--verifier", "relations", "--explain"]
     )  # fmt: skip
     out = capsys.readouterr().out
