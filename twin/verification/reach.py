@@ -17,7 +17,7 @@ from collections import OrderedDict
 import numpy as np
 
 from twin.errors import PlanningError
-from twin.plan import StepProposal
+from twin.plan import Finding, StepProposal
 from twin.result import CheckOutcome
 from twin.scene import Scene
 from twin.station import build_station
@@ -101,7 +101,9 @@ class ReachabilityChecker:
                     enough=1,  # one feasible grasp proves the move; planning compares more
                 )[0]
             except PlanningError as e:
-                return CheckOutcome("reachability", False, str(e))
+                failure = getattr(e, "failure", None)  # a GraspRefusal's nearest miss
+                found = None if failure is None else finding_of(failure)
+                return CheckOutcome("reachability", False, str(e), finding=found)
             widths.append(f"{obj.id} grasped {describe(best.grasp)}")
             current = current.replaced(obj.moved(p.pose, on=p.on))
         fingers = (
@@ -115,15 +117,42 @@ class ReachabilityChecker:
         )
 
 
-def refusal_before_proposing(scene: Scene, ids) -> str | None:
-    """Why one of these objects cannot be picked by any grasp (too thin, too wide), so
-    that no planning round is spent on it; None when each may be."""
+def finding_of(failure) -> Finding:
+    """A motion GraspFailure (object, reason, phase, keyframe, obstacle, robot part) as the
+    verifier's typed finding."""
+    numbers = () if failure.opening_m is None else (("opening_m", float(failure.opening_m)),)
+    hold = getattr(failure, "hold", None)
+    if hold is not None:
+        # A grip friction cannot carry (twin.motion.hold): its figures.
+        numbers += tuple(
+            (name, float(getattr(hold, name)))
+            for name in ("mass_kg", "friction", "force_n", "weight_n", "carry_n", "torque_nm")
+        ) + (("torsion_nm", float(hold.torsion_nm)), ("offset_m", float(hold.offset_m)))
+    return Finding(
+        object_id=failure.object_id,
+        reason=failure.reason,
+        phase=failure.phase,
+        keyframe=failure.keyframe,
+        obstacle=failure.obstacle,
+        robot_part=failure.robot_part,
+        numbers=numbers,
+    )
+
+
+def refusal_before_proposing(scene: Scene, ids, cell=None) -> str | None:
+    """Why one of these objects cannot be picked by any grasp (too thin, too wide, too
+    heavy or slippery for the grip: ``twin.motion.hold``), so that no planning round is
+    spent on it; None when each may be."""
     # Imported here for start-up time: it loads pydrake.
     from twin.motion.grasp import fit_problem
+    from twin.motion.hold import hold_problem
 
     for oid in ids:
         if scene.has(oid):
             problem = fit_problem(scene.get(oid))
             if problem is not None:
                 return problem
+            held = hold_problem(scene.get(oid), cell)
+            if held is not None:
+                return held.describe()
     return None

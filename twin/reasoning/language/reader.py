@@ -27,7 +27,7 @@ from twin.reasoning.language.mentions import (
     label_text,
 )
 from twin.reasoning.language.units import SUPPORTED, Unit, cut, drop_from, except_first
-from twin.relations import DIRECTIONS, Relation, gap, holds
+from twin.relations import RELATIONS, Relation, direction_of, gap, holds
 from twin.scene import ObjectState, Scene
 
 # Relations that can pick an object ("the cup next to the teapot").
@@ -86,6 +86,9 @@ class _Reader:
         self._everything = False
         self.ignored: list[str] = []
         self.modified: dict[str, str] = {}
+        # "take the beaker that's in the tray and put it ...": (object, what it rests on),
+        # picked out by what it rests on; leaving it there is not what was asked.
+        self.taken_from: list[tuple[str, str]] = []
 
     # --- mentions ---------------------------------------------------------------------
 
@@ -221,6 +224,9 @@ class _Reader:
                 continue
             chosen = self._pick_by(u, cands, rel.phrase, ref_units)
             u.mention = Mention(" ".join(u.words), (chosen,))
+            under = self._rests_on(chosen)
+            if rel.phrase.kind == "on" and under is not None:
+                self.taken_from.append((chosen.id, under))
             self.mentioned.append(chosen.id)
             self.last_label = label_text(chosen)
             out.append(u)
@@ -361,6 +367,14 @@ class _Reader:
                 )
             else:
                 start = k + 1 + used
+        if set(ws) & lexicon.TAKE_VERBS:
+            # "take the beaker that's in the tray and put it in front of the burner": off the
+            # tray too, unless the clause already puts it on something or takes it off.
+            for obj, under in self.taken_from:
+                if obj in moved and not any(
+                    r.name in ("on", "off") and r.args[0] == obj for r in out
+                ):
+                    out.append(Relation("off", (obj, under)))
         out = self._other_assignment(out)
         return Reading(
             tuple(dict.fromkeys(out)),
@@ -397,7 +411,7 @@ class _Reader:
                     continue
                 raise ClauseError(
                     f"'{u.phrase.text}' of what? say which object it should be "
-                    f"{phrases.CANONICAL[_side_kind(u.phrase.detail)]}"
+                    f"{RELATIONS[_side_kind(u.phrase.detail)].said}"
                 )
             out.append(u)
         return out
@@ -435,7 +449,8 @@ class _Reader:
             phrase = phrases.Phrase(kind, text, "embedding")
             start, end = left + 1, left + 1 + len(span)
             return [*units[:start], Unit("rel", said, phrase=phrase), *units[end:]]
-        suggestion = phrases.CANONICAL.get(_kind_of(near), near)
+        kind = _kind_of(near)
+        suggestion = RELATIONS[kind].said if kind in RELATIONS else near
         raise ClauseError(
             f"I did not understand '{text}' in '{_text(ws)}': did you mean '{suggestion}'?"
         )
@@ -755,10 +770,10 @@ class _Reader:
         if set(self.indefinite[0].group) != {a, b}:
             return relations
         first = next((r for r in relations if r.args[0] == a), None)
-        if first is None or first.name not in DIRECTIONS:
+        if first is None or direction_of(first.name) is None:
             return relations
         ref = self.scene.get(first.args[1])
-        d = DIRECTIONS[first.name]
+        d = direction_of(first.name)
 
         def score(i: str) -> float:
             o = self.scene.get(i)
@@ -798,7 +813,7 @@ def _side_kind(side: str) -> str:
 
 
 def _kind_of(text: str) -> str:
-    for kind in phrases.CANONICAL:
+    for kind in RELATIONS:
         if text in phrases.phrases_of(kind):
             return kind
     return ""
