@@ -65,3 +65,41 @@ def test_a_negated_request_is_still_refused(desk):
 def test_taking_it_from_what_it_rests_on_takes_it_off(desk):
     out = _read("take the box that's on the red box and put it next to the phone", desk)
     assert out == [([["beside", "box_b", "phone"], ["off", "box_b", "box_a"]], None)]
+
+
+@pytest.fixture(scope="module")
+def bench():
+    """Two labels of one head noun (bottle), a teaspoon, scissors and two garden tools."""
+    return Scene(
+        "bench",
+        Workspace(),
+        (
+            _obj("tray", "tray", "box", (0.2, 0.14, 0.02), 0.2, 0.12, support=True),
+            _obj("rb", "reagent bottle", "cylinder", (0.05, 0.05, 0.12), -0.2, 0.1),
+            _obj("wb", "wash bottle", "cylinder", (0.06, 0.06, 0.18), -0.1, 0.1),
+            _obj("spoon", "teaspoon", "box", (0.12, 0.02, 0.01), 0.0, -0.1),
+            _obj("sc", "scissors", "box", (0.15, 0.06, 0.01), 0.1, -0.15),
+            _obj("tr", "trowel", "box", (0.25, 0.06, 0.03), -0.2, -0.15),
+            _obj("rk", "rake", "box", (0.25, 0.06, 0.03), -0.1, -0.2),
+        ),
+    )  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        ("put the tallest bottle on the tray", [["on", "wb", "tray"]]),
+        ("put all the bottles on the tray", [["on", "rb", "tray"], ["on", "wb", "tray"]]),
+        ("put the spoon on the tray", [["on", "spoon", "tray"]]),
+        ("Please you put the scissor onto tray.", [["on", "sc", "tray"]]),
+        ("put the tools on the tray", [["on", "rk", "tray"], ["on", "tr", "tray"]]),
+    ],
+)
+def test_a_head_noun_or_category_names_its_objects(bench, text, want):
+    assert _read(text, bench) == [(want, None)]
+
+
+@pytest.mark.parametrize("text", ["put the bottle on the tray", "put the tool on the tray"])
+def test_a_head_noun_of_several_objects_is_asked(bench, text):
+    err = _read(text, bench)[0][1]
+    assert err and "say which" in err

@@ -276,7 +276,7 @@ TAXONOMY: dict[str, frozenset[str]] = {
     "tool": frozenset(
         """
         screwdriver hammer wrench pliers tape_measure saw drill chisel mallet clamp level
-        file allen_key
+        file allen_key trowel rake hand_rake shears pruning_shears secateurs spade hoe
         """.split()
     ),
     "toy": frozenset(

@@ -110,9 +110,26 @@ class Nouns:
             table[lab] = ("label", lab)
             if " " in lab:
                 heads.setdefault(lab.split()[-1], set()).add(lab)
+        # "teaspoon", "saucepan": a one-word label ending in a tabletop noun has that head.
+        for lab in self.labels:
+            for n in range(3, len(lab) - 3):
+                tail = lab[n:]
+                if " " not in lab and tail in lexicon.KNOWN_NOUNS and tail not in table:
+                    heads.setdefault(tail, set()).add(lab)
+                    break
         for head, labs in heads.items():
             if head not in table and len(labs) == 1:
                 table[head] = ("label", next(iter(labs)))
+            elif head not in table and head not in lexicon.CATEGORY_WORDS:
+                # (A category word covers more: "glass" is a tumbler too.)
+                # "the bottle" of a reagent bottle and a wash bottle: every label of that
+                # head (one of them picked by its modifiers, else asked).
+                table[head] = ("heads", head)
+        # "scissor" for scissors, "goggle" for goggles: a label that is a plural noun.
+        for lab in self.labels:
+            if lab.endswith("s") and not lab.endswith("ss"):
+                for one in singular_forms(lab)[-1:]:
+                    table.setdefault(one, ("label", lab))
         # "ball of yarn": "balls of yarn" is its plural, "yarn" names it.
         self.plurals: set[str] = set()
         for lab in self.labels:
@@ -126,6 +143,14 @@ class Nouns:
             c = canonical.replace("_", " ")
             if word not in table and c in table:
                 table[word] = table[c]
+        # And back: "the spoon" for the one teaspoon (where no other label is a spoon).
+        back: dict[str, set[str]] = {}
+        for word, canonical in lexicon.SYNONYMS.items():
+            if word in self.labels:
+                back.setdefault(canonical.replace("_", " "), set()).add(word)
+        for c, labs in back.items():
+            if c not in table and c not in lexicon.CATEGORY_WORDS and len(labs) == 1:
+                table[c] = ("label", next(iter(labs)))
         for word, key in lexicon.CATEGORY_WORDS.items():
             table.setdefault(word, ("category", key))
         for o in scene.objects:
@@ -196,7 +221,7 @@ class Nouns:
             if text in self.table:
                 kind, value = self.table[text]
                 plural = (
-                    kind == "category"
+                    kind in ("category", "heads")
                     and (text in lexicon.MASS_CATEGORIES or text.endswith("s"))
                     or (text in self.plurals and kind == "label")
                 )
@@ -334,6 +359,17 @@ def _pick(objs: list[ObjectState], word: str, noun: str, n: int = 1) -> list[Obj
     return [ranked[0]]
 
 
+def _head(label: str) -> str:
+    """The head noun of a label: its last word, or the tabletop noun a one-word label ends
+    in ("teaspoon" -> spoon)."""
+    last = label.split()[-1]
+    if " " not in label:
+        for n in range(3, len(label) - 3):
+            if label[n:] in lexicon.KNOWN_NOUNS:
+                return label[n:]
+    return last
+
+
 def _names(objs) -> str:
     ids = [o.id for o in objs]
     return ", ".join(ids[:-1]) + f" or {ids[-1]}" if len(ids) > 1 else "".join(ids)
@@ -415,6 +451,8 @@ def ground(
         objs = [scene.get(value)]
     elif kind == "label":
         objs = [o for o in scene.objects if label_text(o) == value]
+    elif kind == "heads":
+        objs = [o for o in scene.objects if _head(label_text(o)) == value]
     elif kind == "category":
         objs = nouns.members(value)
         if not objs:
