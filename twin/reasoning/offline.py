@@ -330,7 +330,10 @@ class OfflinePlanner:
                 continue
             target_id = relation.args[0]
             others = [r for r in parsed.relations if r.args[0] == target_id]
-            if room is not None:
+            if room is not None and target_id not in placed:
+                # The pick is where the object stands now: once an earlier relation of the
+                # clause has placed it, ``working`` holds its goal, not its pick (bar-08:
+                # the knife's second far_from would clear "its pick" beside the shaker).
                 made = room.clear_pick(working, target_id)
                 if isinstance(made, Refusal):
                     return made

@@ -472,8 +472,12 @@ class StackPlanner:
             t, b = _rel_ids(working, r)
             target, base = working.get(t), working.get(b)
             if r.name == "off":
-                if holds(working, r):
+                if holds(scene, r):
                     return Refusal(f"{t} is not on {b}: there is nothing to take off")
+                if holds(working, r):
+                    # The clause's other relations already took it off (office-08: "take
+                    # the highlighter out of the tray and put it beside the notes").
+                    continue
                 placed = _to_table(
                     working, target, accept=lambda c, r=r, w=working: holds(w.replaced(c), r)
                 )
