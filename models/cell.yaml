@@ -52,3 +52,9 @@ calibration_board:
   dictionary: DICT_5X5_100
   center_xy: [0.0, 0.0]
   yaw_deg: 0.0
+# Margins of verification (twin/cell.py VerificationConfig), measured, not guessed:
+# position_error_m is the 95th percentile of how far moved objects ended from the twin's
+# plan with perception 3 mm / 3 deg (+-6 mm in size), hand-eye 2 mm / 0.3 deg
+# (benchmarks/robustness.py --kinds target, paper + stacking test + clutter dev: 6.0 mm).
+verification:
+  position_error_m: 0.006

@@ -138,6 +138,17 @@ class BoardConfig:
 
 
 @dataclass(frozen=True)
+class VerificationConfig:
+    """Margins of the twin's verification, sized from measured errors."""
+
+    # How far a moved object may end from where the twin planned it on the real cell,
+    # metres: the 95th percentile measured by benchmarks/robustness.py under the error
+    # budget of perception (3 mm / 3 deg, 3 mm size) and hand-eye (2 mm / 0.3 deg).
+    # Planar relations must hold by at least this (twin.verification.margin); 0: no margin.
+    position_error_m: float = 0.0
+
+
+@dataclass(frozen=True)
 class CellConfig:
     """Everything about the physical cell that is not the scene."""
 
@@ -151,6 +162,8 @@ class CellConfig:
     camera: CameraConfig = field(default_factory=CameraConfig)
     # The ChArUco board of the hand-eye calibration.
     calibration_board: BoardConfig = field(default_factory=BoardConfig)
+    # Margins of verification.
+    verification: VerificationConfig = field(default_factory=VerificationConfig)
     # Arm joint angles (rad) where the arm rests, clear of the workspace (tool down, TCP
     # 0.45 m above the workspace's back edge; see models/choose_cell.py).
     home_q: tuple[float, ...] = (-0.72710, -2.22923, 1.56818, -0.91041, -1.57156, -0.72811)
@@ -254,6 +267,8 @@ def _validate(cell: CellConfig, source: str) -> None:
         )
     if len(cam.mount_xyz) != 3 or len(cam.mount_rpy_deg) != 3:
         raise ConfigError(f"{source}: camera mount_xyz and mount_rpy_deg need 3 numbers each")
+    if not 0.0 <= cell.verification.position_error_m <= 0.05:
+        raise ConfigError(f"{source}: verification.position_error_m must be in 0..0.05 m")
     b = cell.calibration_board
     if b.squares_x < 3 or b.squares_y < 3 or not 0 < b.marker_m < b.square_m:
         raise ConfigError(

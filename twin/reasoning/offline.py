@@ -21,6 +21,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from twin.cell import load_cell_config
 from twin.geometry import in_convex, wrap_angle
 from twin.plan import Move, Refusal, StepProposal, StepRequest
 from twin.reasoning import freespace, stacking
@@ -42,6 +43,7 @@ from twin.relations import (
     validity_violations,
 )
 from twin.scene import ObjectState, Pose2, Scene
+from twin.verification.margin import margin_check
 
 # Canonical placements (no experience): gaps between footprints, metres.
 CANONICAL_GAP = {
@@ -246,9 +248,18 @@ class OfflinePlanner:
 
     name = "offline"
 
-    def __init__(self) -> None:
+    def __init__(self, *, position_error_m: float | None = None) -> None:
         # Requests to a language model: none, ever.
         self.llm_calls = 0
+        # Planar relations are placed to hold by the cell's measured position error, as
+        # the twin verifier's margin check asks (None: models/cell.yaml's, on first use).
+        self._position_error_m = position_error_m
+
+    @property
+    def position_error_m(self) -> float:
+        if self._position_error_m is None:
+            self._position_error_m = load_cell_config().verification.position_error_m
+        return self._position_error_m
 
     def propose(self, request: StepRequest) -> StepProposal | Refusal:
         """Goal poses for the clause's objects, or a Refusal that says why there are none."""
@@ -426,9 +437,14 @@ class OfflinePlanner:
             )
         refs = [scene.get(a) for a in relation.args[1:]]
 
+        error_m = self.position_error_m
+
         def accept(cand: ObjectState) -> bool:
             trial = scene.replaced(cand)
-            return all(holds(trial, r) for r in all_relations)
+            if not all(holds(trial, r) for r in all_relations):
+                return False
+            margin = margin_check(scene, trial, all_relations, error_m=error_m)
+            return margin is None or margin.ok
 
         def prefer(cand: ObjectState) -> bool:
             trial = scene.replaced(cand)

@@ -15,12 +15,14 @@ from __future__ import annotations
 import time
 from collections.abc import Sequence
 
+from twin.cell import load_cell_config
 from twin.plan import ParsedClause, StepProposal
 from twin.relations import Relation
 from twin.result import CheckOutcome
 from twin.scene import Scene
 from twin.verification.base import passed
 from twin.verification.geometry import DEFAULT_CLEARANCE_M, GeometryTwinCache, geometry_problems
+from twin.verification.margin import margin_check
 from twin.verification.reach import ReachabilityChecker, refusal_before_proposing
 from twin.verification.relations import RelationVerifier
 from twin.verification.sanity import SanityVerifier
@@ -119,6 +121,11 @@ class TwinVerifier:
         self.cell = cell
         self.reachability = reachability
         self.clearance_m = clearance_m
+        # The cell's measured position error (models/cell.yaml verification): planar
+        # relations must hold by at least this (twin.verification.margin).
+        self.position_error_m = (
+            cell if cell is not None else load_cell_config()
+        ).verification.position_error_m
         self._sanity = SanityVerifier()
         self._relations = RelationVerifier()
         self._geometry = GeometryVerifier(clearance_m=clearance_m)
@@ -158,6 +165,12 @@ class TwinVerifier:
                 c = CheckOutcome(c.name, False, c.detail + hint)
             out.append(c)
         out.append(self._timed("geometry", lambda: self.check_geometry(after, proposal, hint)))
+        if passed(out):
+            margin = margin_check(
+                before, after, parsed.relations or proposal.relations, error_m=self.position_error_m
+            )
+            if margin is not None:
+                out.append(margin)
         if passed(out):
             # Stacks the step builds must stand (rules, then a Drake settle): before reach.
             out.extend(self._timed("stability", lambda: self._stability.verify(**kw)))
