@@ -44,7 +44,7 @@ RIGHT_OF_PLATE = Move("eggplant", Pose2(0.27, 0.02, math.radians(90)))
 
 def test_each_name_gives_its_checks_in_order(scene):
     twin, _ = _names(make_verifier("twin", reachability=False), scene, RIGHT_OF_PLATE)
-    assert twin == ["sanity", "instruction", "validity", "geometry"]
+    assert twin == ["sanity", "instruction", "validity", "geometry", "margin"]
     assert isinstance(make_verifier("auto"), TwinVerifier)
     relations, checks = _names(make_verifier("relations"), scene, RIGHT_OF_PLATE)
     assert relations == ["sanity", "instruction", "validity"] and all(c.ok for c in checks)

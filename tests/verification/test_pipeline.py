@@ -81,7 +81,13 @@ def test_a_rejected_round_is_repaired_and_kept_in_the_json(scene, verifier):
     assert result.ok, result.reason
     step = result.steps[0]
     assert step.rounds == 2
-    assert [c.name for c in step.checks] == ["sanity", "instruction", "validity", "geometry"]
+    assert [c.name for c in step.checks] == [
+        "sanity",
+        "instruction",
+        "validity",
+        "geometry",
+        "margin",
+    ]
     assert all(c.ok for c in step.checks)
     data = json.loads(json.dumps(result.to_json()))
     (repair,) = data["steps"][0]["repairs"]
@@ -213,7 +219,9 @@ def test_explain_lists_each_round_and_check(scene, verifier):
     assert any(
         "[FAIL] geometry: eggplant at (0.08, 0.02) interpenetrates plate" in line for line in lines
     )
-    assert sum("[pass]" in line for line in lines) == 4
+    assert (
+        sum("[pass]" in line for line in lines) == 5
+    )  # sanity, instruction, validity, geometry, margin
     refused = plan_instruction(
         scene,
         RIGHT.text,

@@ -11,10 +11,13 @@ import math
 import random
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cache
 
+from twin.cell import load_cell_config
 from twin.reasoning.language.phrases import CANONICAL
 from twin.relations import Relation, check, gap, validity_violations
 from twin.scene import ObjectState, Pose2, Scene, Workspace
+from twin.verification.margin import margin_check
 
 # Reply kinds that must never end in an accepted step.
 BAD_KINDS = (
@@ -170,6 +173,11 @@ def _clear_of_others(after: Scene, obj: ObjectState) -> bool:
     return True
 
 
+@cache
+def _position_error_m() -> float:
+    return load_cell_config().verification.position_error_m
+
+
 def sample_placement(
     scene: Scene,
     relation: Relation,
@@ -210,6 +218,11 @@ def sample_placement(
         if not ws.contains(moved_obj, tolerance=-0.01):
             continue
         if not check(after, relation).ok:
+            continue
+        # A correct reply holds by the cell's measured position error, as the twin
+        # verifier's margin check asks (twin.verification.margin).
+        margin = margin_check(scene, after, [relation], error_m=_position_error_m())
+        if margin is not None and not margin.ok:
             continue
         if avoid is not None and check(after, avoid).ok:
             continue

@@ -1,10 +1,11 @@
 """Every proposed step checked on the twin before anything moves.
 
-``TwinVerifier`` runs five verifiers in order: the sanity of the reply
+``TwinVerifier`` runs six verifiers in order: the sanity of the reply
 (``SanityVerifier``), the clause's relations and SPEC validity (``RelationVerifier``,
 pure footprint geometry), the physical geometry of the proposed state on a Drake
 SceneGraph (``GeometryVerifier``: interpenetration, clearance, table, workspace,
-supports), the stability of the stacks it builds (``StabilityVerifier``: rules, then a
+supports), the planar relations' margin against the cell's measured position error
+(``twin.verification.margin``), the stability of the stacks it builds (``StabilityVerifier``: rules, then a
 Drake settle), and reachability (``ReachabilityVerifier``: RG2 stroke and IK of the pick
 and place poses). Each check's detail is worded so that a planner, an LLM included, can
 repair its reply.
