@@ -27,7 +27,7 @@ import time
 
 import numpy as np
 
-from twin.cell import RG2_STROKE_M
+from twin.cell import cell_config
 from twin.errors import ExecutionError
 from twin.execution.base import ExecutionResult, LogEntry
 from twin.execution.timeline import Timeline, Window, build_timeline
@@ -122,11 +122,15 @@ def read_scene(station, context, scene: Scene) -> Scene:
             if sup.id == obj.id or not sup.is_stackable:
                 continue
             s_pose, s_z = poses[sup.id]
-            top = s_z + sup.height / 2
+            # What rests on it stands at its top, or on a container's floor (SPEC `wall`).
+            top = s_z - sup.height / 2 + sup.rest_height
             fp = sup.moved(s_pose).footprint()
             if (
                 point_in_polygon(np.array([pose.x, pose.y]), fp)
                 and abs(bottom - top) <= REST_GAP_M
+                # It stands under the object (a bowl on a bowl's floor carries nothing; a
+                # 1 mm sheet under a box does).
+                and s_z - sup.height / 2 < bottom - 2e-5
                 and top > best_top
             ):
                 on, best_top = sup.id, top
@@ -207,7 +211,7 @@ class SimExecutor:
         wall0 = time.perf_counter()
         first_open = next(
             (c.command.width_m for c in motion_plan.commands() if isinstance(c, GripCommand)),
-            RG2_STROKE_M,
+            (self.cell or cell_config()).gripper.max_opening_m,
         )
         tl = build_timeline(motion_plan, initial_width=first_open, slip=self.slip)
         station = self._build(scene, tl)

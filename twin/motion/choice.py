@@ -17,32 +17,32 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from twin.cell import cell_config
 from twin.errors import PlanningError
 from twin.geometry import polygon_gap, rectangle
 from twin.motion.grasp import (
-    FINGERTIP_DEPTH_M,
-    PAD_WIDTH_M,
+    MAX_RELEASE_DROP_M,
+    MIN_RELEASE_GAP_M,
     describe,
     fit_problem,
     grasp_candidates,
 )
-from twin.motion.ik import infer_support, keyframe_poses, solve_chain, tcp_pose
+from twin.motion.ik import (
+    infer_support,
+    keyframe_poses,
+    release_drop_of,
+    solve_chain,
+    tcp_pose,
+)
 from twin.motion.paths import interpolate
 from twin.motion.types import Grasp, Keyframe
 from twin.objects import object_pose
 from twin.scene import ObjectState, Pose2, Scene
 
-# The fingers open at least this much wider than the object at the grasp and release.
+# The fingers open at least this much wider than the object at the grasp and release ...
 MIN_FINGER_GAP_M = 0.01
-# Finger thickness along the closing axis (the RG2 model's 12 mm pads).
-_PAD_THICKNESS_M = 0.012
-# The RG2 housing (x_G by y_G) and how far above the TCP its bottom is; the D435 beside
-# it (centre along x_G, size, bottom above the TCP): from the cell's models.
-_HOUSING_M = (0.058, 0.095)
-_HOUSING_ABOVE_TCP_M = 0.055
-_CAMERA_X_M = -0.075
-_CAMERA_M = (0.03, 0.095)
-_CAMERA_ABOVE_TCP_M = 0.075
+# The D435's footprint is ranked this much larger on each side than its body, metres.
+_CAMERA_MARGIN_M = 0.0025
 # Pad clearances beyond this count the same when ranking, metres.
 CLEARANCE_CAP_M = 0.02
 # Collision-free candidates compared before the best is taken (a grasp and its flip).
@@ -117,11 +117,19 @@ def _footprints(X_TG, opening: float) -> list[tuple[np.ndarray, float]]:
         c = p[:2] + dx * x + dy * y
         return rectangle(float(c[0]), float(c[1]), size_x, size_y, yaw)
 
-    d = opening / 2.0 + _PAD_THICKNESS_M / 2.0
-    tips = p[2] - FINGERTIP_DEPTH_M
-    out = [(at(0.0, s * d, PAD_WIDTH_M, _PAD_THICKNESS_M), tips) for s in (1.0, -1.0)]
-    out.append((at(0.0, 0.0, *_HOUSING_M), p[2] + _HOUSING_ABOVE_TCP_M))
-    out.append((at(_CAMERA_X_M, 0.0, *_CAMERA_M), p[2] + _CAMERA_ABOVE_TCP_M))
+    # The pads, housing and camera as the cell places them (x_G across the closing axis
+    # y_G; the D435's long side along y_G, mounted on tool0's -x).
+    cell = cell_config()
+    g, cam = cell.gripper, cell.camera
+    d = opening / 2.0 + g.finger_thickness_m / 2.0
+    tips = p[2] - g.tips_below_tcp_m
+    pad = (g.finger_width_m, g.finger_thickness_m)
+    out = [(at(0.0, s * d, *pad), tips) for s in (1.0, -1.0)]
+    out.append((at(0.0, 0.0, g.housing_across_m, g.housing_along_m), p[2] + g.housing_above_tcp_m))
+    m = 2 * _CAMERA_MARGIN_M
+    size = (cam.body_size_m[1] + m, cam.body_size_m[0] + m)
+    above = g.tcp_offset_m - cam.mount_xyz[2] - cam.body_size_m[2] / 2 - _CAMERA_MARGIN_M
+    out.append((at(cam.mount_xyz[0], 0.0, *size), p[2] + above))
     return out
 
 
@@ -236,17 +244,44 @@ def _first_collision(model, scene, obj, goal, chain, grasp, on) -> GraspFailure 
         ),
         ("retreat", "release", after, dict(opening=narrow, ignore=obj.id), on),
     )
+    release = min(grasp.closing_width_m + MIN_RELEASE_GAP_M, grasp.open_width_m)
     for name, start, sc, kw, support in checks:
-        model.configure(sc, **kw)
         qs = [k[name]] if start is None else list(interpolate(k[start], k[name]))
-        for q in qs:
-            if not model.is_free(q):
-                where = obj.pose if name in _PICK else goal
-                carried = "carry" in kw
-                return _collision_failure(
-                    model, obj, grasp, name, q, kw["opening"], carried, support, where
-                )
+        # Letting go between a container's walls: the narrowest release opening if the
+        # usual one does not pass (the motion planner's ``_opening`` does the same).
+        openings = [kw["opening"]] + ([release] if name == "retreat" else [])
+        hit = None
+        for opening in openings:
+            model.configure(sc, **{**kw, "opening": opening})
+            hit = next((q for q in qs if not model.is_free(q)), None)
+            if hit is None:
+                break
+        if hit is not None:
+            where = obj.pose if name in _PICK else goal
+            carried = "carry" in kw
+            model.configure(sc, **kw)
+            return _collision_failure(
+                model, obj, grasp, name, hit, kw["opening"], carried, support, where
+            )
     return None
+
+
+def _release_failure(obj, grasp, goal, on, drop) -> GraspFailure:
+    return GraspFailure(
+        object_id=obj.id,
+        reason="collision",
+        phase="place",
+        keyframe="release",
+        obstacle=on,
+        robot_part="gripper:rg2_left_finger",
+        message=(
+            f"cannot put '{obj.id}' into '{on}' at ({goal.x:.3f}, {goal.y:.3f}): the RG2's "
+            f"open fingers (grasp {describe(grasp)}) do not fit inside its walls, and letting "
+            f"go above its rim would drop it {drop * 100:.0f} cm (at most "
+            f"{MAX_RELEASE_DROP_M * 100:.0f}); put it in a wider container"
+        ),
+        grasp=grasp,
+    )
 
 
 def _reach_failure(obj, grasp, name, goal) -> GraspFailure:
@@ -322,6 +357,10 @@ def grasp_options(
     failures: list[GraspFailure] = []
     for g in ranked:
         poses, _ = keyframe_poses(scene, obj, goal, grasp=g, on=on)
+        drop = release_drop_of(scene, obj, goal, grasp=g, on=on)
+        if drop > MAX_RELEASE_DROP_M:
+            failures.append(_release_failure(obj, g, goal, on, drop))
+            continue
         chain = solve_chain(station, poses, q_start, context)
         if isinstance(chain, str):
             failures.append(_reach_failure(obj, g, chain, goal))

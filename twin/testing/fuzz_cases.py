@@ -14,8 +14,7 @@ from dataclasses import dataclass
 from functools import cache
 
 from twin.cell import load_cell_config
-from twin.reasoning.language.phrases import CANONICAL
-from twin.relations import Relation, check, gap, validity_violations
+from twin.relations import RELATIONS, Relation, check, gap, validity_violations
 from twin.scene import ObjectState, Pose2, Scene, Workspace
 from twin.verification.margin import margin_check
 
@@ -59,7 +58,7 @@ _SUPPORTS = (
 )
 # How an instruction says each two-object relation the cases sample (the reader's phrasing).
 PHRASES = {
-    name: CANONICAL[name]
+    name: RELATIONS[name].said
     for name in ("left_of", "right_of", "in_front_of", "behind", "on", "beside", "near", "far_from")
 }
 

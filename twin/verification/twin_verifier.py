@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
+from dataclasses import replace
 
 from twin.cell import load_cell_config
 from twin.plan import ParsedClause, StepProposal
@@ -163,7 +164,7 @@ class TwinVerifier:
         out = list(sanity)
         for c in self._timed("relations", lambda: self._relations.verify(**kw)):
             if not c.ok and c.name == "validity":
-                c = CheckOutcome(c.name, False, c.detail + hint)
+                c = replace(c, detail=c.detail + hint)
             out.append(c)
         out.append(self._timed("geometry", lambda: self.check_geometry(after, proposal, hint)))
         if passed(out):

@@ -27,7 +27,7 @@ from twin.reasoning.language.mentions import (
     label_text,
 )
 from twin.reasoning.language.units import SUPPORTED, Unit, cut, drop_from, except_first
-from twin.relations import DIRECTIONS, Relation, gap, holds
+from twin.relations import RELATIONS, Relation, direction_of, gap, holds
 from twin.scene import ObjectState, Scene
 
 # Relations that can pick an object ("the cup next to the teapot").
@@ -327,8 +327,10 @@ class _Reader:
             after = units[k + 1 : end]
             if phrase.kind == "tower_of":
                 targets, refs, used, too = self._objects(after), [], len(after), False
+                self._one_group = _one_group(after)
             else:
                 targets = self._targets(units[start:k], prev_targets)
+                self._one_group = _one_group(units[start:k])
                 refs, used, too = self._references(after, phrase, targets, earlier)
             if not targets:
                 raise ClauseError(
@@ -395,7 +397,7 @@ class _Reader:
                     continue
                 raise ClauseError(
                     f"'{u.phrase.text}' of what? say which object it should be "
-                    f"{phrases.CANONICAL[_side_kind(u.phrase.detail)]}"
+                    f"{RELATIONS[_side_kind(u.phrase.detail)].said}"
                 )
             out.append(u)
         return out
@@ -433,7 +435,8 @@ class _Reader:
             phrase = phrases.Phrase(kind, text, "embedding")
             start, end = left + 1, left + 1 + len(span)
             return [*units[:start], Unit("rel", said, phrase=phrase), *units[end:]]
-        suggestion = phrases.CANONICAL.get(_kind_of(near), near)
+        kind = _kind_of(near)
+        suggestion = RELATIONS[kind].said if kind in RELATIONS else near
         raise ClauseError(
             f"I did not understand '{text}' in '{_text(ws)}': did you mean '{suggestion}'?"
         )
@@ -584,7 +587,9 @@ class _Reader:
             if not targets:
                 raise ClauseError(f"nothing is left to put {phrase.text} the reference")
         if kind in ("stack", "tower_of"):
-            return self._group("stack", targets, refs, ws), refs, targets[1:]
+            ordered = not self._one_group
+            rels = self._group("stack", targets, refs, ws, ordered=ordered)
+            return rels, refs, [self.scene.get(r.args[0]) for r in rels]
         if kind in ("together", "each_beside", "each_near", "each_far"):
             return self._group(kind, targets, refs, ws), refs, targets
         if kind == "together_with":
@@ -658,7 +663,12 @@ class _Reader:
                 return f"{colour} {label_text(obj)}"
         return obj.id.replace("_", " ")
 
-    def _group(self, kind: str, targets: list[ObjectState], refs, ws) -> list[Relation]:
+    # Whether the objects of the last tower phrase were named as one group (no order).
+    _one_group = False
+
+    def _group(
+        self, kind: str, targets: list[ObjectState], refs, ws, *, ordered: bool = True
+    ) -> list[Relation]:
         if len(targets) < 2:
             raise ClauseError(f"'{_text(ws)}' needs at least two objects")
         ids = [t.id for t in targets]
@@ -670,7 +680,11 @@ class _Reader:
             return [Relation("near", (ids[0], ids[1]))]
         if kind == "each_far":
             return [Relation("far_from", (a, b)) for a, b in itertools.combinations(ids, 2)]
-        # A tower: the first named is the base, each next one on the one before.
+        # A tower: the first named is the base, each next one on the one before; with no
+        # order stated ("stack the blocks": one group named at once) the biggest footprint
+        # goes at the bottom (equal ones in the scene's order).
+        if not ordered:
+            targets = sorted(targets, key=lambda o: -o.footprint_area)
         out = []
         for below, above in itertools.pairwise(targets):
             if not _can_hold(below):
@@ -691,6 +705,7 @@ class _Reader:
             out = [Relation("off", (o.id, o.on)) for o in resting]
             return Reading(tuple(out), tuple(o.id for o in resting), tuple(o.on for o in resting))
         if verbs & {"stack", "stacks", "stacking", "pile", "piles"} and len(objs) >= 2:
+            ordered = True
             if any(u.kind == "order" for u in units):
                 # "biggest at the bottom": by footprint, clearly larger each step down.
                 objs = sorted(objs, key=lambda o: -o.footprint_area)
@@ -700,8 +715,13 @@ class _Reader:
                             f"the {self._name(a)} and the {self._name(b)} are about the same "
                             "size: say which goes lower"
                         )
-            rels = self._group("stack", objs, [], ws)
-            return Reading(tuple(rels), tuple(o.id for o in objs[1:]), (objs[0].id,))
+            else:
+                # No order said and one group named ("stack the blocks"): biggest at the
+                # bottom too (``_group``), equal ones in the scene's order.
+                ordered = not _one_group(units)
+            rels = self._group("stack", objs, [], ws, ordered=ordered)
+            base = rels[0].args[1]
+            return Reading(tuple(rels), tuple(r.args[0] for r in rels), (base,))
         # "then the potato (too)": the last placement again, for the objects named now.
         repeat = any(u.kind == "too" for u in units) or not self.verbs
         if repeat and objs and self.ctx.relations:
@@ -736,10 +756,10 @@ class _Reader:
         if set(self.indefinite[0].group) != {a, b}:
             return relations
         first = next((r for r in relations if r.args[0] == a), None)
-        if first is None or first.name not in DIRECTIONS:
+        if first is None or direction_of(first.name) is None:
             return relations
         ref = self.scene.get(first.args[1])
-        d = DIRECTIONS[first.name]
+        d = direction_of(first.name)
 
         def score(i: str) -> float:
             o = self.scene.get(i)
@@ -779,7 +799,7 @@ def _side_kind(side: str) -> str:
 
 
 def _kind_of(text: str) -> str:
-    for kind in phrases.CANONICAL:
+    for kind in RELATIONS:
         if text in phrases.phrases_of(kind):
             return kind
     return ""
@@ -799,3 +819,10 @@ def read_clause(ws: list[str], scene: Scene, context: Context, nouns: Nouns) -> 
     if not ws:
         raise ClauseError("I did not understand the clause: say what to put where")
     return _Reader(scene, context, nouns).read(ws)
+
+
+def _one_group(units: list[Unit]) -> bool:
+    """Whether these units name their objects in one plural noun phrase ("the blocks",
+    "the three boxes"), which states no order."""
+    nps = [u for u in units if u.kind == "np"]
+    return len(nps) == 1 and nps[0].mention is not None and len(nps[0].mention.objects) > 1
