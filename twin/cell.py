@@ -73,6 +73,12 @@ class GripperConfig:
     housing_above_tcp_m: float = 0.055
     # The fingers open at least this much wider than an object to pass around it.
     min_approach_clearance_m: float = 0.006
+    # Coulomb coefficient of the fingertip pads' rubber (combined with an object's own as
+    # Drake does: twin.materials.pair_friction).
+    pad_friction: float = 1.0
+    # A grasp is verified only when friction can carry this many times the object's
+    # weight (lift accelerations, an off-centre hold): mu * 2 F >= m g hold_margin.
+    hold_margin: float = 1.5
 
     @property
     def tips_below_tcp_m(self) -> float:

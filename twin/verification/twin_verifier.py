@@ -186,7 +186,7 @@ class TwinVerifier:
         if not self.reachability:
             return None
 
-        return refusal_before_proposing(scene, ids)
+        return refusal_before_proposing(scene, ids, self.cell)
 
     def check_geometry(self, after: Scene, proposal: StepProposal, hint: str = "") -> CheckOutcome:
         """The proposed state on the Drake geometry twin."""
