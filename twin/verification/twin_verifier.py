@@ -1,10 +1,11 @@
 """Every proposed step checked on the twin before anything moves.
 
-``TwinVerifier`` runs five verifiers in order: the sanity of the reply
+``TwinVerifier`` runs six verifiers in order: the sanity of the reply
 (``SanityVerifier``), the clause's relations and SPEC validity (``RelationVerifier``,
 pure footprint geometry), the physical geometry of the proposed state on a Drake
 SceneGraph (``GeometryVerifier``: interpenetration, clearance, table, workspace,
-supports), the stability of the stacks it builds (``StabilityVerifier``: rules, then a
+supports), the planar relations' margin against the cell's measured position error
+(``twin.verification.margin``), the stability of the stacks it builds (``StabilityVerifier``: rules, then a
 Drake settle), and reachability (``ReachabilityVerifier``: RG2 stroke and IK of the pick
 and place poses). Each check's detail is worded so that a planner, an LLM included, can
 repair its reply.
@@ -16,12 +17,14 @@ import time
 from collections.abc import Sequence
 from dataclasses import replace
 
+from twin.cell import load_cell_config
 from twin.plan import ParsedClause, StepProposal
 from twin.relations import Relation
 from twin.result import CheckOutcome
 from twin.scene import Scene
 from twin.verification.base import passed
 from twin.verification.geometry import DEFAULT_CLEARANCE_M, GeometryTwinCache, geometry_problems
+from twin.verification.margin import margin_check
 from twin.verification.reach import ReachabilityChecker, refusal_before_proposing
 from twin.verification.relations import RelationVerifier
 from twin.verification.sanity import SanityVerifier
@@ -120,6 +123,11 @@ class TwinVerifier:
         self.cell = cell
         self.reachability = reachability
         self.clearance_m = clearance_m
+        # The cell's measured position error (models/cell.yaml verification): planar
+        # relations must hold by at least this (twin.verification.margin).
+        self.position_error_m = (
+            cell if cell is not None else load_cell_config()
+        ).verification.position_error_m
         self._sanity = SanityVerifier()
         self._relations = RelationVerifier()
         self._geometry = GeometryVerifier(clearance_m=clearance_m)
@@ -159,6 +167,12 @@ class TwinVerifier:
                 c = replace(c, detail=c.detail + hint)
             out.append(c)
         out.append(self._timed("geometry", lambda: self.check_geometry(after, proposal, hint)))
+        if passed(out):
+            margin = margin_check(
+                before, after, parsed.relations or proposal.relations, error_m=self.position_error_m
+            )
+            if margin is not None:
+                out.append(margin)
         if passed(out):
             # Stacks the step builds must stand (rules, then a Drake settle): before reach.
             out.extend(self._timed("stability", lambda: self._stability.verify(**kw)))
