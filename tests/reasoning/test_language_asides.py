@@ -103,3 +103,37 @@ def test_a_head_noun_or_category_names_its_objects(bench, text, want):
 def test_a_head_noun_of_several_objects_is_asked(bench, text):
     err = _read(text, bench)[0][1]
     assert err and "say which" in err
+
+
+@pytest.fixture(scope="module")
+def row():
+    """Three beakers of clearly different sizes in a row, and a tray."""
+    return Scene(
+        "row",
+        Workspace(),
+        (
+            _obj("tray", "tray", "box", (0.2, 0.14, 0.02), 0.2, 0.12, support=True),
+            _obj("b1", "beaker", "cylinder", (0.05, 0.05, 0.07), -0.2, -0.1),
+            _obj("b2", "beaker", "cylinder", (0.07, 0.07, 0.09), -0.05, -0.1),
+            _obj("b3", "beaker", "cylinder", (0.09, 0.09, 0.12), 0.1, -0.1),
+            _obj("lid", "lid", "cylinder", (0.05, 0.05, 0.01), 0.1, 0.15),
+        ),
+    )  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "text, want",
+    [
+        ("put the medium-sized beaker on the tray", "b2"),
+        ("beaker most right, put on tray", "b3"),
+        ("put the beaker that's the most to the left on the tray", "b1"),
+        ("put the beaker thats most at the front on the tray", None),  # all in one row
+        ("take the beaker that's further from the lid and put it on the tray", "b1"),
+    ],
+)
+def test_superlatives_people_say(row, text, want):
+    (rels, err), *_ = _read(text, row)
+    if want is None:
+        assert err and "say which" in err
+    else:
+        assert (rels, err) == ([["on", want, "tray"]], None)

@@ -140,6 +140,8 @@ SIZES = {
     **{w: ("length", -1) for w in "short shorter shortest".split()},
     **{w: ("height", 1) for w in "tall taller tallest high".split()},
     **{w: ("height", -1) for w in "low lower flat flatter".split()},
+    # The middle one by size, of three or more.
+    "medium": ("area", 0),
 }
 # Position words among same-kind objects: (axis 0 = x / 1 = y, +1 for the extreme at +).
 POSITIONS = {

@@ -320,6 +320,15 @@ def _pick(objs: list[ObjectState], word: str, noun: str, n: int = 1) -> list[Obj
         def value(o: ObjectState) -> float:
             return {"area": o.footprint_area, "length": o.length, "height": o.height}[attr]
 
+        if sign == 0:
+            # "the medium beaker": the middle of an odd count, clearly apart in size from
+            # the ones either side.
+            ranked = sorted(objs, key=value)
+            mid = len(ranked) // 2
+            lo, at, hi = (value(ranked[k]) for k in (mid - 1, mid, mid + 1))
+            if n != 1 or len(ranked) % 2 == 0 or at < SIZE_RATIO * lo or hi < SIZE_RATIO * at:
+                raise ClauseError(f"no {noun} is clearly the {word} one: say which")
+            return [ranked[mid]]
         ranked = sorted(objs, key=lambda o: -sign * value(o))
         a, b = value(ranked[n - 1]), value(ranked[n])
         if max(a, b) < SIZE_RATIO * min(a, b):

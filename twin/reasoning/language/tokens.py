@@ -102,6 +102,24 @@ def normalise(text: str) -> str:
         t = re.sub(rf"\b{re.escape(short)}\b", long, t)
     t = re.sub(r"\b(\w+)n't\b", r"\1 not", t)
     t = _WRAPPERS.sub(" ", _TITLE.sub(r"\1", t))
+    t = re.sub(r"\bthats\b", "that is", t)
+    # "the cup (that's) the most to the right", "cup most right": the rightmost one.
+    t = re.sub(
+        r"\b(?:that is |which is )?(?:the )?most (?:to the |at the |on the )?(left|right)\b"
+        r"(?! of\b)",
+        r"on the \1",
+        t,
+    )
+    t = re.sub(
+        r"\b(?:that is |which is )?(?:the )?most (?:to the |at the |in the )?(front|back)\b"
+        r"(?! of\b)",
+        r"at the \1",
+        t,
+    )
+    # "the spoon that's further from the plate" (of two): the farthest from it.
+    t = re.sub(r"\b(?:that is |which is )?(?:further|farther) (?:away )?from\b", "farthest from", t)
+    # "the medium-sized beaker": the middle one by size.
+    t = re.sub(r"\b(?:medium|middle|mid) sized?\b", "medium", t)
     t = re.sub(r"'s\b", "", t)  # "the table's middle", "my mum's cup": the noun is enough
     t = t.replace("'", " ")
     t = _HAND.sub(r"\1", t)
