@@ -166,7 +166,7 @@ class VerificationConfig:
     # metres: the 95th percentile measured by benchmarks/robustness.py under the error
     # budget of perception (3 mm / 3 deg, 3 mm size) and hand-eye (2 mm / 0.3 deg).
     # Planar relations must hold by at least this (twin.verification.margin); 0: no margin.
-    position_error_m: float = 0.0
+    position_error_m: float = 0.006
 
 
 @dataclass(frozen=True)
