@@ -137,3 +137,36 @@ def test_superlatives_people_say(row, text, want):
         assert err and "say which" in err
     else:
         assert (rels, err) == ([["on", want, "tray"]], None)
+
+
+@pytest.fixture(scope="module")
+def tea():
+    """Two saucers, one with a cup on it; a gold (orange-binned) and a silver spoon."""
+    return Scene(
+        "tea",
+        Workspace(),
+        (
+            _obj("s1", "saucer", "cylinder", (0.14, 0.14, 0.015), -0.2, 0.1, support=True),
+            _obj("s2", "saucer", "cylinder", (0.14, 0.14, 0.015), 0.0, 0.1, support=True),
+            _obj("cup", "cup", "cylinder", (0.08, 0.08, 0.07), -0.2, 0.1, on="s1"),
+            _obj("g", "spoon", "box", (0.12, 0.02, 0.01), 0.1, -0.1, (0.85, 0.68, 0.25)),
+            _obj("si", "spoon", "box", (0.12, 0.02, 0.01), 0.2, -0.1, (0.8, 0.8, 0.82)),
+        ),
+    )  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "put the gold spoon on the empty saucer",
+        "Put the golden spoon on the saucer that has nothing on it.",
+        "put the gold spoon on the saucer that is empty",
+    ],
+)
+def test_the_empty_one_is_the_one_nothing_rests_on(tea, text):
+    assert _read(text, tea) == [([["on", "g", "s2"]], None)]
+
+
+def test_empty_counts_what_earlier_steps_put_there(tea):
+    out = _read("put the cup on the right saucer. put the gold spoon on the empty saucer", tea)
+    assert out == [([["on", "cup", "s2"]], None), ([["on", "g", "s1"]], None)]

@@ -182,6 +182,23 @@ COLOR_ALIASES = {
     "gray": "grey", "violet": "purple", "silver": "grey", "golden": "yellow", "clear": "white",
     "transparent": "white",
 }  # fmt: skip
+# Colour words that span several bins of color_name: a gold spoon is yellow or orange.
+COLOR_SPANS = {"gold": frozenset({"yellow", "orange"}), "golden": frozenset({"yellow", "orange"})}
+
+
+def colour_word(word: str) -> str:
+    """The colour a word says, for colour_fits ("gray" -> grey; "gold" spans bins)."""
+    return word if word in COLOR_SPANS else COLOR_ALIASES.get(word, word)
+
+
+def is_colour(word: str) -> bool:
+    """Whether a word names a colour ("red", "gray", "gold")."""
+    return colour_word(word) in COLORS or word in COLOR_SPANS
+
+
+def colour_fits(rgb: tuple[float, float, float], colour: str) -> bool:
+    """Whether an sRGB colour is what a colour word (after COLOR_ALIASES) says."""
+    return color_name(rgb) in COLOR_SPANS.get(colour, frozenset({colour}))
 
 
 def color_name(rgb: tuple[float, float, float]) -> str:

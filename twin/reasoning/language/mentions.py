@@ -56,6 +56,8 @@ class _Words:
     quantity: int | None = None
     indefinite: bool = False
     other: bool = False
+    # "the empty saucer": one nothing rests on.
+    empty: bool = False
     colors: list[str] = field(default_factory=list)
     sizes: list[str] = field(default_factory=list)
     positions: list[str] = field(default_factory=list)
@@ -177,7 +179,7 @@ class Nouns:
                 and x not in lexicon.COMPOUND
                 and x not in lexicon.SIZES
                 and x not in lexicon.POSITIONS
-                and lexicon.COLOR_ALIASES.get(x, x) not in lexicon.COLORS
+                and not lexicon.is_colour(x)
                 and x not in lexicon.FILLER
                 and x not in lexicon.PLACE_VERBS
                 and x not in lexicon.TAKE_VERBS
@@ -292,8 +294,10 @@ def _split_words(words: list[str]) -> _Words:
             w.quantity = int(x)
         elif x == "other":
             w.other = True
-        elif lexicon.COLOR_ALIASES.get(x, x) in lexicon.COLORS and nxt is not None:
-            w.colors.append(lexicon.COLOR_ALIASES.get(x, x))
+        elif x == "empty" and nxt is not None:
+            w.empty = True
+        elif lexicon.is_colour(x) and nxt is not None:
+            w.colors.append(lexicon.colour_word(x))
         elif x in lexicon.SIZES and nxt is not None:
             w.sizes.append(x)
         elif x in lexicon.POSITIONS and nxt is not None:
@@ -393,6 +397,7 @@ def ground(
     extra_positions: tuple[str, ...] = (),
     groups: tuple[tuple[str, ...], ...] = (),
     candidates: bool = False,
+    resting: tuple[tuple[str, str | None], ...] = (),
 ) -> Mention:
     """The objects a noun phrase names.
 
@@ -403,6 +408,8 @@ def ground(
         mentioned: Ids named so far in the instruction, for "the other one".
         extra_positions: Side words said after the noun ("the tomato on the left").
         groups: Groups that "one of ..." picked from, latest first, for a bare "the other".
+        resting: What objects earlier clauses moved rest on after them, for "the empty
+            saucer" (the scene's `on` otherwise).
     """
     text = " ".join(words)
     scene = nouns.scene
@@ -441,14 +448,14 @@ def ground(
             if (
                 x not in lexicon.COMPOUND
                 and not nouns.knows(x)
-                and lexicon.COLOR_ALIASES.get(x, x) not in lexicon.COLORS
+                and not lexicon.is_colour(x)
                 and x not in lexicon.SIZES
                 and x not in lexicon.POSITIONS
             ):
                 unknown.append(x)
                 continue
-            if lexicon.COLOR_ALIASES.get(x, x) in lexicon.COLORS:
-                w.colors.append(lexicon.COLOR_ALIASES.get(x, x))
+            if lexicon.is_colour(x):
+                w.colors.append(lexicon.colour_word(x))
             elif x in lexicon.SIZES:
                 w.sizes.append(x)
             elif x in lexicon.POSITIONS:
@@ -494,13 +501,18 @@ def ground(
         return Mention(text, (group[0],), other=True)
     for c in w.colors:
         if kind == "generic" or len(objs) > 1:
-            objs = [o for o in objs if o.color is not None and lexicon.color_name(o.color) == c]
-        elif objs[0].color is not None and lexicon.color_name(objs[0].color) != c:
+            objs = [o for o in objs if o.color is not None and lexicon.colour_fits(o.color, c)]
+        elif objs[0].color is not None and not lexicon.colour_fits(objs[0].color, c):
             raise ClauseError(
                 f"the {noun} on the table is {lexicon.color_name(objs[0].color)}, not {c}"
             )
         if not objs:
             raise ClauseError(f"there is no {c} {noun} on the table")
+    if w.empty:
+        on = {o.id: o.on for o in scene.objects} | dict(resting)
+        objs = [o for o in objs if o.id not in set(on.values())]
+        if not objs:
+            raise ClauseError(f"there is no empty {noun} on the table")
     for word in [*w.sizes, *w.positions]:
         objs = _pick(objs, word, noun, w.quantity or 1)
     if not objs:

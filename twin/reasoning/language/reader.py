@@ -104,6 +104,7 @@ class _Reader:
             mentioned=tuple(self.mentioned),
             extra_positions=tuple(unit.positions),
             groups=tuple(g.group for g in self.indefinite) + tuple(self.ctx.groups),
+            resting=self.ctx.resting,
         )
         if m.objects:
             # "the red one": one of the last label named that several objects share.
@@ -788,7 +789,7 @@ class _Reader:
 def _modifier_kinds(words: list[str]) -> list[str]:
     """Which kinds of modifier words (colour, size, position) a noun phrase has."""
     out = []
-    if any(lexicon.COLOR_ALIASES.get(w, w) in lexicon.COLORS for w in words):
+    if any(lexicon.is_colour(w) for w in words):
         out.append("colour")
     if any(w in lexicon.SIZES for w in words):
         out.append("size")

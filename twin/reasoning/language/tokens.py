@@ -118,6 +118,16 @@ def normalise(text: str) -> str:
     )
     # "the spoon that's further from the plate" (of two): the farthest from it.
     t = re.sub(r"\b(?:that is |which is )?(?:further|farther) (?:away )?from\b", "farthest from", t)
+    # "the saucer that has nothing on it": the empty saucer (no negated request).
+    t = re.sub(
+        r"\b(the|a|an) ((?:[a-z]+ ){0,2}?)([a-z]+) (?:that has|which has|with) nothing "
+        r"(?:on|in) (?:it|them)\b",
+        r"\1 empty \2\3",
+        t,
+    )
+    t = re.sub(
+        r"\b(the|a|an) ((?:[a-z]+ ){0,2}?)([a-z]+) (?:that|which) is empty\b", r"\1 empty \2\3", t
+    )
     # "the medium-sized beaker": the middle one by size.
     t = re.sub(r"\b(?:medium|middle|mid) sized?\b", "medium", t)
     t = re.sub(r"'s\b", "", t)  # "the table's middle", "my mum's cup": the noun is enough
@@ -214,7 +224,7 @@ _CORRECTIONS = (
 
 
 def _modifier_kind(w: str) -> str | None:
-    if lexicon.COLOR_ALIASES.get(w, w) in lexicon.COLORS:
+    if lexicon.is_colour(w):
         return "colour"
     if w in lexicon.SIZES:
         return "size"

@@ -45,8 +45,8 @@ def _np_word(w: str, nouns: Nouns) -> bool:
         or w in lexicon.UNIVERSAL
         or w in lexicon.NUMBERS
         or w.isdigit()
-        or w in ("other", "of")
-        or lexicon.COLOR_ALIASES.get(w, w) in lexicon.COLORS
+        or w in ("other", "of", "empty")
+        or lexicon.is_colour(w)
         or w in lexicon.SIZES
         or w in lexicon.POSITIONS
         or w in lexicon.MEASURES
@@ -181,9 +181,7 @@ _MIDDLE_WORDS = ("middle", "centre", "center")
 def _noun_next(ws: list[str], j: int, nouns: Nouns) -> bool:
     """Whether ws[j] is a noun ("coaster") or "one", or words before one ("big green one")."""
     k = j
-    while k < len(ws) and (
-        ws[k] in lexicon.SIZES or lexicon.COLOR_ALIASES.get(ws[k], ws[k]) in lexicon.COLORS
-    ):
+    while k < len(ws) and (ws[k] in lexicon.SIZES or lexicon.is_colour(ws[k])):
         k += 1
     if k >= len(ws):
         return False
