@@ -140,6 +140,8 @@ SIZES = {
     **{w: ("length", -1) for w in "short shorter shortest".split()},
     **{w: ("height", 1) for w in "tall taller tallest high".split()},
     **{w: ("height", -1) for w in "low lower flat flatter".split()},
+    # The middle one by size, of three or more.
+    "medium": ("area", 0),
 }
 # Position words among same-kind objects: (axis 0 = x / 1 = y, +1 for the extreme at +).
 POSITIONS = {
@@ -276,7 +278,7 @@ TAXONOMY: dict[str, frozenset[str]] = {
     "tool": frozenset(
         """
         screwdriver hammer wrench pliers tape_measure saw drill chisel mallet clamp level
-        file allen_key
+        file allen_key trowel rake hand_rake shears pruning_shears secateurs spade hoe
         """.split()
     ),
     "toy": frozenset(
