@@ -170,3 +170,22 @@ def test_the_empty_one_is_the_one_nothing_rests_on(tea, text):
 def test_empty_counts_what_earlier_steps_put_there(tea):
     out = _read("put the cup on the right saucer. put the gold spoon on the empty saucer", tea)
     assert out == [([["on", "cup", "s2"]], None), ([["on", "g", "s1"]], None)]
+
+
+def test_the_one_resting_on_any_of_an_ambiguous_support(tea):
+    # Two saucers, one cup on one of them: "the cup that's on the saucer" is that cup.
+    assert _read("put the cup that's on the saucer next to the gold spoon", tea) == [
+        ([["beside", "cup", "g"]], None)
+    ]
+    # Both spoons on a saucer each: which one is asked.
+    two = Scene(
+        "two",
+        Workspace(),
+        (
+            *tea.objects[:2],
+            _obj("a", "spoon", "box", (0.12, 0.02, 0.01), -0.2, 0.1, on="s1"),
+            _obj("b", "spoon", "box", (0.12, 0.02, 0.01), 0.0, 0.1, on="s2"),
+            _obj("cup", "cup", "cylinder", (0.08, 0.08, 0.07), 0.2, -0.1),
+        ),
+    )
+    assert _read("put the spoon that's on the saucer next to the cup", two)[0][1]

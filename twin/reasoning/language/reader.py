@@ -248,6 +248,10 @@ class _Reader:
             return []
         return list(m.objects)
 
+    def _any_of(self, u: Unit) -> set[str]:
+        """The ids a noun phrase could mean (empty when it names nothing here)."""
+        return {o.id for o in self._candidates(u)}
+
     def _pick_by(
         self, u: Unit, cands: list[ObjectState], phrase: phrases.Phrase, ref_units: list[Unit]
     ) -> ObjectState:
@@ -259,7 +263,17 @@ class _Reader:
         fixed: list[ObjectState] = []
         if not others:
             for v in ref_units:
-                m = self._ground(v)
+                try:
+                    m = self._ground(v)
+                except ClauseError:
+                    # "the cup that's on the saucer" of two saucers: the one cup resting on
+                    # either (refused below when none or several do).
+                    if phrase.kind != "on" or len(ref_units) != 1:
+                        raise
+                    on_any = [c for c in cands if self._rests_on(c) in self._any_of(v)]
+                    if len(on_any) != 1:
+                        raise
+                    return on_any[0]
                 if m.pronoun:
                     raise ClauseError(f"'{m.text}' in '{text} {phrase.text}': name the object")
                 fixed += [o for o in m.objects if o not in fixed]
