@@ -189,3 +189,23 @@ def test_the_one_resting_on_any_of_an_ambiguous_support(tea):
         ),
     )
     assert _read("put the spoon that's on the saucer next to the cup", two)[0][1]
+
+
+def test_container_and_group(bench):
+    box = Scene(
+        "box",
+        Workspace(),
+        (
+            _obj("basket", "basket", "box", (0.3, 0.2, 0.1), -0.2, 0.1, support=True,
+                 container=True),
+            _obj("tin", "tin", "cylinder", (0.1, 0.1, 0.05), 0.1, 0.1, support=True,
+                 container=True),
+            _obj("cup_1", "cup", "cylinder", (0.06, 0.06, 0.07), 0.0, -0.15),
+            _obj("cup_2", "cup", "cylinder", (0.06, 0.06, 0.07), 0.2, -0.15),
+        ),
+    )  # fmt: skip
+    assert _read("put the cup on the left in the smaller container", box) == [
+        ([["on", "cup_1", "tin"]], None)
+    ]
+    assert "say which" in _read("put the cup on the left in the container", box)[0][1]
+    assert _read("Group the two cups.", box) == [([["together", "cup_1", "cup_2"]], None)]

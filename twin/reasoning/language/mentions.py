@@ -155,6 +155,10 @@ class Nouns:
                 table[c] = ("label", next(iter(labs)))
         for word, key in lexicon.CATEGORY_WORDS.items():
             table.setdefault(word, ("category", key))
+        # "the smaller container": the objects the scene marks as containers.
+        if any(o.container for o in scene.objects):
+            for word in ("container", "containers"):
+                table.setdefault(word, ("containers", "container"))
         for o in scene.objects:
             for t in (o.id, o.id.replace("_", " ")):
                 if t not in table or t != label_text(o):
@@ -223,7 +227,7 @@ class Nouns:
             if text in self.table:
                 kind, value = self.table[text]
                 plural = (
-                    kind in ("category", "heads")
+                    kind in ("category", "heads", "containers")
                     and (text in lexicon.MASS_CATEGORIES or text.endswith("s"))
                     or (text in self.plurals and kind == "label")
                 )
@@ -467,6 +471,8 @@ def ground(
         objs = [scene.get(value)]
     elif kind == "label":
         objs = [o for o in scene.objects if label_text(o) == value]
+    elif kind == "containers":
+        objs = [o for o in scene.objects if o.container]
     elif kind == "heads":
         objs = [o for o in scene.objects if _head(label_text(o)) == value]
     elif kind == "category":

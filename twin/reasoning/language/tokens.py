@@ -128,6 +128,12 @@ def normalise(text: str) -> str:
     t = re.sub(
         r"\b(the|a|an) ((?:[a-z]+ ){0,2}?)([a-z]+) (?:that|which) is empty\b", r"\1 empty \2\3", t
     )
+    # "group the three cups" (and nothing more): put them together.
+    t = re.sub(
+        r"\b(?:group|gather|cluster) ((?:the|all the|all|these|those|my) [a-z ]+?)\s*(?=[.;!?]|$)",
+        r"put \1 together",
+        t,
+    )
     # "the medium-sized beaker": the middle one by size.
     t = re.sub(r"\b(?:medium|middle|mid) sized?\b", "medium", t)
     t = re.sub(r"'s\b", "", t)  # "the table's middle", "my mum's cup": the noun is enough
