@@ -292,6 +292,9 @@ TAXONOMY: dict[str, frozenset[str]] = {
         """.split()
     ),
     "cutlery": frozenset("fork knife spoon chopsticks".split()),
+    "plant": frozenset(
+        "plant seedling sapling flower cactus succulent herb fern bonsai houseplant".split()
+    ),
     "tool": frozenset(
         """
         screwdriver hammer wrench pliers tape_measure saw drill chisel mallet clamp level
@@ -345,6 +348,7 @@ CATEGORY_WORDS = {
     "cutlery": "cutlery", "silverware": "cutlery", "flatware": "cutlery",
     "utensil": "cutlery", "utensils": "cutlery",
     "tool": "tool", "tools": "tool",
+    "plant": "plant", "plants": "plant",
     "toy": "toy", "toys": "toy",
     "stationery": "stationery", "office supplies": "stationery",
     "dish": "dish", "dishes": "dish", "crockery": "dish", "tableware": "dish",
