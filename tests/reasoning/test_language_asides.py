@@ -209,3 +209,11 @@ def test_container_and_group(bench):
     ]
     assert "say which" in _read("put the cup on the left in the container", box)[0][1]
     assert _read("Group the two cups.", box) == [([["together", "cup_1", "cup_2"]], None)]
+
+
+def test_a_name_that_starts_with_a_verb_word(bench):
+    # "wash" is no placement, but "wash bottle" is a name here.
+    assert _read("The reagent bottle, put left of wash bottle.", bench) == [
+        ([["left_of", "rb", "wb"]], None)
+    ]
+    assert "not a placement" in _read("wash the reagent bottle", bench)[0][1]

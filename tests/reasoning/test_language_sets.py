@@ -12,7 +12,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 # Read correctly when last measured (placements); a change that reads fewer fails.
-FLOORS = {"dev": 160, "test": 142, "fresh": 44, "blind": 78, "blind2": 46}
+FLOORS = {"dev": 160, "test": 142, "fresh": 44, "blind": 78, "blind2": 47}
 
 
 @pytest.fixture(scope="module")

@@ -134,6 +134,8 @@ def normalise(text: str) -> str:
         r"put \1 together",
         t,
     )
+    # "the bottle on right side": on the right.
+    t = re.sub(r"\bon (?:the )?(right|left) side\b", r"on the \1", t)
     # "the medium-sized beaker": the middle one by size.
     t = re.sub(r"\b(?:medium|middle|mid) sized?\b", "medium", t)
     t = re.sub(r"'s\b", "", t)  # "the table's middle", "my mum's cup": the noun is enough

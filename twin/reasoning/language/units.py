@@ -107,6 +107,8 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
             w in phrases.UNSUPPORTED_VERBS
             and not (units and units[-1].kind == "np" and nouns.knows(w))
             and not (prev in lexicon.DETERMINERS and w in lexicon.COLOR_ALIASES)
+            # "wash bottle", "cut glass vase": the first word of a name the scene has.
+            and not any(" ".join(ws[i : i + n]) in nouns.table for n in range(2, nouns.longest + 1))
         ):
             raise ClauseError(
                 f"'{w}' is not a placement the twin supports: it only moves objects so that "
