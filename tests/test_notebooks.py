@@ -1,3 +1,4 @@
+import re
 """The notebooks: committed without outputs, and each runs to the end in short mode."""
 
 import base64
@@ -156,7 +157,10 @@ def test_sim_to_real_notebook_dry_runs_and_gates_against_the_emulator(tmp_path, 
     assert "REFUSED: refusing to move the arm: --execute needs a typed confirmation" in text
     assert "REFUSED: --execute needs --gripper-ip" in text
     assert "modbus writes to the gripper meanwhile: 0" in text
-    assert "executed 7 moves in" in text and "sent: ['moveJ'" in text
+    # The blended stretches between gripper actions are streamed (servoJ, then servoStop).
+    assert re.search(r"executed \d+ moves in", text)
+    (sent,) = re.findall(r"^sent: (\[.*\])$", text, re.M)
+    assert "'servoJ'" in sent and "'servoStop'" in sent
     assert "executed True" in text
 
 
