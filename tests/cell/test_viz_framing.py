@@ -39,7 +39,8 @@ HUES = {
     "green_can": [((50, 70), (120, 256), (60, 256))],
     "magenta_egg": [((140, 160), (120, 256), (60, 256))],
     "cyan_box": [((85, 96), (120, 256), (60, 256))],
-    "arm_blue": [((100, 114), (100, 256), (60, 256))],
+    # The UR5e's joint caps as UR's meshes (airo-models) show them: a pale blue.
+    "arm_caps": [((96, 110), (45, 256), (40, 256))],
     "table": [((12, 28), (25, 90), (150, 256))],
 }
 
@@ -164,6 +165,8 @@ def test_twin_show_page_opens_on_the_table_the_arm_and_every_object(tmp_path, ca
     # The table top is a large part of the frame, the arm is in it, and every object is
     # seen as a patch of hundreds of pixels, not a speck.
     assert seen["table"] > 0.08, pixels
-    assert seen["arm_blue"] > 0.004, pixels
+    # The caps are a small part of the arm (the rest is grey and black): about 0.4% of
+    # the frame here; half of that still says the arm is in view.
+    assert seen["arm_caps"] > 0.002, pixels
     for name in OBJECTS:
         assert pixels[name] > 400, (name, pixels)
