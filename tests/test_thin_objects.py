@@ -52,7 +52,9 @@ def test_millimetres_as_metres_are_still_caught():
 
 
 def test_the_sheet_cannot_be_picked_and_the_refusal_says_why(drawing, capsys):
-    status, result = _plan(capsys, drawing, "put the drawing to the right of the cup")
+    # The drawing already lies to the right of the cup (a clause that already holds costs
+    # no move): ask for the left, which needs the sheet picked.
+    status, result = _plan(capsys, drawing, "put the drawing to the left of the cup")
     assert status == 3 and result["status"] == "refused"
     assert "cannot grasp 'drawing': it is 1 mm thin" in result["reason"]
 
