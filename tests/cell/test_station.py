@@ -14,7 +14,8 @@ from pydrake.systems.primitives import ConstantVectorSource
 
 from twin.cell_check import penetrations
 from twin.errors import SceneError
-from twin.objects import ELLIPSE_SIDES, object_pose
+from twin.materials import object_friction
+from twin.objects import ELLIPSE_SIDES, object_geometries, object_pose
 from twin.scene import Pose2, load_scene
 from twin.station import build_station
 
@@ -61,13 +62,31 @@ def test_object_shapes_follow_the_scene(kitchen):
         ]
         shape = inspector.GetShape(gid)
         props = inspector.GetProximityProperties(gid)
-        assert props.GetProperty("material", "coulomb_friction").static_friction() == 0.8
+        # Each object's own coefficient (scene ``friction``, else its label's: twin.materials).
+        mu = props.GetProperty("material", "coulomb_friction").static_friction()
+        assert mu == pytest.approx(object_friction(obj))
         if obj.shape == "cylinder":
             assert isinstance(shape, Cylinder)
             assert (shape.radius(), shape.length()) == pytest.approx((obj.size[0] / 2, obj.height))
         elif obj.shape == "ellipsoid":
             assert isinstance(shape, Ellipsoid)
             assert (shape.a(), shape.b(), shape.c()) == pytest.approx(np.array(obj.size) / 2)
+    # Labels set the coefficient: a carrot's skin is not a glazed plate.
+    assert object_friction(kitchen.get("carrot")) == pytest.approx(0.5)
+    assert object_friction(kitchen.get("plate")) == pytest.approx(0.4)
+
+
+def test_a_container_is_its_floor_and_walls(kitchen):
+    bowl = dataclasses.replace(kitchen.get("plate"), size=(0.16, 0.16, 0.06), container=True)
+    station = build_station(kitchen.replaced(bowl))
+    inspector = station.scene_graph.model_inspector()
+    names = {
+        inspector.GetName(g)
+        for g in station.plant.GetCollisionGeometriesForBody(station.object_body("plate"))
+        if "_collision" in inspector.GetName(g)
+    }
+    assert names == {f"plate::plate_collision{suffix}" for suffix, _, _ in object_geometries(bowl)}
+    assert "plate::plate_collision_floor" in names and len(names) > 2
 
 
 def test_elliptic_cylinder_is_a_convex_prism_inside_its_footprint(kitchen):
