@@ -99,12 +99,15 @@ def test_motion_and_verification_follow_the_cell(edited_cell):
     scene = _scene(WIDE, obj("plate", "box", (0.2, 0.2, 0.02), 0.15, 0.1))
     result = plan_instruction(
         scene,
-        "put the tin to the left of the plate",
+        # Right, not left: the tin already lies left of the plate, and a clause that
+        # already holds costs no move (nothing to grasp, nothing to refuse).
+        "put the tin to the right of the plate",
         planner=OfflinePlanner(),
         parse=parse_instruction,
         verifier=make_verifier("twin"),
     )
     assert result.status == "refused" and "70 mm" in result.reason
+    assert "cannot grasp 'tin'" in result.reason
 
 
 def test_the_simulator_follows_the_cell(edited_cell, monkeypatch):
