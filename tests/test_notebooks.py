@@ -1,8 +1,8 @@
-import re
 """The notebooks: committed without outputs, and each runs to the end in short mode."""
 
 import base64
 import os
+import re
 import sys
 from pathlib import Path
 
