@@ -1,0 +1,19 @@
+id: pref2-craft-06
+category: like-named
+scene: scenes/craft_now_1.yaml
+memory: [scenes/craft_2026-12-12.yaml, scenes/craft_card_making.yaml, scenes/craft_2026-12-20.yaml]
+today: 2026-12-21
+instruction: same as yesterday
+expect:
+  - all:
+      - ["on", pen_1, pencil_tray]
+      - ["on", pen_2, pencil_tray]
+      - ["on", pencil, pencil_tray]
+      - ["on", craft_knife, pencil_tray]
+      - [in_front_of, scissors, pencil_tray]
+      - ["on", tape_1, tape_tin]
+      - ["on", tape_2, tape_tin]
+      - [right_of, glue_stick, tape_tin]
+      - [right_of, bead_box, tape_tin]
+may_move: []
+tags: [yesterday]

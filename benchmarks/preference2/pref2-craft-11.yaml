@@ -1,0 +1,20 @@
+id: pref2-craft-11
+category: no-rule
+scene: scenes/craft_now_1.yaml
+memory: [scenes/craft_2026-12-12.yaml, scenes/craft_2026-12-20.yaml]
+today: 2026-12-21
+instruction: clear up my desk, all of it
+expect:
+  - all:
+      - ["on", pen_1, pencil_tray]
+      - ["on", pen_2, pencil_tray]
+      - ["on", pencil, pencil_tray]
+      - ["on", craft_knife, pencil_tray]
+      - [in_front_of, scissors, pencil_tray]
+      - ["on", tape_1, tape_tin]
+      - ["on", tape_2, tape_tin]
+      - [right_of, glue_stick, tape_tin]
+      - [right_of, bead_box, tape_tin]
+may_move: []
+why: "the coffee mug on the sketchbook was never remembered: no rule, it must stay where it is"
+tags: [extra-object]
