@@ -1,7 +1,8 @@
 """A crowded scene whose objects start on supports: drawn where they rest, read back so.
 
 The cup starts on the saucer, the apple in the bowl and the toast on the plate (``on``
-in the scene file): Meshcat must draw each at the top of its support, and the twin's
+in the scene file): Meshcat must draw each where it rests on its support (the top, or a
+container's floor: the bowl), and the twin's
 camera must read the same ``on`` back.
 """
 
@@ -42,8 +43,10 @@ def test_objects_resting_on_supports_are_drawn_on_them(scene):
         tx, ty, tz = _drawn_xyz(meshcat, f"/drake/visualizer/{top}/{top}")
         sx, sy, sz = _drawn_xyz(meshcat, f"/drake/visualizer/{support}/{support}")
         assert (tx, ty) == pytest.approx((t.pose.x, t.pose.y), abs=1e-6)
-        # Centre to centre: half the support's height and half the resting object's.
-        assert tz - sz == pytest.approx(s.height / 2 + t.height / 2, abs=1e-4), top
+        # Centre to centre: from the support's centre up to where things rest on it (its top,
+        # or a container's floor: SPEC), then half the resting object's height.
+        expected = s.rest_height - s.height / 2 + t.height / 2
+        assert tz - sz == pytest.approx(expected, abs=1e-4), top
 
 
 def test_the_twin_camera_reads_back_what_rests_on_what(scene):
