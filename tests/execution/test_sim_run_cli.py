@@ -64,6 +64,9 @@ def test_run_sim_json_moves_the_eggplant_right_of_the_plate(capsys, experiences_
 
     exp = {e.id: e for e in load_experiences(memory).experiences}[remembered]
     assert exp.source == "robot" and exp.relation == Relation("right_of", ("eggplant", "plate"))
+    # The final table is remembered as an arrangement too, reported apart from experiences.
+    (arrangement,) = out["remembered_arrangements"]
+    assert arrangement != remembered and (memory / f"{arrangement}.yaml").exists()
 
 
 def test_refused_instruction_moves_nothing(capsys):

@@ -288,7 +288,7 @@ def _run_real(args, options, cell, result, motion_plan, station, reasoning, extr
         execution = done.loop.execution()
         extra["executed"] = {**execution.to_json(), **done.loop.to_json()}
         if done.loop.status == "done" and done.loop.satisfied:
-            extra["remembered"] = _remember(args, reasoning, done.loop.plan_result)
+            extra.update(_remember(args, reasoning, done.loop.plan_result))
     elif done.execution is not None:
         extra["executed"] = done.execution.to_json()
         extra["notes"] = extra["notes"] + [
@@ -297,8 +297,8 @@ def _run_real(args, options, cell, result, motion_plan, station, reasoning, extr
     result = replace(result, extra={**result.extra, **extra})
     if args.json:
         print(json.dumps(result.to_json(), indent=2))
-    for exp_id in extra.get("remembered", []):
-        report(f"remembered: experience {exp_id}")
+    for line in _remembered_lines(extra):
+        report(line)
     if done.loop is not None and done.loop.status != "done":
         print(f"twin run: stopped: {done.loop.reason}", file=sys.stderr)
         return EXIT_FAILED
@@ -367,7 +367,7 @@ def _run_sim(args, cell, truth, result, motion_plan, reasoning, extra, *, meshca
         # Nobody looked: the plant's own final state decides what is remembered.
         holds = relations_hold(execution.final, final_relations(result))
         if execution.completed and execution.collision_free and holds and not execution.slips:
-            extra["remembered"] = _remember(args, reasoning, result)
+            extra.update(_remember(args, reasoning, result))
         if meshcat is not None:
             from twin.viz import save_static_html
 
@@ -389,7 +389,7 @@ def _run_sim(args, cell, truth, result, motion_plan, reasoning, extra, *, meshca
     extra["disturbances"] = [d.to_json() for d in world.applied]
     if loop.status == "done" and loop.satisfied and execution.collision_free:
         # Only a table seen to satisfy the instruction is remembered.
-        extra["remembered"] = _remember(args, reasoning, loop.plan_result)
+        extra.update(_remember(args, reasoning, loop.plan_result))
     if meshcat is not None:
         from twin.viz import save_static_html
 
@@ -406,14 +406,17 @@ def _drawer(meshcat):
     return meshcat_drawer(meshcat)
 
 
-def _remember(args, reasoning, result, *, out=None) -> list[str]:
+def _remember(args, reasoning, result, *, out=None) -> dict[str, list[str]]:
     # Learning from the past: a verified plan that was carried out becomes an experience
-    # (deduplicated, written atomically) that later instructions can retrieve.
+    # (deduplicated, written atomically) that later instructions can retrieve, under
+    # "remembered"; its final table becomes a remembered arrangement, under
+    # "remembered_arrangements" (two kinds of memory entry, kept apart).
     if args.no_remember or reasoning.store is None:
-        return []
+        return {}
     from twin.reasoning.memory import record_success
 
-    added = [exp.id for exp in record_success(reasoning.store, result, source="robot")]
+    experiences = [exp.id for exp in record_success(reasoning.store, result, source="robot")]
+    arrangements: list[str] = []
     if result.ok and result.final_state is not None:
         # The executed success's final table is a remembered arrangement too ("like last
         # time"): the verified state the run carried out.
@@ -423,10 +426,18 @@ def _remember(args, reasoning, result, *, out=None) -> list[str]:
             reasoning.store, result.final_state, origin=f"twin run: {result.instruction}"
         )
         if arrangement is not None:
-            added.append(arrangement.id)
-    if out is not None and added:
-        print(f"remembered: {', '.join(added)}", file=out)
-    return added
+            arrangements.append(arrangement.id)
+    remembered = {"remembered": experiences, "remembered_arrangements": arrangements}
+    if out is not None:
+        for line in _remembered_lines(remembered):
+            print(line, file=out)
+    return remembered
+
+
+def _remembered_lines(extra) -> list[str]:
+    return [f"remembered: experience {i}" for i in extra.get("remembered", [])] + [
+        f"remembered: arrangement {i}" for i in extra.get("remembered_arrangements", [])
+    ]
 
 
 def _loop_summary(loop) -> str:
@@ -464,8 +475,8 @@ def _finish(args, result, motion_plan, execution, *, loop=None) -> int:
                 print(_loop_summary(loop))
             if args.html:
                 print(f"html: {args.html}")
-            for exp_id in result.extra.get("remembered", []):
-                print(f"remembered: experience {exp_id}")
+            for line in _remembered_lines(result.extra):
+                print(line)
     if not result.ok:
         print(f"twin run: {result.status}: {result.reason}", file=sys.stderr)
         return EXIT_FOR_STATUS.get(result.status, EXIT_FAILED)
