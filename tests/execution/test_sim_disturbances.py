@@ -101,21 +101,30 @@ def _run(capsys, tmp_path, *extra):
     return rc, json.loads(captured.out), captured.err, memory
 
 
-@pytest.mark.slow  # a simulated run, a look, a re-plan and a second run: ~25 s
-def test_a_nudge_after_release_is_seen_replanned_and_recovered(capsys, tmp_path):
+@pytest.mark.slow  # a simulated run, a look and a re-plan: ~20 s
+def test_a_nudge_after_release_is_seen_and_replanned_and_a_relation_still_holding_costs_no_move(
+    capsys, tmp_path
+):
+    # 5 cm behind where it was set, the eggplant is still right of the plate: the look sees
+    # the nudge and re-plans from the table as seen, and the re-plan moves nothing (a
+    # relation that already holds costs no move). A re-plan that picks again is
+    # test_a_slipped_grasp_is_seen_and_the_object_picked_again.
     rc, out, err, memory = _run(capsys, tmp_path, "--disturb", "nudge:eggplant:0:0.05")
     assert rc == 0, err
     ex = out["executed"]
     assert out["disturbances"] == [Disturbance("nudge", "eggplant", 0.0, 0.05).to_json()]
-    first = ex["looks"][0]
-    assert first["action"] == "replan"
-    (dev,) = first["deviations"]
+    (only,) = ex["looks"]
+    assert only["action"] == "replan"
+    (dev,) = only["deviations"]
     assert dev["id"] == "eggplant" and dev["distance_m"] == pytest.approx(0.05, abs=0.005)
     assert ex["loop"] == "done" and ex["replans"] == 1 and ex["satisfied"] is True
-    assert [look["action"] for look in ex["looks"]][-1] == "continue"
-    # `executed` reports the table as seen, the plan's final state and the difference.
+    assert [e["event"] for e in ex["log"]].count("grasped eggplant") == 1
+    # `executed` reports the table as seen, the re-plan's final state (the nudged eggplant
+    # left where it is) and the difference.
     assert ex["state"] == ex["observed"]
     assert {s["id"] for s in ex["planned"]} == {"eggplant", "plate"}
+    egg = next(s for s in ex["planned"] if s["id"] == "eggplant")["pose"]
+    assert egg[1] == pytest.approx(0.02 + 0.05, abs=0.015)
     assert all(d["distance_m"] < 0.015 for d in ex["difference"])
     (remembered,) = out["remembered"]
     assert (memory / f"{remembered}.yaml").exists()
