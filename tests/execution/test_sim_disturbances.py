@@ -157,6 +157,18 @@ def test_an_object_removed_stops_the_run_and_nothing_is_remembered(capsys, tmp_p
     assert not out.get("remembered") and not list(memory.glob("robot_*.yaml"))
 
 
+@pytest.mark.slow  # one simulated run: ~15 s
+def test_an_open_loop_run_that_ends_off_the_plan_says_so(capsys, tmp_path):
+    # Nobody looks (--no-look), but the plant's end state shows the eggplant fell out of a
+    # slipping grasp, far from where the plan set it; nothing is remembered.
+    _, out, err, memory = _run(capsys, tmp_path, "--no-look", "--disturb", "slip:eggplant")
+    off = out["executed"]["off_plan"]
+    assert [d["id"] for d in off] == ["eggplant"], off
+    assert off[0]["distance_m"] > 0.2
+    assert "twin run: the simulated table ended off the plan: eggplant is" in err
+    assert not out.get("remembered") and not list(memory.glob("robot_*.yaml"))
+
+
 def test_disturb_is_only_for_the_simulation(capsys):
     from twin.cli import main
 

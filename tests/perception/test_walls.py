@@ -194,9 +194,15 @@ def test_a_known_object_measured_far_off_its_size_is_reported():
     assert abs(obs.scene.get("cup").size[2] - 0.09) <= 0.010
 
 
-def test_an_open_loop_run_that_ends_off_the_plan_says_so(tmp_path, capsys, monkeypatch):
-    # Perception without giving walls back (the old split) plans the cup 5 cm tall; nobody
-    # looks (--no-look), but the plant's end state shows the cup was not set where planned.
+def test_an_open_loop_run_on_a_misperceived_height_says_the_grasp_slipped(
+    tmp_path, capsys, monkeypatch
+):
+    # Perception without giving walls back (the old split) reads the saucer 5 cm tall and
+    # plans the cup on it, 37 mm above where it stands; nobody looks (--no-look). The
+    # friction grasp takes the cup that much lower in the fingers, and as it is set down the
+    # table pushes it up the pads: the plant reports the slip and leaves the cup where
+    # planned (within tolerance: not off the plan), and a run whose grasp slipped is not
+    # remembered. (A run that does end off the plan: tests/execution/test_sim_disturbances.py.)
     import twin.perception.observe as observe
     from twin.cli import main
 
@@ -208,6 +214,12 @@ def test_an_open_loop_run_that_ends_off_the_plan_says_so(tmp_path, capsys, monke
         + ["--json", "--no-look"]
     )
     captured = capsys.readouterr()
-    off = json.loads(captured.out)["executed"]["off_plan"]
-    assert [d["id"] for d in off] == ["cup"], off
-    assert "the simulated table ended off the plan: cup is" in captured.err
+    out = json.loads(captured.out)
+    planned_saucer = next(s for s in out["steps"][-1]["state"] if s["id"] == "saucer")
+    assert planned_saucer["size"][2] > 0.04, planned_saucer
+    executed = out["executed"]
+    (slip,) = executed["slips"]
+    assert slip["id"] == "cup" and slip["drift_m"] > 0.02, slip
+    assert "twin run: the grasp of cup slipped" in captured.err
+    assert executed["off_plan"] == [], executed["off_plan"]
+    assert not out.get("remembered") and not out.get("remembered_arrangements")
