@@ -101,21 +101,30 @@ def _run(capsys, tmp_path, *extra):
     return rc, json.loads(captured.out), captured.err, memory
 
 
-@pytest.mark.slow  # a simulated run, a look, a re-plan and a second run: ~25 s
-def test_a_nudge_after_release_is_seen_replanned_and_recovered(capsys, tmp_path):
+@pytest.mark.slow  # a simulated run, a look and a re-plan: ~20 s
+def test_a_nudge_after_release_is_seen_and_replanned_and_a_relation_still_holding_costs_no_move(
+    capsys, tmp_path
+):
+    # 5 cm behind where it was set, the eggplant is still right of the plate: the look sees
+    # the nudge and re-plans from the table as seen, and the re-plan moves nothing (a
+    # relation that already holds costs no move). A re-plan that picks again is
+    # test_a_slipped_grasp_is_seen_and_the_object_picked_again.
     rc, out, err, memory = _run(capsys, tmp_path, "--disturb", "nudge:eggplant:0:0.05")
     assert rc == 0, err
     ex = out["executed"]
     assert out["disturbances"] == [Disturbance("nudge", "eggplant", 0.0, 0.05).to_json()]
-    first = ex["looks"][0]
-    assert first["action"] == "replan"
-    (dev,) = first["deviations"]
+    (only,) = ex["looks"]
+    assert only["action"] == "replan"
+    (dev,) = only["deviations"]
     assert dev["id"] == "eggplant" and dev["distance_m"] == pytest.approx(0.05, abs=0.005)
     assert ex["loop"] == "done" and ex["replans"] == 1 and ex["satisfied"] is True
-    assert [look["action"] for look in ex["looks"]][-1] == "continue"
-    # `executed` reports the table as seen, the plan's final state and the difference.
+    assert [e["event"] for e in ex["log"]].count("grasped eggplant") == 1
+    # `executed` reports the table as seen, the re-plan's final state (the nudged eggplant
+    # left where it is) and the difference.
     assert ex["state"] == ex["observed"]
     assert {s["id"] for s in ex["planned"]} == {"eggplant", "plate"}
+    egg = next(s for s in ex["planned"] if s["id"] == "eggplant")["pose"]
+    assert egg[1] == pytest.approx(0.02 + 0.05, abs=0.015)
     assert all(d["distance_m"] < 0.015 for d in ex["difference"])
     (remembered,) = out["remembered"]
     assert (memory / f"{remembered}.yaml").exists()
@@ -145,6 +154,18 @@ def test_an_object_removed_stops_the_run_and_nothing_is_remembered(capsys, tmp_p
     ex = out["executed"]
     assert ex["loop"] == "stopped" and ex["satisfied"] is False
     assert ex["completed"] is False
+    assert not out.get("remembered") and not list(memory.glob("robot_*.yaml"))
+
+
+@pytest.mark.slow  # one simulated run: ~15 s
+def test_an_open_loop_run_that_ends_off_the_plan_says_so(capsys, tmp_path):
+    # Nobody looks (--no-look), but the plant's end state shows the eggplant fell out of a
+    # slipping grasp, far from where the plan set it; nothing is remembered.
+    _, out, err, memory = _run(capsys, tmp_path, "--no-look", "--disturb", "slip:eggplant")
+    off = out["executed"]["off_plan"]
+    assert [d["id"] for d in off] == ["eggplant"], off
+    assert off[0]["distance_m"] > 0.2
+    assert "twin run: the simulated table ended off the plan: eggplant is" in err
     assert not out.get("remembered") and not list(memory.glob("robot_*.yaml"))
 
 
