@@ -16,6 +16,8 @@ gripper:
   max_opening_m: 0.110
   min_opening_m: 0.0
   force_n: 20.0
+  min_force_n: 3.0
+  max_force_n: 40.0
   tcp_offset_m: 0.190
   length_m: 0.205
   # Pads and housing as models/rg2/rg2.urdf draws them (tests/cell/test_models.py checks).

@@ -57,8 +57,11 @@ class GripperConfig:
     max_opening_m: float = 0.110
     # Smallest opening, metres.
     min_opening_m: float = 0.0
-    # Default grip force, newtons (RG2: 3..40 N).
+    # Default grip force, newtons.
     force_n: float = 20.0
+    # The force range the RG2 accepts, newtons (OnRobot's datasheet: 3-40 N).
+    min_force_n: float = 3.0
+    max_force_n: float = 40.0
     # Distance from the flange (tool0) to the TCP between the pads along the tool axis.
     tcp_offset_m: float = 0.190
     # Distance from the flange to the fingertips along the tool axis.

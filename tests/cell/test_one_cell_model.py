@@ -124,3 +124,17 @@ def test_the_simulator_follows_the_cell(edited_cell, monkeypatch):
     monkeypatch.delenv("TWIN_CELL")
     shipped = look_camera_pose(station=build_station(scene))
     assert np.linalg.norm(moved[:3, 3] - shipped[:3, 3]) == pytest.approx(0.02, abs=1e-6)
+
+
+def test_the_gripper_gate_follows_the_cells_force_range(tmp_path, monkeypatch):
+    from twin.errors import ExecutionError
+    from twin.execution.gripper import check_gripper_command
+
+    check_gripper_command(0.05, 20.0)
+    data = yaml.safe_load(DEFAULT_CELL_FILE.read_text())
+    data["gripper"]["max_force_n"] = 15.0
+    path = tmp_path / "cell.yaml"
+    path.write_text(yaml.safe_dump(data))
+    monkeypatch.setenv("TWIN_CELL", str(path))
+    with pytest.raises(ExecutionError, match="3-15 N"):
+        check_gripper_command(0.05, 20.0)

@@ -13,10 +13,6 @@ from typing import Protocol, runtime_checkable
 from twin.cell import cell_config
 from twin.errors import ExecutionError
 
-# The RG2's force range (OnRobot RG2 datasheet: 3-40 N).
-RG2_MIN_FORCE_N = 3.0
-RG2_MAX_FORCE_N = 40.0
-
 
 @runtime_checkable
 class Gripper(Protocol):
@@ -63,10 +59,10 @@ def check_gripper_command(width_m: float, force_n: float) -> None:
             f"gripper width {width_m * 1000:.1f} mm is outside the RG2 stroke "
             f"0-{stroke * 1000:.0f} mm; the motion plan is wrong, re-plan"
         )
-    if not RG2_MIN_FORCE_N - 1e-9 <= force_n <= RG2_MAX_FORCE_N + 1e-9:
+    low, high = cell_config().gripper.min_force_n, cell_config().gripper.max_force_n
+    if not low - 1e-9 <= force_n <= high + 1e-9:
         raise ExecutionError(
-            f"gripper force {force_n:.1f} N is outside the RG2 range "
-            f"{RG2_MIN_FORCE_N:.0f}-{RG2_MAX_FORCE_N:.0f} N"
+            f"gripper force {force_n:.1f} N is outside the RG2 range {low:.0f}-{high:.0f} N"
         )
 
 
