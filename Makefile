@@ -31,7 +31,7 @@ demo: install
 lint: install
 	$(BIN)/ruff check twin tests benchmarks
 	$(BIN)/ruff format --check twin tests benchmarks
-	$(BIN)/lint-imports
+	$(BIN)/lint-imports --no-cache
 
 format: install
 	$(BIN)/ruff format twin tests benchmarks
