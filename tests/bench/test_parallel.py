@@ -63,3 +63,22 @@ def test_ray_on_a_local_instance_gives_the_same_results(sequential):
         init=lambda **kw: ray.init(num_cpus=2, **kw),
     )
     assert [_timeless(r.to_json()) for r in runs] == [_timeless(r.to_json()) for r in seq]
+
+
+def test_batches_keep_one_scene_on_one_worker_and_cover_every_pair_once():
+    from types import SimpleNamespace
+
+    from twin.bench.parallel import batches
+
+    tasks = [SimpleNamespace(scene_path=Path(f"s{k % 3}.yaml"), id=str(k)) for k in range(30)]
+    pairs = [(m * 30 + j, m, t) for m in range(2) for j, t in enumerate(tasks)]
+    two = batches(pairs, 2)
+    # Every pair once, and a batch never mixes methods or scenes.
+    assert sorted(p[0] for b in two for p in b) == list(range(60))
+    assert all(len({(p[1], p[2].scene_path) for p in b}) == 1 for b in two)
+    # 6 (method, scene) groups of 10, none above half a worker's share (15): not split.
+    assert sorted(len(b) for b in two) == [10] * 6
+    # With 8 workers a group is split to at most ceil(60 / 16) = 4 pairs, largest first.
+    eight = batches(pairs, 8)
+    assert max(len(b) for b in eight) <= 4
+    assert [len(b) for b in eight] == sorted((len(b) for b in eight), reverse=True)

@@ -13,6 +13,7 @@ RRT-Connect may find another (equally checked) path on another worker.
 
 from __future__ import annotations
 
+import math
 import os
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -52,6 +53,9 @@ class _Worker:
         run = run_task(task, self.methods[method_index], execute=self.execute, **self.spec.run_kw)
         return index, run
 
+    def run_batch(self, batch: Sequence[tuple[int, int, Task]]):
+        return [self.run(*job) for job in batch]
+
 
 _WORKER: _Worker | None = None
 
@@ -64,8 +68,8 @@ def _init(spec: RunSpec) -> None:
     _WORKER = _Worker(spec)
 
 
-def _run(job: tuple[int, int, Task]):
-    return _WORKER.run(*job)
+def _run(batch: Sequence[tuple[int, int, Task]]):
+    return _WORKER.run_batch(batch)
 
 
 def _pairs(spec: RunSpec, tasks: Sequence[Task]) -> list[tuple[int, int, Task]]:
@@ -73,15 +77,38 @@ def _pairs(spec: RunSpec, tasks: Sequence[Task]) -> list[tuple[int, int, Task]]:
     return [(i * len(tasks) + j, i, t) for i in range(len(spec.names)) for j, t in enumerate(tasks)]
 
 
+def batches(pairs: Sequence[tuple[int, int, Task]], jobs: int) -> list[list[tuple[int, int, Task]]]:
+    """The pairs in batches of one method and one scene, largest first.
+
+    A worker caches the stations and collision models of the scenes it has seen (the
+    verifiers' caches), so handing one scene's tasks to one worker builds each scene
+    once; handed out one by one, every worker built nearly every scene and ``--jobs 2``
+    ran no faster than ``--jobs 1`` (27.2 s against 27.5 s on 191 tasks). A scene's batch
+    is split only where it exceeds half a worker's share, so the workers stay balanced;
+    largest first keeps the last batches small.
+    """
+    groups: dict[tuple[int, str], list[tuple[int, int, Task]]] = {}
+    for pair in pairs:
+        groups.setdefault((pair[1], str(pair[2].scene_path)), []).append(pair)
+    most = max(1, math.ceil(len(pairs) / (2 * max(1, jobs))))
+    out: list[list[tuple[int, int, Task]]] = []
+    for group in groups.values():
+        pieces = math.ceil(len(group) / most)
+        size = math.ceil(len(group) / pieces)
+        out.extend(group[k : k + size] for k in range(0, len(group), size))
+    return sorted(out, key=len, reverse=True)  # stable: equal sizes keep their order
+
+
 def _collect(results, n: int, progress: bool, names: Sequence[str], tasks: Sequence[Task]):
     from tqdm import tqdm
 
     runs: list = [None] * n
     with tqdm(total=n, desc="twin bench", unit="task", disable=not progress) as bar:
-        for index, run in results:
-            runs[index] = run
-            bar.set_postfix_str(f"{run.method} {run.task.id}")
-            bar.update(1)
+        for batch in results:
+            for index, run in batch:
+                runs[index] = run
+                bar.set_postfix_str(f"{run.method} {run.task.id}")
+                bar.update(1)
     return runs
 
 
@@ -95,7 +122,11 @@ def run_parallel(spec: RunSpec, tasks: Sequence[Task], *, jobs: int, progress: b
     ctx = mp.get_context("spawn")  # Drake, OMPL and torch are not fork-safe
     with ctx.Pool(jobs, initializer=_init, initargs=(spec,)) as pool:
         return _collect(
-            pool.imap_unordered(_run, pairs, chunksize=1), len(pairs), progress, spec.names, tasks
+            pool.imap_unordered(_run, batches(pairs, jobs), chunksize=1),
+            len(pairs),
+            progress,
+            spec.names,
+            tasks,
         )
 
 
@@ -136,7 +167,9 @@ def run_on_ray(
         ]
         pool = ActorPool(actors)
         pairs = _pairs(spec, tasks)
-        results = pool.map_unordered(lambda a, job: a.run.remote(*job), pairs)
+        results = pool.map_unordered(
+            lambda a, batch: a.run_batch.remote(batch), batches(pairs, len(actors))
+        )
         return _collect(results, len(pairs), progress, spec.names, tasks)
     finally:
         if started:
