@@ -31,6 +31,7 @@ from twin.reasoning.preferences.memory import (
     RestoreClause,
     memory_json,
     reading_words,
+    restore_rounds,
     with_memory,
 )
 from twin.relations import KEEP_POSITION_TOL, KEEP_YAW_TOL_DEG, holds
@@ -127,6 +128,9 @@ def _plan_clause(
     feedback: list[str] = []
     findings: list[tuple[Finding, ...]] = []
     rejected: list[Rejection] = []
+    # A restore goal of several objects may need a round per object (the reach check
+    # stops at the first move it cannot do).
+    max_rounds = restore_rounds(clause, max_rounds)
     for round_no in range(1, max_rounds + 1):
         request = StepRequest(
             scene=current,

@@ -27,13 +27,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from twin.geometry import in_convex, wrap_angle
+from twin.footprints import finger_blockers
+from twin.geometry import in_convex, polygon_gap, wrap_angle
 from twin.plan import Move, Refusal
 from twin.reasoning import freespace
 from twin.reasoning.preferences.arrangement import Arrangement
 from twin.reasoning.preferences.rules import Rule, rule_for
+from twin.reasoning.stacking import fingers_inside
 from twin.relations import RELATIONS, Relation, direction_deg, gap, holds
 from twin.scene import ObjectState, Pose2, Scene, overlaps, rests_on
+from twin.verification.margin import margin_check
 
 # An object within these of its remembered place (shifted) is left where it is.
 KEEP_DISTANCE = 0.015
@@ -48,6 +51,8 @@ TOGETHER_GAP = 0.055
 NEIGHBOURS = 2
 # How far from its remembered place a taken spot may send an object.
 SEARCH_DISTANCE = 0.25
+# Tries of the placement with an object that found no place moved to the front.
+MAX_REORDERS = 4
 _AXIS = {
     k.name: math.degrees(math.atan2(k.direction[1], k.direction[0]))
     for k in RELATIONS.values()
@@ -67,6 +72,34 @@ class Unknown:
         plural = self.label.endswith("s") and not self.label.endswith("ss")
         verb = "belong" if plural else "belongs"
         return f"I don't know where the {self.label} {verb} ({self.why})"
+
+
+@dataclass(frozen=True)
+class Repair:
+    """What earlier rejected proposals of the same goal teach the next one (all typed, from
+    the verifier's findings): the default is the first proposal's."""
+
+    # Least gap to other objects of every placed pose (the verifier's geometry check wants
+    # 5 mm; freespace.MIN_CLEARANCE keeps a millimetre over it).
+    clearance: float = freespace.MIN_CLEARANCE
+    # Wider least gaps for single objects whose place the fingers or the arm hit.
+    wide: tuple[tuple[str, float], ...] = ()
+    # The cell's position error the planar relations must hold by (verification's margin
+    # check; None: models/cell.yaml's).
+    position_error_m: float | None = None
+    # Poses rejected before, per object: none within freespace.EXCLUDE_RADIUS is proposed.
+    excluded: tuple[tuple[str, Pose2], ...] = ()
+    # Objects whose ideal yaw is turned a quarter (the fingers then close along the other
+    # axis, after an open-gripper hit at the place).
+    turned: frozenset[str] = frozenset()
+    # (first, then): first moves before then (a pick blocked by an object being restored).
+    before: tuple[tuple[str, str], ...] = ()
+
+    def clearance_of(self, oid: str) -> float:
+        return max([self.clearance, *(c for i, c in self.wide if i == oid)])
+
+    def excluded_of(self, oid: str) -> list[Pose2]:
+        return [p for i, p in self.excluded if i == oid]
 
 
 @dataclass(frozen=True)
@@ -158,6 +191,7 @@ def build_goal(
     older: tuple[Arrangement, ...] = (),
     clearance: float = freespace.MIN_CLEARANCE,
     extra_rules: dict[str, Rule] | None = None,
+    repair: Repair | None = None,
 ) -> RestoreGoal | Refusal:
     """The goal that restores ``memory`` on ``scene`` for the objects in ``scope``.
 
@@ -170,7 +204,16 @@ def build_goal(
         clearance: Least gap to other objects of a searched pose.
         extra_rules: Rules for unseen objects from elsewhere (an LLM's summary), by id;
             used where the memory's own placements teach none.
+        repair: What rejected proposals taught (exclusions, turns, order, wider gaps);
+            its clearance replaces ``clearance`` when given.
     """
+    repair = repair if repair is not None else Repair(clearance=clearance)
+    error_m = repair.position_error_m
+    if error_m is None:
+        # start-up: the cell model is read once, on the first goal.
+        from twin.cell import load_cell_config
+
+        error_m = load_cell_config().verification.position_error_m
     ids = list(scene.ids) if scope is None else list(scope)
     present = set(scene.ids)
     source: dict[str, Arrangement] = {}
@@ -352,54 +395,140 @@ def build_goal(
             final[oid] = cur.moved(peer.pose)
         moving.append(oid)
         ghosts.append(final[oid])
+
     # Place each moving object: its goal pose, else the nearest free one where its relations
-    # hold, among the objects that stay and those placed before it.
-    placed: dict[str, ObjectState] = {}
-    staying = [o for o in scene.objects if o.id not in moving]
-    for oid in moving:
-        goal = final[oid]
-        settled = [*staying, *placed.values()]
-        work = Scene(scene.name, scene.workspace, (*settled, scene.get(oid)))
-        settled_ids = {o.id for o in settled} | {oid}
-        mine = [r for r in relations if oid in r.args and all(a in settled_ids for a in r.args)]
+    # hold (by the cell's position error, as the verifier's margin check asks), clear of the
+    # objects that stay and those placed before it by the verifier's clearance, with room for
+    # the RG2's open fingers (inside a container's walls where it goes into one).
+    failed: list[str] = []
 
-        def accept(cand: ObjectState, mine=mine, work=work) -> bool:
-            trial = work.replaced(cand)
-            if any(
-                o.id != cand.id
-                and overlaps(cand, o)
-                and not rests_on(trial, cand, o)
-                and not rests_on(trial, o, cand)
-                for o in trial.objects
-            ):
-                return False
-            return all(holds(trial, r) for r in mine)
+    def place_all(order: list[str], modes: tuple[bool, ...]) -> dict[str, ObjectState] | Refusal:
+        placed: dict[str, ObjectState] = {}
+        staying = [o for o in scene.objects if o.id not in moving]
+        for oid in order:
+            goal = final[oid]
+            if oid in repair.turned:
+                goal = goal.moved(
+                    Pose2(goal.pose.x, goal.pose.y, goal.pose.yaw + math.pi / 2), on=goal.on
+                )
+            settled = [*staying, *placed.values()]
+            work = Scene(scene.name, scene.workspace, (*settled, scene.get(oid)))
+            settled_ids = {o.id for o in settled} | {oid}
+            mine = [r for r in relations if oid in r.args and all(a in settled_ids for a in r.args)]
+            gap_min = repair.clearance_of(oid)
+            excluded = repair.excluded_of(oid)
+            box = work.get(goal.on) if goal.on is not None and work.has(goal.on) else None
+            container = box is not None and bool(box.container)
 
-        if goal.on is not None:
-            # Into or onto a support: the free spot nearest the remembered one, on a fine
-            # grid (contents stand close together).
-            near = _search_on_support(work, oid, work.get(goal.on), accept, ideal=goal.pose)
-            if near is not None:
-                placed[oid] = near
-                continue
-        found = freespace.rank(
-            work,
-            oid,
-            ideals=[goal.pose],
-            accept=accept,
-            on=goal.on,
-            max_distance=SEARCH_DISTANCE,
-            min_clearance=clearance,
-        )
-        if not found and goal.on is not None:
-            inside = _search_on_support(work, oid, work.get(goal.on), accept)
-            if inside is not None:
-                placed[oid] = inside
-                continue
-        if not found:
-            what = " and ".join(str(r) for r in mine) or "its remembered place"
-            return Refusal(f"no free place for {oid} where {what} holds on the table as it is now")
-        placed[oid] = found[0].obj
+            def accept(
+                cand: ObjectState,
+                mine=mine,
+                work=work,
+                gap_min=gap_min,
+                fingers=True,
+                box=box,
+                excluded=excluded,
+                container=container,
+            ) -> bool:
+                if any(
+                    math.hypot(cand.pose.x - p.x, cand.pose.y - p.y) < freespace.EXCLUDE_RADIUS
+                    for p in excluded
+                ):
+                    return False
+                trial = work.replaced(cand)
+                for o in trial.objects:
+                    if o.id == cand.id or rests_on(trial, cand, o) or rests_on(trial, o, cand):
+                        continue
+                    reach = (
+                        math.hypot(cand.length, cand.width) / 2 + math.hypot(o.length, o.width) / 2
+                    )
+                    if math.hypot(cand.pose.x - o.pose.x, cand.pose.y - o.pose.y) > reach + gap_min:
+                        continue
+                    if overlaps(cand, o):
+                        return False
+                    if polygon_gap(cand.footprint(), o.footprint()) < gap_min:
+                        return False
+                if not all(holds(trial, r) for r in mine):
+                    return False
+                margin = margin_check(work, trial, mine, error_m=error_m)
+                if margin is not None and not margin.ok:
+                    return False
+                if not fingers:
+                    return True
+                if container and not (
+                    fingers_inside(cand, box)
+                    or freespace.release_drop(cand, box) <= freespace.MAX_RELEASE_DROP_M
+                ):
+                    return False
+                return not finger_blockers(trial, cand, on=cand.on)
+
+            found_obj = None
+            # With room for the fingers first; only where none is left, without (the verifier
+            # then judges the grasp itself).
+            for fingers in modes:
+
+                def test(c: ObjectState, accept=accept, f=fingers) -> bool:
+                    return accept(c, fingers=f)
+
+                if goal.on is not None:
+                    # Into or onto a support: the free spot nearest the remembered one, on a fine
+                    # grid (contents stand close together).
+                    found_obj = _search_on_support(
+                        work, oid, work.get(goal.on), test, ideal=goal.pose
+                    )
+                    if found_obj is not None:
+                        break
+                found = freespace.rank(
+                    work,
+                    oid,
+                    ideals=[goal.pose],
+                    accept=test,
+                    on=goal.on,
+                    excluded=excluded,
+                    max_distance=SEARCH_DISTANCE,
+                    min_clearance=gap_min,
+                )
+                if found:
+                    found_obj = found[0].obj
+                    break
+                if goal.on is not None:
+                    found_obj = _search_on_support(work, oid, work.get(goal.on), test)
+                    if found_obj is not None:
+                        break
+            if found_obj is None:
+                failed.append(oid)
+                what = " and ".join(str(r) for r in mine) or "its remembered place"
+                return Refusal(
+                    f"no free place for {oid} where {what} holds on the table as it is now"
+                )
+            placed[oid] = found_obj
+        return placed
+
+    # Every object with room for its fingers where it can have it; where that leaves a later
+    # one no place (a crowded container), none is given that room (the verifier judges).
+    # An object that finds no place among those placed before it (a gap between two
+    # neighbours narrower than it with the clearance) is placed first on the next try, right
+    # after its support, and the others then keep their relations to it.
+    placed: dict[str, ObjectState] | Refusal = Refusal("nothing placed")
+    for modes in ((True, False), (False,)):
+        order = list(moving)
+        for _ in range(min(len(moving), MAX_REORDERS) + 1):
+            placed = place_all(order, modes)
+            if not isinstance(placed, Refusal):
+                break
+            late = failed[-1]
+            if order.index(late) == 0:
+                break
+            order.remove(late)
+            on = final[late].on
+            at = order.index(on) + 1 if on in order else 0
+            if at >= len(order) or order[at] == late:
+                break
+            order.insert(at, late)
+        if not isinstance(placed, Refusal):
+            break
+    if isinstance(placed, Refusal):
+        return placed
     # Relations the goal keeps: those over objects on the table now.
     goal_relations = tuple(dict.fromkeys(r for r in relations if all(a in present for a in r.args)))
     final_scene = scene.replaced(*placed.values())
@@ -415,7 +544,7 @@ def build_goal(
     stuck = _stuck(scene, final_scene, source, present, anchor, placed)
     if stuck is not None:
         return Refusal(stuck)
-    execution = _execution_order(scene, placed)
+    execution = _execution_order(scene, placed, repair.before)
     return RestoreGoal(
         arrangement=memory,
         used=tuple(dict.fromkeys([memory, *source.values()])),
@@ -430,32 +559,47 @@ def build_goal(
     )
 
 
-def _execution_order(scene: Scene, placed: dict[str, ObjectState]) -> list[ObjectState]:
-    """Moves in an order where none lands on a spot another still occupies, supports first."""
+def _execution_order(
+    scene: Scene, placed: dict[str, ObjectState], before: tuple[tuple[str, str], ...] = ()
+) -> list[ObjectState]:
+    """Moves in an order where none lands on a spot another still occupies, supports first,
+    and each ``before`` pair in its order; among the moves that may go next, the one whose
+    pick and place leave the open fingers the most room among the objects as they stand
+    then (an object whose pick a neighbour being restored blocks goes after it)."""
     left = dict(placed)
     current = {o.id: o for o in scene.objects}
     out: list[ObjectState] = []
     while left:
-        ready = None
+        now = Scene(scene.name, scene.workspace, tuple(current.values()))
+        best, best_cost = None, None
         for oid, goal in left.items():
             if goal.on is not None and goal.on in left:
                 continue  # its support moves first
             if any(r.on == oid for r in current.values() if r.id in left):
                 continue  # what rests on it leaves first
-            blocked = any(
-                other != oid
-                and other in left
-                and overlaps(goal, current[other])
-                and current[other].id != goal.on
+            if any(first in left and then == oid for first, then in before):
+                continue  # the verifier found its pick blocked by one still to move
+            lands = sum(
+                1
                 for other in left
+                if other != oid
+                and current[other].id != goal.on
+                and (
+                    overlaps(goal, current[other])
+                    or polygon_gap(goal.footprint(), current[other].footprint())
+                    < freespace.MIN_CLEARANCE
+                )
             )
-            if not blocked:
-                ready = oid
-                break
-        if ready is None:
-            ready = next(iter(left))
-        out.append(left.pop(ready))
-        current[ready] = out[-1]
+            fingers = len(finger_blockers(now, current[oid])) + len(
+                finger_blockers(now, current[oid], goal.pose, on=goal.on)
+            )
+            cost = (lands, fingers)
+            if best_cost is None or cost < best_cost:
+                best, best_cost = oid, cost
+        if best is None:
+            best = next(iter(left))
+        out.append(left.pop(best))
+        current[best] = out[-1]
     return out
 
 

@@ -12,10 +12,11 @@ from __future__ import annotations
 import datetime as _dt
 import re
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from twin.plan import (
+    Finding,
     ParsedClause,
     ParsedInstruction,
     Refusal,
@@ -24,15 +25,21 @@ from twin.plan import (
 )
 from twin.reasoning import freespace
 from twin.reasoning.preferences.arrangement import Arrangement, scene_file_arrangement
-from twin.reasoning.preferences.goal import RestoreGoal, build_goal
+from twin.reasoning.preferences.goal import Repair, RestoreGoal, build_goal
 from twin.reasoning.preferences.reading import LATEST, NAME, RestoreAsk, read_restore
 from twin.reasoning.preferences.rules import Rule
 from twin.scene import Scene
 
 # An arrangement is of this table when it holds at least this share of today's objects.
 MIN_SHARED = 0.4
-# Least clearances of a searched pose, per proposal round (the RG2's open fingers need room).
-ROUND_CLEARANCES = (0.0, freespace.MIN_CLEARANCE, 0.015)
+# Least clearance of a placed pose to other objects on the first proposal (over the twin
+# verifier's 5 mm), and the wider ones an object gets after its place was hit (by the open
+# fingers, the carried object or the arm), per such rejection.
+ROUND_CLEARANCES = (freespace.MIN_CLEARANCE, 0.015, 0.025)
+# Proposal rounds a restore clause gets beyond the pipeline's: the verifier's reach check
+# stops at the first move it cannot do, so a goal of several objects may need one round
+# for each of them (at most this many more).
+RESTORE_EXTRA_ROUNDS = 4
 
 
 @dataclass(frozen=True)
@@ -167,7 +174,12 @@ def memory_json(goal: RestoreGoal, ask: RestoreAsk, reading: str) -> dict:
 
 
 def restore_clause(
-    text: str, scene: Scene, memory: PreferenceMemory, *, clearance: float | None = None
+    text: str,
+    scene: Scene,
+    memory: PreferenceMemory,
+    *,
+    clearance: float | None = None,
+    repair: Repair | None = None,
 ) -> RestoreClause | ParsedClause | None:
     """The restore clause of an instruction (a refusal's clause carries ``error``), or None
     when the instruction is no restore request."""
@@ -205,6 +217,7 @@ def restore_clause(
         older=older,
         clearance=clearance if clearance is not None else ROUND_CLEARANCES[0],
         extra_rules=extra,
+        repair=repair,
     )
     if isinstance(goal, Refusal):
         return RestoreClause(text=text, error=goal.reason, ask=ask)
@@ -250,6 +263,20 @@ class MemoryPlanner:
         self.inner = inner
         self.memory = memory
         self.name = inner.name
+        # Goals re-built for a repair, by (clause, repair), with the scene they were built on:
+        # each round re-derives the earlier rounds' goals, which are then not searched again.
+        self._rebuilt: dict[tuple[str, Repair], tuple[Scene, object]] = {}
+
+    def _rebuild(self, request: StepRequest, repair: Repair):
+        key = (request.clause, repair)
+        hit = self._rebuilt.get(key)
+        if hit is not None and hit[0] is request.scene:
+            return hit[1]
+        again = restore_clause(request.clause, request.scene, self.memory, repair=repair)
+        if len(self._rebuilt) > 64:
+            self._rebuilt.clear()
+        self._rebuilt[key] = (request.scene, again)
+        return again
 
     @property
     def llm_calls(self) -> int:
@@ -265,14 +292,28 @@ class MemoryPlanner:
         if parsed.error or parsed.goal is None:
             return Refusal(parsed.error or f"no placement was understood in '{request.clause}'")
         goal = parsed.goal
-        rounds = len(request.feedback)
-        if rounds:
-            # A rejected proposal: the same goal with more room around each searched pose.
-            clearance = ROUND_CLEARANCES[min(rounds, len(ROUND_CLEARANCES) - 1)]
-            again = restore_clause(request.clause, request.scene, self.memory, clearance=clearance)
-            if isinstance(again, RestoreClause) and again.goal is not None and not again.error:
-                if set(again.goal.moved) <= set(parsed.moved):
-                    goal = again.goal
+        # Re-derive each rejected round's goal and what its findings teach (the planner
+        # keeps no state: the same findings give the same repairs).
+        repair = Repair(clearance=ROUND_CLEARANCES[0])
+        for round_no, found in enumerate(request.findings):
+            learnt = learn(repair, goal, found, round_no=round_no)
+            if isinstance(learnt, Refusal):
+                words = request.feedback[round_no] if round_no < len(request.feedback) else ""
+                return Refusal(f"{learnt.reason}: {words}" if words else learnt.reason)
+            repair = learnt
+            again = self._rebuild(request, repair)
+            if not _usable(again, parsed) and repair.clearance > ROUND_CLEARANCES[0]:
+                # Too tight for the wider margin everywhere: the exclusions alone.
+                repair = replace(repair, clearance=ROUND_CLEARANCES[0])
+                again = self._rebuild(request, repair)
+            if not _usable(again, parsed):
+                why = getattr(again, "error", None) or "no other placement"
+                last = request.feedback[-1] if request.feedback else ""
+                return Refusal(
+                    f"no other placement restores the arrangement ({why})"
+                    + (f"; the last one was rejected: {last}" if last else "")
+                )
+            goal = again.goal
         return StepProposal(
             clause=request.clause,
             placements=goal.placements,
@@ -280,6 +321,77 @@ class MemoryPlanner:
             reference=goal.arrangement.id,
             notes=reading_words(goal, request.scene, parsed.ask),
         )
+
+
+def _usable(clause, parsed: RestoreClause) -> bool:
+    """Whether a re-built restore clause has a goal within the first one's objects."""
+    return (
+        isinstance(clause, RestoreClause)
+        and clause.goal is not None
+        and not clause.error
+        and set(clause.goal.moved) <= set(parsed.moved)
+    )
+
+
+def restore_rounds(clause: ParsedClause, max_rounds: int) -> int:
+    """Proposal rounds for a clause: a restore goal of several objects gets one more round
+    per object beyond the first (at most RESTORE_EXTRA_ROUNDS more)."""
+    if not isinstance(clause, RestoreClause) or clause.goal is None or max_rounds < 1:
+        return max_rounds
+    return max_rounds + min(max(len(clause.goal.placements) - 1, 0), RESTORE_EXTRA_ROUNDS)
+
+
+def learn(
+    repair: Repair, goal: RestoreGoal, findings: Sequence[Finding], *, round_no: int
+) -> Repair | Refusal:
+    """The repair after a rejected proposal of ``goal``, from its typed findings.
+
+    - a place the fingers, the carried object or the arm hit, or out of reach: that pose is
+      excluded, the object gets more room around it, and after an open-gripper hit its
+      fingers close along the other axis;
+    - a pick blocked by an object the goal restores: that one moves first (or after it,
+      where it was already placed in the way);
+    - a pick blocked by anything else (a bystander, the arm's reach): no placement of the
+      goal changes it, so it is a Refusal;
+    - no finding at all (geometry, margin): more room around every placed pose.
+    """
+    order = [m.id for m in goal.placements]
+    poses = {m.id: m.pose for m in goal.placements}
+    excluded = list(repair.excluded)
+    turned = set(repair.turned)
+    wide = dict(repair.wide)
+    before = list(repair.before)
+    clearance = repair.clearance
+    if not findings:
+        clearance = ROUND_CLEARANCES[min(round_no + 1, len(ROUND_CLEARANCES) - 1)]
+    for f in findings:
+        oid = f.object_id
+        if oid is None or oid not in poses:
+            continue
+        if f.phase == "pick":
+            blockers = [b for b in f.blocking if b in poses and b != oid]
+            if not blockers:
+                return Refusal(f"{oid} cannot be picked where it stands, whatever goes where")
+            for b in blockers:
+                pair = (oid, b) if order.index(b) < order.index(oid) else (b, oid)
+                if pair[::-1] in before:
+                    return Refusal(f"{oid} and {b} are each in the way of the other's pick")
+                if pair not in before:
+                    before.append(pair)
+            continue
+        excluded.append((oid, poses[oid]))
+        steps = sum(1 for i, _ in repair.excluded if i == oid) + 1
+        wide[oid] = ROUND_CLEARANCES[min(steps, len(ROUND_CLEARANCES) - 1)]
+        if f.open_gripper_hit or (f.reason == "collision" and f.keyframe == "release"):
+            turned ^= {oid}
+    return replace(
+        repair,
+        clearance=clearance,
+        wide=tuple(wide.items()),
+        excluded=tuple(excluded),
+        turned=frozenset(turned),
+        before=tuple(before),
+    )
 
 
 def memory_from_scene_files(paths: Sequence, *, today: str | None = None) -> PreferenceMemory:
