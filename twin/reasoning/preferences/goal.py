@@ -52,7 +52,9 @@ NEIGHBOURS = 2
 # How far from its remembered place a taken spot may send an object.
 SEARCH_DISTANCE = 0.25
 # Tries of the placement with an object that found no place moved to the front.
-MAX_REORDERS = 4
+MAX_REORDERS = 2
+# Exact candidate tests per object and search mode at most.
+ACCEPT_BUDGET = 400
 _AXIS = {
     k.name: math.degrees(math.atan2(k.direction[1], k.direction[0]))
     for k in RELATIONS.values()
@@ -436,13 +438,14 @@ def build_goal(
                 ):
                     return False
                 trial = work.replaced(cand)
+                r_cand = math.hypot(cand.length, cand.width) / 2
                 for o in trial.objects:
-                    if o.id == cand.id or rests_on(trial, cand, o) or rests_on(trial, o, cand):
+                    if o.id == cand.id:
                         continue
-                    reach = (
-                        math.hypot(cand.length, cand.width) / 2 + math.hypot(o.length, o.width) / 2
-                    )
-                    if math.hypot(cand.pose.x - o.pose.x, cand.pose.y - o.pose.y) > reach + gap_min:
+                    reach = r_cand + math.hypot(o.length, o.width) / 2 + gap_min
+                    if math.hypot(cand.pose.x - o.pose.x, cand.pose.y - o.pose.y) > reach:
+                        continue
+                    if rests_on(trial, cand, o) or rests_on(trial, o, cand):
                         continue
                     if overlaps(cand, o):
                         return False
@@ -466,9 +469,13 @@ def build_goal(
             # With room for the fingers first; only where none is left, without (the verifier
             # then judges the grasp itself).
             for fingers in modes:
+                budget = [ACCEPT_BUDGET]
 
-                def test(c: ObjectState, accept=accept, f=fingers) -> bool:
-                    return accept(c, fingers=f)
+                def test(c: ObjectState, accept=accept, f=fingers, budget=budget) -> bool:
+                    # A bounded number of exact tests per object and mode: where the
+                    # nearest thousand candidates all fail, a farther one is no restore.
+                    budget[0] -= 1
+                    return budget[0] >= 0 and accept(c, fingers=f)
 
                 if goal.on is not None:
                     # Into or onto a support: the free spot nearest the remembered one, on a fine
@@ -510,9 +517,9 @@ def build_goal(
     # neighbours narrower than it with the clearance) is placed first on the next try, right
     # after its support, and the others then keep their relations to it.
     placed: dict[str, ObjectState] | Refusal = Refusal("nothing placed")
-    for modes in ((True, False), (False,)):
-        order = list(moving)
-        for _ in range(min(len(moving), MAX_REORDERS) + 1):
+    order = list(moving)
+    for modes, tries in (((True, False), min(len(moving), MAX_REORDERS) + 1), ((False,), 1)):
+        for _ in range(tries):
             placed = place_all(order, modes)
             if not isinstance(placed, Refusal):
                 break
@@ -665,14 +672,19 @@ def _search_on_support(
         key=lambda d: math.hypot(*d),
     )  # fmt: skip
     fp = support.footprint()
+    pts = np.array([(cx + dx, cy + dy) for dx, dy in offsets]).reshape(-1, 2)
+    over = in_convex(pts, fp, tol=1e-9)
+    tests = 0
     for yaw in yaws:
-        for dx, dy in offsets:
-            x, y = cx + dx, cy + dy
-            cand = obj.moved(Pose2(x, y, yaw), on=support.id)
-            if not in_convex(np.array([[x, y]]), fp, tol=1e-9)[0]:
+        for (x, y), inside in zip(pts, over, strict=True):
+            if not inside:
                 continue
+            cand = obj.moved(Pose2(float(x), float(y), yaw), on=support.id)
             if not work.workspace.contains(cand):
                 continue
+            tests += 1
+            if tests > ACCEPT_BUDGET:
+                return None
             if accept(cand):
                 return cand
     return None

@@ -39,7 +39,7 @@ ROUND_CLEARANCES = (freespace.MIN_CLEARANCE, 0.015, 0.025)
 # Proposal rounds a restore clause gets beyond the pipeline's: the verifier's reach check
 # stops at the first move it cannot do, so a goal of several objects may need one round
 # for each of them (at most this many more).
-RESTORE_EXTRA_ROUNDS = 4
+RESTORE_EXTRA_ROUNDS = 3
 
 
 @dataclass(frozen=True)
@@ -301,11 +301,16 @@ class MemoryPlanner:
                 words = request.feedback[round_no] if round_no < len(request.feedback) else ""
                 return Refusal(f"{learnt.reason}: {words}" if words else learnt.reason)
             repair = learnt
-            again = self._rebuild(request, repair)
-            if not _usable(again, parsed) and repair.clearance > ROUND_CLEARANCES[0]:
-                # Too tight for the wider margin everywhere: the exclusions alone.
-                repair = replace(repair, clearance=ROUND_CLEARANCES[0])
-                again = self._rebuild(request, repair)
+            # Too tight for all it learnt: the wider margins and the turns let go (the
+            # exclusions and the order stay).
+            for variant in (
+                repair,
+                replace(repair, clearance=ROUND_CLEARANCES[0], wide=(), turned=frozenset()),
+            ):
+                again = self._rebuild(request, variant)
+                if _usable(again, parsed):
+                    repair = variant
+                    break
             if not _usable(again, parsed):
                 why = getattr(again, "error", None) or "no other placement"
                 last = request.feedback[-1] if request.feedback else ""
