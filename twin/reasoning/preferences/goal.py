@@ -451,6 +451,11 @@ def build_goal(
                         return False
                     if polygon_gap(cand.footprint(), o.footprint()) < gap_min:
                         return False
+                if box is not None and not container and freespace.fits_on(cand, box):
+                    # Wholly on a flat support where it fits (the stability check refuses an
+                    # overhang a remembered spot at its edge may have had).
+                    if not freespace.wholly_on(cand, box):
+                        return False
                 if not all(holds(trial, r) for r in mine):
                     return False
                 margin = margin_check(work, trial, mine, error_m=error_m)

@@ -28,7 +28,7 @@ from twin.reasoning.preferences.arrangement import Arrangement, scene_file_arran
 from twin.reasoning.preferences.goal import Repair, RestoreGoal, build_goal
 from twin.reasoning.preferences.reading import LATEST, NAME, RestoreAsk, read_restore
 from twin.reasoning.preferences.rules import Rule
-from twin.scene import Scene
+from twin.scene import Pose2, Scene
 
 # An arrangement is of this table when it holds at least this share of today's objects.
 MIN_SHARED = 0.4
@@ -40,6 +40,9 @@ ROUND_CLEARANCES = (freespace.MIN_CLEARANCE, 0.015, 0.025)
 # stops at the first move it cannot do, so a goal of several objects may need one round
 # for each of them (at most this many more).
 RESTORE_EXTRA_ROUNDS = 3
+# After the arm hit something at a place (or could not reach it), poses this far around it
+# are excluded too, metres.
+ARM_RING = 0.03
 
 
 @dataclass(frozen=True)
@@ -385,6 +388,13 @@ def learn(
                     before.append(pair)
             continue
         excluded.append((oid, poses[oid]))
+        if (f.robot_part or "").startswith("arm:") or f.reason == "reach":
+            # The arm's reach or links: the neighbourhood of that pose is no better.
+            x, y, yaw = poses[oid].x, poses[oid].y, poses[oid].yaw
+            excluded += [
+                (oid, Pose2(x + dx, y + dy, yaw))
+                for dx, dy in ((ARM_RING, 0.0), (-ARM_RING, 0.0), (0.0, ARM_RING), (0.0, -ARM_RING))
+            ]
         steps = sum(1 for i, _ in repair.excluded if i == oid) + 1
         wide[oid] = ROUND_CLEARANCES[min(steps, len(ROUND_CLEARANCES) - 1)]
         if f.open_gripper_hit or (f.reason == "collision" and f.keyframe == "release"):
