@@ -119,7 +119,9 @@ def test_a_tight_remembered_pair_passes_the_twin_verifier(tmp_path):
                 "memory": [mem.name],
                 "today": "2026-12-21",
                 "instruction": "tidy up the table",
-                "expect": [{"all": [["together", "box_a", "box_b"], ["left_of", "box_a", "box_b"]]}],
+                "expect": [
+                    {"all": [["together", "box_a", "box_b"], ["left_of", "box_a", "box_b"]]}
+                ],
             }
         )
     )

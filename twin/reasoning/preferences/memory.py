@@ -387,6 +387,8 @@ def learn(
                 if pair not in before:
                     before.append(pair)
             continue
+        if f.phase != "place":
+            continue  # a grasp that fits nowhere, a grip that slips: no pose changes it
         excluded.append((oid, poses[oid]))
         if (f.robot_part or "").startswith("arm:") or f.reason == "reach":
             # The arm's reach or links: the neighbourhood of that pose is no better.
