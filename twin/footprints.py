@@ -9,6 +9,7 @@ of many candidate rectangles are footprint geometry, in ``twin.geometry``.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
@@ -266,6 +267,44 @@ def _exempt(scene: Scene, obj: ObjectState) -> set[str]:
     return out | {o.id for o in scene.objects if o.on == obj.id}
 
 
+# Grasps slid along a long object (motion's grasp.grasp_candidates): where it is at least
+# MIN_OFFSET_LENGTH long, the pads may also close these fractions of its length either side
+# of its centre, keeping OFFSET_MARGIN inside its ends.
+MIN_OFFSET_LENGTH = 0.06
+OFFSET_FRACTIONS = (0.25, 0.4)
+OFFSET_MARGIN = 0.005
+
+
+def grasp_offsets(along: float) -> list[float]:
+    """Offsets (metres, along the pads) of the grasps motion tries on an object this long
+    across the closing axis: the centre first, then slid either way."""
+    out = [0.0]
+    if along >= MIN_OFFSET_LENGTH:
+        for f in OFFSET_FRACTIONS:
+            d = f * along
+            if d + gripper().finger_width_m / 2 + OFFSET_MARGIN <= along / 2:
+                out += [d, -d]
+    return out
+
+
+def _slid_grasps(obj: ObjectState, along_y: bool) -> list[tuple[ObjectState, Pose2]]:
+    """For each grasp offset along one closing axis: the object as its pads see it there (a
+    round section is narrower off its centre: its chord) and where the pads' centre is."""
+    along = obj.length if along_y else obj.width
+    c, s = math.cos(obj.pose.yaw), math.sin(obj.pose.yaw)
+    ux, uy = (c, s) if along_y else (-s, c)
+    out = []
+    for d in grasp_offsets(along):
+        proxy = obj
+        if d and obj.shape in ("cylinder", "ellipsoid"):
+            chord = math.sqrt(max(0.0, 1.0 - (2.0 * d / along) ** 2))
+            length, width, height = obj.size
+            size = (length, width * chord, height) if along_y else (length * chord, width, height)
+            proxy = replace(obj, size=size)
+        out.append((proxy, Pose2(obj.pose.x + d * ux, obj.pose.y + d * uy, obj.pose.yaw)))
+    return out
+
+
 def finger_blockers(
     scene: Scene,
     obj: ObjectState,
@@ -295,16 +334,17 @@ def finger_blockers(
     ]
     per_axis = []
     for along_y in grasp_axes(placed):
-        rects = finger_rects(placed, margin=FINGER_MARGIN, along_y=along_y)
-        housing = housing_rect(placed, margin=FINGER_MARGIN, along_y=along_y)
-        per_axis.append(
-            tuple(
-                oid
-                for oid, top, fp in near
-                if (rect_gaps(rects, fp) <= 0.0).any()
-                or (top > housing_z and (rect_gaps(housing[None], fp) <= 0.0).any())
+        for proxy, at in _slid_grasps(placed, along_y):
+            rects = finger_rects(proxy, at, margin=FINGER_MARGIN, along_y=along_y)
+            housing = housing_rect(proxy, at, margin=FINGER_MARGIN, along_y=along_y)
+            per_axis.append(
+                tuple(
+                    oid
+                    for oid, top, fp in near
+                    if (rect_gaps(rects, fp) <= 0.0).any()
+                    or (top > housing_z and (rect_gaps(housing[None], fp) <= 0.0).any())
+                )
             )
-        )
     # A container may be held by its rim instead: its pads and housing higher up, one
     # finger inside its wall (what it holds is for the collision checker).
     rim_tips = probe.base_height(probe.get(obj.id)) + placed.height - rim_depth(placed)

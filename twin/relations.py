@@ -76,6 +76,20 @@ RELATIONS: dict[str, RelationKind] = {
 }  # fmt: skip
 
 
+# A two-object relation read with its objects swapped: left_of(a, b) is right_of(b, a); the
+# relations that name no side read the same both ways. Its reference may move instead of
+# its object (SPEC "Making room": both are named by the relation, neither is a bystander).
+INVERSE: dict[str, str] = {
+    "left_of": "right_of",
+    "right_of": "left_of",
+    "in_front_of": "behind",
+    "behind": "in_front_of",
+    "beside": "beside",
+    "near": "near",
+    "far_from": "far_from",
+}
+
+
 def direction_of(name: str) -> np.ndarray | None:
     """The unit vector of a directional relation (None for the others)."""
     d = RELATIONS[name].direction if name in RELATIONS else None

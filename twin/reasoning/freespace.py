@@ -274,6 +274,8 @@ def _rank(
     keep_out: Sequence[np.ndarray] = (),
     align_yaw: float | None = None,
     limit: int = 1,
+    grid_step: float = GRID_STEP,
+    bias: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None,
 ) -> list[Candidate]:
     """The cheapest free poses of an object that ``accept`` takes, best first.
 
@@ -301,6 +303,9 @@ def _rank(
             another pick).
         align_yaw: A yaw whose axes are natural (the reference's); None: the table's.
         limit: How many candidates to return.
+        grid_step: The grid's pitch, metres (finer for a tight fit in a small container).
+        bias: A vectorised extra cost of candidate centres: arrays x, y -> costs (e.g. how
+            far off a relation's axis a spot lies).
 
     Returns:
         Up to ``limit`` candidates, cheapest first (empty when nothing fits).
@@ -315,8 +320,12 @@ def _rank(
     support_fp = scene.get(on).footprint() if on and scene.has(on) else None
     excluded = np.array([(p.x, p.y) for p in excluded], float).reshape(-1, 2)
     align = first.yaw if align_yaw is None else align_yaw
-    xs = np.arange(-hx, hx + 1e-9, GRID_STEP)
-    ys = np.arange(-hy, hy + 1e-9, GRID_STEP)
+    xs = np.arange(-hx, hx + 1e-9, grid_step)
+    ys = np.arange(-hy, hy + 1e-9, grid_step)
+    if max_distance is not None:
+        # Grid points farther than max_distance from the first ideal are never tried.
+        xs = xs[np.abs(xs - first.x) <= max_distance + 1e-9]
+        ys = ys[np.abs(ys - first.y) <= max_distance + 1e-9]
     gx, gy = (a.ravel() for a in np.meshgrid(xs, ys))
     batches: list[_Batch] = []
     specials = [(p.x, p.y, p.yaw) for p in ideals] + [(obj.pose.x, obj.pose.y, obj.pose.yaw)]
@@ -396,6 +405,8 @@ def _rank(
         cost = cost + ranking.turn * _turn(yaw, first.yaw) / (math.pi / 2)
         misalign = min(_turn(yaw, align), _turn(yaw, align + math.pi / 2))
         cost = cost + ranking.align * misalign / (math.pi / 4)
+        if bias is not None:
+            cost = cost + bias(x, y)
         n_block = np.array([len(b) for b in blocked_by])
         cost = cost + ranking.blocker * n_block
         if support_fp is not None:
@@ -468,6 +479,8 @@ def search(
     extra_obstacles: Sequence[ObjectState] = (),
     keep_out: Sequence[np.ndarray] = (),
     align_yaw: float | None = None,
+    grid_step: float = GRID_STEP,
+    bias: Callable[[np.ndarray, np.ndarray], np.ndarray] | None = None,
 ) -> ObjectState | None:
     """The best free pose of an object that ``accept`` takes (see ``rank``), or None."""
     found = rank(
@@ -485,5 +498,7 @@ def search(
         extra_obstacles=extra_obstacles,
         keep_out=keep_out,
         align_yaw=align_yaw,
+        grid_step=grid_step,
+        bias=bias,
     )
     return found[0].obj if found else None

@@ -14,7 +14,7 @@ from dataclasses import replace
 
 from twin.footprints import finger_blockers
 from twin.plan import Finding, MovedAside, Refusal, StepProposal, StepRequest
-from twin.reasoning import make_room
+from twin.reasoning import freespace, make_room, stacking
 from twin.scene import ObjectState, Scene
 
 NO_ROOM_HINT = "making room is off (--no-make-room): move it aside first, or allow making room"
@@ -112,12 +112,15 @@ class RoomMaker:
 
 def room_on_supports(
     request: StepRequest, propose: Callable[[StepRequest], StepProposal | Refusal]
-) -> StepProposal | None:
+) -> StepProposal | Refusal | None:
     """A proposal after moving aside what already rests where the clause puts something.
 
     For a support (a bowl, a box) the clause puts an object on or in, the movable objects
     resting there are moved aside, one at a time nearest its centre first, then all of
-    them, until ``propose`` (the stacking planner) finds a place. None when none helps.
+    them, until ``propose`` (the stacking planner) finds a place. None when none helps; a
+    Refusal where the clause's objects would fit into a container beside its contents
+    touching them (``stacking.fit_only_touching``): taking those out is then not needed
+    for certain, and a bystander never moves on a doubt.
     """
     scene, parsed = request.scene, request.parsed
     maker = RoomMaker(request)
@@ -130,6 +133,21 @@ def room_on_supports(
             (o for o in scene.resting_on(support.id) if o.id in can),
             key=lambda o: (o.pose.x - support.pose.x) ** 2 + (o.pose.y - support.pose.y) ** 2,
         )
+        group = [
+            q.args[0]
+            for q in parsed.relations
+            if q.name == "on" and len(q.args) == 2 and q.args[1] == support.id
+        ]
+        if held and stacking.fit_only_touching(scene, group, support.id):
+            ids = ", ".join(o.id for o in held)
+            one = len(held) == 1
+            return Refusal(
+                f"{', '.join(group)} would fit in {support.id} beside {ids} only touching "
+                f"{'it' if one else 'them'} (the twin keeps "
+                f"{freespace.MIN_CLEARANCE * 1000:.0f} mm between objects): taking {ids} "
+                f"out is not what was asked; take {'it' if one else 'them'} out first, or "
+                "ask for fewer"
+            )
         subsets = [[o.id] for o in held] + ([[o.id for o in held]] if len(held) > 1 else [])
         why = f"it already took {support.id}, where {target.id} goes ({r})"
         for ids in subsets:

@@ -24,7 +24,7 @@ import numpy as np
 from twin.cell import load_cell_config
 from twin.geometry import in_convex, wrap_angle
 from twin.plan import Move, Refusal, StepProposal, StepRequest
-from twin.reasoning import freespace, stacking
+from twin.reasoning import direct_ways, freespace, stacking
 from twin.reasoning.make_room_step import RoomMaker, kept_on_supports, room_on_supports
 from twin.relations import (
     BESIDE_MAX_GAP,
@@ -220,6 +220,24 @@ def _necessary_region(name: str, target: ObjectState, refs: list[ObjectState]):
     return None
 
 
+# A directional goal costs this much per 45 deg off its relation's axis (beyond the angle
+# an experience placed it at), so that where the straight spot is free it wins over one
+# the relation only just allows (issue 23: "left of" held at 45 deg with straight left free).
+OFF_AXIS_COST = 0.15
+
+
+def _off_axis_cost(ref: ObjectState, axis: float, template_angle: float | None):
+    """The vectorised cost of centres for how far off the relation's axis they lie, seen
+    from the reference's centre (none within the experience's own offset)."""
+    allowed = abs(wrap_angle(template_angle - axis)) if template_angle is not None else 0.0
+
+    def cost(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        off = np.abs(np.angle(np.exp(1j * (np.arctan2(y - ref.pose.y, x - ref.pose.x) - axis))))
+        return OFF_AXIS_COST * np.clip(off - allowed, 0.0, None) / (math.pi / 4)
+
+    return cost
+
+
 def _candidate_angles(preferred: float, *, count: int = 16) -> list[float]:
     steps = [preferred + k * 2 * math.pi / count for k in range(count)]
     return sorted(steps, key=lambda a: abs(wrap_angle(a - preferred)))
@@ -360,6 +378,30 @@ class OfflinePlanner:
             )
             found = freespace.rank(working, target_id, **kw)
             obj = found[0].obj if found else None
+            if obj is None:
+                # Direct ways before any bystander moves: on the tray the reference stands on,
+                # then the reference moving (alone, else with the object).
+                obj = direct_ways.on_reference_support(working, relation, kw)
+            if obj is None and len(parsed.relations) == 1:
+                fixed = {*parsed.moved, *request.placed_earlier, *placed}
+                if room is not None:
+                    fixed |= {m.id for m in room.moves}
+                if direct_ways.reference_may_move(working, relation, fixed):
+
+                    def search(sc: Scene, rel: Relation, exc, own=relation, tpl0=template) -> dict:
+                        tpl = tpl0 if rel == own else _template(rel, None)
+                        return self._search_kwargs(sc, rel, [rel], tpl, exc, clearance, turn)[0]
+
+                    got = direct_ways.move_reference(working, relation, search, excluded=excluded)
+                    if isinstance(got, direct_ways.PairMove):
+                        placed[got.reference.id] = got.reference
+                        working = working.replaced(got.reference)
+                        obj = got.target
+                    elif got is not None and not (room is not None and room.moves):
+                        # The object stays where it is; only the reference moves.
+                        placed[got.id] = got
+                        working = working.replaced(got)
+                        continue
             no_room = None
             if obj is None and room is not None:
                 made = room.clear_goal(working, target_id, kw, str(relation))
@@ -386,7 +428,7 @@ class OfflinePlanner:
                     f"{relation} cannot hold together with the clause's other placements"
                 )
         aside = room.moves if room is not None else ()
-        concerned = (*parsed.moved, *(a.id for a in aside))
+        concerned = (*parsed.moved, *placed, *(a.id for a in aside))
         problems = validity_violations(scene, working, concerned=concerned)
         if problems:
             return Refusal(f"no valid arrangement: {problems[0]}")
@@ -505,6 +547,9 @@ class OfflinePlanner:
                 ideals = ideals[:1]
         if region is None:
             region = _necessary_region(name, target, refs)
+        bias = None
+        if name in _AXIS_ANGLE:
+            bias = _off_axis_cost(refs[0], _AXIS_ANGLE[name], template.angle)
         return dict(
             ideals=ideals,
             accept=accept,
@@ -516,6 +561,7 @@ class OfflinePlanner:
             min_clearance=clearance,
             ranking=RANKINGS.get(name, freespace.DEFAULT_RANKING),
             align_yaw=refs[0].pose.yaw if refs else None,
+            bias=bias,
         ), fallback
 
     # --- together ---------------------------------------------------------------------------

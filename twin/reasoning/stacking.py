@@ -219,7 +219,12 @@ def _pack_offsets(box: ObjectState, objs: Sequence[ObjectState]) -> list[list[tu
 
 
 def _pack(
-    scene: Scene, objs: Sequence[ObjectState], box: ObjectState, turn: int = 0
+    scene: Scene,
+    objs: Sequence[ObjectState],
+    box: ObjectState,
+    turn: int = 0,
+    *,
+    clearance: float = freespace.MIN_CLEARANCE,
 ) -> list[ObjectState] | Refusal:
     """Several objects placed into one container together: the first layout of
     ``_pack_offsets`` in which every one of them finds its place (one by one, as
@@ -228,7 +233,9 @@ def _pack(
     for layout in _pack_offsets(box, objs):
         working, placed = scene, []
         for obj, offset in zip(objs, layout, strict=True):
-            got = _into_container(working, working.get(obj.id), box, turn, offset=offset)
+            got = _into_container(
+                working, working.get(obj.id), box, turn, offset=offset, clearance=clearance
+            )
             if isinstance(got, Refusal):
                 best = best or got
                 break
@@ -246,8 +253,11 @@ def _into_container(
     turn: int = 0,
     *,
     offset: tuple[float, float] = (0.0, 0.0),
+    clearance: float = freespace.MIN_CLEARANCE,
+    grid_step: float = freespace.GRID_STEP,
 ) -> ObjectState | Refusal:
-    """target into the container, its ideal spot the centre (or ``offset`` from it)."""
+    """target into the container, its ideal spot the centre (or ``offset`` from it), kept
+    ``clearance`` from what the container already holds."""
     a, b = _inner_half(box)
     fits_any = False
     fingers_any = False
@@ -291,6 +301,8 @@ def _into_container(
         on=box.id,
         region=region,
         max_distance=math.hypot(box.length, box.width) / 2,
+        min_clearance=clearance,
+        grid_step=grid_step,
     )
     if found is None:
         held = [o.id for o in scene.resting_on(box.id) if o.id != target.id]
@@ -303,6 +315,51 @@ def _into_container(
             )
         )
     return found
+
+
+# Contents of a container that fit in beside what it holds only closer than the twin's
+# clearance would fit there touching: within this gap, on a grid this fine.
+TOUCHING_M = 0.001
+TOUCHING_GRID_M = 0.002
+
+
+def fit_only_touching(scene: Scene, targets: Sequence[str], box_id: str) -> bool:
+    """Whether the clause's objects would go into the container beside what it already
+    holds were they allowed to touch it and each other (let go above the rim they settle
+    against one another), though not at the twin's clearance: the need to take the
+    contents out is then the twin's margins, not the container's room (SPEC "Making room":
+    refuse rather than move a bystander that need not move).
+
+    Each object in turn goes to the free spot nearest one side or corner of the inside
+    (packed against it), in the clause's order and reversed; True as soon as one packing
+    takes them all. A packing this misses only keeps the making-room step's answer.
+    """
+    box = scene.get(box_id)
+    objs = [scene.get(t) for t in dict.fromkeys(targets) if scene.has(t)]
+    if not box.container or not objs or not scene.resting_on(box_id):
+        return False
+    a, b = _inner_half(box)
+    c, s = math.cos(box.pose.yaw), math.sin(box.pose.yaw)
+    sides = [(i * a, j * b) for i in (-1, 0, 1) for j in (-1, 0, 1)]
+    for order in (objs, objs[::-1]) if len(objs) > 1 else (objs,):
+        for lx, ly in sides:
+            anchor = (c * lx - s * ly, s * lx + c * ly)
+            working = scene
+            for obj in order:
+                got = _into_container(
+                    working,
+                    working.get(obj.id),
+                    box,
+                    offset=anchor,
+                    clearance=TOUCHING_M,
+                    grid_step=TOUCHING_GRID_M,
+                )
+                if isinstance(got, Refusal):
+                    break
+                working = working.replaced(got)
+            else:
+                return True
+    return False
 
 
 def _on_top(
