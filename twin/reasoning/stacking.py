@@ -290,8 +290,17 @@ def _into_container(
             f"({inside}) when letting go"
         )
 
+    # A centre that fits lies inside the inner outline, for a box at least the object's
+    # narrower half from its walls (a necessary test: it only spares the search's tests).
+    inset = min(target.length, target.width) / 2 if box.shape == "box" else 0.0
+    ca, sa = math.cos(-box.pose.yaw), math.sin(-box.pose.yaw)
+
     def region(x: np.ndarray, y: np.ndarray) -> np.ndarray:
-        return np.hypot(x - box.pose.x, y - box.pose.y) <= math.hypot(box.length, box.width) / 2
+        dx, dy = x - box.pose.x, y - box.pose.y
+        lx, ly = ca * dx - sa * dy, sa * dx + ca * dy
+        if box.shape == "box":
+            return (np.abs(lx) <= a - inset + 1e-9) & (np.abs(ly) <= b - inset + 1e-9)
+        return (lx / a) ** 2 + (ly / b) ** 2 <= 1.0 + 1e-9
 
     found = freespace.search(
         scene,
@@ -340,17 +349,25 @@ def fit_only_touching(scene: Scene, targets: Sequence[str], box_id: str) -> bool
         return False
     a, b = _inner_half(box)
     c, s = math.cos(box.pose.yaw), math.sin(box.pose.yaw)
-    sides = [(i * a, j * b) for i in (-1, 0, 1) for j in (-1, 0, 1)]
+
+    def anchor(obj: ObjectState, i: int, j: int) -> tuple[float, float]:
+        # Where obj, square with the box in the yaw nearest its own, touches that side.
+        rel = _square_yaws(obj, box)[0] - box.pose.yaw
+        ex = abs(math.cos(rel)) * obj.length / 2 + abs(math.sin(rel)) * obj.width / 2
+        ey = abs(math.sin(rel)) * obj.length / 2 + abs(math.cos(rel)) * obj.width / 2
+        lx, ly = i * max(a - ex, 0.0), j * max(b - ey, 0.0)
+        return (c * lx - s * ly, s * lx + c * ly)
+
+    sides = [(i, j) for i in (-1, 0, 1) for j in (-1, 0, 1)]
     for order in (objs, objs[::-1]) if len(objs) > 1 else (objs,):
-        for lx, ly in sides:
-            anchor = (c * lx - s * ly, s * lx + c * ly)
+        for i, j in sides:
             working = scene
             for obj in order:
                 got = _into_container(
                     working,
                     working.get(obj.id),
                     box,
-                    offset=anchor,
+                    offset=anchor(obj, i, j),
                     clearance=TOUCHING_M,
                     grid_step=TOUCHING_GRID_M,
                 )
