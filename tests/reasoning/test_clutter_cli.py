@@ -27,10 +27,13 @@ def test_plan_json_words_and_explain_report_the_moved_aside_bystander(capsys):
 
 
 def test_no_make_room_refuses_and_names_what_is_in_the_way(capsys):
-    code = main([*PLAN, "--instruction", "put the spoon in front of the orange", "--no-make-room"])
+    # The desk's pen lies against the book along its whole length (breakfast's spoon has a
+    # free grasp slid along it, past the salt shaker, so it is not boxed in).
+    desk = ["plan", "--scene", str(CLUTTER / "scenes" / "desk.yaml"), "--verifier", "relations"]
+    code = main([*desk, "--instruction", "put the pen in front of the coaster", "--no-make-room"])
     assert code == 3
     out = capsys.readouterr().out
-    assert "salt" in out and "boxed in" in out
+    assert "book" in out and "boxed in" in out and "--no-make-room" in out
 
 
 def test_bench_no_make_room_refuses_the_making_room_tasks(tmp_path, capsys):

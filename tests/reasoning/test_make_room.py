@@ -171,9 +171,10 @@ def test_a_jar_about_as_wide_as_long_is_boxed_in_only_when_both_axes_are():
     # A second bowl 2 cm in front blocks the other axis: now the fewest in the way count.
     front = _obj("front", "cylinder", (0.16, 0.16, 0.06), 0.0, -0.1265)
     assert finger_blockers(_scene(jar, bowl, front), jar) in (("bowl",), ("front",))
-    # A box 150 mm long is taken only across its width: one axis, as before.
+    # A box 150 mm long is taken only across its width: one axis, as before (the side box
+    # runs its whole length: a grasp slid along it is blocked too).
     box = _obj("box", "box", (0.15, 0.05, 0.05), 0.0, 0.0)
-    side = _obj("side", "box", (0.05, 0.05, 0.05), 0.0, 0.05)
+    side = _obj("side", "box", (0.15, 0.05, 0.05), 0.0, 0.06)
     assert finger_blockers(_scene(box, side), box) == ("side",)
 
 
