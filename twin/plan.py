@@ -95,6 +95,10 @@ class ParsedClause:
     error: str | None = None
     # Words read past, for the reading said back ("ikea" of "the ikea mug": one mug).
     ignored: tuple[str, ...] = ()
+    # References the clause's words also name among what it moves ("arrange the mugs so the
+    # white one is left of the black one": the black mug): a planner may move them too where
+    # the relation needs it (SPEC "Making room": they are no bystanders).
+    movable_references: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)

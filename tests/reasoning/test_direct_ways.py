@@ -100,59 +100,87 @@ def test_beside_a_reference_on_a_tray_goes_on_the_tray():
 
 # --- the reference moving -----------------------------------------------------------------------
 
+WHITE, BLACK = (0.96, 0.96, 0.96), (0.08, 0.08, 0.08)
+ARRANGE = "arrange the mugs so the white one is on the left of the black one"
 
-def test_where_nothing_is_free_left_of_the_bowl_the_bowl_moves_right_of_the_cup():
-    # The bowl stands against the left edge: nothing fits left of it; the cup stays.
+
+def _mug(oid, x, y, colour):
+    return obj(oid, "cylinder", (0.085, 0.085, 0.095), x, y, label="mug", color=colour)
+
+
+def test_the_reader_names_the_other_mug_as_a_reference_that_may_move():
+    from twin.reasoning.instruction import parse_instruction
+
+    scene = _scene(_mug("mug_1", -0.2, 0.0, WHITE), _mug("mug_2", 0.2, 0.0, BLACK))
+    clause = parse_instruction(ARRANGE, scene).clauses[0]
+    assert clause.moved == ("mug_1",)
+    assert clause.movable_references == ("mug_2",)
+    plain = parse_instruction("put the white mug to the left of the black mug", scene)
+    assert plain.clauses[0].movable_references == ()
+
+
+def test_where_nothing_is_free_left_of_the_black_mug_it_moves_right_of_the_white_one():
+    # The black mug stands against the left edge: nothing fits left of it; the white stays.
     scene = _scene(
-        obj("bowl", "cylinder", (0.10, 0.10, 0.06), -0.295, 0.0),
-        obj("cup", "cylinder", (0.08, 0.08, 0.09), 0.05, 0.0),
+        _mug("mug_2", -0.3075, 0.0, BLACK),
+        _mug("mug_1", 0.05, 0.0, WHITE),
         obj("box", "box", (0.06, 0.06, 0.06), -0.10, 0.15),
     )
-    result = offline_plan(scene, "put the cup to the left of the bowl")
+    result = offline_plan(scene, ARRANGE)
     assert result.status == "ok", result.reason
-    assert _moved(result) == ["bowl"]
+    assert _moved(result) == ["mug_2"]
     assert _aside(result) == []
-    assert holds(result.steps[-1].state, Relation("left_of", ("cup", "bowl")))
+    assert holds(result.steps[-1].state, Relation("left_of", ("mug_1", "mug_2")))
 
 
 def test_where_neither_alone_fits_both_move_and_no_bystander():
-    # The bowl against the left edge, the cup against the right one: the bowl moves first,
-    # then the cup goes left of it; the box in the middle stays.
+    # The black mug against the left edge, the white one against the right: the black one
+    # moves first, then the white one goes left of it; the box in the middle stays.
     scene = _scene(
-        obj("bowl", "cylinder", (0.10, 0.10, 0.06), -0.295, 0.0),
-        obj("cup", "cylinder", (0.08, 0.08, 0.09), 0.305, 0.0),
+        _mug("mug_2", -0.3075, 0.0, BLACK),
+        _mug("mug_1", 0.3075, 0.0, WHITE),
         obj("box", "box", (0.06, 0.06, 0.06), 0.0, 0.15),
     )
-    result = offline_plan(scene, "put the cup to the left of the bowl")
+    result = offline_plan(scene, ARRANGE)
     assert result.status == "ok", result.reason
-    assert _moved(result) == ["bowl", "cup"]
+    assert _moved(result) == ["mug_2", "mug_1"]
     assert _aside(result) == []
-    assert holds(result.steps[-1].state, Relation("left_of", ("cup", "bowl")))
+    assert holds(result.steps[-1].state, Relation("left_of", ("mug_1", "mug_2")))
     assert result.steps[-1].state.get("box").pose == scene.get("box").pose
+
+
+def test_a_reference_the_user_only_points_at_never_moves():
+    # "put the pear to the right of the milk carton" with the carton against the right edge:
+    # the carton is a landmark, not something to move (clutter-breakfast-refuse).
+    scene = _scene(
+        obj("milk", "box", (0.07, 0.07, 0.20), 0.31, -0.05, label="milk carton"),
+        obj("pear", "ellipsoid", (0.07, 0.07, 0.09), 0.0, 0.0),
+    )
+    result = offline_plan(scene, "put the pear to the right of the milk carton")
+    assert result.status == "refused"
 
 
 def test_a_reference_that_carries_something_never_moves_for_it():
     scene = _scene(
-        obj("plate", "cylinder", (0.16, 0.16, 0.02), -0.265, 0.0, support=True),
-        obj("pear", "ellipsoid", (0.07, 0.07, 0.09), -0.265, 0.0, on="plate"),
-        obj("cup", "cylinder", (0.08, 0.08, 0.09), 0.05, 0.0),
+        _mug("mug_2", -0.3075, 0.0, BLACK),
+        obj("spoon", "box", (0.10, 0.01, 0.01), -0.3075, 0.0, on="mug_2"),
+        _mug("mug_1", 0.05, 0.0, WHITE),
     )
-    result = offline_plan(scene, "put the cup to the left of the plate")
+    result = offline_plan(scene, ARRANGE)
     assert result.status == "refused"
-    assert "plate" not in _moved(result)
+    assert "mug_2" not in _moved(result)
 
 
-def test_the_sanity_check_lets_a_planar_relations_reference_move_and_nothing_else():
+def test_the_sanity_check_lets_only_a_reference_the_words_name_as_moved_move():
     scene = _scene(obj("cup", "box", x=0.1), obj("bowl", "box", x=-0.1), obj("box", "box", y=0.1))
-    parsed = ParsedClause("c", (Relation("left_of", ("cup", "bowl")),), ("cup",))
+    rel = (Relation("left_of", ("cup", "bowl")),)
     proposal = StepProposal(
-        "c",
-        (Move("bowl", Pose2(0.2, -0.1, 0.0)), Move("box", Pose2(0.2, 0.1, 0.0))),
-        parsed.relations,
+        "c", (Move("bowl", Pose2(0.2, -0.1, 0.0)), Move("box", Pose2(0.2, 0.1, 0.0))), rel
     )
-    assert concerned_ids(parsed, proposal, scene) == ("cup", "bowl")
-    on = ParsedClause("c", (Relation("on", ("cup", "bowl")),), ("cup",))
-    assert concerned_ids(on, proposal, scene) == ("cup",)
+    both = ParsedClause("c", rel, ("cup",), movable_references=("bowl",))
+    assert concerned_ids(both, proposal, scene) == ("cup", "bowl")
+    landmark = ParsedClause("c", rel, ("cup",))
+    assert concerned_ids(landmark, proposal, scene) == ("cup",)
 
 
 # --- contents that would fit touching: refuse, never take the bystander out -------------------

@@ -29,8 +29,8 @@ from twin.scene import ObjectState, Pose2, Scene
 
 # Spots of the reference tried when both move (each a whole search of the object's goal),
 # and how far apart two tried spots stand at least.
-PAIR_TRIES = 40
-PAIR_SPACING = 0.02
+PAIR_TRIES = 80
+PAIR_SPACING = 0.03
 # The reference moves to the nearest such spot: its cost is mostly its motion.
 PAIR_RANKING = freespace.Ranking(ideal=1.0, motion=0.0, wall=0.5, turn=0.05)
 # Spots of the reference farther than this from where it stands are not tried.

@@ -83,7 +83,11 @@ def _clause(
         why = f"I did not understand where to put things in '{text}'"
         return ParsedClause(text=text, error=why), None
     clause = ParsedClause(
-        text=text, relations=reading.relations, moved=reading.moved, ignored=reading.ignored
+        text=text,
+        relations=reading.relations,
+        moved=reading.moved,
+        ignored=reading.ignored,
+        movable_references=reading.movable_references,
     )
     return clause, reading
 

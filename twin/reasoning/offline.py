@@ -386,7 +386,9 @@ class OfflinePlanner:
                 fixed = {*parsed.moved, *request.placed_earlier, *placed}
                 if room is not None:
                     fixed |= {m.id for m in room.moves}
-                if direct_ways.reference_may_move(working, relation, fixed):
+                if relation.args[1] in parsed.movable_references and direct_ways.reference_may_move(
+                    working, relation, fixed
+                ):
 
                     def search(sc: Scene, rel: Relation, exc, own=relation, tpl0=template) -> dict:
                         tpl = tpl0 if rel == own else _template(rel, None)

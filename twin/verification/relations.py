@@ -6,8 +6,8 @@ Pure footprint geometry (``twin.relations``), no Drake: the one check every veri
 from __future__ import annotations
 
 from twin.plan import ParsedClause, StepProposal
-from twin.relations import INVERSE, resolve, validity_violations
 from twin.relations import check as check_relation
+from twin.relations import resolve, validity_violations
 from twin.result import CheckOutcome
 from twin.scene import Scene
 
@@ -15,25 +15,21 @@ from twin.scene import Scene
 def concerned_ids(
     parsed: ParsedClause, proposal: StepProposal, scene: Scene | None = None
 ) -> tuple[str, ...]:
-    """Objects allowed to move: the parser's reading (with the reference of a planar
-    relation where the proposal moves it), else those the planner's relations place.
+    """Objects allowed to move: the parser's reading (with a reference its words also name
+    among what the clause moves, where the proposal moves it), else those the planner's
+    relations place.
 
     Without the parser's reading, a planner may move only the objects its own relations
     put somewhere (the first argument; every argument of ``together``), so that a reply
     cannot move a bystander by merely listing it.
     """
     if parsed.moved:
-        # A planar relation's reference may move too, where the proposal moves it (the white
-        # mug left of the black one: the black one moved right of the white one).
+        # A reference the clause's words also name among what it moves may move too, where
+        # the proposal moves it ("arrange the mugs so the white one is left of the black
+        # one": the black one moved right of the white one).
         placing = {p.id for p in proposal.placements}
-        refs = [
-            o.id
-            for r in parsed.relations
-            if r.name in INVERSE and len(r.args) == 2 and scene is not None
-            for o in resolve(scene, r.args[1])
-            if o.id in placing and o.id not in parsed.moved
-        ]
-        return (*parsed.moved, *dict.fromkeys(refs))
+        refs = [i for i in parsed.movable_references if i in placing and i not in parsed.moved]
+        return (*parsed.moved, *refs)
     placed: list[str] = []
     for r in proposal.relations:
         for arg in r.args if r.name == "together" else r.args[:1]:

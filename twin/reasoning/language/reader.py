@@ -69,6 +69,9 @@ class Reading:
     groups: tuple[tuple[str, ...], ...] = ()
     # Words read past (unknown modifiers where one object was left).
     ignored: tuple[str, ...] = ()
+    # References that the words before the relation also named ("arrange the mugs so the
+    # white one is left of the black one": the black mug is one of the mugs).
+    movable_references: tuple[str, ...] = ()
 
 
 class _Reader:
@@ -338,6 +341,7 @@ class _Reader:
         out: list[Relation] = []
         moved: list[str] = []
         refs_all: list[str] = []
+        also: list[str] = []
         earlier: list[tuple[list, list]] = []
         start = 0
         prev_targets: list[ObjectState] = []
@@ -358,6 +362,7 @@ class _Reader:
                     f"I did not understand what to put {phrase.text} in '{_text(ws)}'"
                 )
             relations, refs, placed = self._relations(phrase, targets, refs, ws)
+            also += [r.id for r in refs if r in targets and r not in placed and r.id not in also]
             if phrase.kind == "there" and (too or phrase.text.endswith("too")):
                 relations += self._kept(targets)  # "there too": the earlier ones stay
             out += relations
@@ -397,6 +402,7 @@ class _Reader:
             tuple(dict.fromkeys(refs_all)),
             tuple(m.group for m in self.indefinite),
             tuple(dict.fromkeys(self.ignored)),
+            tuple(i for i in also if i not in moved),
         )
 
     def _attach_positions(self, units: list[Unit]) -> list[Unit]:
