@@ -12,6 +12,9 @@ the workspace), and "overview+noise" (Gaussian depth noise, 1.5 mm sigma).
 
     .venv/bin/python benchmarks/perception.py --random 20 --seed 0
 
+`--layout flat` draws flat things on flat supports (a phone on a notebook, a coaster on a
+tray: perception_scenes.flat_scene), the case of issue 23.
+
 `--layout dense` draws crowded layouts instead (perception_scenes.py: pairs 0.5-2 cm apart,
 things on a plate or tray, small blocks stacked on larger ones), from a dev or a test split
 of seeds; the examples are left out. Found counts objects the view can see (for "look",
@@ -190,9 +193,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument(
         "--layout",
-        choices=("sparse", "dense"),
+        choices=("sparse", "dense", "flat"),
         default="sparse",
-        help="sparse: the examples plus layouts 1 cm apart; dense: perception_scenes.py",
+        help="sparse: the examples plus layouts 1 cm apart; dense: perception_scenes.py; "
+        "flat: flat things on flat supports (perception_scenes.flat_scene)",
     )
     parser.add_argument(
         "--split", choices=("dev", "test"), default="dev", help="dense: which seeds"
@@ -221,6 +225,10 @@ def main(argv: list[str] | None = None) -> int:
         from perception_scenes import SPLIT_SEEDS, dense_scene
 
         scenes = [dense_scene(SPLIT_SEEDS[args.split], k) for k in range(args.random)]
+    elif args.layout == "flat":
+        from perception_scenes import SPLIT_SEEDS, flat_scene
+
+        scenes = [flat_scene(SPLIT_SEEDS[args.split], k) for k in range(args.random)]
         if args.without_stacks:
             scenes = [s for s in scenes if all(kind_of(s, o) != "stacked" for o in s.objects)]
     else:
@@ -284,7 +292,7 @@ def main(argv: list[str] | None = None) -> int:
                 workspace=scene.workspace,
                 ignore=ignore,
             )
-            visible = visible_ids(images, ignore) if args.layout == "dense" else None
+            visible = visible_ids(images, ignore) if args.layout != "sparse" else None
             evaluate(scene, obs.scene, table[view], visible)
             belief = perturbed(scene, rng)
             tracked = observe_images(
@@ -311,9 +319,9 @@ def main(argv: list[str] | None = None) -> int:
 
     n_obj = sum(len(s.objects) for s in scenes)
     where = (
-        f"{args.random} dense{' less those with stacks' if args.without_stacks else ''}, "
+        f"{args.random} {args.layout}{' less those with stacks' if args.without_stacks else ''}, "
         f"{args.split} split"
-        if args.layout == "dense"
+        if args.layout != "sparse"
         else f"3 examples + {args.random} random, seed {args.seed}"
     )
     print(f"perception benchmark: {len(scenes)} scenes ({n_obj} objects; {where}), depth segmenter")

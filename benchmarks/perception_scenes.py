@@ -9,6 +9,7 @@ test splits are disjoint and any scene can be regenerated alone.
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
@@ -166,3 +167,70 @@ def dense_scene(split_seed: int, index: int):
             if obj is not None and max(obj.size[:2]) < min(base.size[:2]) + 0.03:
                 on_top.append(obj)
     return Scene(f"dense_{split_seed}_{index}", ws, tuple(table + on_top))
+
+
+# Flat supports (issue 23): what flat things lie on. (label, shape, size, support).
+FLAT_SUPPORTS = [
+    ("notebook", "box", (0.21, 0.148, 0.012), True),
+    ("book", "box", (0.24, 0.17, 0.03), True),
+    ("tray", "box", (0.30, 0.22, 0.02), True),
+    ("magazine", "box", (0.28, 0.21, 0.006), True),
+    ("board", "box", (0.30, 0.20, 0.015), True),
+    ("plate", "cylinder", (0.22, 0.22, 0.02), True),
+]
+# Flat things that lie on them, their thickness kept (5 mm and up: what depth can tell).
+FLAT_THINGS = [
+    ("phone", "box", (0.147, 0.071, 0.008), False),
+    ("coaster", "cylinder", (0.10, 0.10, 0.005), False),
+    ("wallet", "box", (0.11, 0.09, 0.015), False),
+    ("card_box", "box", (0.09, 0.06, 0.02), False),
+    ("remote", "box", (0.17, 0.045, 0.02), False),
+    ("sticky_notes", "box", (0.076, 0.076, 0.012), False),
+    ("eraser", "box", (0.06, 0.025, 0.012), False),
+    ("passport", "box", (0.125, 0.088, 0.006), False),
+]
+
+
+def flat_scene(split_seed: int, index: int):
+    """Flat things on flat supports (a phone on a notebook, a coaster on a tray): 2-3
+    supports with 1-2 things each (5-20 mm thick, their thickness not varied), and 1-3
+    objects standing on the table beside them."""
+    from twin.scene import Pose2, Scene, Workspace
+
+    rng = np.random.default_rng([split_seed, 23, index])
+    ws = Workspace()
+    counts: dict[str, int] = {}
+    table: list = []
+    n_sup, n_other = int(rng.integers(2, 4)), int(rng.integers(1, 4))
+    for _ in range(300):
+        if len(table) >= n_sup + n_other:
+            break
+        entry = (
+            FLAT_SUPPORTS[rng.integers(len(FLAT_SUPPORTS))]
+            if len(table) < n_sup
+            else TABLE_THINGS[rng.integers(len(TABLE_THINGS))]
+        )
+        yaw = rng.uniform(-math.pi / 2, math.pi / 2)
+        hx, hy = ws.size_x / 2 - 0.05, ws.size_y / 2 - 0.05
+        obj = _make(rng, entry, counts, Pose2(rng.uniform(-hx, hx), rng.uniform(-hy, hy), yaw))
+        if _fits(ws, obj, table):
+            table.append(obj)
+        else:
+            counts[entry[0]] -= 1
+    on_top: list = []
+    for base in table:
+        if not base.support:
+            continue
+        for _ in range(int(rng.integers(1, 3))):
+            resting = [o for o in on_top if o.on == base.id]
+            entry = FLAT_THINGS[rng.integers(len(FLAT_THINGS))]
+            obj = _on_top(rng, base, entry, counts, resting, margin=0.01)
+            if obj is None:
+                continue
+            # The thing's own thickness (the floor of what depth can tell is the point).
+            size = (obj.size[0], obj.size[1], entry[2][2])
+            if max(obj.size[:2]) > min(base.size[:2]) - 0.02:
+                counts[entry[0]] -= 1
+                continue
+            on_top.append(replace(obj, size=size))
+    return Scene(f"flat_{split_seed}_{index}", ws, tuple(table + on_top))

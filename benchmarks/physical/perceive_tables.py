@@ -3,6 +3,9 @@ observed with the depth segmenter and no prior; found objects per kind (on the t
 support, under something), matched to the truth as benchmarks/perception.py does.
 
     python benchmarks/physical/perceive_tables.py study_desk desk_pens
+    python benchmarks/physical/perceive_tables.py benchmarks/physical2/scenes
+
+A name is a scene of this set's scenes/; a path is a scene file or a folder of them.
 """
 
 from __future__ import annotations
@@ -28,9 +31,25 @@ def main(argv: list[str]) -> int:
     intr = intrinsics_from_cell(cell)
     X = overview_camera_pose(intr)
     segmenter = DepthSegmenter()
-    names = argv or sorted(p.stem for p in (Path(__file__).parent / "scenes").glob("*.yaml"))
-    for name in names:
-        scene = load_scene(Path(__file__).parent / "scenes" / f"{name}.yaml")
+    here = Path(__file__).parent / "scenes"
+    files: list[Path] = []
+    for arg in argv or [str(here)]:
+        path = Path(arg)
+        if path.is_dir():
+            files += sorted(path.glob("*.yaml"))
+        elif path.suffix == ".yaml":
+            files.append(path)
+        else:
+            files.append(here / f"{arg}.yaml")
+    missing = [str(f) for f in files if not f.is_file()]
+    if missing:
+        print(f"no such scene: {', '.join(missing)}", file=sys.stderr)
+        return 2
+    totals: dict[str, list[int]] = {}
+    phantoms = 0
+    for file in files:
+        name = file.stem
+        scene = load_scene(file)
         im = render_scene(scene, intrinsics=intr, X_TC=X, depth_noise_m=0.0, seed=1)
         obs = observe_images(
             im.rgb,
@@ -60,6 +79,12 @@ def main(argv: list[str]) -> int:
             f"{name}: found {stats['found']}/{stats['objects']} ({kinds}), "
             f"phantoms {stats['phantoms']}"
         )
+        phantoms += stats["phantoms"]
+        for kind, row in stats["kinds"].items():
+            total = totals.setdefault(kind, [0, 0])
+            total[0], total[1] = total[0] + row[0], total[1] + row[1]
+    kinds = ", ".join(f"{k} {v[1]}/{v[0]}" for k, v in sorted(totals.items()))
+    print(f"all {len(files)} tables: {kinds}, phantoms {phantoms}")
     return 0
 
 
