@@ -46,6 +46,7 @@ from twin.perception.support import (
     find_rests,
     join_supports,
     return_walls,
+    split_on_supports,
     split_stacks,
     with_hidden_parts,
 )
@@ -194,6 +195,7 @@ def observe_images(
     if seg.heights is not None and segments:
         segments = split_stacks(segments, depth=depth, points=seg.points, heights=seg.heights)
         segments = return_walls(segments, depth=depth, points=seg.points, heights=seg.heights)
+        segments = split_on_supports(segments, depth=depth, points=seg.points, heights=seg.heights)
         segments, rests = join_supports(
             segments, depth=depth, points=seg.points, heights=seg.heights
         )

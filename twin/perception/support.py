@@ -26,8 +26,12 @@ class SupportOptions:
     ring_px: int = 5
     # A ring pixel on the support's top surface lies within this of its top height.
     surface_m: float = 0.006
-    # The object's top is at least this much above its support's.
+    # The object's top is at least this much above its support's (an object's wall given
+    # back from what it stands on, see return_walls).
     step_m: float = 0.01
+    # A segment rests on a lower one whose top is at least this much lower (a phone on a
+    # notebook lies 8 mm above its top, a coaster on a tray 5 mm).
+    rest_step_m: float = 0.004
     # Share of the ring on the support's top that makes it the support.
     min_share: float = 0.35
     # A smaller share is enough when the object's centre lies inside the support.
@@ -88,7 +92,7 @@ def _shares(
             continue
         for a, sa in enumerate(segments):
             fa = sa.footprint
-            if a == b or fa is None or fa.top > fb.top - options.step_m:
+            if a == b or fa is None or fa.top > fb.top - options.rest_step_m:
                 continue
             on_top = ring & sa.mask[box] & (np.abs(hb - fa.top) < options.surface_m)
             shares[b, a] = float(on_top.sum()) / total
@@ -402,3 +406,177 @@ def with_hidden_parts(
             ),
         )
     return out
+
+
+@dataclass(frozen=True)
+class LevelOptions:
+    """How a flat object is told from the flat top it lies on (split_on_supports)."""
+
+    # An object on a support stands at least this much above the support's top (the
+    # depth segmenter's floor above the table, 5 mm, less a millimetre of noise).
+    min_step_m: float = 0.004
+    # Histogram bin and the window a level's pixels lie within, metres.
+    bin_m: float = 0.001
+    level_m: float = 0.002
+    # A level (a support's top or an object's) holds at least this many pixels.
+    min_area_px: int = 120
+    # Median filter (pixels) of the heights the levels are read from (depth noise).
+    smooth_px: int = 5
+    # Share of the ring around an object on the support's level: it lies on that top.
+    min_ring_share: float = 0.3
+    # Share of the object's pixels on its own top level (a flat top, not a wall).
+    min_top_share: float = 0.5
+    # Width of that ring, pixels.
+    ring_px: int = 5
+    # Within twice ring_px of the object, the pixels between the two levels (the middle
+    # half of the step) are at most this share of the object's.
+    max_between_share: float = 0.1
+
+
+def split_on_supports(
+    segments: Sequence[Segment],
+    *,
+    depth: np.ndarray | None,
+    points: np.ndarray,
+    heights: np.ndarray,
+    options: LevelOptions | None = None,
+) -> list[Segment]:
+    """Split objects from the flat top they lie on, by their height above that top.
+
+    The depth segmenter cuts at steps over 1 cm; a phone 8 mm thick on a notebook, or a
+    coaster on a tray, rises less than that above what it lies on and comes as one region
+    with it. Within a region, the lowest broad level is the support's top; a flat-topped
+    part at least min_step_m above it, whose ring lies on that top, is an object of its
+    own (and may carry another one in turn).
+    """
+    options = options or LevelOptions()
+    out: list[Segment] = []
+    todo = list(segments)
+    while todo:
+        s = todo.pop(0)
+        parts = _split_levels(s, depth=depth, points=points, heights=heights, options=options)
+        if parts is None:
+            out.append(s)
+            continue
+        support, above = parts
+        out.append(support)
+        todo.extend(above)
+    return out
+
+
+def _levels(h: np.ndarray, options: LevelOptions) -> list[float]:
+    # Heights (ascending) around which at least min_area_px pixels lie within level_m:
+    # the fullest window first, its pixels taken out, until no window is full enough.
+    lo, hi = float(h.min()), float(h.max())
+    if hi - lo < options.min_step_m:
+        return []
+    edges = np.arange(lo, hi + 2 * options.bin_m, options.bin_m)
+    w = max(int(round(options.level_m / options.bin_m)), 1)
+    left = h
+    levels = []
+    for _ in range(8):
+        counts, _ = np.histogram(left, edges)
+        window = np.convolve(counts, np.ones(2 * w + 1), mode="same")
+        k = int(np.argmax(window))
+        if window[k] < options.min_area_px:
+            break
+        # The fullest bin of that window is the level's centre.
+        k = max(k - w, 0) + int(np.argmax(counts[max(k - w, 0) : k + w + 1]))
+        near = np.abs(left - (edges[k] + edges[k + 1]) / 2) <= options.level_m
+        levels.append(float(np.median(left[near])))
+        left = left[~near]
+        if len(left) < options.min_area_px:
+            break
+    return sorted(levels)
+
+
+def _split_levels(s, *, depth, points, heights, options):
+    # (the support's part, the objects on it) or None when the segment is one object.
+    if s.footprint is None or s.area_px < 2 * options.min_area_px:
+        return None
+    pad = options.ring_px + options.smooth_px
+    box = _box(s.mask, pad)
+    sub = s.mask[box]
+    hb = heights[box]
+    valid = sub & np.isfinite(hb)
+    if valid.sum() < 2 * options.min_area_px:
+        return None
+    # Smoothed heights inside the segment (outside it: the segment's median, so the
+    # filter does not pull its border towards the table).
+    fill = float(np.median(hb[valid]))
+    hs = cv2.medianBlur(np.where(valid, hb, fill).astype(np.float32), options.smooth_px)
+    # A level is a flat area, not a strip of wall seen at a slant: it keeps min_area_px
+    # pixels through an opening of smooth_px.
+    kernel5 = np.ones((options.smooth_px, options.smooth_px), np.uint8)
+    levels = [
+        v
+        for v in _levels(hs[valid], options)
+        if cv2.morphologyEx(
+            (valid & (np.abs(hs - v) < options.level_m)).astype(np.uint8), cv2.MORPH_OPEN, kernel5
+        ).sum()
+        >= options.min_area_px
+    ]
+    if len(levels) < 2:
+        return None
+    base = levels[0]
+    upper = [v for v in levels[1:] if v >= base + options.min_step_m]
+    if not upper:
+        return None
+    cut = (base + upper[0]) / 2
+    high = (valid & (hs > cut)).astype(np.uint8)
+    high = cv2.morphologyEx(high, cv2.MORPH_OPEN, np.ones((3, 3), np.uint8))
+    n, labels, stats, _ = cv2.connectedComponentsWithStats(high, connectivity=4)
+    r = options.ring_px
+    kernel = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * r + 1, 2 * r + 1))
+    wide = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (4 * r + 1, 4 * r + 1))
+    on_base = valid & (np.abs(hs - base) < options.level_m)
+    taken = np.zeros_like(sub)
+    found = []
+    for k in range(1, n):
+        if stats[k, cv2.CC_STAT_AREA] < options.min_area_px:
+            continue
+        comp = labels == k
+        # Its holes (noise below the cut) are its own.
+        comp = _filled(comp) & sub
+        top = float(np.median(hs[comp]))
+        if np.mean(np.abs(hs[comp] - top) < options.level_m) < options.min_top_share:
+            continue  # a slope or a wall, not a flat top
+        ring = cv2.dilate(comp.astype(np.uint8), kernel).astype(bool) & ~comp
+        if ring.sum() == 0 or (ring & on_base).sum() < options.min_ring_share * ring.sum():
+            continue  # not lying on the support's top
+        # A step, not a slope: around the object few heights lie between the two levels
+        # (a rounded top, cut into bands by its heights, has as many there as in a band).
+        near = cv2.dilate(comp.astype(np.uint8), wide).astype(bool) & ~comp & valid
+        q = (top - base) / 4
+        between = near & (hs > base + q) & (hs < top - q)
+        if between.sum() > options.max_between_share * comp.sum():
+            continue
+        found.append(comp)
+        taken |= comp
+    rest = sub & ~taken
+    if not found or (rest & on_base).sum() < options.min_area_px:
+        return None
+    H, W = s.mask.shape
+
+    def full(m: np.ndarray) -> np.ndarray:
+        whole = np.zeros((H, W), bool)
+        whole[box] = m
+        return whole
+
+    made = [
+        make_segment(full(m), depth=depth, points=points, heights=heights, score=s.score)
+        for m in found
+    ]
+    support = make_segment(full(rest), depth=depth, points=points, heights=heights, score=s.score)
+    made = [m for m in made if m.footprint is not None]
+    if support.footprint is None or not made:
+        return None
+    return support, made
+
+
+def _filled(mask: np.ndarray) -> np.ndarray:
+    # The mask with its holes filled (what the outer contours enclose).
+    contours, _ = cv2.findContours(mask.astype(np.uint8), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    out = np.zeros(mask.shape, np.uint8)
+    cv2.drawContours(out, contours, -1, 1, thickness=cv2.FILLED)
+    return out.astype(bool)
