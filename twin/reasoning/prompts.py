@@ -236,6 +236,15 @@ def batched_similarity_prompt(instruction: str, others: Sequence[str]) -> Prompt
 
 # --- 3. placement ----------------------------------------------------------------------------
 
+# An object's pose in a reply (a placement, a move aside). The schemas are hashed into
+# cassette keys: their JSON must not change, key order included.
+_POSE_PROPERTIES: dict[str, Any] = {
+    "id": {"type": "string"},
+    "x": {"type": "number"},
+    "y": {"type": "number"},
+    "yaw_deg": {"type": "number"},
+}
+
 PLACEMENT_SCHEMA: dict[str, Any] = {
     "type": "object",
     "properties": {
@@ -243,13 +252,7 @@ PLACEMENT_SCHEMA: dict[str, Any] = {
             "type": "array",
             "items": {
                 "type": "object",
-                "properties": {
-                    "id": {"type": "string"},
-                    "x": {"type": "number"},
-                    "y": {"type": "number"},
-                    "yaw_deg": {"type": "number"},
-                    "on": {"type": ["string", "null"]},
-                },
+                "properties": {**_POSE_PROPERTIES, "on": {"type": ["string", "null"]}},
                 "required": ["id", "x", "y", "yaw_deg"],
                 "additionalProperties": False,
             },
@@ -274,13 +277,7 @@ PLACEMENT_WITH_ASIDE_SCHEMA: dict[str, Any] = {
             "type": "array",
             "items": {
                 "type": "object",
-                "properties": {
-                    "id": {"type": "string"},
-                    "x": {"type": "number"},
-                    "y": {"type": "number"},
-                    "yaw_deg": {"type": "number"},
-                    "why": {"type": "string"},
-                },
+                "properties": {**_POSE_PROPERTIES, "why": {"type": "string"}},
                 "required": ["id", "x", "y", "yaw_deg", "why"],
                 "additionalProperties": False,
             },
