@@ -9,7 +9,8 @@ import pytest
 
 rtde_control = pytest.importorskip("rtde_control")
 
-from tests.execution.test_real_executor import Q0, make_plan  # noqa: E402
+from tests.execution.test_real_executor import make_plan  # noqa: E402
+from tests.support.rtde import Q0  # noqa: E402
 from twin.errors import ExecutionError  # noqa: E402
 from twin.execution.rg2 import RG2Gripper  # noqa: E402
 from twin.execution.ur import CommandLog, URExecutor  # noqa: E402

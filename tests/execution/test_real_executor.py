@@ -12,6 +12,7 @@ import pytest
 
 rtde_receive = pytest.importorskip("rtde_receive")
 
+from tests.support.rtde import Q0  # noqa: E402
 from twin.errors import ExecutionError  # noqa: E402
 from twin.execution.gripper import NoOpGripper  # noqa: E402
 from twin.execution.rg2 import RG2Gripper  # noqa: E402
@@ -27,9 +28,7 @@ from twin.motion.types import (  # noqa: E402
 )
 from twin.result import PlanResult  # noqa: E402
 from twin.testing.modbus_rg2 import FakeComputeBox  # noqa: E402
-from twin.testing.rtde_emulator import RecordingControl, RTDEEmulator  # noqa: E402
-
-Q0 = np.array([0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0])
+from twin.testing.rtde_emulator import RecordingControl  # noqa: E402
 
 
 def make_plan(start=Q0, *, legs=(0.25, -0.25), fraction=0.5):
@@ -53,12 +52,6 @@ def make_plan(start=Q0, *, legs=(0.25, -0.25), fraction=0.5):
     pick = PickPlace("cube", grasp, (), commands, RigidTransform())
     result = PlanResult(instruction="move the cube", status="ok", reason=None)
     return MotionPlan(start_q=qa, picks=(pick,), plan_result=result)
-
-
-@pytest.fixture()
-def emu():
-    with RTDEEmulator(q0=Q0) as e:
-        yield e
 
 
 def make_executor(emu, gripper, tmp_path, **kw):

@@ -7,6 +7,7 @@ import pytest
 
 rtde_receive = pytest.importorskip("rtde_receive")
 
+from tests.support.rtde import Q0  # noqa: E402
 from twin.errors import ConfigError, ExecutionError  # noqa: E402
 from twin.execution.real import RealOptions, load_hand_eye, preflight, run_real  # noqa: E402
 from twin.motion.timing import time_path  # noqa: E402
@@ -20,9 +21,7 @@ from twin.motion.types import (  # noqa: E402
 )
 from twin.result import PlanResult  # noqa: E402
 from twin.testing.modbus_rg2 import FakeComputeBox  # noqa: E402
-from twin.testing.rtde_emulator import RecordingControl, RTDEEmulator  # noqa: E402
-
-Q0 = np.array([0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0])
+from twin.testing.rtde_emulator import RecordingControl  # noqa: E402
 
 
 @pytest.fixture(scope="module")
@@ -66,12 +65,6 @@ def args_for(host, tmp_path, **kw):
     )
     base.update(kw)
     return RealOptions(**base)
-
-
-@pytest.fixture()
-def emu():
-    with RTDEEmulator(q0=Q0) as e:
-        yield e
 
 
 def test_dry_run_reads_the_arm_checks_the_paths_and_sends_nothing(emu, station, tmp_path):

@@ -8,7 +8,7 @@ import pytest
 
 rtde_receive = pytest.importorskip("rtde_receive")
 
-from tests.execution.test_real_executor import Q0  # noqa: E402
+from tests.support.rtde import Q0  # noqa: E402
 from twin.errors import ExecutionError  # noqa: E402
 from twin.execution.gripper import NoOpGripper  # noqa: E402
 from twin.execution.ur import (  # noqa: E402
@@ -35,7 +35,7 @@ from twin.motion.types import (  # noqa: E402
     PickPlace,
 )
 from twin.result import PlanResult  # noqa: E402
-from twin.testing.rtde_emulator import RecordingControl, RTDEEmulator  # noqa: E402
+from twin.testing.rtde_emulator import RecordingControl  # noqa: E402
 
 LIMITS = MotionLimits(velocity=(1.5708,) * 6, acceleration=(3.0,) * 6, jerk=(100.0,) * 6)
 
@@ -61,12 +61,6 @@ def stretch_plan(start=Q0, *, scene=None):
     pick = PickPlace("cube", grasp, (), commands, RigidTransform())
     result = PlanResult(instruction="pick", status="ok", reason=None, initial=scene)
     return MotionPlan(start_q=qa, picks=(pick,), plan_result=result)
-
-
-@pytest.fixture()
-def emu():
-    with RTDEEmulator(q0=Q0) as e:
-        yield e
 
 
 def test_a_stretch_is_one_stream_and_a_rest_to_rest_move_is_its_own():
