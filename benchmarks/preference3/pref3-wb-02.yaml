@@ -1,0 +1,14 @@
+id: pref3-wb-02
+scene: scenes/wb_now_1.yaml
+instruction: bench back how it was on monday
+memory: [scenes/wb_mem_monday.yaml, scenes/wb_mem_saturday.yaml]
+today: 2026-12-21
+expect:
+- all:
+  - ['on', screwdriver, tool_caddy]
+  - [in_front_of, pliers, vise]
+  - ['on', tape_measure, parts_tray]
+  - ['on', bits_box, parts_tray]
+  - [right_of, utility_knife, parts_tray]
+  - [left_of, hammer, parts_tray]
+category: like_day
