@@ -1,0 +1,7 @@
+id: lang3-camping-02
+scene: scenes/camping.yaml
+instruction: put the pot on the stove
+expect:
+- all: [['on', pot, stove]]
+category: 'on'
+tags: [simple]
