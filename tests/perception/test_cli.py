@@ -139,6 +139,9 @@ def test_perceive_with_hand_eye_matches_the_look_pose(tmp_path, capsys):
     )
     real = json.loads(capsys.readouterr().out)
     assert [o["id"] for o in real["state"]] == [o["id"] for o in rendered["state"]]
+    keys = {"id", "reason", "expected", "on", "z", "under"}
+    assert all(set(n) == keys for n in real["not_seen"]), real["not_seen"]
+    assert {n["id"] for n in real["not_seen"] if n["reason"] == "not_found"} == set(real["missing"])
     for a, b in zip(real["state"], rendered["state"], strict=True):
         assert np.allclose(a["pose"][:2], b["pose"][:2], atol=0.003)
 

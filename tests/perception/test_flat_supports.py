@@ -160,3 +160,45 @@ def test_split_on_supports_leaves_one_flat_object_whole(view):
     assert len(out) == 1 and isinstance(out[0], Segment)
     assert out[0].area_px == seg.segments[0].area_px
     assert np.array_equal(out[0].mask, seg.segments[0].mask)
+
+
+def test_an_object_not_seen_is_reported_where_expected_and_kept(view):
+    # The twin has the phone on the notebook and a 1 mm card on the tray; the table has
+    # neither the phone (taken away) nor anything depth could see of the card.
+    from twin.execution.base import Capture
+    from twin.execution.closed_loop import LoopConfig, compare
+    from twin.execution.look_labeller import observe_look
+    from twin.perception.observe import NOT_FOUND, TOO_FLAT
+
+    card = _obj("card", "box", (0.086, 0.054, 0.001), 0.17, -0.08, on="tray")
+    prior = Scene("desk", Workspace(), (*DESK.objects, card))
+    prior = prior.replaced(prior.get("card").moved(card.pose, on="tray"))
+    truth = Scene("desk", Workspace(), tuple(o for o in DESK.objects if o.id != "phone"))
+    intr, X_TC = view
+    images = render_scene(truth, intrinsics=intr, X_TC=X_TC)
+    obs = observe_look(Capture(images.rgb, images.depth, intr, X_TC), prior)
+    by_id = {n.id: n for n in obs.not_seen}
+    assert set(by_id) == {"phone", "card"}
+    phone = by_id["phone"]
+    assert phone.reason == NOT_FOUND and phone.on == "notebook"
+    assert (phone.expected.x, phone.expected.y) == (
+        prior.get("phone").pose.x,
+        prior.get("phone").pose.y,
+    )
+    assert phone.z == pytest.approx(0.012)
+    assert by_id["card"].reason == TOO_FLAT and by_id["card"].z == pytest.approx(0.02)
+    # Neither is dropped from the observed state: both stay where the twin had them.
+    for oid in ("phone", "card"):
+        assert (
+            obs.scene.get(oid).pose == prior.get(oid).pose
+            and obs.scene.get(oid).on == prior.get(oid).on
+        )
+    assert obs.missing == ("phone",)
+    assert any(
+        w.startswith("phone not seen") and "expected at (-0.170, +0.080) on notebook" in w
+        for w in obs.warnings
+    ), obs.warnings
+    # The loop still counts the phone as vanished, and says where it was expected.
+    (v,) = [d for d in compare(prior, obs.scene, LoopConfig(), not_seen=obs.missing) if d.vanished]
+    assert v.object_id == "phone" and v.expected_xy == (-0.17, 0.08)
+    assert "at (-0.170, +0.080) on notebook" in v.describe()

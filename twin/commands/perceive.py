@@ -247,6 +247,17 @@ def _print_observation(args, observation) -> None:
         out = {
             "state": observation.scene.to_state(),
             "missing": list(observation.missing),
+            "not_seen": [
+                {
+                    "id": n.id,
+                    "reason": n.reason,
+                    "expected": n.expected.to_list(),
+                    "on": n.on,
+                    "z": round(n.z, 4),
+                    "under": n.under,
+                }
+                for n in observation.not_seen
+            ],
             "warnings": list(observation.warnings),
             "segments": len(observation.segments),
             "observed": [

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Collection
 from dataclasses import dataclass, field, replace
 from typing import Any
 
@@ -80,6 +80,8 @@ class Deviation:
     vanished: bool = False
     # Seen but not in the plan (a new object on the table).
     new: bool = False
+    # Vanished: where the plan put it, (x, y) in T, metres.
+    expected_xy: tuple[float, float] | None = None
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -90,11 +92,18 @@ class Deviation:
             "observed_on": self.observed_on,
             "vanished": self.vanished,
             "new": self.new,
+            "expected_xy": None
+            if self.expected_xy is None
+            else [round(v, 4) for v in self.expected_xy],
         }
 
     def describe(self) -> str:
         if self.vanished:
-            return f"{self.object_id} vanished (not seen where the plan put it)"
+            at = ""
+            if self.expected_xy is not None:
+                at = f", at ({self.expected_xy[0]:+.3f}, {self.expected_xy[1]:+.3f})"
+                at += f" on {self.expected_on}" if self.expected_on else ""
+            return f"{self.object_id} vanished (not seen where the plan put it{at})"
         if self.new:
             return f"{self.object_id} is new on the table"
         text = f"{self.object_id} is {self.distance_m * 100:.1f} cm from where the plan put it"
@@ -106,12 +115,21 @@ class Deviation:
         return text
 
 
-def compare(expected: Scene, observed: Scene, config: LoopConfig) -> list[Deviation]:
-    """Every object whose observed state is off the expected one, worst first."""
+def compare(
+    expected: Scene, observed: Scene, config: LoopConfig, *, not_seen: Collection[str] = ()
+) -> list[Deviation]:
+    """Every object whose observed state is off the expected one, worst first.
+
+    not_seen: ids perception did not see but kept in observed at the expected pose
+    (Observation.missing): they vanished all the same.
+    """
     out: list[Deviation] = []
     for obj in expected.objects:
-        if not observed.has(obj.id):
-            out.append(Deviation(obj.id, math.inf, vanished=True, expected_on=obj.on))
+        if not observed.has(obj.id) or obj.id in not_seen:
+            xy = (obj.pose.x, obj.pose.y)
+            out.append(
+                Deviation(obj.id, math.inf, vanished=True, expected_on=obj.on, expected_xy=xy)
+            )
             continue
         seen = observed.get(obj.id)
         d = math.hypot(seen.pose.x - obj.pose.x, seen.pose.y - obj.pose.y)
@@ -265,8 +283,11 @@ def look(setup: LoopSetup, expected: Scene, *, pick: int, object_id: str) -> Loo
     t0, c0 = time.perf_counter(), time.process_time()
     capture = setup.camera.capture()
     observe = observe_look if setup.observe is None else setup.observe
-    observed = observe(capture, expected).scene
-    deviations = compare(expected, observed, setup.config)
+    observation = observe(capture, expected)
+    observed = observation.scene
+    # What was not seen stays in the observed scene where it was expected, flagged.
+    not_seen = getattr(observation, "missing", ())
+    deviations = compare(expected, observed, setup.config, not_seen=not_seen)
     return Look(
         pick,
         object_id,

@@ -79,7 +79,11 @@ def _same_size(fp, obj) -> bool:
 
 
 def observe_look(capture: Capture, prior: Scene):
-    """Observe a look's capture with the expected scene as the prior (LookLabeller)."""
+    """Observe a look's capture with the expected scene as the prior (LookLabeller).
+
+    A known object not seen stays in the observed scene where it was expected, listed in
+    the observation's missing and not_seen (the loop counts it as vanished).
+    """
     # Imported here for start-up time: it loads cv2.
     from twin.perception.observe import observe_images
 
@@ -91,6 +95,5 @@ def observe_look(capture: Capture, prior: Scene):
         prior=prior,
         labeller=LookLabeller(),
         ignore=capture.ignore,
-        keep_missing=False,
         name=prior.name,
     )

@@ -90,6 +90,46 @@ class ObservedObject:
     hidden_under: str | None = None
 
 
+# Why a known object was not seen (NotSeen.reason).
+NOT_FOUND = "not_found"  # nothing was found where the twin had it
+TOO_FLAT = "too_flat"  # too thin above what it lies on for depth to tell (a sheet, a card)
+HIDDEN = "hidden"  # under a seen object of its tower
+
+
+@dataclass(frozen=True)
+class NotSeen:
+    """A known object this observation did not see, and where the twin expected it.
+
+    It is never dropped from the observed scene when keep_missing (the default): it stays
+    at this pose, flagged here.
+    """
+
+    # Its id.
+    id: str
+    # NOT_FOUND, TOO_FLAT or HIDDEN.
+    reason: str
+    # Where the twin had it: centre in T (metres) and yaw (radians).
+    expected: Pose2
+    # What the twin had it on (None: the table) and its bottom's height above the table.
+    on: str | None = None
+    z: float = 0.0
+    # HIDDEN: the seen object on top of its tower.
+    under: str | None = None
+
+    def where(self) -> str:
+        """Where the twin expected it, as words: "(+0.120, -0.050) on tray"."""
+        on = f" on {self.on}" if self.on else ""
+        return f"({self.expected.x:+.3f}, {self.expected.y:+.3f}){on}"
+
+    def describe(self) -> str:
+        why = {
+            NOT_FOUND: "not seen",
+            TOO_FLAT: "too flat for the depth camera to see",
+            HIDDEN: f"hidden under {self.under}",
+        }.get(self.reason, self.reason)
+        return f"{self.id} {why}; expected at {self.where()}"
+
+
 @dataclass(frozen=True, eq=False)
 class Observation:
     """One observation of the tabletop."""
@@ -113,6 +153,13 @@ class Observation:
     # Seconds spent segmenting, and in total.
     segment_seconds: float = 0.0
     seconds: float = 0.0
+    # Known objects not seen, and where the twin expected each (see NotSeen).
+    not_seen: tuple[NotSeen, ...] = ()
+
+
+def _not_seen(prior: Scene, oid: str, reason: str, under: str | None = None) -> NotSeen:
+    o = prior.get(oid)
+    return NotSeen(oid, reason, o.pose, o.on, prior.base_height(o), under)
 
 
 def estimate_shape(fill: float, flat: float) -> str:
@@ -231,19 +278,31 @@ def observe_images(
         objects.append(prior.get(oid))
         observed.append(ObservedObject(oid, None, True, None, False, prior.get(oid).z, top))
     missing = list(tower.missing)
+    not_seen = [_not_seen(prior, oid, HIDDEN, top) for oid, top in hidden.items()]
     if prior is not None:
         # A sheet lying flat (paper, a placemat) is no higher above the table than depth can
         # tell: not seeing it says nothing, so it stays where the twin has it.
         flat = getattr(segmenter, "min_height_m", FLAT_HEIGHT_M)
         for oid in [o for o in missing if prior.get(o).height <= flat]:
             missing.remove(oid)
+            not_seen.append(_not_seen(prior, oid, TOO_FLAT))
             objects.append(prior.get(oid))
             observed.append(ObservedObject(oid, None, True, None, False))
             warnings = [w for w in warnings if not w.startswith(f"{oid} not seen")]
+            below = prior.get(oid).on or "the table"
             warnings.append(
                 f"{oid} is {prior.get(oid).height * 1000:g} mm thin, too flat for the depth "
-                f"camera to tell from the table ({flat * 1000:g} mm): kept where the twin has it"
+                f"camera to tell from {below} ({flat * 1000:g} mm): kept where the twin has it"
             )
+    not_seen += [_not_seen(prior, oid, NOT_FOUND) for oid in missing]
+    # Say where each missing object was expected.
+    where = {n.id: n.where() for n in not_seen if n.reason == NOT_FOUND}
+    warnings = [
+        f"{w}; expected at {where[w.split(' ')[0]]}"
+        if w.split(" ")[0] in where and w.startswith(f"{w.split(' ')[0]} not seen")
+        else w
+        for w in warnings
+    ]
     if keep_missing and prior is not None:
         for oid in missing:
             objects.append(prior.get(oid))
@@ -259,6 +318,7 @@ def observe_images(
         X_TC=X_TC,
         segment_seconds=seg.seconds,
         seconds=time.perf_counter() - t0,
+        not_seen=tuple(not_seen),
     )
 
 
