@@ -217,3 +217,16 @@ def test_the_kind_of_a_label_is_a_category_word_or_none():
     for label in ("hair dryer", "wallet", "cotton buds", "glue", "teapot"):
         kind = coarse_kind(label)
         assert kind is None or isinstance(kind, str), (label, kind)
+
+
+def test_a_labels_head_noun_names_it_so_no_object_said_is_dropped():
+    # "spoon" for the bar spoon: dropping it restored the glasses alone (a wrong execution
+    # on the round-3 blind set, pref3-bar-11).
+    scene = load_scene(ROOT / "benchmarks" / "preference3" / "scenes" / "bar_now_3.yaml")
+    ask = read_restore(
+        "spoon and glasses back for martini night", scene, names=["martini night", "party"]
+    )
+    assert ask.kind == "put-away" and ask.select == NAME
+    assert set(ask.objects) == {"bar_spoon", "glass_1", "glass_2", "glass_3"}
+    # The surface's own word is never an object's head noun.
+    assert read_restore("tidy up the cart", scene, names=["party"]).objects is None

@@ -164,6 +164,10 @@ _COLOURS = frozenset(
 )
 
 
+# Words for the surface itself ("tidy up the desk"), never an object's head noun.
+_SURFACES = frozenset("table desk counter bench workbench cart vanity shelf".split())
+
+
 def _mentions(words: list[str], scene: Scene) -> tuple[list[list[ObjectState]], list[str]]:
     """Groups of objects the words name (one group per noun phrase), and singular nouns.
 
@@ -175,6 +179,14 @@ def _mentions(words: list[str], scene: Scene) -> tuple[list[list[ObjectState]], 
     for o in scene.objects:
         for key in dict.fromkeys((_label_words(o), (o.id,))):
             labels.setdefault(key, []).append(o)
+    # A label's head noun names it too ("the spoon" for the bar spoon): people drop the
+    # modifier. Only where no object's whole label is that word (then that one is meant).
+    for o in scene.objects:
+        words_ = _label_words(o)
+        if len(words_) > 1 and (words_[-1],) not in labels and words_[-1] not in _SURFACES:
+            labels.setdefault(("head", words_[-1]), []).append(o)
+    for key in [k for k in labels if k[0] == "head"]:
+        labels[key[1:]] = labels.pop(key)
     # Category words ("the toys", "the fruit") name the objects of that category.
     groups: list[list[ObjectState]] = []
     numbers: list[str] = []
