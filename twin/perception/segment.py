@@ -66,6 +66,7 @@ class DepthSegmenter:
         edge_reach_px: int = 3,
         min_area_px: int = 120,
         open_px: int = 3,
+        smooth_px: int = 5,
     ) -> None:
         """Configure the segmenter.
 
@@ -79,6 +80,10 @@ class DepthSegmenter:
                 rises over several pixels, not in one.
             min_area_px: Regions smaller than this are noise.
             open_px: Size of the morphological opening that removes speckle.
+            smooth_px: A pixel less than twice min_height_m above the table belongs to an
+                object when the median of the heights around it (this wide) is above
+                min_height_m: depth noise does not break up a magazine lying 6 mm high
+                (0 or 1: no median).
         """
         self.min_height_m = min_height_m
         self.max_height_m = max_height_m
@@ -86,6 +91,7 @@ class DepthSegmenter:
         self.edge_reach_px = edge_reach_px
         self.min_area_px = min_area_px
         self.open_px = open_px
+        self.smooth_px = smooth_px
 
     def segment(
         self, rgb: np.ndarray | None, depth: np.ndarray | None, *, intrinsics: Intrinsics, X_TC: Any
@@ -98,7 +104,12 @@ class DepthSegmenter:
             check_image_size(rgb, intrinsics, "colour")
         points, plane, heights = _table_measurements(depth, intrinsics, X_TC)
         h = np.nan_to_num(heights, nan=-1.0).astype(np.float32)
-        fg = (h > self.min_height_m) & (h < self.max_height_m)
+        above = h > self.min_height_m
+        if self.smooth_px > 1:
+            # Low things by the median around them (noise), the rest pixel by pixel.
+            hs = cv2.medianBlur(h, min(int(self.smooth_px) | 1, 5))
+            above = np.where(h > 2 * self.min_height_m, above, hs > self.min_height_m)
+        fg = above & (h < self.max_height_m)
         labels = self._regions(h, fg)
         segments = []
         # Only the labels that survived: `_regions` zeroes the specks but keeps their

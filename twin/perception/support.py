@@ -428,8 +428,8 @@ class LevelOptions:
     min_top_share: float = 0.5
     # Width of that ring, pixels.
     ring_px: int = 5
-    # Within twice ring_px of the object, the pixels between the two levels (the middle
-    # half of the step) are at most this share of the object's.
+    # On the object and within twice ring_px of it, the pixels between the two levels (the
+    # middle half of the step) are at most this share of the object's.
     max_between_share: float = 0.1
 
 
@@ -546,7 +546,7 @@ def _split_levels(s, *, depth, points, heights, options):
             continue  # not lying on the support's top
         # A step, not a slope: around the object few heights lie between the two levels
         # (a rounded top, cut into bands by its heights, has as many there as in a band).
-        near = cv2.dilate(comp.astype(np.uint8), wide).astype(bool) & ~comp & valid
+        near = cv2.dilate(comp.astype(np.uint8), wide).astype(bool) & valid
         q = (top - base) / 4
         between = near & (hs > base + q) & (hs < top - q)
         if between.sum() > options.max_between_share * comp.sum():
