@@ -240,9 +240,11 @@ def observe_images(
     warnings += seg.warnings
     segments = _on_tabletop(seg.segments, workspace, warnings)
     if seg.heights is not None and segments:
+        # Flat things off the flat tops they lie on first: a coaster's top, with depth
+        # noise, would otherwise make its support's top look as wide as the support.
+        segments = split_on_supports(segments, depth=depth, points=seg.points, heights=seg.heights)
         segments = split_stacks(segments, depth=depth, points=seg.points, heights=seg.heights)
         segments = return_walls(segments, depth=depth, points=seg.points, heights=seg.heights)
-        segments = split_on_supports(segments, depth=depth, points=seg.points, heights=seg.heights)
         segments, rests = join_supports(
             segments, depth=depth, points=seg.points, heights=seg.heights
         )
