@@ -131,6 +131,10 @@ class Outcome:
     refusal: dict | None = None
     # For a collision refusal: whether the station confirms its named obstacle.
     obstacle_confirmed: bool | None = None
+    # Executed: whether the simulation reported the object slipping in the grip, and
+    # whether it ended off its goal (over 1 cm / 5 deg, or not on its support).
+    slip_reported: bool | None = None
+    off_goal: bool | None = None
     notes: list[str] = field(default_factory=list)
 
 
@@ -331,18 +335,37 @@ def run_case(case: Case, *, execute: bool = True) -> Outcome:
     got = result.final.get(case.object_id)
     out.position_error_m = math.hypot(got.pose.x - case.goal.x, got.pose.y - case.goal.y)
     out.yaw_error_deg = _yaw_error_deg(obj, got.pose.yaw, case.goal.yaw)
-    out.executed = (
-        result.completed
-        and result.collision_free
-        and out.position_error_m <= POSITION_TOLERANCE_M
+    out.off_goal = not (
+        out.position_error_m <= POSITION_TOLERANCE_M
         and out.yaw_error_deg <= YAW_TOLERANCE_DEG
         and got.on == case.on
     )
+    out.slip_reported = any(s.object_id == case.object_id for s in result.slips)
+    out.executed = result.completed and result.collision_free and not out.off_goal
+    if out.slip_reported:
+        out.notes.append(
+            "slips: "
+            + "; ".join(
+                f"{s.drift_m * 1000:.0f} mm, {s.turn_deg:.0f} deg at t={s.t:.2f} s"
+                for s in result.slips
+            )
+        )
     if not result.collision_free:
         out.notes.append("contacts: " + "; ".join(result.contacts))
     if got.on != case.on:
         out.notes.append(f"ended on {got.on}, not {case.on}")
     return out
+
+
+def _run_seed(work: tuple[int, bool, bool]) -> tuple[int, Outcome | None, float]:
+    """(seed, its outcome or None when no layout was drawn, CPU seconds): one case, in
+    whichever process runs it."""
+    seed, tight, execute = work
+    logging.getLogger("drake").setLevel(logging.WARNING)
+    cpu0 = time.process_time()
+    case = make_case(seed, tight=tight)
+    o = None if case is None else run_case(case, execute=execute)
+    return seed, o, time.process_time() - cpu0
 
 
 def _pct(k: int, n: int) -> str:
@@ -375,6 +398,11 @@ def summary_rows(outcomes: list[Outcome]) -> list[dict]:
         refused = [o for o in g if o.refusal is not None and o.refusal.get("reason") == "collision"]
         named = [o for o in refused if o.obstacle_confirmed]
         unfit_refused = [o for o in g if not o.fits and not o.planned]
+        # Slips: of the executed objects that ended off their goal, how many the
+        # simulation reported slipping (the target: all); and the placed ones it did.
+        off = [o for o in g if o.off_goal]
+        off_reported = [o for o in off if o.slip_reported]
+        placed_reported = [o for o in g if o.off_goal is False and o.slip_reported]
         times = [o.planning_s for o in g if o.planned and o.planning_s is not None]
         rows.append(
             {
@@ -385,6 +413,8 @@ def summary_rows(outcomes: list[Outcome]) -> list[dict]:
                 "executed": _pct(len(done), len(fit)),
                 "collision_refusals_named": _pct(len(named), len(refused)),
                 "unfit_refused": _pct(len(unfit_refused), len(g) - len(fit)),
+                "off_goal_slip_reported": _pct(len(off_reported), len(off)),
+                "placed_slip_reported": len(placed_reported),
                 "median_plan_s": f"{statistics.median(times):.2f}" if times else "-",
             }
         )
@@ -394,12 +424,14 @@ def summary_rows(outcomes: list[Outcome]) -> list[dict]:
 def markdown(rows: list[dict]) -> str:
     head = (
         "| class | cases | fit | planned (of fit) | executed <= 1 cm / 5 deg (of fit) | "
-        "collision refusals naming the real obstacle | unfit refused | median plan s |\n"
-        "|---|---|---|---|---|---|---|---|\n"
+        "collision refusals naming the real obstacle | unfit refused | "
+        "off goal with a slip reported | placed with a slip reported | median plan s |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n"
     )
     return head + "\n".join(
         f"| {r['class']} | {r['cases']} | {r['fit']} | {r['planned']} | {r['executed']} | "
-        f"{r['collision_refusals_named']} | {r['unfit_refused']} | {r['median_plan_s']} |"
+        f"{r['collision_refusals_named']} | {r['unfit_refused']} | "
+        f"{r['off_goal_slip_reported']} | {r['placed_slip_reported']} | {r['median_plan_s']} |"
         for r in rows
     )
 
@@ -420,16 +452,30 @@ def main(argv=None) -> int:
     )
     parser.add_argument("--out", type=Path, help="write every case's outcome as JSON here")
     parser.add_argument("-v", "--verbose", action="store_true", help="print every case")
+    parser.add_argument(
+        "--jobs", type=int, default=1, help="cases run at once, in this many processes"
+    )
     args = parser.parse_args(argv)
+    if args.jobs < 1:
+        parser.error(f"--jobs must be at least 1, not {args.jobs}")
     logging.getLogger("drake").setLevel(logging.WARNING)
     outcomes = []
     t0 = time.perf_counter()
-    for seed in _seeds(args.seeds):
-        case = make_case(seed, tight=args.tight)
-        if case is None:
+    cpu = 0.0
+    work = [(seed, args.tight, not args.no_sim) for seed in _seeds(args.seeds)]
+    if args.jobs > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        pool = ProcessPoolExecutor(max_workers=args.jobs)
+        done = pool.map(_run_seed, work)
+    else:
+        pool, done = None, map(_run_seed, work)
+    for seed, o, case_cpu in done:
+        cpu += case_cpu
+        if o is None:
             print(f"seed {seed}: no layout drawn", file=sys.stderr)
             continue
-        o = run_case(case, execute=not args.no_sim)
+        case = o.case
         outcomes.append(o)
         if (
             args.verbose
@@ -449,12 +495,18 @@ def main(argv=None) -> int:
             )
     rows = summary_rows(outcomes)
     print(markdown(rows))
-    print(f"({len(outcomes)} cases, seeds {args.seeds}, {time.perf_counter() - t0:.0f} s)")
+    if pool is not None:
+        pool.shutdown()
+    print(
+        f"({len(outcomes)} cases, seeds {args.seeds}, wall {time.perf_counter() - t0:.0f} s, "
+        f"CPU {cpu:.0f} s in {args.jobs} process(es))"
+    )
     if args.out:
         args.out.write_text(
             json.dumps(
                 {
                     "seeds": args.seeds,
+                    "cpu_s": round(cpu, 1),
                     "rows": rows,
                     "cases": [
                         {
@@ -471,6 +523,8 @@ def main(argv=None) -> int:
                             "yaw_error_deg": o.yaw_error_deg,
                             "refusal": o.refusal,
                             "obstacle_confirmed": o.obstacle_confirmed,
+                            "slip_reported": o.slip_reported,
+                            "off_goal": o.off_goal,
                             "notes": o.notes,
                         }
                         for o in outcomes

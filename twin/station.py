@@ -92,6 +92,15 @@ PAD_HYDROELASTIC_MODULUS = 2.0e6
 PAD_DISSIPATION = 5.0
 # Tessellation of the objects' rigid hydroelastic shapes the pads press on, metres.
 RIGID_RESOLUTION_HINT = 0.01
+# How a pad's contact patch enters the discrete solver: "triangle" gives SAP a contact
+# point per triangle of each patch polygon (several times "polygon"'s one per polygon).
+# SAP's regularized friction lets a held object creep under a steady load at a rate
+# inversely proportional to its number of contact points and to its inertia: with
+# "polygon", a 20 g eraser (52 x 18 x 9 mm, rotational inertia ~1e-6 kg m^2) rolled
+# about the pads' width axis ~2 deg/s until it flipped out of the fingers (grasp
+# benchmark seed 1006), though mu * force carries 200 times its weight; with "triangle"
+# it is placed within 1 mm. Costs ~30 % more CPU while something is held.
+CONTACT_SURFACE_REPRESENTATION = "triangle"
 
 
 @contextmanager
@@ -603,6 +612,8 @@ def build_station(
         time_step=time_step,
         discrete_contact_approximation=CONTACT_APPROXIMATION if time_step > 0 else "",
     )
+    if time_step > 0:
+        plant_config.contact_surface_representation = CONTACT_SURFACE_REPRESENTATION
     sg_config = SceneGraphConfig()
     sg_config.default_proximity_properties.compliance_type = "rigid"
     sg_config.default_proximity_properties.static_friction = cell.friction

@@ -67,8 +67,13 @@ def test_grasp_height_near_the_top_not_below_half():
     # A flat object: the fingertips (15 mm beyond the TCP) 5 mm above the table ...
     assert grasp_height(_obj((0.1, 0.06, 0.015))) == pytest.approx(0.020)
     assert grasp_height(_obj((0.1, 0.06, 0.03))) == pytest.approx(0.020)
-    # ... lower for a thinner one, down to 3 mm, so that the pads still grip 2 mm.
-    assert grasp_height(_obj((0.1, 0.06, 0.006))) == pytest.approx(0.019)
+    # ... lower for one under 9 mm, so that the pads grip 4 mm of its side (a 7 mm
+    # wrench held by 1.8 mm was squeezed out of the simulated pads), down to 3 mm over
+    # the table, where the pads still grip 2 mm.
+    assert grasp_height(_obj((0.1, 0.06, 0.009))) == pytest.approx(0.020)
+    assert grasp_height(_obj((0.1, 0.06, 0.008))) == pytest.approx(0.019)
+    assert grasp_height(_obj((0.1, 0.06, 0.007))) == pytest.approx(0.018)
+    assert grasp_height(_obj((0.1, 0.06, 0.006))) == pytest.approx(0.018)
     assert grasp_height(_obj((0.1, 0.06, 0.005))) == pytest.approx(0.018)
 
 

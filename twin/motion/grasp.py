@@ -35,8 +35,13 @@ PREFERRED_FINGERTIP_CLEARANCE_M = 0.005
 # ... and at least this far for a flat one: more than the collision model's 2 mm
 # padding, so that the table or support is a checked obstacle for them.
 FINGERTIP_CLEARANCE_M = 0.003
-# The pads must cover at least this much of the object's side to hold it.
+# The pads must cover at least this much of the object's side to hold it ...
 MIN_PAD_CONTACT_M = 0.002
+# ... and cover this much where the fingertips can go lower than their preferred
+# clearance (down to FINGERTIP_CLEARANCE_M) to do it: held by 1.8 mm of its side (the
+# fingertips 5 mm over the table), a 7 mm wrench was squeezed down out of the
+# simulated pads as they closed (grasp benchmark seed 1007); by 3.8 mm it is held.
+PREFERRED_PAD_CONTACT_M = 0.004
 # Objects at least this long across the pads also get off-centre grasps, at these
 # fractions of their length either side of the centroid (the outer ones only when the
 # pads still sit OFFSET_MARGIN_M inside the end).
@@ -75,9 +80,13 @@ def R_top_down(closing_angle: float) -> RotationMatrix:
 def grasp_height(obj: ObjectState) -> float:
     """Height of the TCP above the object's bottom: near the top of a tall object (not
     below half height), the fingertips 5 mm above the surface it rests on; for a flat one
-    lower, down to FINGERTIP_CLEARANCE_M, so that the pads still grip its side."""
+    (under 9 mm) lower, down to FINGERTIP_CLEARANCE_M, so that the pads grip
+    PREFERRED_PAD_CONTACT_M of its side where it can, MIN_PAD_CONTACT_M at least."""
     h = obj.height
-    z = max(h - TOP_OFFSET_M, h / 2.0, gripper().tips_below_tcp_m + PREFERRED_FINGERTIP_CLEARANCE_M)
+    tips = gripper().tips_below_tcp_m
+    z = max(h - TOP_OFFSET_M, h / 2.0, tips + PREFERRED_FINGERTIP_CLEARANCE_M)
+    # A flat one (under 9 mm) lower, for PREFERRED_PAD_CONTACT_M of its side.
+    z = min(z, max(h + tips - PREFERRED_PAD_CONTACT_M, tips + FINGERTIP_CLEARANCE_M))
     # The pads still cover MIN_PAD_CONTACT_M of the side.
     z = min(z, h + gripper().tips_below_tcp_m - MIN_PAD_CONTACT_M)
     return max(z, min_tcp_height_m())
