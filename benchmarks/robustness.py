@@ -17,10 +17,12 @@ it, plans and verifies there (the offline reference method with the twin verifie
   than planned, and the look pose (so the table as seen) is off too;
 - ``placed``: no perception; the scene file says where things are and each object (its
   stack with it) stands ``level`` mm off in a random direction;
-- ``friction``/``mass``: object friction drawn from 0.3-0.8 and masses +-30 % in the truth
-  (only where the scene format carries ``friction`` and the simulator grasps by friction);
+- ``friction``/``mass``: the truth's object friction drawn from 0.3-0.8 (``level`` times
+  as wide about 0.55, never under 0.05) and masses off by up to +-30 % (times ``level``);
+  the twin plans with the scene's (or its labels') own, and the simulator's friction
+  grasps hold (or lose) the true ones;
 - ``target``: the issue's budget at once: pose 3 mm / 3 deg, size 3 mm, hand-eye
-  2 mm / 0.3 deg (and friction 0.3-0.8, mass +-30 % where the simulator has them).
+  2 mm / 0.3 deg, friction 0.3-0.8, mass +-30 %.
 
 A verified plan succeeds when it runs to the end without the robot touching anything but
 what it holds, the true end table meets the task's last expectation, and nothing else
@@ -32,11 +34,17 @@ truth's frame): per row, the 95th percentile of those is the measured error budg
 that margins have to cover. Each verified plan also records its margins in the twin:
 ``motion`` (its least robot clearance), ``relation`` (the largest shift, of 2-12 mm,
 of any one moved object in any direction that keeps the task met in the twin's own end
-state), ``geometry`` (the least gap between objects in that end state). A failure is
-flagged by the checks whose margin is under the budget (they would have refused it with
-a margin of the budget), and so is a success (the price of that margin).
+state), ``geometry`` (the least gap between objects in that end state), ``hold`` (the
+least, over its grasps, of what friction carries over what the weight needs, force and
+torque, with the twin's mass and friction: the grip check passes it at
+``gripper.hold_margin``). A failure is flagged by the checks whose margin is under the
+budget (they would have refused it with a margin of the budget), and so is a success
+(the price of that margin); the hold budget is the 5th percentile over the row's grasps
+of the true ratio over the twin's (flagged: twin ratio times it under 1).
 
     .venv/bin/python benchmarks/robustness.py --sets paper --kinds target --seeds 0:1
+    .venv/bin/python benchmarks/robustness.py --sets paper,stacking:test,clutter:dev \\
+        --kinds target --jobs 2 --json target.json
     .venv/bin/python benchmarks/robustness.py --sets paper,stacking:test,clutter:dev \\
         --kinds pose,hand_eye,joint,placed --levels pose=1.5,3,6 --seeds 0:1 --json out.json
 """
@@ -81,8 +89,8 @@ LEVELS = {
     "hand_eye": (1.0, 2.0, 4.0),
     "joint": (0.05, 0.1, 0.2),
     "placed": (2.0, 5.0, 10.0),
-    "friction": (1.0,),
-    "mass": (1.0,),
+    "friction": (1.0, 2.0),
+    "mass": (1.0, 2.0),
     "target": (1.0,),
 }
 
@@ -109,6 +117,28 @@ def relation_slack_m(task, state, moved, *, steps=(0.002, 0.004, 0.006, 0.008, 0
                     return best
         best = d
     return best
+
+
+def hold_ratios(motion, belief, truth, cell) -> tuple[float, float]:
+    """(twin, truth): the least over the plan's grasps of what friction carries over what
+    the weight needs (force, and torque for an off-centre grasp), with the twin's mass
+    and friction and with the true ones."""
+    from twin.motion.hold import hold_check
+
+    def ratio(obj, offset):
+        c = hold_check(obj, cell, offset_m=offset)
+        r = c.carry_n / c.weight_n
+        if c.torque_nm > 0:
+            r = min(r, c.torsion_nm / c.torque_nm)
+        return r
+
+    twin, true = math.inf, math.inf
+    for pick in motion.picks:
+        oid, offset = pick.object_id, pick.grasp.offset_m
+        if belief.has(oid) and truth.has(oid):
+            twin = min(twin, ratio(belief.get(oid), offset))
+            true = min(true, ratio(truth.get(oid), offset))
+    return twin, true
 
 
 def geometry_least_m(state, moved) -> float | None:
@@ -193,12 +223,15 @@ def run_one(task, method, cell, errors: Errors, seed: int) -> dict:
     ok = fault is None and collision_free and met and not others
     slack = relation_slack_m(task, planned, [m for m in moved if planned.has(m)])
     least = geometry_least_m(planned, moved)
+    hold_twin, hold_true = hold_ratios(motion, belief, truth, cell)
     margins = {
         "motion_clearance_m": round(float(motion.min_clearance_m), 4),
         "relation_slack_m": slack,
         "geometry_least_m": None if least is None else round(float(least), 4),
+        "hold_ratio": round(hold_twin, 2),
     }
-    rec.update(margins=margins, end_offsets_m=ends)
+    rec.update(margins=margins, end_offsets_m=ends, hold_ratio_true=round(hold_true, 2))
+    rec["slips"] = [s.object_id for s in ex.slips] if final is not None else []
     if ok:
         rec["outcome"] = "succeeded"
     else:
@@ -256,12 +289,15 @@ def _range(text: str) -> range:
     return range(int(a), int(b)) if b else range(int(a), int(a) + 1)
 
 
-def flagged_by(rec: dict, budget_m: float) -> list[str]:
-    """The checks that, with a margin of budget_m, would have refused this run's plan."""
+def flagged_by(rec: dict, budget_m: float, hold_factor: float = 1.0) -> list[str]:
+    """The checks that, with a margin of budget_m (and a hold margin of 1/hold_factor),
+    would have refused this run's plan."""
     m = rec.get("margins")
     if not m:
         return []
     out = []
+    if m.get("hold_ratio") is not None and m["hold_ratio"] * hold_factor < 1.0:
+        out.append("hold")
     if m["motion_clearance_m"] < budget_m:
         out.append("motion")
     if m["relation_slack_m"] < budget_m:
@@ -280,8 +316,17 @@ def summarise(records: list[dict]) -> dict:
     failed = [r for r in verified if r["outcome"] == "failed"]
     ends = sorted(v for r in verified for v in r.get("end_offsets_m", {}).values())
     budget = ends[int(0.95 * (len(ends) - 1))] if ends else 0.0
+    # How much of the twin's hold ratio the truth keeps (5th percentile).
+    factors = sorted(
+        r["hold_ratio_true"] / r["margins"]["hold_ratio"]
+        for r in verified
+        if r.get("margins")
+        and math.isfinite(r["margins"]["hold_ratio"])
+        and r["margins"]["hold_ratio"] > 0
+    )
+    hold_factor = factors[int(0.05 * (len(factors) - 1))] if factors else 1.0
     for r in records:
-        r["flagged_by"] = flagged_by(r, budget)
+        r["flagged_by"] = flagged_by(r, budget, hold_factor)
     return {
         "runs": len(records),
         "verified": len(verified),
@@ -291,6 +336,9 @@ def summarise(records: list[dict]) -> dict:
         "correctly_refused": sum(r["outcome"] == "correctly refused" for r in records),
         "end_offset_mm_median": round(1000 * statistics.median(ends), 1) if ends else None,
         "budget_mm": round(1000 * budget, 1),
+        "hold_factor_p5": round(hold_factor, 2),
+        "hold_margin_needed": round(1.0 / hold_factor, 2) if hold_factor > 0 else None,
+        "slips": sum(bool(r.get("slips")) for r in verified),
         "failures_flagged": sum(bool(r["flagged_by"]) for r in failed),
         "successes_flagged": sum(bool(r["flagged_by"]) for r in ok),
         "failures": [
@@ -309,7 +357,7 @@ def summarise(records: list[dict]) -> dict:
 def print_table(table: list[dict]) -> None:
     print(
         "kind       level  verified  succeeded  success %  end offset mm median/p95  "
-        "failures flagged  successes flagged  not verified"
+        "failures flagged  successes flagged  not verified  slips  hold margin needed"
     )
     for r in table:
         pct = r["success_pct"] if r["success_pct"] is not None else "-"
@@ -317,12 +365,44 @@ def print_table(table: list[dict]) -> None:
             f"{r['kind']:9s} {r['level']:6.2f}  {r['verified']:8d}  {r['succeeded']:9d}  "
             f"{pct:>9}  {r['end_offset_mm_median']}/{r['budget_mm']:<19}  "
             f"{r['failures_flagged']:>7d}/{r['verified'] - r['succeeded']:<8d}  "
-            f"{r['successes_flagged']:>9d}/{r['succeeded']:<7d}  {r['not_verified']:>12d}"
+            f"{r['successes_flagged']:>9d}/{r['succeeded']:<7d}  {r['not_verified']:>12d}  "
+            f"{r.get('slips', 0):>5d}  {r.get('hold_margin_needed')}"
         )
         for f in r["failures"]:
             print(
                 f"    failed: {f['task']} seed {f['seed']}: {f['what']} (flagged by {f['flagged_by']})"
             )
+
+
+def _tasks(sets: str, only: str | None) -> list:
+    tasks = [t for spec in sets.split(",") for t in load_set(spec)]
+    if only:
+        keep = set(only.split(","))
+        tasks = [t for t in tasks if t.id in keep]
+    return tasks
+
+
+# A worker's tasks, method and cell (``_init_worker``).
+_WORKER: dict = {}
+
+
+def _init_worker(sets: str, only: str | None) -> None:
+    from twin.bench.methods import build_methods
+    from twin.cell import load_cell_config
+
+    logging.getLogger("drake").setLevel(logging.ERROR)
+    (method,) = build_methods(
+        ("reference",), llm="offline", verifier="twin", experiences_dir=str(EXPERIENCES)
+    )
+    _WORKER.update(tasks=_tasks(sets, only), method=method, cell=load_cell_config())
+
+
+def _run_work(item: tuple[str, float, int, int]) -> dict:
+    kind, level, i, seed = item
+    w = _WORKER
+    rec = run_one(w["tasks"][i], w["method"], w["cell"], errors_for(kind, level), seed)
+    rec.update(kind=kind, level=level)
+    return rec
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -336,7 +416,10 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--only", help="comma-separated task ids")
     p.add_argument("--json", type=Path, help="write every run and the table here")
     p.add_argument("--report", type=Path, help="print the table of an earlier --json file")
+    p.add_argument("--jobs", type=int, default=1, help="runs at once, in this many processes")
     args = p.parse_args(argv)
+    if args.jobs < 1:
+        p.error(f"--jobs must be at least 1, not {args.jobs}")
     if args.report:
         runs = json.loads(args.report.read_text())["runs"]
         groups: dict = {}
@@ -345,45 +428,57 @@ def main(argv: list[str] | None = None) -> int:
         print_table([{"kind": k, "level": v, **summarise(rs)} for (k, v), rs in groups.items()])
         return 0
     logging.getLogger("drake").setLevel(logging.ERROR)
-
-    from twin.bench.methods import build_methods
-    from twin.cell import load_cell_config
-
-    cell = load_cell_config()
-    tasks = [t for spec in args.sets.split(",") for t in load_set(spec)]
-    if args.only:
-        keep = set(args.only.split(","))
-        tasks = [t for t in tasks if t.id in keep]
-    (method,) = build_methods(
-        ("reference",), llm="offline", verifier="twin", experiences_dir=str(EXPERIENCES)
-    )
+    tasks = _tasks(args.sets, args.only)
     levels = _levels(args.levels)
-    cpu0, wall0 = time.process_time(), time.perf_counter()
-    table, records = [], []
     for kind in args.kinds.split(","):
-        for level in levels[kind]:
-            errors = errors_for(kind, level)
-            rows = []
-            for task in tasks:
-                for seed in args.seeds:
-                    rec = run_one(task, method, cell, errors, seed)
-                    rec.update(kind=kind, level=level)
-                    rows.append(rec)
-                    print(
-                        f"{kind:9s} {level:5.2f} {task.id:34s} {rec['outcome']:18s} "
-                        f"{rec.get('failure', '')} margins {rec.get('margins')} "
-                        f"end offsets {rec.get('end_offsets_m')} cpu {rec['cpu_s']} s",
-                        flush=True,
-                    )
-            s = summarise(rows)
-            table.append({"kind": kind, "level": level, **s})
-            records.extend(rows)
+        if kind not in levels:
+            p.error(f"unknown error kind '{kind}'; use {', '.join(LEVELS)}")
+    cpu0, wall0 = time.process_time(), time.perf_counter()
+    work = [
+        (kind, level, i, seed)
+        for kind in args.kinds.split(",")
+        for level in levels[kind]
+        for i in range(len(tasks))
+        for seed in args.seeds
+    ]
+    if args.jobs > 1:
+        from concurrent.futures import ProcessPoolExecutor
+
+        pool = ProcessPoolExecutor(
+            max_workers=args.jobs, initializer=_init_worker, initargs=(args.sets, args.only)
+        )
+        done = pool.map(_run_work, work)
+    else:
+        _init_worker(args.sets, args.only)
+        pool, done = None, map(_run_work, work)
+    table, records = [], []
+    for rec in done:
+        print(
+            f"{rec['kind']:9s} {rec['level']:5.2f} {rec['task']:34s} {rec['outcome']:18s} "
+            f"{rec.get('failure', '')} margins {rec.get('margins')} "
+            f"end offsets {rec.get('end_offsets_m')} cpu {rec['cpu_s']} s",
+            flush=True,
+        )
+        records.append(rec)
+    if pool is not None:
+        pool.shutdown()
+    groups: dict = {}
+    for rec in records:
+        groups.setdefault((rec["kind"], rec["level"]), []).append(rec)
+    for (kind, level), rs in groups.items():
+        table.append({"kind": kind, "level": level, **summarise(rs)})
     cpu, wall = time.process_time() - cpu0, time.perf_counter() - wall0
     print()
     print_table(table)
-    print(f"CPU {cpu:.0f} s, wall {wall:.0f} s")
+    runs_cpu = sum(r["cpu_s"] for r in records)
+    print(
+        f"CPU {runs_cpu:.0f} s in the runs ({args.jobs} process(es); this process {cpu:.0f} s), "
+        f"wall {wall:.0f} s"
+    )
     if args.json:
-        args.json.write_text(json.dumps({"table": table, "runs": records, "cpu_s": cpu}, indent=2))
+        args.json.write_text(
+            json.dumps({"table": table, "runs": records, "cpu_s": runs_cpu}, indent=2)
+        )
     return 0
 
 

@@ -1,8 +1,9 @@
 """A perturbed twin standing in for the real cell: the errors between what the twin
 believes and what is (``benchmarks/robustness.py``).
 
-The task's scene is the truth; ``worlds`` gives the truth (with friction and mass spread
-where the scene format carries them) and what the twin believes after its errors:
+The task's scene is the truth; ``worlds`` gives the truth (with its objects' friction and
+mass spread, which the simulator's friction grasps feel) and what the twin believes
+after its errors (the scene's own, or its labels', friction and mass):
 
 - perception pose and size errors per object (``perception_noise``);
 - hand-eye and joint errors seen through the camera (``camera_error_transform``: depth
@@ -23,12 +24,15 @@ import numpy as np
 
 from twin.errors import ConfigError
 from twin.motion.types import MoveCommand
-from twin.scene import ObjectState, Pose2, Scene, Workspace
+from twin.scene import Pose2, Scene, Workspace
 from twin.station import build_station
 
-# Friction and mass spread of the truth's objects (the issue's budget).
+# Friction and mass spread of the truth's objects (the issue's budget: level 1). At level
+# L the friction range is L times as wide about its middle (never under MIN_FRICTION) and
+# masses are off by up to L * MASS_SPREAD.
 FRICTION_RANGE = (0.3, 0.8)
 MASS_SPREAD = 0.3
+MIN_FRICTION = 0.05
 
 
 @dataclass(frozen=True)
@@ -42,8 +46,9 @@ class Errors:
     hand_eye_deg: float = 0.0
     joint_deg: float = 0.0
     placed_mm: float = 0.0
-    friction: bool = False
-    mass: bool = False
+    # Scale of the truth's friction and mass spread (0: none, 1: the issue's budget).
+    friction: float = 0.0
+    mass: float = 0.0
 
 
 # The kinds of error errors_for knows.
@@ -65,11 +70,11 @@ def errors_for(kind: str, level: float) -> Errors:
     if kind == "placed":
         return Errors(placed_mm=level)
     if kind == "friction":
-        return Errors(friction=True)
+        return Errors(friction=level)
     if kind == "mass":
-        return Errors(mass=True)
+        return Errors(mass=level)
     if kind == "target":
-        return Errors(**TARGET, friction=True, mass=True)
+        return Errors(**TARGET, friction=level, mass=level)
 
     raise ConfigError(f"unknown error kind '{kind}'; use {', '.join(KINDS)}")
 
@@ -186,17 +191,24 @@ def perception_noise(scene, errors: Errors, rng):
     return scene.replaced(*objs)
 
 
-def physical_spread(scene, errors: Errors, rng):
-    """The truth's friction (0.3-0.8) and mass (+-30 %), where the scene format has them."""
+def friction_range(level: float) -> tuple[float, float]:
+    """The range the truth's friction coefficients are drawn from at a spread's level."""
+    mid = (FRICTION_RANGE[0] + FRICTION_RANGE[1]) / 2
+    half = level * (FRICTION_RANGE[1] - FRICTION_RANGE[0]) / 2
+    return max(MIN_FRICTION, mid - half), mid + half
 
-    fields = ObjectState.__dataclass_fields__
+
+def physical_spread(scene, errors: Errors, rng):
+    """The truth's friction (0.3-0.8 at level 1) and mass (+-30 % at level 1)."""
+
     objs = []
     for o in scene.objects:
         kw = {}
-        if errors.friction and "friction" in fields:
-            kw["friction"] = float(rng.uniform(*FRICTION_RANGE))
+        if errors.friction:
+            kw["friction"] = float(rng.uniform(*friction_range(errors.friction)))
         if errors.mass:
-            kw["mass"] = o.estimated_mass() * float(rng.uniform(1 - MASS_SPREAD, 1 + MASS_SPREAD))
+            spread = min(0.95, errors.mass * MASS_SPREAD)
+            kw["mass"] = o.estimated_mass() * float(rng.uniform(1 - spread, 1 + spread))
         objs.append(replace(o, **kw))
     return scene.replaced(*objs)
 
