@@ -12,6 +12,7 @@ from twin.testing.perturb import (
     Errors,
     camera_error_transform,
     errors_for,
+    friction_range,
     offset_plan,
     placed_off,
     seen_through,
@@ -96,6 +97,32 @@ def test_a_joint_offset_moves_the_plan_and_the_look(tower):
     np.testing.assert_allclose(shifted.start_q, q0 + dq)
     np.testing.assert_allclose(shifted.picks[0].segments[0].positions, seg.positions + dq)
     np.testing.assert_allclose(shifted.picks[0].segments[0].times, seg.times)
+
+
+def test_friction_and_mass_spread_the_truth_only(tower):
+    cell = load_cell_config()
+    truth, belief, _ = worlds(_Task("t", tower), errors_for("friction", 1.0), cell, 0)
+    assert belief == tower
+    for t, o in zip(truth.objects, tower.objects, strict=True):
+        assert o.friction is None and 0.3 <= t.friction <= 0.8
+        assert t.mass == o.mass and t.pose == o.pose
+    truth, belief, _ = worlds(_Task("t", tower), errors_for("mass", 1.0), cell, 0)
+    assert belief == tower
+    ratios = [
+        t.mass / o.estimated_mass() for t, o in zip(truth.objects, tower.objects, strict=True)
+    ]
+    assert all(0.7 <= r <= 1.3 for r in ratios) and any(abs(r - 1) > 0.01 for r in ratios)
+    assert all(t.friction == o.friction for t, o in zip(truth.objects, tower.objects, strict=True))
+    # The budget carries both; a level widens them about their middle.
+    target = errors_for("target", 1.0)
+    assert (target.friction, target.mass, target.pose_mm, target.hand_eye_deg) == (1, 1, 3, 0.3)
+    assert friction_range(1.0) == pytest.approx((0.3, 0.8))
+    assert friction_range(2.0) == pytest.approx((0.05, 1.05))
+    truth, _, _ = worlds(_Task("t", tower), errors_for("mass", 2.0), cell, 3)
+    ratios = [
+        t.mass / o.estimated_mass() for t, o in zip(truth.objects, tower.objects, strict=True)
+    ]
+    assert all(0.4 <= r <= 1.6 for r in ratios)
 
 
 def test_an_unknown_kind_is_named():
