@@ -204,3 +204,30 @@ def test_position_words_pick_one_of_several(potatoes):
 def test_so_that_it_is(egg):
     clause = _one("move the eggplant so that it is left of the plate", egg)
     assert _rels(clause) == [["left_of", "eggplant", "plate"]]
+
+
+def test_and_keep_them_is_a_condition_of_the_step_not_a_step():
+    # "move the pens behind the notebook and keep them together" is one step whose placement
+    # meets both (phys-tight-10 was planned as two steps, the first not keeping them together).
+    from pathlib import Path
+
+    from twin.reasoning.instruction import parse_instruction
+    from twin.scene import load_scene
+
+    root = Path(__file__).resolve().parents[2]
+    scene = load_scene(root / "benchmarks" / "physical" / "scenes" / "desk_pens.yaml")
+    (one,) = parse_instruction(
+        "move the pens behind the notebook and keep them together", scene
+    ).clauses
+    assert one.error is None and set(one.moved) == {"pen_blue", "pen_red", "pen_black"}
+    assert {r.name for r in one.relations} == {"behind", "together"}
+    # "keep" that names other objects is a step of its own.
+    two = parse_instruction(
+        "put the blue pen behind the notebook, then keep the red pen left of it", scene
+    ).clauses
+    assert len(two) == 2 and two[1].moved == ("pen_red",)
+    # What "keep" adds that is not understood refuses the whole step.
+    (apart,) = parse_instruction(
+        "move the pens behind the notebook and keep them apart", scene
+    ).clauses
+    assert apart.error and not apart.relations

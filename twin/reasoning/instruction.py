@@ -13,6 +13,8 @@ which says what was not understood.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from twin.plan import ParsedClause, ParsedInstruction
 from twin.reasoning.language import lexicon, phrases, tokens
 from twin.reasoning.language.mentions import ClauseError, Nouns, ground, singular_forms
@@ -251,6 +253,36 @@ def _named(ws: list[str], scene: Scene, nouns: Nouns) -> tuple[str, ...]:
     return ()
 
 
+_KEEP_PRONOUNS = frozenset({"it", "them", "those", "these", "both", "all"})
+
+
+def _keeps(ws: list[str], clause: ParsedClause, before: ParsedClause) -> bool:
+    """ "(and) keep them together / it away from the cup" right after the step that moves
+    them: a condition on that step, not a step of its own."""
+    k = _first_word(ws)
+    return (
+        k + 1 < len(ws)
+        and ws[k] == "keep"
+        and ws[k + 1] in _KEEP_PRONOUNS
+        and before.error is None
+        and bool(before.moved)
+        and set(clause.moved) <= set(before.moved)
+    )
+
+
+def _merged(before: ParsedClause, keep: ParsedClause) -> ParsedClause:
+    """One clause: the step's relations and those its "keep ..." adds."""
+    if keep.error is not None:
+        return replace(
+            before, text=f"{before.text} and {keep.text}", relations=(), error=keep.error
+        )
+    return replace(
+        before,
+        text=f"{before.text} and {keep.text}",
+        relations=tuple(dict.fromkeys((*before.relations, *keep.relations))),
+    )
+
+
 def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
     """Split an instruction into clauses and read each one's SPEC relations.
 
@@ -288,6 +320,11 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
                 )
             continue
         clause, reading = _clause(tokens.join(ws), ws, scene, ctx, nouns)
+        if clauses and _keeps(ws, clause, clauses[-1]):
+            # "move the pens behind the notebook and keep them together": one step whose
+            # placement meets both; a second step could not make the first one's hold.
+            clauses[-1] = _merged(clauses[-1], clause)
+            continue
         clauses.append(clause)
         if reading is not None:
             refs = tuple(
