@@ -15,14 +15,21 @@ from twin.scene import Scene
 def concerned_ids(
     parsed: ParsedClause, proposal: StepProposal, scene: Scene | None = None
 ) -> tuple[str, ...]:
-    """Objects allowed to move: the parser's reading, else those the planner's relations place.
+    """Objects allowed to move: the parser's reading (with a reference its words also name
+    among what the clause moves, where the proposal moves it), else those the planner's
+    relations place.
 
     Without the parser's reading, a planner may move only the objects its own relations
     put somewhere (the first argument; every argument of ``together``), so that a reply
     cannot move a bystander by merely listing it.
     """
     if parsed.moved:
-        return parsed.moved
+        # A reference the clause's words also name among what it moves may move too, where
+        # the proposal moves it ("arrange the mugs so the white one is left of the black
+        # one": the black one moved right of the white one).
+        placing = {p.id for p in proposal.placements}
+        refs = [i for i in parsed.movable_references if i in placing and i not in parsed.moved]
+        return (*parsed.moved, *refs)
     placed: list[str] = []
     for r in proposal.relations:
         for arg in r.args if r.name == "together" else r.args[:1]:
