@@ -100,3 +100,25 @@ def test_an_order_from_left_to_right_is_a_chain_of_left_of(kids):
     ]
     # A word of the list that is no colour: not read as an order.
     assert isinstance(_read("line up the blocks from left to right: big, blue, red", kids), str)
+
+
+def test_the_x_closest_to_an_x_is_another_one():
+    # "the pawn closest to the green one" picked the green pawn itself (gap 0 to itself): a
+    # wrong execution on the round-3 blind set (lang3-boardgame-04).
+    from pathlib import Path
+
+    from twin.reasoning.instruction import parse_instruction
+    from twin.scene import load_scene
+
+    root = Path(__file__).resolve().parents[2]
+    scene = load_scene(root / "benchmarks" / "language3" / "scenes" / "board_game.yaml")
+    for text in (
+        "take the pawn closest to the green one off the board",
+        "take the pawn closest to the green pawn off the board",
+    ):
+        (clause,) = parse_instruction(text, scene).clauses
+        assert clause.moved == ("pawn_blue",), text
+    (far,) = parse_instruction(
+        "move the pawn farthest from the green pawn beside the cards", scene
+    ).clauses
+    assert far.moved == ("pawn_red",)

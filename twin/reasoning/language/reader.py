@@ -282,7 +282,11 @@ class _Reader:
                 fixed += [o for o in m.objects if o not in fixed]
 
         def refs_for(c: ObjectState) -> list[ObjectState]:
-            return [o for o in cands if o.id != c.id] if others else fixed
+            # Never itself: "the pawn closest to the green pawn" is another pawn.
+            return [o for o in (cands if others else fixed) if o.id != c.id]
+
+        if not others and fixed:
+            cands = [c for c in cands if c not in fixed]
 
         kind = phrase.kind
         if phrase.detail == "most":
