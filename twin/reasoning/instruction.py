@@ -283,6 +283,67 @@ def _merged(before: ParsedClause, keep: ParsedClause) -> ParsedClause:
     )
 
 
+# A remark after the request begins with its own subject ("..., I need to weigh it").
+_REMARK_SUBJECTS = frozenset({"i", "we", "it", "that", "this", "there"})
+
+
+def _idle(ws: list[str], nouns: Nouns, *, pronouns: bool = False) -> bool:
+    """Words that ask nothing of the table ("game over", "there are kids around", "I need
+    to weigh it"): no placement phrase, no verb of placing or taking, no negation, no
+    "you", no "too", and no word that names (or may name) an object of the scene; a pronoun
+    only where ``pronouns`` (a remark after the request, about what it moved)."""
+    if not ws or set(ws) & (lexicon.NEGATIONS | {"you", "too", "also", "except", "but"}):
+        return False
+    i = 0
+    while i < len(ws):
+        if ws[i] == "there" and ws[i + 1 : i + 2] in (["is"], ["are"], ["was"], ["were"]):
+            i += 2  # "there are kids around": no place
+            continue
+        m = phrases.match(ws, i)
+        if m is not None and m[0].kind not in ("position", "unsupported"):
+            return False
+        i = m[1] if m is not None else i + 1
+    for w in ws:
+        if w in lexicon.PLACE_VERBS or w in lexicon.TAKE_VERBS or w in phrases.UNSUPPORTED_VERBS:
+            return False
+        if w in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL:
+            if not pronouns:
+                return False
+            continue
+        if w in lexicon.FILLER or w in lexicon.DETERMINERS or w == ",":
+            continue
+        if nouns.knows(w) or w in lexicon.KNOWN_NOUNS or w in lexicon.CATEGORY_WORDS:
+            return False
+    return True
+
+
+def _remarks_around(pieces: list[list[str]], nouns: Nouns) -> list[list[str]]:
+    """ "game's over, put the pawns in the box", "put the bottle on the scale, I need to
+    weigh it": a remark before the request's first comma, or after its last one, that asks
+    nothing of the table (``_idle``) is set apart, when the rest is a request that places."""
+    out = []
+    for ws in pieces:
+        if "," in ws and ws[0] != _ASIDE:
+            k = ws.index(",")
+            before, rest = ws[:k], ws[k + 1 :]
+            if _idle(before, nouns) and tokens.places(rest) and _imperative(rest):
+                out.append([_ASIDE, *before])
+                ws = rest
+        if "," in ws and ws[0] != _ASIDE:
+            k = len(ws) - 1 - ws[::-1].index(",")
+            rest, after = ws[:k], ws[k + 1 :]
+            if (
+                after
+                and after[0] in _REMARK_SUBJECTS
+                and _idle(after, nouns, pronouns=True)
+                and tokens.places(rest)
+            ):
+                out += [rest, [_ASIDE, *after]]
+                continue
+        out.append(ws)
+    return out
+
+
 def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
     """Split an instruction into clauses and read each one's SPEC relations.
 
@@ -301,7 +362,7 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
     nouns = Nouns(scene)
     ctx = Context()
     clauses = []
-    pieces = _remarks_apart(_asides_apart(pieces))
+    pieces = _remarks_around(_remarks_apart(_asides_apart(pieces)), nouns)
     steps = [ws for ws in pieces if not _remark(ws) and not _filler(ws)]
     for ws in pieces:
         if steps and (_remark(ws) or _filler(ws)):

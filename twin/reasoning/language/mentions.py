@@ -86,9 +86,14 @@ def seen(scene: Scene) -> str:
     return ", ".join(sorted({label_text(o) for o in scene.objects})) or "nothing"
 
 
+# Plurals not made with -s: plural -> singular.
+IRREGULAR_PLURALS = {"dice": "die", "mice": "mouse", "geese": "goose", "teeth": "tooth"}
+
+
 def singular_forms(word: str) -> list[str]:
-    """Candidate singulars of a plural noun ("tomatoes" -> tomato, "knives" -> knife)."""
-    out = []
+    """Candidate singulars of a plural noun ("tomatoes" -> tomato, "knives" -> knife,
+    "dice" -> die)."""
+    out = [IRREGULAR_PLURALS[word]] if word in IRREGULAR_PLURALS else []
     if word.endswith("ies"):
         out.append(word[:-3] + "y")
     if word.endswith("ves"):
@@ -132,6 +137,17 @@ class Nouns:
             if lab.endswith("s") and not lab.endswith("ss"):
                 for one in singular_forms(lab)[-1:]:
                     table.setdefault(one, ("label", lab))
+        # "the card deck", "the deck of cards", "the pack of cards": a label that is a
+        # plural noun ("cards"), said as a set of them.
+        for lab in self.labels:
+            if lab.endswith("s") and not lab.endswith("ss") and " " not in lab:
+                one = singular_forms(lab)[-1]
+                for said in (f"{one} deck", f"{one} pack", f"deck of {lab}", f"pack of {lab}"):
+                    table.setdefault(said, ("label", lab))
+        # British spellings of a label ("sanitiser" for sanitizer, "analyser").
+        for lab in self.labels:
+            if "iz" in lab or "yz" in lab:
+                table.setdefault(lab.replace("iz", "is").replace("yz", "ys"), ("label", lab))
         # "ball of yarn": "balls of yarn" is its plural, "yarn" names it.
         self.plurals: set[str] = set()
         for lab in self.labels:
@@ -210,6 +226,19 @@ class Nouns:
             for w in k.split()
             if w not in lexicon.FILLER and w not in ("to", "with")
         }
+
+    def misspelt(self, word: str) -> str | None:
+        """The one scene noun (a one-word label or head) that ``word`` misspells: 1 edit off
+        for a word of 4-5 letters, up to 2 for a longer one; None when none or several fit
+        (or the word is short or a known tabletop noun)."""
+        from twin.reasoning.language.tokens import edits
+
+        if len(word) < 4 or not word.isalpha():
+            return None
+        most = 1 if len(word) <= 5 else 2
+        names = {k for k, v in self.table.items() if " " not in k and v[0] in ("label", "heads")}
+        near = sorted(n for n in names if len(n) >= 4 and edits(word, n) <= most)
+        return near[0] if len(near) == 1 else None
 
     def knows(self, word: str) -> bool:
         return (
@@ -426,6 +455,7 @@ def ground(
     if everything:
         noun_words = []
     found = nouns.lookup(noun_words) if noun_words else None
+    misread: tuple[str, ...] = ()
     if noun_words and found is None:
         # A tabletop noun the lexicon knows is not matched by meaning: "cup" is not "mug".
         last = noun_words[-1]
@@ -437,12 +467,23 @@ def ground(
                 f"'{text}': the table is not an object of the scene; say where relative to "
                 f"an object (I see: {seen(scene)})"
             )
-        label = None if known else fallback.similar_label(" ".join(noun_words), nouns.labels)
-        if label is None:
+        typo = None if known else nouns.misspelt(last)
+        if typo is not None:
+            # "the bananna": the one label a letter or two away (said back as read).
+            noun_words = [*noun_words[:-1], typo]
+            found = nouns.lookup(noun_words)
+            misread = (f"{last} (read as {typo})",)
+        label = (
+            None
+            if known or found is not None
+            else fallback.similar_label(" ".join(noun_words), nouns.labels)
+        )
+        if label is None and found is None:
             raise ClauseError(
                 f"there is no {' '.join(noun_words)} on the table (I see: {seen(scene)})"
             )
-        found = (0, "label", label, False)
+        if found is None:
+            found = (0, "label", label, False)
     # Words before the noun that the lexicon lacks ("the ikea mug"): ignored only where the
     # rest picks exactly one object, else not understood.
     unknown: list[str] = []
@@ -529,6 +570,11 @@ def ground(
     if candidates and not many and not w.indefinite:
         # Every object the words fit, for a relation that picks one ("the can next to ...").
         return Mention(text, tuple(objs))
+    if w.quantity is not None and 0 < w.quantity < len(objs):
+        # "two of the apples" of three: which two is not said (the SPEC picks none).
+        raise ClauseError(
+            f"'{text}': which {w.quantity}? {_names(objs)} all fit; say which {w.quantity}"
+        )
     if w.quantity is not None and w.quantity != len(objs):
         raise ClauseError(f"there are {len(objs)} of {noun} on the table, not {w.quantity}")
     if w.both and len(objs) == 1 and not plural:
@@ -546,4 +592,4 @@ def ground(
             f"there are {len(objs)} objects called {noun} ({', '.join(o.id for o in objs)}): "
             "say which one"
         )
-    return Mention(text, (objs[0],), ignored=tuple(unknown))
+    return Mention(text, (objs[0],), ignored=(*unknown, *misread))

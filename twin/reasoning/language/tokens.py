@@ -90,6 +90,40 @@ def _distribute(t: str) -> str:
     return _DISTRIBUTIVE.sub(one, t)
 
 
+# Hesitations ("uh put the ...", "uh no"): no word of the request.
+_HESITATION = re.compile(r"\b(?:u+h+|u+m+|e+r+m*|u+h+m+|h+m+)\b")
+# Text-speak for "you" ("could u put ...").
+_YOU = re.compile(r"\bu\b")
+
+
+def _edits(a: str, b: str) -> int:
+    """Levenshtein distance (insert, delete, substitute, swap of neighbours count 1)."""
+    prev2: list[int] = []
+    prev = list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        cur = [i]
+        for j, cb in enumerate(b, 1):
+            cur.append(min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (ca != cb)))
+            if i > 1 and j > 1 and ca == b[j - 2] and a[i - 2] == cb:
+                cur[j] = min(cur[j], prev2[j - 2] + 1)
+        prev2, prev = prev, cur
+    return prev[-1]
+
+
+def edits(a: str, b: str) -> int:
+    """How many single-letter edits (insert, delete, substitute, swap) turn a into b."""
+    return _edits(a, b)
+
+
+def _politeness_typo(w: str) -> bool:
+    """ "pleaase", "plese", "pleeease": "please" misspelt (doubled letters, or one edit off
+    a word of 5 or more letters). Dropped like "please"; the rest must still read."""
+    if w == "please" or len(w) < 5 or not w.isalpha():
+        return False
+    collapsed = re.sub(r"(.)\1+", r"\1", w)
+    return collapsed in ("please", "plese") or _edits(w, "please") == 1
+
+
 def normalise(text: str) -> str:
     """Lower case, plain quotes and spaces, contractions spelled out, "left-hand" -> "left";
     emoji and other symbols dropped."""
@@ -103,6 +137,13 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(\w+)n't\b", r"\1 not", t)
     t = _WRAPPERS.sub(" ", _TITLE.sub(r"\1", t))
     t = re.sub(r"\bthats\b", "that is", t)
+    t = _HESITATION.sub(" ", t)
+    t = _YOU.sub("you", t)
+    t = " ".join("please" if _politeness_typo(w) else w for w in t.split(" "))
+    # "move the camera so its to the right of the vase": "it's" without its apostrophe.
+    t = re.sub(r"\bso its\b", "so it is", t)
+    # "grab whichever battery is nearer the card": the battery that is nearer it.
+    t = re.sub(r"\bwhichever ((?:[a-z]+ ){0,3}?[a-z]+) (is|are)\b", r"the \1 that \2", t)
     # "the cup (that's) the most to the right", "cup most right": the rightmost one.
     t = re.sub(
         r"\b(?:that is |which is )?(?:the )?most (?:to the |at the |on the )?(left|right)\b"
@@ -241,7 +282,60 @@ def _modifier_kind(w: str) -> str | None:
     return None
 
 
+# Words that take back the placement just said: "..., no, to the left of ...", "..., no
+# sorry, in front of it", "..., sorry, I meant behind it".
+_TAKE_BACK = frozenset({"no", "sorry", "wait", "actually", "oops", "i", "mean", "meant", ","})
+
+
+def _placement_corrected(ws: list[str]) -> list[str] | None:
+    """ "put the cup in front of the tray, no, to the left of the notebook": the correction
+    (a placement phrase right after the take-back words) replaces the one placement said
+    before it; "it" in the correction is that placement's reference ("..., no sorry, in
+    front of it"). None when this is not such a correction; left as it is (and so refused)
+    when the words before say more than one placement."""
+    for at in range(1, len(ws)):
+        if ws[at - 1] != "," or ws[at] not in ("no", "sorry"):
+            continue
+        k = at
+        while k < len(ws) and ws[k] in _TAKE_BACK:
+            k += 1
+        taken = set(ws[at:k])
+        if "meant" in taken or "mean" in taken:
+            if "i" not in taken:
+                return None
+        elif taken & {"i"}:
+            return None
+        m = phrases.match(ws, k) if k < len(ws) else None
+        if m is None or m[0].kind in ("position", "from", "unsupported"):
+            return None
+        before = ws[: at - 1]
+        said = []
+        i = 0
+        while i < len(before):
+            p = phrases.match(before, i)
+            if p is not None and p[0].kind not in ("position", "from"):
+                said.append((i, p[1]))
+            i = p[1] if p is not None else i + 1
+        if len(said) != 1 or any(w in (",", "and", "then") for w in before[said[0][1] :]):
+            return ws
+        start, end = said[0]
+        old_ref = before[end:]
+        fix = ws[k:]
+        if not old_ref:
+            return ws
+        fix = [w2 for f in fix for w2 in (old_ref if f == "it" else [f])]
+        return [*before[:start], *fix]
+    return None
+
+
 def _corrected(ws: list[str]) -> list[str]:
+    fixed = _placement_corrected(ws)
+    if fixed is not None:
+        return fixed
+    return _modifier_corrected(ws)
+
+
+def _modifier_corrected(ws: list[str]) -> list[str]:
     """ "put the clear tumbler on the tray, sorry, I meant the blue one": the correction's
     modifier replaces the one word of the same kind said before ("the blue tumbler"). Left
     as it is (and so not understood) when none or several words of that kind were said, or

@@ -107,6 +107,8 @@ def cut(ws: list[str], nouns: Nouns) -> list[Unit]:
             w in phrases.UNSUPPORTED_VERBS
             and not (units and units[-1].kind == "np" and nouns.knows(w))
             and not (prev in lexicon.DETERMINERS and w in lexicon.COLOR_ALIASES)
+            # "the hand sanitiser": a modifier of the noun after it, not the verb "hand".
+            and not (prev in lexicon.DETERMINERS and _noun_next(ws, i + 1, nouns))
             # "wash bottle", "cut glass vase": the first word of a name the scene has.
             and not any(" ".join(ws[i : i + n]) in nouns.table for n in range(2, nouns.longest + 1))
         ):
@@ -233,7 +235,8 @@ def _in_np(ws: list[str], j: int, nouns: Nouns | None = None) -> bool:
     if w in lexicon.FILLER or w in lexicon.PLACE_VERBS or w in lexicon.TAKE_VERBS:
         return False
     if w in phrases.UNSUPPORTED_VERBS:
-        return False
+        # "the hand sanitiser": a word before the noun, not the verb "hand".
+        return prev in lexicon.DETERMINERS and _noun_next(ws, j + 1, nouns)
     # An unknown word after the article is part of the name ("the gizmo").
     return prev in lexicon.DETERMINERS
 
