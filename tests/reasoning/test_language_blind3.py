@@ -147,3 +147,49 @@ def test_a_count_of_some_of_a_group_names_the_candidates(scenes):
     ).clauses
     assert clause.error is not None and not clause.relations
     assert all(a in clause.error for a in ("apple_1", "apple_2", "apple_3"))
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "row"),
+    [
+        ("pharmacy", "line up the three pill bottles by height, tallest on the left",
+         ["bottle_2", "bottle_1", "bottle_3"]),
+        ("lab_bench", "line the beakers up from biggest to smallest, left to right",
+         ["beaker_3", "beaker_2", "beaker_1"]),
+        ("lab_bench", "arrange the beakers right to left, from smallest to biggest",
+         ["beaker_3", "beaker_2", "beaker_1"]),
+        ("photo_set", "line up the lenses from shortest on the left to tallest on the right",
+         ["lens_3", "lens_2", "lens_1"]),
+        ("photo_set", "line up the lenses from tallest to shortest, right to left",
+         ["lens_3", "lens_2", "lens_1"]),
+        ("photo_set", "line up the lenses by height with the tallest on the right",
+         ["lens_3", "lens_2", "lens_1"]),
+    ],
+)  # fmt: skip
+def test_a_line_by_size_is_each_left_of_the_next(scenes, scene, text, row):
+    got, clause = _one(text, scenes[scene])
+    assert got == sorted(["left_of", a, b] for a, b in zip(row, row[1:], strict=False))
+    assert clause.text.startswith("line up")
+
+
+@pytest.mark.parametrize(
+    ("scene", "text"),
+    [
+        ("board_game", "line up the pawns by height, tallest on the left"),  # all alike
+        ("photo_set", "line up the lenses from shortest on the left to biggest on the right"),
+        ("photo_set", "line up the lenses from shortest on the left to tallest on the left"),
+    ],
+)
+def test_a_line_that_does_not_say_the_order_clearly_is_refused(scenes, scene, text):
+    (clause,) = parse_instruction(text, scenes[scene]).clauses
+    assert clause.error is not None and not clause.relations
+
+
+def test_clearing_a_support_moves_only_what_is_on_it(scenes):
+    picnic = scenes["picnic"]
+    for text in (
+        "clear the plate, put whatever's on it next to the basket",
+        "take everything off the plate and put it next to the basket",
+    ):
+        got, _ = _one(text, picnic)
+        assert got == sorted([["off", "sandwich", "plate"], ["beside", "sandwich", "basket"]])

@@ -17,7 +17,7 @@ from __future__ import annotations
 import itertools
 from dataclasses import dataclass, field
 
-from twin.reasoning.language import fallback, lexicon, phrases
+from twin.reasoning.language import fallback, lexicon, phrases, tokens
 from twin.reasoning.language.mentions import (
     SIZE_RATIO,
     ClauseError,
@@ -326,7 +326,37 @@ class _Reader:
             )
         raise ClauseError(f"'{said}' could mean {_or([o.id for o in found])}: say which")
 
+    def _line(self, ws: list[str]) -> Reading:
+        """A row by size (``tokens.LINE_UP``): the objects ranked by the size word, the first
+        at the side said, each left of the next; neighbours must differ clearly (SIZE_RATIO),
+        else a refusal naming the two."""
+        word, side, attr, np = ws[1], ws[2], ws[3], ws[4:]
+        m = self._ground(Unit("np", np))
+        objs = list(m.objects)
+        if not m.plural or len(objs) < 2:
+            raise ClauseError(f"'{' '.join(np)}': a line needs at least two objects")
+        sign = lexicon.SIZES[word][1]
+        if attr == "length" and all(o.height > o.length for o in objs):
+            attr = "height"  # "shortest": upright things are short in height
+
+        def value(o: ObjectState) -> float:
+            return {"area": o.footprint_area, "length": o.length, "height": o.height}[attr]
+
+        ranked = sorted(objs, key=lambda o: -sign * value(o))
+        for a, b in itertools.pairwise(ranked):
+            if max(value(a), value(b)) < SIZE_RATIO * min(value(a), value(b)):
+                raise ClauseError(
+                    f"the {self._name(a)} and the {self._name(b)} are about the same "
+                    f"{ {'area': 'size'}.get(attr, attr) }: say which goes where in the line"
+                )
+        if side == "right":
+            ranked.reverse()
+        rels = tuple(Relation("left_of", (a.id, b.id)) for a, b in itertools.pairwise(ranked))
+        return Reading(rels, tuple(o.id for o in ranked), ())
+
     def read(self, ws: list[str]) -> Reading:
+        if ws[:1] == [tokens.LINE_UP]:
+            return self._line(ws)
         units = self._restrict(self._fallback_relation(cut(ws, self.nouns), ws))
         kinds = {u.phrase.kind for u in units if u.kind == "rel"}
         if kinds - {"to", "from", "table"}:
@@ -373,7 +403,7 @@ class _Reader:
             moved += [t.id for t in placed if t.id not in moved]
             refs_all += [r.id for r in refs]
             earlier.append((targets, refs))
-            prev_targets = targets
+            prev_targets = placed  # "take everything off the mat and put it ...": what came off
             rest = [u for u in after[used:] if u.kind == "np"]
             if too and rest:
                 extra = self._objects(rest)

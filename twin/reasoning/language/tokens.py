@@ -187,6 +187,15 @@ def normalise(text: str) -> str:
         r"\b(?:would|will|is|could) it be (?:possible|ok|okay|alright) (?:for you )?to\b", "", t
     )
     t = _TIME.sub(" ", t)
+    # "clear the plate, put whatever's on it next to the basket": what is on it comes off
+    # and goes there.
+    t = re.sub(
+        r"\bclear (?:off )?((?:the|my) (?:[a-z]+ ){0,2}?[a-z]+) ?,? (?:and |then )?"
+        r"(?:put|move|place|set|stick|pop) (?:whatever|everything|anything|all|what) "
+        r"(?:that )?(?:is |was )?(?:on|in) (?:it|there)\b",
+        r"take everything off \1 and put them",
+        t,
+    )
     # "can you put ...": a modal before "you" is a request, never the noun "can".
     t = re.sub(r"(?<!the )(?<!a )(?<!that )\b(?:can|could|would|will) (?=you\b|u\b)", " ", t)
     # "but leave the play-doh and the crayons out": an exception.
@@ -214,6 +223,8 @@ def words(text: str) -> list[str]:
 
 def join(ws: list[str]) -> str:
     """A clause's words as text."""
+    if ws[:1] == [LINE_UP]:
+        return f"line up {' '.join(ws[4:])}, {ws[1]} on the {ws[2]}"
     return re.sub(r"\s+([,;.:])", r"\1", " ".join(ws)).strip(" ,.;:")
 
 
@@ -395,6 +406,59 @@ def _in_order(ws: list[str]) -> list[str]:
     return ws
 
 
+# "line up the bottles by height, tallest on the left": LINE_UP <size word> <side> <measure:
+# area, length or height> <noun phrase>, read by the reader as a row from that side, each left of the next.
+LINE_UP = "\u2042line"
+_SUPERLATIVES = "|".join(
+    w for w in lexicon.SIZES if w.endswith("est") or w in ("high", "low", "big", "small")
+)
+_LINE_VERB = r"(?:line up|line|arrange|order|sort|lay out|set out|put)"
+_LINE_NP = r"(?P<np>(?:the |all the |these |those |my )?(?:[a-z]+ ){0,3}?[a-z]+s)(?: up)?"
+_SIDE_OF = r"(?:one )?(?:on|at|to) the (?P<{}>left|right)"
+_LINES = (
+    # "line up the bottles by height , tallest on the left"
+    rf"{_LINE_VERB} {_LINE_NP} (?:by (?:height|size|length) (?:, )?)?(?:with )?(?:the )?"
+    rf"(?P<s1>{_SUPERLATIVES}) {_SIDE_OF.format('side1')}",
+    # "line the beakers up from biggest to smallest , left to right"
+    rf"{_LINE_VERB} {_LINE_NP} from (?:the )?(?P<s1>{_SUPERLATIVES}) to (?:the )?"
+    rf"(?P<s2>{_SUPERLATIVES}) (?:, )?(?:from )?(?P<side1>left|right) to (?:the )?(?:left|right)",
+    # "line up the lenses from shortest on the left to tallest on the right"
+    rf"{_LINE_VERB} {_LINE_NP} from (?:the )?(?P<s1>{_SUPERLATIVES}) {_SIDE_OF.format('side1')}"
+    rf" to (?:the )?(?P<s2>{_SUPERLATIVES}) {_SIDE_OF.format('side2')}",
+    # "line the beakers up left to right , from biggest to smallest"
+    rf"{_LINE_VERB} {_LINE_NP} (?:from )?(?P<side1>left|right) to (?:the )?(?:left|right) (?:, )?"
+    rf"(?:from )?(?:the )?(?P<s1>{_SUPERLATIVES}) to (?:the )?(?P<s2>{_SUPERLATIVES})",
+)
+
+
+def _line_up(ws: list[str]) -> list[str]:
+    """ "line up the three pill bottles by height, tallest on the left", "line the beakers
+    up from biggest to smallest, left to right", "... from shortest on the left to tallest
+    on the right": LINE_UP, the size word of the first end, its side, the measure, the noun
+    phrase. Left as it is (a line is then refused) when the two ends are not opposite
+    extremes of one measure, or the sides are not opposite."""
+    text = " ".join(ws).strip(" .")
+    for pattern in _LINES:
+        m = re.fullmatch(pattern, text)
+        if m is None:
+            continue
+        first = m.group("s1")
+        side = m.group("side1")
+        measure = lexicon.SIZES[first][0]
+        groups = m.groupdict()
+        if groups.get("s2"):
+            a, b = lexicon.SIZES[first], lexicon.SIZES[groups["s2"]]
+            if {a[0], b[0]} == {"length", "height"} and a[1] == -b[1]:
+                # "from shortest to tallest": short as against tall is height.
+                measure = "height"
+            elif a[0] != b[0] or a[1] != -b[1]:
+                return ws
+        if groups.get("side2") and groups["side2"] == side:
+            return ws
+        return [LINE_UP, first, side, measure, *m.group("np").split()]
+    return ws
+
+
 def split_words(text: str) -> list[list[str]]:
     """The clauses of an instruction, as word lists."""
     ws = _in_order(_corrected(normalise(text).split()))
@@ -456,7 +520,7 @@ def split_words(text: str) -> list[list[str]]:
         while c and c[-1] in (",", "and"):
             c = c[:-1]
         if c:
-            out.append(c)
+            out.append(_line_up(c))
     return out
 
 
