@@ -53,7 +53,7 @@ NEIGHBOURS = 2
 SEARCH_DISTANCE = 0.25
 # Tries of the placement with an object that found no place moved to the front.
 MAX_REORDERS = 2
-# Exact candidate tests per object and search mode at most.
+# Exact candidate tests per search (near the remembered spot, the table, a support's top).
 ACCEPT_BUDGET = 400
 _AXIS = {
     k.name: math.degrees(math.atan2(k.direction[1], k.direction[0]))
@@ -490,6 +490,7 @@ def build_goal(
                     )
                     if found_obj is not None:
                         break
+                budget[0] = ACCEPT_BUDGET  # each search its own tests
                 found = freespace.rank(
                     work,
                     oid,
@@ -504,6 +505,7 @@ def build_goal(
                     found_obj = found[0].obj
                     break
                 if goal.on is not None:
+                    budget[0] = ACCEPT_BUDGET
                     found_obj = _search_on_support(work, oid, work.get(goal.on), test)
                     if found_obj is not None:
                         break
