@@ -13,6 +13,8 @@ which says what was not understood.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from twin.plan import ParsedClause, ParsedInstruction
 from twin.reasoning.language import lexicon, phrases, tokens
 from twin.reasoning.language.mentions import ClauseError, Nouns, ground, singular_forms
@@ -83,7 +85,11 @@ def _clause(
         why = f"I did not understand where to put things in '{text}'"
         return ParsedClause(text=text, error=why), None
     clause = ParsedClause(
-        text=text, relations=reading.relations, moved=reading.moved, ignored=reading.ignored
+        text=text,
+        relations=reading.relations,
+        moved=reading.moved,
+        ignored=reading.ignored,
+        movable_references=reading.movable_references,
     )
     return clause, reading
 
@@ -247,6 +253,97 @@ def _named(ws: list[str], scene: Scene, nouns: Nouns) -> tuple[str, ...]:
     return ()
 
 
+_KEEP_PRONOUNS = frozenset({"it", "them", "those", "these", "both", "all"})
+
+
+def _keeps(ws: list[str], clause: ParsedClause, before: ParsedClause) -> bool:
+    """ "(and) keep them together / it away from the cup" right after the step that moves
+    them: a condition on that step, not a step of its own."""
+    k = _first_word(ws)
+    return (
+        k + 1 < len(ws)
+        and ws[k] == "keep"
+        and ws[k + 1] in _KEEP_PRONOUNS
+        and before.error is None
+        and bool(before.moved)
+        and set(clause.moved) <= set(before.moved)
+    )
+
+
+def _merged(before: ParsedClause, keep: ParsedClause) -> ParsedClause:
+    """One clause: the step's relations and those its "keep ..." adds."""
+    if keep.error is not None:
+        return replace(
+            before, text=f"{before.text} and {keep.text}", relations=(), error=keep.error
+        )
+    return replace(
+        before,
+        text=f"{before.text} and {keep.text}",
+        relations=tuple(dict.fromkeys((*before.relations, *keep.relations))),
+    )
+
+
+# A remark after the request begins with its own subject ("..., I need to weigh it").
+_REMARK_SUBJECTS = frozenset({"i", "we", "it", "that", "this", "there"})
+
+
+def _idle(ws: list[str], nouns: Nouns, *, pronouns: bool = False) -> bool:
+    """Words that ask nothing of the table ("game over", "there are kids around", "I need
+    to weigh it"): no placement phrase, no verb of placing or taking, no negation, no
+    "you", no "too", and no word that names (or may name) an object of the scene; a pronoun
+    only where ``pronouns`` (a remark after the request, about what it moved)."""
+    if not ws or set(ws) & (lexicon.NEGATIONS | {"you", "too", "also", "except", "but"}):
+        return False
+    i = 0
+    while i < len(ws):
+        if ws[i] == "there" and ws[i + 1 : i + 2] in (["is"], ["are"], ["was"], ["were"]):
+            i += 2  # "there are kids around": no place
+            continue
+        m = phrases.match(ws, i)
+        if m is not None and m[0].kind not in ("position", "unsupported"):
+            return False
+        i = m[1] if m is not None else i + 1
+    for w in ws:
+        if w in lexicon.PLACE_VERBS or w in lexicon.TAKE_VERBS or w in phrases.UNSUPPORTED_VERBS:
+            return False
+        if w in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL:
+            if not pronouns:
+                return False
+            continue
+        if w in lexicon.FILLER or w in lexicon.DETERMINERS or w == ",":
+            continue
+        if nouns.knows(w) or w in lexicon.KNOWN_NOUNS or w in lexicon.CATEGORY_WORDS:
+            return False
+    return True
+
+
+def _remarks_around(pieces: list[list[str]], nouns: Nouns) -> list[list[str]]:
+    """ "game's over, put the pawns in the box", "put the bottle on the scale, I need to
+    weigh it": a remark before the request's first comma, or after its last one, that asks
+    nothing of the table (``_idle``) is set apart, when the rest is a request that places."""
+    out = []
+    for ws in pieces:
+        if "," in ws and ws[0] != _ASIDE:
+            k = ws.index(",")
+            before, rest = ws[:k], ws[k + 1 :]
+            if _idle(before, nouns) and tokens.places(rest) and _imperative(rest):
+                out.append([_ASIDE, *before])
+                ws = rest
+        if "," in ws and ws[0] != _ASIDE:
+            k = len(ws) - 1 - ws[::-1].index(",")
+            rest, after = ws[:k], ws[k + 1 :]
+            if (
+                after
+                and after[0] in _REMARK_SUBJECTS
+                and _idle(after, nouns, pronouns=True)
+                and tokens.places(rest)
+            ):
+                out += [rest, [_ASIDE, *after]]
+                continue
+        out.append(ws)
+    return out
+
+
 def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
     """Split an instruction into clauses and read each one's SPEC relations.
 
@@ -265,7 +362,7 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
     nouns = Nouns(scene)
     ctx = Context()
     clauses = []
-    pieces = _remarks_apart(_asides_apart(pieces))
+    pieces = _remarks_around(_remarks_apart(_asides_apart(pieces)), nouns)
     steps = [ws for ws in pieces if not _remark(ws) and not _filler(ws)]
     for ws in pieces:
         if steps and (_remark(ws) or _filler(ws)):
@@ -284,6 +381,11 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
                 )
             continue
         clause, reading = _clause(tokens.join(ws), ws, scene, ctx, nouns)
+        if clauses and _keeps(ws, clause, clauses[-1]):
+            # "move the pens behind the notebook and keep them together": one step whose
+            # placement meets both; a second step could not make the first one's hold.
+            clauses[-1] = _merged(clauses[-1], clause)
+            continue
         clauses.append(clause)
         if reading is not None:
             refs = tuple(

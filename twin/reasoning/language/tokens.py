@@ -90,6 +90,40 @@ def _distribute(t: str) -> str:
     return _DISTRIBUTIVE.sub(one, t)
 
 
+# Hesitations ("uh put the ...", "uh no"): no word of the request.
+_HESITATION = re.compile(r"\b(?:u+h+|u+m+|e+r+m*|u+h+m+|h+m+)\b")
+# Text-speak for "you" ("could u put ...").
+_YOU = re.compile(r"\bu\b")
+
+
+def _edits(a: str, b: str) -> int:
+    """Levenshtein distance (insert, delete, substitute, swap of neighbours count 1)."""
+    prev2: list[int] = []
+    prev = list(range(len(b) + 1))
+    for i, ca in enumerate(a, 1):
+        cur = [i]
+        for j, cb in enumerate(b, 1):
+            cur.append(min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (ca != cb)))
+            if i > 1 and j > 1 and ca == b[j - 2] and a[i - 2] == cb:
+                cur[j] = min(cur[j], prev2[j - 2] + 1)
+        prev2, prev = prev, cur
+    return prev[-1]
+
+
+def edits(a: str, b: str) -> int:
+    """How many single-letter edits (insert, delete, substitute, swap) turn a into b."""
+    return _edits(a, b)
+
+
+def _politeness_typo(w: str) -> bool:
+    """ "pleaase", "plese", "pleeease": "please" misspelt (doubled letters, or one edit off
+    a word of 5 or more letters). Dropped like "please"; the rest must still read."""
+    if w == "please" or len(w) < 5 or not w.isalpha():
+        return False
+    collapsed = re.sub(r"(.)\1+", r"\1", w)
+    return collapsed in ("please", "plese") or _edits(w, "please") == 1
+
+
 def normalise(text: str) -> str:
     """Lower case, plain quotes and spaces, contractions spelled out, "left-hand" -> "left";
     emoji and other symbols dropped."""
@@ -103,6 +137,13 @@ def normalise(text: str) -> str:
     t = re.sub(r"\b(\w+)n't\b", r"\1 not", t)
     t = _WRAPPERS.sub(" ", _TITLE.sub(r"\1", t))
     t = re.sub(r"\bthats\b", "that is", t)
+    t = _HESITATION.sub(" ", t)
+    t = _YOU.sub("you", t)
+    t = " ".join("please" if _politeness_typo(w) else w for w in t.split(" "))
+    # "move the camera so its to the right of the vase": "it's" without its apostrophe.
+    t = re.sub(r"\bso its\b", "so it is", t)
+    # "grab whichever battery is nearer the card": the battery that is nearer it.
+    t = re.sub(r"\bwhichever ((?:[a-z]+ ){0,3}?[a-z]+) (is|are)\b", r"the \1 that \2", t)
     # "the cup (that's) the most to the right", "cup most right": the rightmost one.
     t = re.sub(
         r"\b(?:that is |which is )?(?:the )?most (?:to the |at the |on the )?(left|right)\b"
@@ -146,6 +187,15 @@ def normalise(text: str) -> str:
         r"\b(?:would|will|is|could) it be (?:possible|ok|okay|alright) (?:for you )?to\b", "", t
     )
     t = _TIME.sub(" ", t)
+    # "clear the plate, put whatever's on it next to the basket": what is on it comes off
+    # and goes there.
+    t = re.sub(
+        r"\bclear (?:off )?((?:the|my) (?:[a-z]+ ){0,2}?[a-z]+) ?,? (?:and |then )?"
+        r"(?:put|move|place|set|stick|pop) (?:whatever|everything|anything|all|what) "
+        r"(?:that )?(?:is |was )?(?:on|in) (?:it|there)\b",
+        r"take everything off \1 and put them",
+        t,
+    )
     # "can you put ...": a modal before "you" is a request, never the noun "can".
     t = re.sub(r"(?<!the )(?<!a )(?<!that )\b(?:can|could|would|will) (?=you\b|u\b)", " ", t)
     # "but leave the play-doh and the crayons out": an exception.
@@ -173,6 +223,8 @@ def words(text: str) -> list[str]:
 
 def join(ws: list[str]) -> str:
     """A clause's words as text."""
+    if ws[:1] == [LINE_UP]:
+        return f"line up {' '.join(ws[4:])}, {ws[1]} on the {ws[2]}"
     return re.sub(r"\s+([,;.:])", r"\1", " ".join(ws)).strip(" ,.;:")
 
 
@@ -241,7 +293,60 @@ def _modifier_kind(w: str) -> str | None:
     return None
 
 
+# Words that take back the placement just said: "..., no, to the left of ...", "..., no
+# sorry, in front of it", "..., sorry, I meant behind it".
+_TAKE_BACK = frozenset({"no", "sorry", "wait", "actually", "oops", "i", "mean", "meant", ","})
+
+
+def _placement_corrected(ws: list[str]) -> list[str] | None:
+    """ "put the cup in front of the tray, no, to the left of the notebook": the correction
+    (a placement phrase right after the take-back words) replaces the one placement said
+    before it; "it" in the correction is that placement's reference ("..., no sorry, in
+    front of it"). None when this is not such a correction; left as it is (and so refused)
+    when the words before say more than one placement."""
+    for at in range(1, len(ws)):
+        if ws[at - 1] != "," or ws[at] not in ("no", "sorry"):
+            continue
+        k = at
+        while k < len(ws) and ws[k] in _TAKE_BACK:
+            k += 1
+        taken = set(ws[at:k])
+        if "meant" in taken or "mean" in taken:
+            if "i" not in taken:
+                return None
+        elif taken & {"i"}:
+            return None
+        m = phrases.match(ws, k) if k < len(ws) else None
+        if m is None or m[0].kind in ("position", "from", "unsupported"):
+            return None
+        before = ws[: at - 1]
+        said = []
+        i = 0
+        while i < len(before):
+            p = phrases.match(before, i)
+            if p is not None and p[0].kind not in ("position", "from"):
+                said.append((i, p[1]))
+            i = p[1] if p is not None else i + 1
+        if len(said) != 1 or any(w in (",", "and", "then") for w in before[said[0][1] :]):
+            return ws
+        start, end = said[0]
+        old_ref = before[end:]
+        fix = ws[k:]
+        if not old_ref:
+            return ws
+        fix = [w2 for f in fix for w2 in (old_ref if f == "it" else [f])]
+        return [*before[:start], *fix]
+    return None
+
+
 def _corrected(ws: list[str]) -> list[str]:
+    fixed = _placement_corrected(ws)
+    if fixed is not None:
+        return fixed
+    return _modifier_corrected(ws)
+
+
+def _modifier_corrected(ws: list[str]) -> list[str]:
     """ "put the clear tumbler on the tray, sorry, I meant the blue one": the correction's
     modifier replaces the one word of the same kind said before ("the blue tumbler"). Left
     as it is (and so not understood) when none or several words of that kind were said, or
@@ -298,6 +403,59 @@ def _in_order(ws: list[str]) -> list[str]:
                 for a, b in itertools.pairwise(items)
             ]
             return ["put", *" and ".join(parts).split()]
+    return ws
+
+
+# "line up the bottles by height, tallest on the left": LINE_UP <size word> <side> <measure:
+# area, length or height> <noun phrase>, read by the reader as a row from that side, each left of the next.
+LINE_UP = "\u2042line"
+_SUPERLATIVES = "|".join(
+    w for w in lexicon.SIZES if w.endswith("est") or w in ("high", "low", "big", "small")
+)
+_LINE_VERB = r"(?:line up|line|arrange|order|sort|lay out|set out|put)"
+_LINE_NP = r"(?P<np>(?:the |all the |these |those |my )?(?:[a-z]+ ){0,3}?[a-z]+s)(?: up)?"
+_SIDE_OF = r"(?:one )?(?:on|at|to) the (?P<{}>left|right)"
+_LINES = (
+    # "line up the bottles by height , tallest on the left"
+    rf"{_LINE_VERB} {_LINE_NP} (?:by (?:height|size|length) (?:, )?)?(?:with )?(?:the )?"
+    rf"(?P<s1>{_SUPERLATIVES}) {_SIDE_OF.format('side1')}",
+    # "line the beakers up from biggest to smallest , left to right"
+    rf"{_LINE_VERB} {_LINE_NP} from (?:the )?(?P<s1>{_SUPERLATIVES}) to (?:the )?"
+    rf"(?P<s2>{_SUPERLATIVES}) (?:, )?(?:from )?(?P<side1>left|right) to (?:the )?(?:left|right)",
+    # "line up the lenses from shortest on the left to tallest on the right"
+    rf"{_LINE_VERB} {_LINE_NP} from (?:the )?(?P<s1>{_SUPERLATIVES}) {_SIDE_OF.format('side1')}"
+    rf" to (?:the )?(?P<s2>{_SUPERLATIVES}) {_SIDE_OF.format('side2')}",
+    # "line the beakers up left to right , from biggest to smallest"
+    rf"{_LINE_VERB} {_LINE_NP} (?:from )?(?P<side1>left|right) to (?:the )?(?:left|right) (?:, )?"
+    rf"(?:from )?(?:the )?(?P<s1>{_SUPERLATIVES}) to (?:the )?(?P<s2>{_SUPERLATIVES})",
+)
+
+
+def _line_up(ws: list[str]) -> list[str]:
+    """ "line up the three pill bottles by height, tallest on the left", "line the beakers
+    up from biggest to smallest, left to right", "... from shortest on the left to tallest
+    on the right": LINE_UP, the size word of the first end, its side, the measure, the noun
+    phrase. Left as it is (a line is then refused) when the two ends are not opposite
+    extremes of one measure, or the sides are not opposite."""
+    text = " ".join(ws).strip(" .")
+    for pattern in _LINES:
+        m = re.fullmatch(pattern, text)
+        if m is None:
+            continue
+        first = m.group("s1")
+        side = m.group("side1")
+        measure = lexicon.SIZES[first][0]
+        groups = m.groupdict()
+        if groups.get("s2"):
+            a, b = lexicon.SIZES[first], lexicon.SIZES[groups["s2"]]
+            if {a[0], b[0]} == {"length", "height"} and a[1] == -b[1]:
+                # "from shortest to tallest": short as against tall is height.
+                measure = "height"
+            elif a[0] != b[0] or a[1] != -b[1]:
+                return ws
+        if groups.get("side2") and groups["side2"] == side:
+            return ws
+        return [LINE_UP, first, side, measure, *m.group("np").split()]
     return ws
 
 
@@ -362,7 +520,7 @@ def split_words(text: str) -> list[list[str]]:
         while c and c[-1] in (",", "and"):
             c = c[:-1]
         if c:
-            out.append(c)
+            out.append(_line_up(c))
     return out
 
 
