@@ -312,6 +312,7 @@ def finger_blockers(
     *,
     on: str | None = None,
     any_axis: bool = False,
+    exact: bool = False,
 ) -> tuple[str, ...]:
     """Objects standing where the open fingers go down beside ``obj`` (at ``pose``).
 
@@ -319,11 +320,18 @@ def finger_blockers(
     taken either way, as motion's grasp candidates do); the fewest in the way are named,
     none when one axis is free. any_axis: every object in the way of any of them instead
     (what may be moved aside when the twin finds the free axis's grasp blocked too).
+    exact: the finger pads alone at no padding (touching the object's sides, no margin
+    around them; the housing, whose height over a neighbour is the RG2's, not the SPEC's, is
+    left out): an object in the way of every grasp then is in it for certain (SPEC "Making
+    room").
     """
+    margin, offset, slack = (
+        (0.0, 0.0, 0.0) if exact else (FINGER_MARGIN, FINGER_OFFSET, HOUSING_SLACK)
+    )
     placed = obj if pose is None else obj.moved(pose, on=on)
     probe = scene.replaced(placed) if scene.has(obj.id) else scene
     tips = fingertip_height(probe, probe.get(obj.id))
-    housing_z = tips + gripper().tips_below_tcp_m + gripper().housing_above_tcp_m - HOUSING_SLACK
+    housing_z = tips + gripper().tips_below_tcp_m + gripper().housing_above_tcp_m - slack
     exempt = _exempt(probe, probe.get(obj.id))
     tops = {o.id: probe.base_height(o) + o.height for o in probe.objects}
     # What stands above the fingertips, with its footprint.
@@ -335,23 +343,25 @@ def finger_blockers(
     per_axis = []
     for along_y in grasp_axes(placed):
         for proxy, at in _slid_grasps(placed, along_y):
-            rects = finger_rects(proxy, at, margin=FINGER_MARGIN, along_y=along_y)
-            housing = housing_rect(proxy, at, margin=FINGER_MARGIN, along_y=along_y)
+            rects = finger_rects(proxy, at, margin=margin, along_y=along_y, offset=offset)
+            housing = housing_rect(proxy, at, margin=margin, along_y=along_y)
             per_axis.append(
                 tuple(
                     oid
                     for oid, top, fp in near
                     if (rect_gaps(rects, fp) <= 0.0).any()
-                    or (top > housing_z and (rect_gaps(housing[None], fp) <= 0.0).any())
+                    or (
+                        not exact
+                        and top > housing_z
+                        and (rect_gaps(housing[None], fp) <= 0.0).any()
+                    )
                 )
             )
     # A container may be held by its rim instead: its pads and housing higher up, one
     # finger inside its wall (what it holds is for the collision checker).
     rim_tips = probe.base_height(probe.get(obj.id)) + placed.height - rim_depth(placed)
-    rim_housing_z = (
-        rim_tips + gripper().tips_below_tcp_m + gripper().housing_above_tcp_m - HOUSING_SLACK
-    )
-    for rects, housing in rim_grasp_rects(placed, margin=FINGER_MARGIN):
+    rim_housing_z = rim_tips + gripper().tips_below_tcp_m + gripper().housing_above_tcp_m - slack
+    for rects, housing in rim_grasp_rects(placed, margin=margin):
         per_axis.append(
             tuple(
                 oid
@@ -359,7 +369,11 @@ def finger_blockers(
                 if top > rim_tips
                 and (
                     (rect_gaps(rects, fp) <= 0.0).any()
-                    or (top > rim_housing_z and (rect_gaps(housing[None], fp) <= 0.0).any())
+                    or (
+                        not exact
+                        and top > rim_housing_z
+                        and (rect_gaps(housing[None], fp) <= 0.0).any()
+                    )
                 )
             )
         )

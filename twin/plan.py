@@ -142,6 +142,10 @@ class Refusal:
     """A planner's or verifier's refusal, with a reason a user can act on."""
 
     reason: str
+    # Bystanders the words do not name that a direct way needs out of the way only by the
+    # RG2's margins, not the SPEC's geometry: moving them aside would make room, if the user
+    # allows it (SPEC "Making room").
+    needs_aside: tuple[str, ...] = ()
 
 
 @dataclass(frozen=True)

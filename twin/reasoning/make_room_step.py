@@ -12,10 +12,13 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from dataclasses import replace
 
-from twin.footprints import finger_blockers
+from twin.footprints import centre_on, finger_blockers
 from twin.plan import Finding, MovedAside, Refusal, StepProposal, StepRequest
 from twin.reasoning import freespace, make_room, stacking
-from twin.scene import ObjectState, Scene
+from twin.scene import ObjectState, Scene, overlaps, rests_on
+
+# "At zero clearance": the least gap the placement search can tell from an overlap, metres.
+TOUCHING = 1e-6
 
 NO_ROOM_HINT = "making room is off (--no-make-room): move it aside first, or allow making room"
 
@@ -62,6 +65,19 @@ class RoomMaker:
         blockers = [b for b in blockers if scene.has(b) and b not in self._moved()]
         if not blockers:
             return scene
+        # A bystander moves only where the need is certain by the SPEC's geometry: every
+        # grasp (either axis, slid ones too) has a finger pad on a neighbour even at no
+        # padding. Where one clears them all, only the RG2's margins are in the way: refuse,
+        # naming whom moving aside would free (the user may allow it).
+        certain = set(finger_blockers(scene, target, exact=True, any_axis=True))
+        if not finger_blockers(scene, target, exact=True) or not certain & set(blockers):
+            return Refusal(
+                f"{target_id} can be picked only closer to {', '.join(blockers)} than the "
+                f"RG2's fingers keep; moving {', '.join(blockers)} aside would make room: "
+                "say so if that is fine",
+                needs_aside=tuple(blockers),
+            )
+        blockers = [b for b in blockers if b in certain]
         if not self.allowed:
             return Refusal(
                 f"{target_id} is boxed in: {', '.join(blockers)} "
@@ -83,9 +99,20 @@ class RoomMaker:
         return room.scene
 
     def clear_goal(
-        self, scene: Scene, target_id: str, search: dict, what: str
+        self,
+        scene: Scene,
+        target_id: str,
+        search: dict,
+        what: str,
+        holds_there: Callable[[ObjectState], bool] | None = None,
     ) -> tuple[Scene, ObjectState] | Refusal:
-        """The scene with room made for ``target_id``'s goal, and the goal (or a Refusal)."""
+        """The scene with room made for ``target_id``'s goal, and the goal (or a Refusal).
+
+        holds_there: the SPEC's test of a goal pose (the clause's relations hold there).
+        Where a pose passing it is free of every bystander as they stand, at no clearance,
+        the goal is not taken by the SPEC's geometry, only by the RG2's margins: no bystander
+        moves and the Refusal names those that would (``Refusal.needs_aside``).
+        """
         fixed = self.fixed | self._moved()
         room = make_room.room_for_goal(
             scene,
@@ -100,6 +127,15 @@ class RoomMaker:
         if isinstance(room, make_room.NoRoom):
             return Refusal(room.reason)
         made, goal = room
+        if made.moves and holds_there is not None:
+            ids = [m.id for m in made.moves]
+            if spec_free_goal(scene, target_id, search, holds_there) is not None:
+                return Refusal(
+                    f"{target_id} fits where {what} holds only closer to {', '.join(ids)} "
+                    f"than the RG2 can place it; moving {', '.join(ids)} aside would make "
+                    "room: say so if that is fine",
+                    needs_aside=tuple(ids),
+                )
         if made.moves and not self.allowed:
             ids = [m.id for m in made.moves]
             return Refusal(
@@ -108,6 +144,35 @@ class RoomMaker:
             )
         self.moves += made.moves
         return made.scene, goal
+
+
+def spec_free_goal(
+    scene: Scene, target_id: str, search: dict, holds_there: Callable[[ObjectState], bool]
+) -> ObjectState | None:
+    """A pose of ``target_id`` that the SPEC's validity takes with every bystander where it
+    stands: ``holds_there`` passes, inside the workspace, its centre over the real top of
+    the search's support, no footprint overlap (no clearance, no room for the fingers).
+    None when the goal is taken for certain.
+    """
+    keep = ("ideals", "on", "region", "max_distance", "ranking", "align_yaw", "bias")
+    kw = {k: v for k, v in search.items() if k in keep}
+
+    def valid(cand: ObjectState) -> bool:
+        # The SPEC's own test: no footprint overlap outside an `on` chain, in the workspace.
+        trial = scene.replaced(cand)
+        if not trial.workspace.contains(cand):
+            return False
+        others = (o for o in trial.objects if o.id != cand.id)
+        if any(overlaps(cand, o) and not rests_on(trial, cand, o) for o in others):
+            return False
+        if cand.on is not None and not centre_on(cand, trial.get(cand.on)):
+            return False  # its centre over the support's real top (a saucer's disc)
+        return holds_there(cand)
+
+    # The search's box model keeps a hair's gap (its gaps read 0 for touching and overlap
+    # alike); ``valid`` then applies the SPEC's footprints.
+    found = freespace.rank(scene, target_id, accept=valid, min_clearance=TOUCHING, **kw)
+    return found[0].obj if found else None
 
 
 def room_on_supports(

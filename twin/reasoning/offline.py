@@ -406,7 +406,15 @@ class OfflinePlanner:
                         continue
             no_room = None
             if obj is None and room is not None:
-                made = room.clear_goal(working, target_id, kw, str(relation))
+                made = room.clear_goal(
+                    working,
+                    target_id,
+                    kw,
+                    str(relation),
+                    holds_there=lambda cand, sc=working, rels=others: all(
+                        holds(sc.replaced(cand), r) for r in rels
+                    ),
+                )
                 if isinstance(made, Refusal):
                     no_room = made
                 else:
