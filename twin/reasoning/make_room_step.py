@@ -131,9 +131,10 @@ class RoomMaker:
             ids = [m.id for m in made.moves]
             if spec_free_goal(scene, target_id, search, holds_there) is not None:
                 return Refusal(
-                    f"{target_id} fits where {what} holds only closer to {', '.join(ids)} "
-                    f"than the RG2 can place it; moving {', '.join(ids)} aside would make "
-                    "room: say so if that is fine",
+                    f"{target_id} has a place where {what} holds only inside the RG2's "
+                    f"margins (its clearance to {', '.join(ids)}, its fingers' room, its "
+                    f"placing tolerance); moving {', '.join(ids)} aside would make room: "
+                    "say so if that is fine",
                     needs_aside=tuple(ids),
                 )
         if made.moves and not self.allowed:
