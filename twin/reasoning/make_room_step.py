@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable
 from dataclasses import replace
 
-from twin.footprints import centre_on, finger_blockers
+from twin.footprints import centre_on, finger_blockers, fits_on, wholly_on
 from twin.plan import Finding, MovedAside, Refusal, StepProposal, StepRequest
 from twin.reasoning import freespace, make_room, stacking
 from twin.scene import ObjectState, Scene, overlaps, rests_on
@@ -151,8 +151,8 @@ def spec_free_goal(
     scene: Scene, target_id: str, search: dict, holds_there: Callable[[ObjectState], bool]
 ) -> ObjectState | None:
     """A pose of ``target_id`` that the SPEC's validity takes with every bystander where it
-    stands: ``holds_there`` passes, inside the workspace, its centre over the real top of
-    the search's support, no footprint overlap (no clearance, no room for the fingers).
+    stands: ``holds_there`` passes, inside the workspace, on the real top of the search's
+    support (wholly where it fits there, else its centre), no footprint overlap (no clearance, no room for the fingers).
     None when the goal is taken for certain.
     """
     keep = ("ideals", "on", "region", "max_distance", "ranking", "align_yaw", "bias")
@@ -166,8 +166,13 @@ def spec_free_goal(
         others = (o for o in trial.objects if o.id != cand.id)
         if any(overlaps(cand, o) and not rests_on(trial, cand, o) for o in others):
             return False
-        if cand.on is not None and not centre_on(cand, trial.get(cand.on)):
-            return False  # its centre over the support's real top (a saucer's disc)
+        if cand.on is not None:
+            # On its support as the twin stands things: wholly on its real top (a saucer's
+            # disc) where it fits there, else its centre over it.
+            support = trial.get(cand.on)
+            whole = fits_on(cand, support)
+            if not (wholly_on(cand, support) if whole else centre_on(cand, support)):
+                return False
         return holds_there(cand)
 
     # The search's box model keeps a hair's gap (its gaps read 0 for touching and overlap
