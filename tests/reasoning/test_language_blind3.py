@@ -193,3 +193,21 @@ def test_clearing_a_support_moves_only_what_is_on_it(scenes):
     ):
         got, _ = _one(text, picnic)
         assert got == sorted([["off", "sandwich", "plate"], ["beside", "sandwich", "basket"]])
+
+
+def test_leave_where_they_are_is_an_exception(scenes):
+    board = scenes["board_game"]
+    got, _ = _one(
+        "pack the cards and both dice into the box but leave the pawns where they are", board
+    )
+    assert got == sorted([["on", "cards", "box"], ["on", "die_1", "box"], ["on", "die_2", "box"]])
+    got, _ = _one("put everything in the box but leave the pawns where they are", board)
+    assert not any(a.startswith("pawn") for _, a, _ in got) and ["on", "cards", "box"] in got
+
+
+def test_a_tidy_up_heading_before_a_colon_is_no_step(scenes):
+    got, _ = _one("tidy up a bit: the scalpel and the pipette go on the tray", scenes["lab_bench"])
+    assert got == sorted([["on", "scalpel", "tray"], ["on", "pipette", "tray"]])
+    # "pack" as a verb does not take the noun of "blister pack".
+    got, _ = _one("put the blister packs in the basket", scenes["pharmacy"])
+    assert got == sorted([["on", "blister_1", "basket"], ["on", "blister_2", "basket"]])

@@ -82,6 +82,7 @@ PLACE_VERBS = _inflect(
     "form",
     "tidy",
     "line",
+    "pack",
 ) | {"laid", "brought", "kept", "went", "gone", "came", "sat", "stood", "lying", "lies", "got"}
 # Verbs of picking up: "pick up X and put it ...", "take X off Y".
 TAKE_VERBS = _inflect("take", "pick", "grab", "lift", "remove", "fetch", "unstack") | {

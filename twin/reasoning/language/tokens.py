@@ -201,6 +201,16 @@ def normalise(text: str) -> str:
     # "but leave the play-doh and the crayons out": an exception.
     t = re.sub(r"(?:,\s*)?\b(?:but )?leave (.+?) out\b", r" except \1", t)
     t = re.sub(r"(?:,\s*)?\b(?:but )?leave out\b", " except ", t)
+    # "... but leave the pawns where they are": they stay (an exception where the group
+    # would take them in; a bystander keeps its place anyway).
+    t = re.sub(
+        r"(?:,\s*)?\b(?:but |and )?(?:leave|keep) (.+?) (?:where|as) (?:it is|they are)\b",
+        r" except \1",
+        t,
+    )
+    # "tidy up a bit: the scalpel and the pipette go on the tray": the heading of the
+    # placements after the colon.
+    t = re.sub(r"^(?:please )?(?:tidy|clean) up(?: a bit| a little)?\s*:", " ", t)
     # "stack the blocks, biggest at the bottom": the biggest first.
     t = re.sub(
         r"(?:,\s*)?\b(?:with )?(?:the )?(?:biggest|largest|big|large)(?: one| block| box)? "
