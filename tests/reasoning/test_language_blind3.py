@@ -105,6 +105,10 @@ def test_remarks_around_the_request_are_no_steps(scenes, scene, text, want):
         "put the banana on the plate, i need you to peel it",
         "put the banana on the plate, not the basket",
         "put the banana on the plate, i want the knife beside the basket",
+        "put the banana on the plate, i want it upside down",  # a wish, no remark
+        "put the banana on the plate, i need it sliced",
+        "face down, put the banana on the plate",  # how to move it, not how things stand
+        "sideways, put the banana on the plate",
     ],
 )
 def test_what_asks_more_is_no_remark(scenes, text):

@@ -285,6 +285,11 @@ def _merged(before: ParsedClause, keep: ParsedClause) -> ParsedClause:
 
 # A remark after the request begins with its own subject ("..., I need to weigh it").
 _REMARK_SUBJECTS = frozenset({"i", "we", "it", "that", "this", "there"})
+# A remark before it says how things stand ("game over", "there are kids around", "lunch
+# time"), not how to move them ("upside down, put ..." is no remark).
+_STATE_WORDS = frozenset({"over", "done", "finished", "time", "ready", "coming", "late", "here"})
+# Words of a wish about the object's state ("..., I want it upside down"): no remark.
+_WISHES = frozenset({"want", "wanted", "like", "prefer", "rather", "would", "should", "must"})
 
 
 def _idle(ws: list[str], nouns: Nouns, *, pronouns: bool = False) -> bool:
@@ -317,6 +322,17 @@ def _idle(ws: list[str], nouns: Nouns, *, pronouns: bool = False) -> bool:
     return True
 
 
+def _pronoun_last(ws: list[str]) -> bool:
+    """Whether each pronoun of a remark is its object, at the end ("I need to weigh it"),
+    not the subject of a state asked for ("I need it upside down")."""
+    pronouns = lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL
+    return all(
+        all(w in lexicon.FILLER for w in ws[k + 1 :])
+        for k, w in enumerate(ws)
+        if w in pronouns and k > 0
+    )
+
+
 def _remarks_around(pieces: list[list[str]], nouns: Nouns) -> list[list[str]]:
     """ "game's over, put the pawns in the box", "put the bottle on the scale, I need to
     weigh it": a remark before the request's first comma, or after its last one, that asks
@@ -326,7 +342,12 @@ def _remarks_around(pieces: list[list[str]], nouns: Nouns) -> list[list[str]]:
         if "," in ws and ws[0] != _ASIDE:
             k = ws.index(",")
             before, rest = ws[:k], ws[k + 1 :]
-            if _idle(before, nouns) and tokens.places(rest) and _imperative(rest):
+            if (
+                _idle(before, nouns)
+                and set(before) & (_NARRATION | _STATE_WORDS)
+                and tokens.places(rest)
+                and _imperative(rest)
+            ):
                 out.append([_ASIDE, *before])
                 ws = rest
         if "," in ws and ws[0] != _ASIDE:
@@ -336,6 +357,8 @@ def _remarks_around(pieces: list[list[str]], nouns: Nouns) -> list[list[str]]:
                 after
                 and after[0] in _REMARK_SUBJECTS
                 and _idle(after, nouns, pronouns=True)
+                and not set(after) & _WISHES
+                and _pronoun_last(after)
                 and tokens.places(rest)
             ):
                 out += [rest, [_ASIDE, *after]]
