@@ -215,3 +215,8 @@ def test_a_tidy_up_heading_before_a_colon_is_no_step(scenes):
     # "pack" as a verb does not take the noun of "blister pack".
     got, _ = _one("put the blister packs in the basket", scenes["pharmacy"])
     assert got == sorted([["on", "blister_1", "basket"], ["on", "blister_2", "basket"]])
+
+
+def test_gather_together_says_together_once(scenes):
+    (clause,) = parse_instruction("gather the pawns together", scenes["board_game"]).clauses
+    assert clause.text == "put the pawns together" and clause.error is None

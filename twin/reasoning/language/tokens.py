@@ -175,6 +175,7 @@ def normalise(text: str) -> str:
         r"put \1 together",
         t,
     )
+    t = re.sub(r"\btogether together\b", "together", t)  # "gather the pawns together"
     # "the bottle on right side": on the right.
     t = re.sub(r"\bon (?:the )?(right|left) side\b", r"on the \1", t)
     # "the medium-sized beaker": the middle one by size.
