@@ -45,7 +45,9 @@ def _readings(step) -> list[str]:
     read = () if error else tuple(step.relations)
     if not claimed or {(r.name, r.args) for r in claimed} == {(r.name, r.args) for r in read}:
         # The reading in words, always.
-        return [f"    reading: {'; '.join(map(str, read))}"] if read else []
+        past = tuple(getattr(step, "read_past", ()) or ())
+        said = f" (read past: {', '.join(past)})" if past else ""
+        return [f"    reading: {'; '.join(map(str, read))}{said}"] if read else []
     offline = "; ".join(map(str, read)) if read else f"not understood ({error})"
     return [
         f"    offline reading: {offline}",

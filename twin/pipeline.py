@@ -118,6 +118,7 @@ def _plan_clause(
             rounds=0,
             claimed=clause.relations,
             parse_error=clause.error,
+            read_past=clause.ignored,
         )
     # An object that no grasp can hold (too thin, too wide) is refused before any round
     # is spent on it: no goal a planner proposes changes that.
@@ -189,6 +190,7 @@ def _plan_clause(
                 moved_aside=tuple(proposal.moved_aside),
                 claimed=proposal.relations,
                 parse_error=clause.error,
+                read_past=clause.ignored,
             )
         rejected.append(Rejection(round=round_no, moves=moves, failed=failures))
         feedback.append(feedback_text(failures))

@@ -74,6 +74,8 @@ class StepResult:
     # equal the parser's), and why the offline parser could not read the clause, if so.
     claimed: tuple[Relation, ...] = ()
     parse_error: str | None = None
+    # Words the offline reader read past or read as another ("bananna (read as banana)").
+    read_past: tuple[str, ...] = ()
 
     @property
     def executed_moves(self) -> tuple[Move, ...]:

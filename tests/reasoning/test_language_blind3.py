@@ -220,3 +220,23 @@ def test_a_tidy_up_heading_before_a_colon_is_no_step(scenes):
 def test_gather_together_says_together_once(scenes):
     (clause,) = parse_instruction("gather the pawns together", scenes["board_game"]).clauses
     assert clause.text == "put the pawns together" and clause.error is None
+
+
+def test_the_reading_says_the_words_read_past(scenes):
+    from twin.explain import format_checks
+    from twin.plan import Move
+    from twin.result import PlanResult, StepResult
+    from twin.scene import Pose2
+
+    picnic = scenes["picnic"]
+    (clause,) = parse_instruction("put the bananna next to the basket", picnic).clauses
+    step = StepResult(
+        instruction=clause.text,
+        moves=(Move("banana", Pose2(0.0, 0.0)),),
+        state=picnic,
+        relations=clause.relations,
+        claimed=clause.relations,
+        read_past=clause.ignored,
+    )
+    text = format_checks(PlanResult(clause.text, "ok", None, steps=(step,), initial=picnic))
+    assert "reading: banana beside basket (read past: bananna (read as banana))" in text
