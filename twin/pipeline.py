@@ -146,7 +146,10 @@ def _plan_clause(
         )
         proposal = planner.propose(request)
         if isinstance(proposal, Refusal):
-            return _ClauseRefused(f"'{clause.text}': {proposal.reason}")
+            # After a rejection, what the checks said is part of why (planners read the
+            # findings, never these words).
+            last = f"; the last proposal was rejected: {feedback[-1]}" if feedback else ""
+            return _ClauseRefused(f"'{clause.text}': {proposal.reason}{last}")
         if unmovable is not None and not clause.moved:
             # The objects the planner's own relations place (bystanders moved aside may
             # still be repaired with feedback).

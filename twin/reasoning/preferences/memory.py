@@ -301,8 +301,7 @@ class MemoryPlanner:
         for round_no, found in enumerate(request.findings):
             learnt = learn(repair, goal, found, round_no=round_no)
             if isinstance(learnt, Refusal):
-                words = request.feedback[round_no] if round_no < len(request.feedback) else ""
-                return Refusal(f"{learnt.reason}: {words}" if words else learnt.reason)
+                return learnt  # the pipeline adds the last check's words
             repair = learnt
             # Too tight for all it learnt: the wider margins and the turns let go (the
             # exclusions and the order stay).
@@ -316,11 +315,7 @@ class MemoryPlanner:
                     break
             if not _usable(again, parsed):
                 why = getattr(again, "error", None) or "no other placement"
-                last = request.feedback[-1] if request.feedback else ""
-                return Refusal(
-                    f"no other placement restores the arrangement ({why})"
-                    + (f"; the last one was rejected: {last}" if last else "")
-                )
+                return Refusal(f"no other placement restores the arrangement ({why})")
             goal = again.goal
         return StepProposal(
             clause=request.clause,
