@@ -118,6 +118,7 @@ def _plan_clause(
             rounds=0,
             claimed=clause.relations,
             parse_error=clause.error,
+            read_past=clause.ignored,
         )
     # An object that no grasp can hold (too thin, too wide) is refused before any round
     # is spent on it: no goal a planner proposes changes that.
@@ -145,7 +146,10 @@ def _plan_clause(
         )
         proposal = planner.propose(request)
         if isinstance(proposal, Refusal):
-            return _ClauseRefused(f"'{clause.text}': {proposal.reason}")
+            # After a rejection, what the checks said is part of why (planners read the
+            # findings, never these words).
+            last = f"; the last proposal was rejected: {feedback[-1]}" if feedback else ""
+            return _ClauseRefused(f"'{clause.text}': {proposal.reason}{last}")
         if unmovable is not None and not clause.moved:
             # The objects the planner's own relations place (bystanders moved aside may
             # still be repaired with feedback).
@@ -189,6 +193,7 @@ def _plan_clause(
                 moved_aside=tuple(proposal.moved_aside),
                 claimed=proposal.relations,
                 parse_error=clause.error,
+                read_past=clause.ignored,
             )
         rejected.append(Rejection(round=round_no, moves=moves, failed=failures))
         feedback.append(feedback_text(failures))

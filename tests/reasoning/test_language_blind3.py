@@ -105,6 +105,10 @@ def test_remarks_around_the_request_are_no_steps(scenes, scene, text, want):
         "put the banana on the plate, i need you to peel it",
         "put the banana on the plate, not the basket",
         "put the banana on the plate, i want the knife beside the basket",
+        "put the banana on the plate, i want it upside down",  # a wish, no remark
+        "put the banana on the plate, i need it sliced",
+        "face down, put the banana on the plate",  # how to move it, not how things stand
+        "sideways, put the banana on the plate",
     ],
 )
 def test_what_asks_more_is_no_remark(scenes, text):
@@ -193,3 +197,46 @@ def test_clearing_a_support_moves_only_what_is_on_it(scenes):
     ):
         got, _ = _one(text, picnic)
         assert got == sorted([["off", "sandwich", "plate"], ["beside", "sandwich", "basket"]])
+
+
+def test_leave_where_they_are_is_an_exception(scenes):
+    board = scenes["board_game"]
+    got, _ = _one(
+        "pack the cards and both dice into the box but leave the pawns where they are", board
+    )
+    assert got == sorted([["on", "cards", "box"], ["on", "die_1", "box"], ["on", "die_2", "box"]])
+    got, _ = _one("put everything in the box but leave the pawns where they are", board)
+    assert not any(a.startswith("pawn") for _, a, _ in got) and ["on", "cards", "box"] in got
+
+
+def test_a_tidy_up_heading_before_a_colon_is_no_step(scenes):
+    got, _ = _one("tidy up a bit: the scalpel and the pipette go on the tray", scenes["lab_bench"])
+    assert got == sorted([["on", "scalpel", "tray"], ["on", "pipette", "tray"]])
+    # "pack" as a verb does not take the noun of "blister pack".
+    got, _ = _one("put the blister packs in the basket", scenes["pharmacy"])
+    assert got == sorted([["on", "blister_1", "basket"], ["on", "blister_2", "basket"]])
+
+
+def test_gather_together_says_together_once(scenes):
+    (clause,) = parse_instruction("gather the pawns together", scenes["board_game"]).clauses
+    assert clause.text == "put the pawns together" and clause.error is None
+
+
+def test_the_reading_says_the_words_read_past(scenes):
+    from twin.explain import format_checks
+    from twin.plan import Move
+    from twin.result import PlanResult, StepResult
+    from twin.scene import Pose2
+
+    picnic = scenes["picnic"]
+    (clause,) = parse_instruction("put the bananna next to the basket", picnic).clauses
+    step = StepResult(
+        instruction=clause.text,
+        moves=(Move("banana", Pose2(0.0, 0.0)),),
+        state=picnic,
+        relations=clause.relations,
+        claimed=clause.relations,
+        read_past=clause.ignored,
+    )
+    text = format_checks(PlanResult(clause.text, "ok", None, steps=(step,), initial=picnic))
+    assert "reading: banana beside basket (read past: bananna (read as banana))" in text
