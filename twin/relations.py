@@ -398,7 +398,14 @@ def validity_violations(
         before = initial.get(o.id)
         if (o.label, o.shape, tuple(o.size)) != (before.label, before.shape, tuple(before.size)):
             problems.append(f"{o.id} changed its label, shape or size")
-        if not state.workspace.contains(o):
+        # An object where it stood (within the keep tolerances: a thin card settling by
+        # 40 um in the simulator) is judged as the table gave it, not for leaving.
+        stayed = (
+            math.hypot(o.pose.x - before.pose.x, o.pose.y - before.pose.y) <= KEEP_POSITION_TOL
+            and abs(math.degrees(wrap_angle(o.pose.yaw - before.pose.yaw))) <= KEEP_YAW_TOL_DEG
+            and initial.workspace.contains(before)
+        )
+        if not stayed and not state.workspace.contains(o):
             problems.append(f"{o.id} at {_where(o)} leaves the workspace")
         if o.on is not None and not state.has(o.on):
             problems.append(f"{o.id} rests on unknown object {o.on}")

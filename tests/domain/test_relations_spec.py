@@ -392,3 +392,18 @@ def test_a_shared_label_never_pairs_an_object_with_itself():
     )
     result = check(scene(p1), rel("beside", "potato", "potato"))
     assert not result.ok and "more than once" in result.detail
+
+
+def test_an_object_left_at_the_edge_does_not_leave_the_workspace_by_settling():
+    # A menu card given 5 mm over the edge (the SPEC's tolerance) that the simulator settles
+    # by 40 um is where the table had it, not a placement that leaves the workspace.
+    from twin.relations import validity_violations
+
+    ws = Workspace(0.70, 0.50)
+    card = ObjectState("card", "menu", "box", (0.10, 0.15, 0.002), Pose2(-0.025, -0.18, 0.0))
+    initial = Scene("edge", ws, (card,))
+    settled = Scene("edge", ws, (replace(card, pose=Pose2(-0.025, -0.18004, 0.0)),))
+    assert not [p for p in validity_violations(initial, settled) if "workspace" in p]
+    # Moved there by a plan (it started elsewhere), the same pose does leave it.
+    elsewhere = Scene("edge", ws, (replace(card, pose=Pose2(0.0, 0.0, 0.0)),))
+    assert [p for p in validity_violations(elsewhere, settled) if "workspace" in p]
