@@ -69,3 +69,28 @@ def test_a_crashing_task_fails_alone_and_the_run_goes_on(tmp_path):
     runs = run_benchmark(tasks, [method], progress=False)
     assert [r.score.outcome for r in runs] == ["failed", "satisfied"]
     assert runs[0].result.reason == "unexpected error: ValueError: min() arg is an empty sequence"
+
+
+def test_a_slip_the_simulator_saw_fails_the_task_it_is_not_scored_as_done():
+    # physical3's dental-1: the probe slipped out at the lift, the executed section listed the
+    # slip, and the run was scored from the end state as a wrong execution.
+    from pathlib import Path
+
+    from twin.bench.runner import run_task
+    from twin.bench.tasks import load_task
+
+    root = Path(__file__).resolve().parents[2]
+    task = load_task(root / "benchmarks" / "paper" / "single-1.yaml")
+    (m,) = build_methods(["reference"])
+
+    def slipping(scene, result):
+        return scene, {"slips": [{"id": "x", "t": 2.5, "drift_m": 0.41, "turn_deg": 90.2}]}
+
+    run = run_task(task, m, execute=slipping)
+    assert run.score.outcome == "failed"
+    assert "x slipped in the grip (410 mm, 90 deg)" in run.score.reason
+
+    def holding(scene, result):
+        return scene, {"slips": []}
+
+    assert run_task(task, m, execute=holding).score.outcome != "failed"

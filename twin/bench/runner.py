@@ -153,8 +153,17 @@ def run_task(
         except Exception as e:  # likewise for a crash while executing
             executed = {"error": f"unexpected error: {type(e).__name__}: {e}"}
     wall = time.perf_counter() - t0
+    slips = (executed or {}).get("slips") or []
     if executed is not None and "error" in executed:
         score = TaskScore("failed", (), f"execution: {executed['error']}")
+    elif slips:
+        # A slip the simulator saw is what the closed loop stops on (twin run --sim): a
+        # failure the twin detected, not a success to score.
+        said = "; ".join(
+            f"{s['id']} slipped in the grip ({1000 * s['drift_m']:.0f} mm, {s['turn_deg']:.0f} deg)"
+            for s in slips
+        )
+        score = TaskScore("failed", (), f"execution: {said}")
     else:
         score = score_plan(task, result, final_state=final)
     info = {
