@@ -14,6 +14,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from twin.reasoning.language import fallback, lexicon
+from twin.reasoning.language.tokens import edits
 from twin.scene import ObjectState, Scene
 
 # Two objects' sizes must differ by this ratio for "big"/"small" to choose between them.
@@ -231,8 +232,6 @@ class Nouns:
         """The one scene noun (a one-word label or head) that ``word`` misspells: 1 edit off
         for a word of 4-5 letters, up to 2 for a longer one; None when none or several fit
         (or the word is short or a known tabletop noun)."""
-        from twin.reasoning.language.tokens import edits
-
         if len(word) < 4 or not word.isalpha():
             return None
         most = 1 if len(word) <= 5 else 2
