@@ -373,6 +373,13 @@ def holds(scene: Scene, relation: Relation) -> bool:
     return check(scene, relation).ok
 
 
+def _kept_pose(o: ObjectState, before: ObjectState) -> bool:
+    """Whether o stands where it stood (within the keep tolerances)."""
+    moved = math.hypot(o.pose.x - before.pose.x, o.pose.y - before.pose.y)
+    turned = abs(math.degrees(wrap_angle(o.pose.yaw - before.pose.yaw)))
+    return moved <= KEEP_POSITION_TOL and turned <= KEEP_YAW_TOL_DEG
+
+
 def validity_violations(
     initial: Scene, state: Scene, *, concerned: Iterable[str] | None = None
 ) -> list[str]:
@@ -400,11 +407,7 @@ def validity_violations(
             problems.append(f"{o.id} changed its label, shape or size")
         # An object where it stood (within the keep tolerances: a thin card settling by
         # 40 um in the simulator) is judged as the table gave it, not for leaving.
-        stayed = (
-            math.hypot(o.pose.x - before.pose.x, o.pose.y - before.pose.y) <= KEEP_POSITION_TOL
-            and abs(math.degrees(wrap_angle(o.pose.yaw - before.pose.yaw))) <= KEEP_YAW_TOL_DEG
-            and initial.workspace.contains(before)
-        )
+        stayed = _kept_pose(o, before) and initial.workspace.contains(before)
         if not stayed and not state.workspace.contains(o):
             problems.append(f"{o.id} at {_where(o)} leaves the workspace")
         if o.on is not None and not state.has(o.on):
@@ -424,10 +427,7 @@ def validity_violations(
         for o in state.objects:
             if o.id in concerned:
                 continue
-            before = initial.get(o.id)
-            moved = math.hypot(o.pose.x - before.pose.x, o.pose.y - before.pose.y)
-            turned = abs(math.degrees(wrap_angle(o.pose.yaw - before.pose.yaw)))
-            if moved > KEEP_POSITION_TOL or turned > KEEP_YAW_TOL_DEG:
+            if not _kept_pose(o, initial.get(o.id)):
                 problems.append(f"{o.id} moved but the instruction does not concern it")
     return problems
 
