@@ -181,12 +181,12 @@ def _mentions(words: list[str], scene: Scene) -> tuple[list[list[ObjectState]], 
             labels.setdefault(key, []).append(o)
     # A label's head noun names it too ("the spoon" for the bar spoon): people drop the
     # modifier. Only where no object's whole label is that word (then that one is meant).
+    heads: dict[tuple[str, ...], list[ObjectState]] = {}
     for o in scene.objects:
         words_ = _label_words(o)
         if len(words_) > 1 and (words_[-1],) not in labels and words_[-1] not in _SURFACES:
-            labels.setdefault(("head", words_[-1]), []).append(o)
-    for key in [k for k in labels if k[0] == "head"]:
-        labels[key[1:]] = labels.pop(key)
+            heads.setdefault((words_[-1],), []).append(o)
+    labels.update(heads)
     # Category words ("the toys", "the fruit") name the objects of that category.
     groups: list[list[ObjectState]] = []
     numbers: list[str] = []
