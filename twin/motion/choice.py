@@ -13,7 +13,7 @@ the camera), at the pick or at the place, and what would help.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -33,9 +33,10 @@ from twin.motion.ik import (
     keyframe_poses,
     release_drop_of,
     solve_chain,
+    straight_via,
     tcp_pose,
 )
-from twin.motion.paths import interpolate
+from twin.motion.paths import interpolate, interpolate_through
 from twin.motion.types import Grasp, Keyframe
 from twin.objects import object_pose
 from twin.scene import ObjectState, Pose2, Scene
@@ -220,8 +221,13 @@ def _collision_failure(model, obj, grasp, name, q, opening, carried, support, wh
     )
 
 
-def _first_collision(model, scene, obj, goal, chain, grasp, on) -> GraspFailure | None:
+def _first_collision(
+    model, scene, obj, goal, chain, grasp, on, station=None, context=None
+) -> GraspFailure | None:
     # Each keyframe and each straight move between them, checked as the planner runs it.
+    # A vertical move whose joint line hits something is tried again with the TCP on its
+    # straight line (``straight_via``, given a station); where that is free, its keyframe
+    # in ``chain`` carries the via configurations the planner then follows.
 
     after = scene.replaced(obj.moved(goal, on=on))
     narrow = min(grasp.closing_width_m + MIN_FINGER_GAP_M, grasp.open_width_m)
@@ -249,6 +255,7 @@ def _first_collision(model, scene, obj, goal, chain, grasp, on) -> GraspFailure 
         ("retreat", "release", after, dict(opening=narrow, ignore=obj.id), on),
     )
     release = min(grasp.closing_width_m + MIN_RELEASE_GAP_M, grasp.open_width_m)
+    index = {kf.name: i for i, kf in enumerate(chain)}
     for name, start, sc, kw, support in checks:
         qs = [k[name]] if start is None else list(interpolate(k[start], k[name]))
         # Letting go between a container's walls: the narrowest release opening if the
@@ -260,6 +267,17 @@ def _first_collision(model, scene, obj, goal, chain, grasp, on) -> GraspFailure 
             hit = next((q for q in qs if not model.is_free(q)), None)
             if hit is None:
                 break
+        if hit is not None and start is not None and station is not None:
+            a, b = chain[index[start]], chain[index[name]]
+            via = straight_via(station, a.X_TG, b.X_TG, a.q, context=context)
+            if via:
+                line = list(interpolate_through([a.q, *via, b.q]))
+                for opening in openings:
+                    model.configure(sc, **{**kw, "opening": opening})
+                    if all(model.is_free(q) for q in line):
+                        chain[index[name]] = replace(b, via=via)
+                        hit = None
+                        break
         if hit is not None:
             where = obj.pose if name in _PICK else goal
             carried = "carry" in kw
@@ -387,7 +405,9 @@ def grasp_options(
             failures.append(_reach_failure(obj, g, chain, goal))
             continue
         if collisions is not None:
-            hit = _first_collision(collisions, scene, obj, goal, chain, g, on)
+            hit = _first_collision(
+                collisions, scene, obj, goal, chain, g, on, station=station, context=context
+            )
             if hit is not None:
                 failures.append(hit)
                 continue

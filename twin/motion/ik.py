@@ -42,6 +42,9 @@ PLACE_DROP_M = 0.003
 # seed counts as a branch flip (the base and the last wrist joint may turn freely).
 MAX_SEED_JUMP_RAD = math.radians(120)
 _BRANCH_JOINTS = [1, 2, 3, 4]
+# The TCP's straight line of a vertical move (``straight_via``) is followed through an IK
+# answer every this many metres.
+STRAIGHT_STEP_M = 0.02
 
 
 class _IkState:
@@ -160,6 +163,28 @@ def solve_tcp_pose(
     if np.linalg.norm(X.translation() - p) > 2 * POSITION_TOLERANCE_M:
         return None
     return q_arm
+
+
+def straight_via(
+    station, X_a: RigidTransform, X_b: RigidTransform, q_a: np.ndarray, *, context=None
+) -> tuple[np.ndarray, ...] | None:
+    """Arm configurations with the TCP on the straight line from X_a to X_b (both ends
+    excluded), one every STRAIGHT_STEP_M, each seeded by the one before; None where one is
+    out of reach. A straight line in joint space between two keyframes a vertical move
+    apart swings the TCP sideways (up to 1.5 cm over 25 cm); through these it stays on the
+    line within the IK's tolerance."""
+    pa, pb = X_a.translation(), X_b.translation()
+    n = math.ceil(float(np.linalg.norm(pb - pa)) / STRAIGHT_STEP_M)
+    out: list[np.ndarray] = []
+    q_prev = np.asarray(q_a, float)
+    for i in range(1, n):
+        X = RigidTransform(X_b.rotation(), pa + (pb - pa) * (i / n))
+        q = solve_tcp_pose(station, X, q_seed=q_prev, context=context)
+        if q is None:
+            return None
+        out.append(q)
+        q_prev = q
+    return tuple(out)
 
 
 def infer_support(scene: Scene, obj: ObjectState, goal: Pose2) -> str | None:

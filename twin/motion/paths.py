@@ -43,6 +43,19 @@ def interpolate(qa: np.ndarray, qb: np.ndarray, *, step: float = CHECK_STEP_RAD)
     return qa[None, :] + s * (qb - qa)[None, :]
 
 
+def interpolate_through(waypoints, *, step: float = CHECK_STEP_RAD) -> np.ndarray:
+    """Configurations along the polyline through ``waypoints`` (each included), no joint
+    moving more than `step` apart."""
+    wps = [np.asarray(w, float) for w in waypoints]
+    if len(wps) == 1:
+        return wps[0][None, :]
+    parts = [
+        interpolate(a, b, step=step)[(1 if i else 0) :]
+        for i, (a, b) in enumerate(zip(wps[:-1], wps[1:], strict=True))
+    ]
+    return np.concatenate(parts, axis=0)
+
+
 def edge_free(
     qa: np.ndarray, qb: np.ndarray, is_free: IsFree, *, step: float = CHECK_STEP_RAD
 ) -> bool:

@@ -28,7 +28,7 @@ from twin.motion.choice import MIN_FINGER_GAP_M, grasp_options
 from twin.motion.grasp import MIN_RELEASE_GAP_M
 from twin.motion.ik import tcp_pose
 from twin.motion.model import CollisionModel
-from twin.motion.paths import CHECK_STEP_RAD, interpolate, plan_path
+from twin.motion.paths import CHECK_STEP_RAD, interpolate_through, plan_path
 from twin.motion.smooth import (
     Leg,
     MotionLimits,
@@ -87,12 +87,15 @@ def _path(
     straight: bool,
     timer: _Timer,
     carrying: str | None,
+    via: tuple[np.ndarray, ...] = (),
 ) -> tuple[Leg, float]:
-    """The checked polyline of one move (as the model is configured) and its clearance."""
+    """The checked polyline of one move (as the model is configured) and its clearance;
+    a straight one goes through ``via`` (the TCP's straight line, ``ik.straight_via``)."""
     t0 = time.perf_counter()
     if straight:
-        free = all(model.is_free(q) for q in interpolate(qa, qb))
-        path_wps, sampled = ([qa, qb], False) if free else (None, False)
+        line = [qa, *via, qb]
+        free = all(model.is_free(q) for q in interpolate_through(line))
+        path_wps, sampled = (line, False) if free else (None, False)
     else:
         lower, upper = model.joint_limits()
         path = plan_path(qa, qb, is_free=model.is_free, lower=lower, upper=upper)
@@ -244,7 +247,15 @@ def _time_stretch(
 
 
 def _opening(
-    model: CollisionModel, scene: Scene, object_id: str, grasp, q_above, q_at, *, release=False
+    model: CollisionModel,
+    scene: Scene,
+    object_id: str,
+    grasp,
+    q_above,
+    q_at,
+    *,
+    release=False,
+    via: tuple[np.ndarray, ...] = (),
 ) -> float:
     # The widest opening (up to the grasp's approach opening) at which the open fingers
     # pass between the neighbours on the vertical move between q_above and q_at; a close
@@ -256,7 +267,7 @@ def _opening(
         widths.append(min(grasp.closing_width_m + MIN_RELEASE_GAP_M, grasp.open_width_m))
     for width in widths:
         model.configure(scene, opening=float(width), ignore=object_id)
-        if all(model.is_free(q) for q in interpolate(q_above, q_at)):
+        if all(model.is_free(q) for q in interpolate_through([q_above, *via, q_at])):
             return float(width)
     return float(grasp.open_width_m)
 
@@ -343,8 +354,11 @@ def _plan_with(
     ):
         qa = a.q if isinstance(a, Keyframe) else a
         qb = b.q if isinstance(b, Keyframe) else b
+        via = b.via if straight and isinstance(b, Keyframe) else ()
         setup()
-        leg, c = _path(model, name, qa, qb, straight=straight, timer=timer, carrying=carrying)
+        leg, c = _path(
+            model, name, qa, qb, straight=straight, timer=timer, carrying=carrying, via=via
+        )
         stretch.append(_Planned(leg, setup, c))
         paths.append((name, leg.waypoints, c))
         clearances.append(c)
@@ -366,7 +380,9 @@ def _plan_with(
 
     # Free moves see the object where it stands; while descending and retreating the
     # gripper straddles it (excluded); while carrying it is part of the gripper.
-    pick_width = _opening(model, scene, obj.id, grasp, k["pre_grasp"].q, k["grasp"].q)
+    pick_width = _opening(
+        model, scene, obj.id, grasp, k["pre_grasp"].q, k["grasp"].q, via=k["grasp"].via
+    )
     grip(GripCommand(GripperCommand(pick_width, grasp.force_n, "open"), obj.id, holds=False))
     setup = functools.partial
     free_setup = setup(model.configure, scene, opening=pick_width)
@@ -389,7 +405,14 @@ def _plan_with(
     arriving = setup(model.configure, scene, opening=width, carry=carry, resting_on=on or "table")
     move("lower", k["pre_place"], k["place"], straight=True, carrying=obj.id, setup=arriving)
     place_width = _opening(
-        model, after, obj.id, grasp, k["retreat"].q, k["release"].q, release=True
+        model,
+        after,
+        obj.id,
+        grasp,
+        k["retreat"].q,
+        k["release"].q,
+        release=True,
+        via=tuple(reversed(k["retreat"].via)),
     )
     grip(GripCommand(GripperCommand(place_width, grasp.force_n, "release"), obj.id, holds=False))
     let_go = setup(model.configure, after, opening=place_width, ignore=obj.id)

@@ -66,6 +66,10 @@ class Keyframe:
     X_TG: RigidTransform
     # The six UR5e joint angles, radians.
     q: np.ndarray
+    # Arm configurations on the TCP's straight line from the previous keyframe to this one
+    # (``ik.straight_via``), for a vertical move whose straight line in joint space swings
+    # the fingers sideways into a neighbour or a container's wall; empty: that joint line.
+    via: tuple[np.ndarray, ...] = ()
 
 
 @dataclass(frozen=True)
