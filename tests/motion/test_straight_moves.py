@@ -37,9 +37,7 @@ GOAL = Pose2(0.0, 0.135, 0.0)
 def _off_line(station, qs, goal: Pose2) -> float:
     from twin.motion.ik import tcp_pose
 
-    return max(
-        math.hypot(*(tcp_pose(station, q).translation()[:2] - (goal.x, goal.y))) for q in qs
-    )
+    return max(math.hypot(*(tcp_pose(station, q).translation()[:2] - (goal.x, goal.y))) for q in qs)
 
 
 def test_interpolate_through_keeps_every_waypoint_and_the_step():

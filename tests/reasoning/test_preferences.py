@@ -230,3 +230,52 @@ def test_a_labels_head_noun_names_it_so_no_object_said_is_dropped():
     assert set(ask.objects) == {"bar_spoon", "glass_1", "glass_2", "glass_3"}
     # The surface's own word is never an object's head noun.
     assert read_restore("tidy up the cart", scene, names=["party"]).objects is None
+
+
+P3 = ROOT / "benchmarks" / "preference3" / "scenes"
+
+
+def test_a_name_said_whole_is_meant_over_one_sharing_a_word():
+    # pref3-hw-10 ("drawing mode" shares 'mode' with 'homework mode') and pref3-wb-03
+    # ("clean bench": both words are fillers or the surface's).
+    desk = load_scene(P3 / "hw_now_1.yaml")
+    ask = read_restore(
+        "ruler and calculator back like in drawing mode", desk, names=["homework mode", "drawing"]
+    )
+    assert ask.error is None and (ask.select, ask.value) == (NAME, "drawing")
+    bench = load_scene(P3 / "wb_now_1.yaml")
+    ask = read_restore("clean bench, please", bench, names=["clean bench"])
+    assert ask is not None and (ask.select, ask.value, ask.objects) == (NAME, "clean bench", None)
+    # Two names each said in part stay ambiguous.
+    ask = read_restore("work setup like usual", desk, names=["work mode", "work party"])
+    assert ask.error is not None and "several" in ask.error
+
+
+def test_as_usual_and_where_does_it_go_are_restore_words():
+    bar = load_scene(P3 / "bar_now_1.yaml")
+    ask = read_restore("limes in the bowl like always", bar, names=["party"])
+    assert ask is not None and {"lime_1", "lime_2"} <= set(ask.objects)
+    desk = load_scene(P3 / "hw_now_2.yaml")
+    ask = read_restore("where does the pen go? put it there", desk, names=["drawing"])
+    assert ask is not None and ask.kind == "put-away" and ask.objects == ("pen",)
+
+
+def test_lip_gloss_goes_with_the_lipsticks():
+    from twin.reasoning.preferences.rules import fine_kind
+
+    assert fine_kind("lip gloss") == fine_kind("lipstick") == "lip colour"
+    assert fine_kind("mascara") is None
+
+
+def test_a_bystander_that_stayed_while_the_anchor_moved_keeps_its_relation():
+    # pref3-hw-04: the workbook (the anchor) was pushed 6 cm; the pencil case stayed where
+    # it stood on the 18th, and the eraser stood right of it then.
+    scene = load_scene(P3 / "hw_now_1.yaml")
+    memory = memory_from_scene_files(
+        [P3 / "hw_mem_friday.yaml", P3 / "hw_mem_sunday.yaml"], today="2026-12-21"
+    )
+    from twin.reasoning.preferences.memory import restore_clause
+
+    clause = restore_clause("put the eraser back where it was on the 18th", scene, memory)
+    assert clause.error is None and clause.goal.anchor == "workbook"
+    assert "eraser to the right of pencil_case" in [str(r) for r in clause.relations]

@@ -327,13 +327,13 @@ def build_goal(
             if other.id not in keep and not (gap(rec, other) <= TOGETHER_GAP and graspable(other)):
                 continue
             if other.id not in concerned and other.id != anchor:
-                # A bystander that stays: only if it stands where the memory had it.
+                # A bystander that stays: only if it stands where the memory had it, with
+                # the anchor's shift or without it (it stayed put while the anchor moved).
                 now = scene.get(other.id)
-                if (
-                    math.hypot(
-                        now.pose.x - other.pose.x - shift[0], now.pose.y - other.pose.y - shift[1]
-                    )
+                if all(
+                    math.hypot(now.pose.x - other.pose.x - dx, now.pose.y - other.pose.y - dy)
                     > KEEP_DISTANCE
+                    for dx, dy in {shift, (0.0, 0.0)}
                 ):
                     continue
             if other.id in concerned and source.get(other.id) is not mem:

@@ -31,7 +31,8 @@ _RESTORE = re.compile(
     r"\b(tidy|tidied|tidying|clean(ed|ing)? up|clear(ed|ing)? (up|away|off)|clear the"
     r"|declutter|straighten(ed|ing)? up|put (things|everything|stuff|it all)"
     r"|back|away|belongs?|where (it|they|this|these|that|those) (go|goes|lives?|live|was|were)"
-    r"|like (last time|yesterday|before|it was|they were|on|the|for|that|this|we)"
+    r"|like (last time|yesterday|before|it was|they were|on|the|for|that|this|we|always|usual)"
+    r"|as (always|usual|before)|where (does|do) \b[\w\s]*\b(go|belong|live)"
     r"|(set|make|arrange|lay|get)\b[\w\s]*\b(like|as it was|as before|up for|for the))\b"
 )
 _WEEKDAYS = ("monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday")
@@ -143,8 +144,23 @@ def _content(word: str) -> bool:
     return len(word) >= 4 and word not in _FILLER and word not in _TABLE_WORDS
 
 
+def _says_phrase(words: list[str], phrase: list[str]) -> bool:
+    """Whether the words hold the phrase, word for word (each in any of its forms)."""
+    n = len(phrase)
+    return n > 0 and any(
+        all(_forms(w) & _forms(p) for w, p in zip(words[i : i + n], phrase, strict=True))
+        for i in range(len(words) - n + 1)
+    )
+
+
 def _name_matches(words: list[str], names: Sequence[str]) -> list[str]:
-    """The remembered names the words say (a content word of the name said)."""
+    """The remembered names the words say: those said whole ("clean bench", "drawing"),
+    else those of which a content word is said ("work" for "work mode")."""
+    whole = [n for n in names if _says_phrase(words, _words(n))]
+    if whole:
+        # A name said word for word is meant over one that only shares a word with the
+        # words ("drawing mode": 'drawing', not 'homework mode').
+        return whole
     said = {f for w in words for f in _forms(w)}
     out = []
     for name in names:

@@ -31,6 +31,7 @@ FINE: dict[str, frozenset[str]] = {
         "pen pencil marker highlighter crayon crayons felt_tip biro fountain_pen".split()
     ),
     "citrus": frozenset("lemon lime orange mandarin grapefruit clementine tangerine".split()),
+    "lip colour": frozenset("lipstick lip_gloss lipgloss lip_balm lip_liner chapstick".split()),
 }
 
 
