@@ -191,3 +191,57 @@ def test_a_pick_finding_orders_the_blocker_first_and_a_bystander_is_refused(tmp_
     moved = build_goal(scene, arrangement, None, repair=repair)
     now = next(p.pose for p in moved.placements if p.id == first)
     assert math.hypot(now.x - was.x, now.y - was.y) >= 0.03 - 1e-9
+
+
+P3 = ROOT / "benchmarks" / "preference3" / "scenes"
+
+
+def _bench_memory():
+    return memory_from_scene_files(
+        [P3 / "wb_mem_monday.yaml", P3 / "wb_mem_saturday.yaml"], today="2026-12-21"
+    )
+
+
+def test_a_restore_moves_aside_the_bystander_standing_where_its_object_belongs():
+    # pref3-wb-11: the mug (no rule: it stays unless it must move) stands on the pliers'
+    # spot in front of the vise; no pose where the pliers' remembered relations hold is
+    # free of it even at zero clearance, so it is moved aside first (SPEC "Making room").
+    scene = load_scene(P3 / "wb_now_3.yaml")
+    clause = restore_clause("pliers go back where they live", scene, _bench_memory())
+    assert clause.error is None, clause.error
+    goal = clause.goal
+    assert [m.id for m in goal.moved_aside] == ["mug"] and goal.moved == ("pliers",)
+    cleared = scene.replaced(*(scene.get(m.id).moved(m.pose, on=None) for m in goal.moved_aside))
+    final = cleared.replaced(*(cleared.get(p.id).moved(p.pose, on=p.on) for p in goal.placements))
+    assert all(holds(final, r) for r in goal.relations)
+    from twin.relations import validity_violations
+
+    assert not list(validity_violations(scene, final, concerned=["pliers", "mug"]))
+
+
+def test_a_restore_moves_no_bystander_where_a_place_is_free_and_asks_when_room_is_off(tmp_path):
+    from twin.plan import Refusal, StepRequest
+    from twin.reasoning.preferences.memory import MemoryPlanner
+
+    # Room beside the cup: the block goes there, nothing is moved aside.
+    board = _box("board", [0.0, 0.12, 0], [0.40, 0.20, 0.01])
+    mem = _write(tmp_path / "mem.yaml",
+                 [board, _box("block", [0.0, -0.03, 0], [0.05, 0.05, 0.05])],
+                 name="m", recorded="2026-12-20")  # fmt: skip
+    now = _write(tmp_path / "now.yaml",
+                 [board, _box("block", [0.28, -0.18, 0], [0.05, 0.05, 0.05]),
+                  _box("cup", [0.0, -0.03, 0], [0.06, 0.06, 0.09])])  # fmt: skip
+    scene = load_scene(now)
+    clause = restore_clause("put the block back", scene, memory_from_scene_files([mem]))
+    assert clause.error is None, clause.error
+    assert clause.goal.moved_aside == () and clause.goal.moved == ("block",)
+    # Where the place is taken for certain, making room off: refused naming the bystander.
+    scene = load_scene(P3 / "wb_now_3.yaml")
+    text = "pliers go back where they live"
+    memory = _bench_memory()
+    clause = restore_clause(text, scene, memory)
+    planner = MemoryPlanner(type("Inner", (), {"name": "offline"})(), memory)
+    request = StepRequest(scene=scene, clause=text, instruction=text, parsed=clause,
+                          make_room=False)  # fmt: skip
+    out = planner.propose(request)
+    assert isinstance(out, Refusal) and out.needs_aside == ("mug",)

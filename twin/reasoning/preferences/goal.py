@@ -29,8 +29,10 @@ import numpy as np
 
 from twin.footprints import finger_blockers
 from twin.geometry import in_convex, polygon_gap, wrap_angle
-from twin.plan import Move, Refusal
+from twin.plan import Move, MovedAside, Refusal
 from twin.reasoning import freespace
+from twin.reasoning import make_room as room_making
+from twin.reasoning.make_room_step import spec_free_goal
 from twin.reasoning.preferences.arrangement import Arrangement
 from twin.reasoning.preferences.rules import Rule, rule_for
 from twin.reasoning.stacking import fingers_inside
@@ -127,6 +129,8 @@ class RestoreGoal:
     shift: tuple[float, float] = (0.0, 0.0)
     # Objects already where they belong (not moved).
     kept: tuple[str, ...] = field(default_factory=tuple)
+    # Bystanders moved aside first, where a place was taken (SPEC "Making room").
+    moved_aside: tuple[MovedAside, ...] = ()
 
     @property
     def moved(self) -> tuple[str, ...]:
@@ -194,6 +198,7 @@ def build_goal(
     clearance: float = freespace.MIN_CLEARANCE,
     extra_rules: dict[str, Rule] | None = None,
     repair: Repair | None = None,
+    make_room: bool = True,
 ) -> RestoreGoal | Refusal:
     """The goal that restores ``memory`` on ``scene`` for the objects in ``scope``.
 
@@ -208,6 +213,8 @@ def build_goal(
             used where the memory's own placements teach none.
         repair: What rejected proposals taught (exclusions, turns, order, wider gaps);
             its clearance replaces ``clearance`` when given.
+        make_room: Whether a bystander may be moved aside where an object's place is
+            taken for certain by the SPEC's geometry (``_room_for``).
     """
     repair = repair if repair is not None else Repair(clearance=clearance)
     error_m = repair.position_error_m
@@ -403,9 +410,21 @@ def build_goal(
     # objects that stay and those placed before it by the verifier's clearance, with room for
     # the RG2's open fingers (inside a container's walls where it goes into one).
     failed: list[str] = []
+    # Bystanders moved aside to make room (SPEC "Making room"), in order, for the last
+    # placement tried; never an object the goal places or keeps, the anchor, a support of
+    # the goal or an object its relations name.
+    aside: list[MovedAside] = []
+    no_aside = (
+        set(concerned)
+        | set(moving)
+        | {anchor}
+        | {o.on for o in final.values() if o.on}
+        | {a for r in relations for a in r.args}
+    )
 
     def place_all(order: list[str], modes: tuple[bool, ...]) -> dict[str, ObjectState] | Refusal:
         placed: dict[str, ObjectState] = {}
+        aside.clear()
         staying = [o for o in scene.objects if o.id not in moving]
         for oid in order:
             goal = final[oid]
@@ -509,9 +528,22 @@ def build_goal(
                     found_obj = _search_on_support(work, oid, work.get(goal.on), test)
                     if found_obj is not None:
                         break
+            what = " and ".join(str(r) for r in mine) or "its remembered place"
+            if found_obj is None and make_room:
+                room = _room_for(work, oid, goal, mine, accept, error_m, gap_min, no_aside, what)
+                if isinstance(room, Refusal):
+                    failed.append(oid)
+                    return room
+                if room is not None:
+                    moves, found_obj = room
+                    aside.extend(moves)
+                    shifted = {m.id: m for m in moves}
+                    staying = [
+                        o.moved(shifted[o.id].pose, on=None) if o.id in shifted else o
+                        for o in staying
+                    ]
             if found_obj is None:
                 failed.append(oid)
-                what = " and ".join(str(r) for r in mine) or "its remembered place"
                 return Refusal(
                     f"no free place for {oid} where {what} holds on the table as it is now"
                 )
@@ -543,9 +575,11 @@ def build_goal(
             break
     if isinstance(placed, Refusal):
         return placed
+    moved_aside = tuple(aside)
+    cleared = scene.replaced(*(scene.get(m.id).moved(m.pose, on=None) for m in moved_aside))
     # Relations the goal keeps: those over objects on the table now.
     goal_relations = tuple(dict.fromkeys(r for r in relations if all(a in present for a in r.args)))
-    final_scene = scene.replaced(*placed.values())
+    final_scene = cleared.replaced(*placed.values())
     broken = [r for r in goal_relations if not holds(final_scene, r)]
     # Relations between objects that both stay (neither moved) and do not hold are not the
     # plan's to make: the goal drops them only where nothing it moves takes part.
@@ -558,8 +592,9 @@ def build_goal(
     stuck = _stuck(scene, final_scene, source, present, anchor, placed)
     if stuck is not None:
         return Refusal(stuck)
-    execution = _execution_order(scene, placed, repair.before)
+    execution = _execution_order(cleared, placed, repair.before)
     return RestoreGoal(
+        moved_aside=moved_aside,
         arrangement=memory,
         used=tuple(dict.fromkeys([memory, *source.values()])),
         placements=tuple(Move(o.id, o.pose, o.on) for o in execution),
@@ -695,3 +730,60 @@ def _search_on_support(
             if accept(cand):
                 return cand
     return None
+
+
+def _room_for(
+    work: Scene,
+    oid: str,
+    goal: ObjectState,
+    mine: list[Relation],
+    accept,
+    error_m: float,
+    gap_min: float,
+    fixed: set[str],
+    what: str,
+) -> tuple[tuple[MovedAside, ...], ObjectState] | Refusal | None:
+    """Bystanders to move aside so that ``oid`` has a place where its relations hold, and
+    that place; None where none helps. Only where the place is taken for certain by the
+    SPEC's geometry: no pose where the relations hold is valid with every bystander where
+    it stands, even at zero clearance (``spec_free_goal``); where one is, nothing moves and
+    the Refusal names who would (``needs_aside``)."""
+    search = {"ideals": [goal.pose], "on": goal.on, "max_distance": SEARCH_DISTANCE}
+
+    def holds_there(cand: ObjectState) -> bool:
+        trial = work.replaced(cand)
+        return all(holds(trial, r) for r in mine)
+
+    def relations_hold(cand: ObjectState) -> bool:
+        trial = work.replaced(cand)
+        if not all(holds(trial, r) for r in mine):
+            return False
+        margin = margin_check(work, trial, mine, error_m=error_m)
+        return margin is None or margin.ok
+
+    fixed = set(fixed) | {oid}
+    room = room_making.room_for_goal(
+        work,
+        oid,
+        search={**search, "accept": relations_hold, "min_clearance": gap_min},
+        fixed=fixed,
+        what=what,
+    )
+    if isinstance(room, room_making.NoRoom):
+        return None
+    made, cand = room
+    if not made.moves:
+        return None
+    if not (
+        accept(cand, work=made.scene, fingers=True) or accept(cand, work=made.scene, fingers=False)
+    ):
+        return None
+    if spec_free_goal(work, oid, search, holds_there) is not None:
+        ids = [m.id for m in made.moves]
+        return Refusal(
+            f"{oid} has a place where {what} holds only inside the RG2's margins (its "
+            f"clearance to {', '.join(ids)}, its fingers' room, its placing tolerance); "
+            f"moving {', '.join(ids)} aside would make room: say so if that is fine",
+            needs_aside=tuple(ids),
+        )
+    return made.moves, cand

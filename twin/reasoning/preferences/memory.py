@@ -317,12 +317,20 @@ class MemoryPlanner:
                 why = getattr(again, "error", None) or "no other placement"
                 return Refusal(f"no other placement restores the arrangement ({why})")
             goal = again.goal
+        if goal.moved_aside and not request.make_room:
+            ids = ", ".join(m.id for m in goal.moved_aside)
+            return Refusal(
+                f"{ids} stands where the arrangement puts something; making room is off "
+                "(--no-make-room): move it aside first, or allow making room",
+                needs_aside=tuple(m.id for m in goal.moved_aside),
+            )
         return StepProposal(
             clause=request.clause,
             placements=goal.placements,
             relations=parsed.relations,
             reference=goal.arrangement.id,
             notes=reading_words(goal, request.scene, parsed.ask),
+            moved_aside=goal.moved_aside,
         )
 
 
