@@ -279,3 +279,30 @@ def test_a_bystander_that_stayed_while_the_anchor_moved_keeps_its_relation():
     clause = restore_clause("put the eraser back where it was on the 18th", scene, memory)
     assert clause.error is None and clause.goal.anchor == "workbook"
     assert "eraser to the right of pencil_case" in [str(r) for r in clause.relations]
+
+
+P2 = ROOT / "benchmarks" / "preference2" / "scenes"
+
+
+def test_more_restore_words_and_what_a_where_clause_names():
+    craft = load_scene(P2 / "craft_now_1.yaml")
+    day = read_restore("same as yesterday", craft, today=TODAY)
+    assert (day.kind, day.select, day.value) == ("restore", DAY, "2026-12-20")
+    night = load_scene(P2 / "nightstand_now_1.yaml")
+    day = read_restore("make it the way it was on the 16th", night, today=TODAY)
+    assert (day.kind, day.select, day.value) == ("restore", DAY, "2026-12-16")
+    assert read_restore("reset my place setting", load_scene(P2 / "dining_now_1.yaml")).kind == (
+        "restore"
+    )
+    # "where the tapes go" says where, not what; "gold" picks the gold tape (pref2-craft-09).
+    tapes = load_scene(P2 / "craft_now_2.yaml")
+    ask = read_restore("the gold washi tape is new, put it where the tapes go", tapes)
+    assert ask.error is None and ask.objects == ("tape_3",)
+    # A request's first word before a determiner is its verb: "stick" is no usb stick.
+    hall = load_scene(P2 / "hallway_now_2.yaml")
+    ask = read_restore("stick the lip balms back where they belong", hall)
+    assert set(ask.objects) == {"lip_balm", "lip_balm_2"}
+    ask = read_restore(
+        "Where does my wallet live? Put it there.", load_scene(P2 / "hallway_now_1.yaml")
+    )
+    assert ask.objects == ("wallet",)

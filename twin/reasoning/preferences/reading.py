@@ -19,7 +19,13 @@ import re
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from twin.reasoning.language.lexicon import CATEGORY_WORDS, COLOR_ALIASES, TAXONOMY, color_name
+from twin.reasoning.language.lexicon import (
+    CATEGORY_WORDS,
+    TAXONOMY,
+    colour_fits,
+    colour_word,
+    is_colour,
+)
 from twin.reasoning.language.mentions import singular_forms
 from twin.scene import ObjectState, Scene
 
@@ -32,7 +38,9 @@ _RESTORE = re.compile(
     r"|declutter|straighten(ed|ing)? up|put (things|everything|stuff|it all)"
     r"|back|away|belongs?|where (it|they|this|these|that|those) (go|goes|lives?|live|was|were)"
     r"|like (last time|yesterday|before|it was|they were|on|the|for|that|this|we|always|usual)"
-    r"|as (always|usual|before)|where (does|do) \b[\w\s]*\b(go|belong|live)"
+    r"|as (always|usual|before)|same as|reset"
+    r"|where (does|do|the|my|your|our|his|her|their) \b[\w\s]*\b(go|goes|belongs?|lives?)"
+    r"|(the way|how) (it|they|things|everything) (was|were|is|are)"
     r"|(set|make|arrange|lay|get)\b[\w\s]*\b(like|as it was|as before|up for|for the))\b"
 )
 _WEEKDAYS = ("monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday")
@@ -170,15 +178,13 @@ def _name_matches(words: list[str], names: Sequence[str]) -> list[str]:
     return out
 
 
-def _colour_of(o: ObjectState) -> str | None:
-    return color_name(o.color) if getattr(o, "color", None) is not None else None
 
-
-_COLOURS = frozenset(
-    "red green blue yellow orange purple pink brown white black grey gray violet silver "
-    "golden".split()
+# "where the tapes go": a relative clause naming a kind's place.
+_RELATIVE = re.compile(
+    r"\bwhere (the|my|your|our|his|her|their) [\w ]+? (go|goes|belongs?|lives?)\b"
 )
-
+# Words that start a request as its verb ("stick the lip balms back"), never its noun.
+_DETERMINERS = frozenset("the my your our his her their these those this that it them".split())
 
 # Words for the surface itself ("tidy up the desk"), never an object's head noun.
 _SURFACES = frozenset("table desk counter bench workbench cart vanity shelf".split())
@@ -226,12 +232,20 @@ def _mentions(words: list[str], scene: Scene) -> tuple[list[list[ObjectState]], 
             i += 1
             continue
         key, n = hit
+        if i == 0 and key in heads and words[n : n + 1] and words[n] in _DETERMINERS:
+            # A head noun first and a determiner after it: the request's verb.
+            i += 1
+            continue
         objs = list(labels[key])
         plural = words[i + n - 1] != key[-1]
-        colour = words[i - 1] if i > 0 and words[i - 1] in _COLOURS else None
+        colour = words[i - 1] if i > 0 and is_colour(words[i - 1]) else None
         if colour is not None:
-            colour = COLOR_ALIASES.get(colour, colour)
-            objs = [o for o in objs if _colour_of(o) == colour] or objs
+            said_colour = colour_word(colour)
+            objs = [
+                o
+                for o in objs
+                if getattr(o, "color", None) is not None and colour_fits(o.color, said_colour)
+            ] or objs
         for k in range(i, i + n):
             used[k] = True
         groups.append(objs)
@@ -293,8 +307,14 @@ def read_restore(
         error = f"'{text}': which time? name the day or the arrangement " + (
             f"({', '.join(repr(n) for n in names)} or a day)" if names else "(a day)"
         )
-    # The objects: the nouns said, else the whole table.
+    # The objects: the nouns said, else the whole table. The nouns of a relative clause
+    # ("put it where the tapes go") say where, not what, when others are said too.
     groups, numbers = _mentions(words, scene)
+    if (rel := _RELATIVE.search(low)) is not None:
+        rest = _words(low[: rel.start()] + " " + low[rel.end() :])
+        outside = _mentions(rest, scene)
+        if outside[0]:
+            groups, numbers = outside
     objects: tuple[str, ...] | None = None
     kind = "restore"
     if groups:
