@@ -13,6 +13,7 @@ from twin.bench.methods import Method
 from twin.bench.scoring import TaskScore, score_plan
 from twin.bench.tasks import Task
 from twin.errors import TwinError
+from twin.execution.base import Slip
 from twin.pipeline import plan_instruction, plan_with_memory
 from twin.reasoning.preferences.memory import memory_from_scene_files
 from twin.result import PlanResult, failed
@@ -159,10 +160,7 @@ def run_task(
     elif slips:
         # A slip the simulator saw is what the closed loop stops on (twin run --sim): a
         # failure the twin detected, not a success to score.
-        said = "; ".join(
-            f"{s['id']} slipped in the grip ({1000 * s['drift_m']:.0f} mm, {s['turn_deg']:.0f} deg)"
-            for s in slips
-        )
+        said = "; ".join(Slip.from_json(s).sentence() for s in slips)
         score = TaskScore("failed", (), f"execution: {said}")
     else:
         score = score_plan(task, result, final_state=final)

@@ -44,6 +44,17 @@ class Slip:
             "turn_deg": round(self.turn_deg, 1),
         }
 
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> Slip:
+        return cls(str(d["id"]), float(d["t"]), float(d["drift_m"]), float(d["turn_deg"]))
+
+    def sentence(self) -> str:
+        """The log's and the bench's words for it."""
+        return (
+            f"{self.object_id} slipped in the grip ({self.drift_m * 1000:.0f} mm, "
+            f"{self.turn_deg:.0f} deg)"
+        )
+
     def describe(self) -> str:
         return (
             f"the grasp of {self.object_id} slipped ({self.drift_m * 1000:.0f} mm, "

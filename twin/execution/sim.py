@@ -321,10 +321,9 @@ class _SimRun:
         if (d > SLIP_TOLERANCE_M or a > SLIP_TOLERANCE_DEG) and not (
             self.slips and self.slips[-1].object_id == w.object_id and self.slips[-1].t >= w.start
         ):
-            self.log.append(
-                LogEntry(t, f"{w.object_id} slipped in the grip ({d * 1000:.0f} mm, {a:.0f} deg)")
-            )
-            self.slips.append(Slip(w.object_id, t, d, a))
+            slip = Slip(w.object_id, t, d, a)
+            self.log.append(LogEntry(t, slip.sentence()))
+            self.slips.append(slip)
 
     def _grip_opened(self, t: float) -> None:
         w, _, _, drift, turn, _ = self.held
