@@ -15,6 +15,7 @@ Parse time is the wall time of parse_instruction per instruction.
     .venv/bin/python benchmarks/language.py            # every part
     .venv/bin/python benchmarks/language.py --part blind  # written blind (issue 22)
     .venv/bin/python benchmarks/language.py --part blind2  # a second blind set
+    .venv/bin/python benchmarks/language.py --part language4  # rounds 3, 4: benchmarks/language3, 4
     .venv/bin/python benchmarks/language.py --part dev --show   # list what is not correct
 
 End to end (read, planned, verified and scored by the SPEC): ``twin bench
@@ -91,8 +92,17 @@ def judge(task) -> tuple[str, str, float]:
     return "wrong", f"read as {said}", dt
 
 
+# Later rounds' blind sets live beside benchmarks/language (their own folders).
+LATER_SETS = ("language3", "language4")
+
+
 def run_part(part: str) -> dict:
-    tasks = load_tasks([ROOT / "benchmarks" / "language" / part])
+    folder = (
+        ROOT / "benchmarks" / part
+        if part in LATER_SETS
+        else ROOT / "benchmarks" / "language" / part
+    )
+    tasks = load_tasks([folder])
     _CPU.clear()
     rows = [(t, *judge(t)) for t in tasks]
     cpu = sorted(_CPU)
@@ -128,14 +138,17 @@ def run_part(part: str) -> dict:
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument(
-        "--part", choices=("dev", "test", "fresh", "blind", "blind2", "both", "all"), default="all"
+        "--part",
+        choices=("dev", "test", "fresh", "blind", "blind2", *LATER_SETS, "both", "all"),
+        default="all",
     )
     p.add_argument("--show", action="store_true", help="list the tasks not read correctly")
     p.add_argument("--json", type=Path, help="write the figures (and every row) here")
     args = p.parse_args(argv)
-    parts = {"both": ("dev", "test"), "all": ("dev", "test", "fresh", "blind", "blind2")}.get(
-        args.part, (args.part,)
-    )
+    parts = {
+        "both": ("dev", "test"),
+        "all": ("dev", "test", "fresh", "blind", "blind2", *LATER_SETS),
+    }.get(args.part, (args.part,))
     results = [run_part(part) for part in parts]
     for r in results:
         pct = 100.0 * r["read_correctly"] / max(r["placements"], 1)

@@ -16,7 +16,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from twin.plan import ParsedClause, ParsedInstruction
-from twin.reasoning.language import lexicon, phrases, tokens
+from twin.reasoning.language import lexicon, phrases, spelling, tokens
 from twin.reasoning.language.mentions import ClauseError, Nouns, ground, singular_forms
 from twin.reasoning.language.reader import Context, Reading, read_clause
 from twin.reasoning.language.units import cut
@@ -367,6 +367,28 @@ def _remarks_around(pieces: list[list[str]], nouns: Nouns) -> list[list[str]]:
     return out
 
 
+def _spelt(
+    pieces: list[list[str]], nouns: Nouns
+) -> tuple[list[list[str]], dict[int, tuple[str, ...]]]:
+    """The pieces with slips of the hand read as the word they mean ("stik": "stick"),
+    and per piece (by identity) the words so read, said back ("stik (read as stick)")."""
+    scene_words = frozenset(w for k in nouns.table for w in k.split() if w.isalpha()) | frozenset(
+        nouns.parts
+    )
+    out, said = [], {}
+    for ws in pieces:
+        fixed, notes = [], []
+        for w in ws:
+            c = None if nouns.knows(w) else spelling.corrected(w, scene_words)
+            fixed.append(c or w)
+            if c is not None:
+                notes.append(f"{w} (read as {c})")
+        out.append(fixed)
+        if notes:
+            said[id(fixed)] = tuple(notes)
+    return out, said
+
+
 def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
     """Split an instruction into clauses and read each one's SPEC relations.
 
@@ -386,6 +408,7 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
     ctx = Context()
     clauses = []
     pieces = _remarks_around(_remarks_apart(_asides_apart(pieces)), nouns)
+    pieces, slips = _spelt(pieces, nouns)
     steps = [ws for ws in pieces if not _remark(ws) and not _filler(ws)]
     for ws in pieces:
         if steps and (_remark(ws) or _filler(ws)):
@@ -404,6 +427,9 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
                 )
             continue
         clause, reading = _clause(tokens.join(ws), ws, scene, ctx, nouns)
+        said = slips.get(id(ws), ())
+        if said and clause.error is None:
+            clause = replace(clause, ignored=(*clause.ignored, *said))
         if clauses and _keeps(ws, clause, clauses[-1]):
             # "move the pens behind the notebook and keep them together": one step whose
             # placement meets both; a second step could not make the first one's hold.

@@ -48,6 +48,8 @@ class RoomMaker:
         # Where the clause's objects stand now: a moved-aside object keeps clear of them
         # (the aside moves happen before any of the clause's own moves).
         self.protect: list[ObjectState] = [scene.get(m) for m in parsed.moved if scene.has(m)]
+        # The clause's own objects (a bystander is none of these).
+        self.clause_ids: tuple[str, ...] = tuple(m for m in parsed.moved if scene.has(m))
         self.forced = feedback_blockers(request.findings)
         # Each rejected round keeps the moved-aside objects farther from the fingers.
         margins = make_room.KEEP_OUT_MARGINS
@@ -56,6 +58,13 @@ class RoomMaker:
 
     def _moved(self) -> set[str]:
         return {m.id for m in self.moves}
+
+    def bystanders_only(self, scene: Scene, target_id: str) -> Scene:
+        """``scene`` without the clause's other objects (wherever this proposal has put
+        them so far): what is left in the way of ``target_id`` is the bystanders."""
+        own = set(self.clause_ids) - {target_id}
+        kept = tuple(o for o in scene.objects if o.id not in own or scene.resting_on(o.id))
+        return replace(scene, objects=kept)
 
     def clear_pick(self, scene: Scene, target_id: str) -> Scene | Refusal:
         """The scene with the fingers' way to ``target_id`` cleared (or a Refusal)."""
@@ -129,7 +138,15 @@ class RoomMaker:
         made, goal = room
         if made.moves and holds_there is not None:
             ids = [m.id for m in made.moves]
-            if spec_free_goal(scene, target_id, search, holds_there) is not None:
+            # Taken by the bystanders, not by where this clause has just put its other
+            # objects: those are tested away (baking-10: the spatula laid across the board's
+            # one free band left the whisk no place, yet the whisk had one and egg_3 moved).
+            if (
+                spec_free_goal(
+                    self.bystanders_only(scene, target_id), target_id, search, holds_there
+                )
+                is not None
+            ):
                 return Refusal(
                     f"{target_id} has a place where {what} holds only inside the RG2's "
                     f"margins (its clearance to {', '.join(ids)}, its fingers' room, its "

@@ -66,29 +66,47 @@ def similar_label(noun: str, labels: list[str]) -> str | None:
     return labels[i] if sim >= NOUN_MIN and margin >= NOUN_MARGIN else None
 
 
-def category_of(label: str, taxonomy: dict[str, frozenset[str]]) -> tuple[str | None, bool]:
-    """(the nearest taxonomy category of a label the taxonomy lacks, whether the model is
-    sure enough); (None, False) without the model.
-
-    A category's score is the mean similarity of the label to its three most similar
-    members (prototypes), which the small model judges far better than the bare word.
-    """
-    keys = list(taxonomy)
-    members = [sorted(n.replace("_", " ") for n in taxonomy[k]) for k in keys]
+def _category_scores(label: str, taxonomy: dict[str, frozenset[str]]) -> list[float] | None:
+    """Per taxonomy key (in order), the mean similarity of the label to its three most
+    similar members (prototypes), which the small model judges far better than the bare
+    word; None without the model."""
+    members = [sorted(n.replace("_", " ") for n in taxonomy[k]) for k in taxonomy]
     vs = _vectors([label, *(m for ms in members for m in ms)])
     if vs is None:
-        return None, False
+        return None
     q, rest = vs[0], vs[1:]
     scores, at = [], 0
     for ms in members:
         sims = sorted((float(np.dot(q, v)) for v in rest[at : at + len(ms)]), reverse=True)
         scores.append(float(np.mean(sims[:3])))
         at += len(ms)
+    return scores
+
+
+def category_of(label: str, taxonomy: dict[str, frozenset[str]]) -> tuple[str | None, bool]:
+    """(the nearest taxonomy category of a label the taxonomy lacks, whether the model is
+    sure enough); (None, False) without the model."""
+    keys = list(taxonomy)
+    scores = _category_scores(label, taxonomy)
+    if scores is None:
+        return None, False
     order = np.argsort(scores)[::-1]
     best, second = scores[order[0]], scores[order[1]]
     ok = best >= CATEGORY_MIN and best - second >= CATEGORY_MARGIN
     # Below the threshold it is no member of any; above it without the margin, unsure.
     return (keys[order[0]] if best >= CATEGORY_MIN else None), ok
+
+
+def maybe_in_category(label: str, key: str, taxonomy: dict[str, frozenset[str]]) -> bool:
+    """Whether a label the taxonomy lacks may belong to category ``key`` as well as to its
+    nearest one (categories overlap: a craft knife is sharp and a tool): its score for
+    ``key`` clears the threshold and is within the margin of its best. Such an object
+    makes a reading of the category ask, never leaves it out."""
+    scores = _category_scores(label, taxonomy)
+    if scores is None:
+        return False
+    mine = scores[list(taxonomy).index(key)]
+    return mine >= CATEGORY_MIN and mine >= max(scores) - CATEGORY_MARGIN
 
 
 @lru_cache(maxsize=1)

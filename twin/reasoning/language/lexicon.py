@@ -325,7 +325,11 @@ TAXONOMY: dict[str, frozenset[str]] = {
         """.split()
     ),
     "sharp": frozenset(
-        "knife scissors craft_knife bread_knife razor blade cutter scalpel needle pin".split()
+        """
+        knife scissors craft_knife bread_knife utility_knife box_cutter cutter razor
+        razor_blade blade scalpel needle pin seam_ripper ripper awl shears secateurs
+        pruning_shears chisel saw skewer thumbtack tack
+        """.split()
     ),
     "painting": frozenset(
         "paint paint_pot paintbrush brush palette easel canvas paint_tube watercolour".split()
@@ -389,5 +393,6 @@ KNOWN_NOUNS = frozenset(
     lid cap coaster basket crate bin bag pot pan kettle teapot bucket board tablet charger
     cable headphones camera clock calculator scissors ruler pencil crayon paintbrush brush
     comb toothbrush soap shampoo bottle flask thermos cone can tin spray container
+    thimble spool pincushion fabric wool yarn thread button
     """.split()
 ) | frozenset(n for names in TAXONOMY.values() for n in names)

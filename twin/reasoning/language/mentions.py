@@ -13,7 +13,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-from twin.reasoning.language import fallback, lexicon
+from twin.reasoning.language import fallback, lexicon, spelling
 from twin.reasoning.language.tokens import edits
 from twin.scene import ObjectState, Scene
 
@@ -232,7 +232,8 @@ class Nouns:
         """The one scene noun (a one-word label or head) that ``word`` misspells: 1 edit off
         for a word of 4-5 letters, up to 2 for a longer one; None when none or several fit
         (or the word is short or a known tabletop noun)."""
-        if len(word) < 4 or not word.isalpha():
+        if len(word) < 4 or not word.isalpha() or spelling.is_english(word):
+            # (A real word is no slip: "the stock" is not the glue stick.)
             return None
         most = 1 if len(word) <= 5 else 2
         names = {k for k, v in self.table.items() if " " not in k and v[0] in ("label", "heads")}
@@ -288,7 +289,9 @@ class Nouns:
                 found, sure = fallback.category_of(label_text(o), lexicon.TAXONOMY)
                 if found == key and sure:
                     out.append(o)
-                elif found == key:
+                elif found == key or fallback.maybe_in_category(
+                    label_text(o), key, lexicon.TAXONOMY
+                ):
                     unsure.append(o)
         if unsure:
             # Never narrower than a person means: an object the model half places in the

@@ -703,6 +703,19 @@ class _Reader:
                 f"the {label_text(ref)} is not a support: nothing can be put on or in it "
                 f"(supports here: {supports})"
             )
+        stacked = [t for t in targets if t.id != ref.id]
+        if (
+            kind == "on"
+            and len(stacked) >= 2
+            and set(self.verbs) & {"stack", "stacks", "stacking", "pile", "piles"}
+            and not ref.container
+        ):
+            # "stack all the diapers on top of the left one": a tower on it, each on the
+            # one before (two cannot both lie on one without overlapping; no order said:
+            # the scene's order).
+            rels = self._group("stack", [ref, *stacked], [], ws, ordered=True)
+            self._last_refs = refs
+            return rels, refs, stacked
         for t in targets:
             if t.id == ref.id:
                 raise ClauseError(f"the {label_text(t)} cannot be placed relative to itself")

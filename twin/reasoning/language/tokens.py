@@ -94,6 +94,16 @@ def _distribute(t: str) -> str:
 _HESITATION = re.compile(r"\b(?:u+h+|u+m+|e+r+m*|u+h+m+|h+m+)\b")
 # Text-speak for "you" ("could u put ...").
 _YOU = re.compile(r"\bu\b")
+# Other text-speak and the commonest slips of the hand, word for word ("pls put da cup in2
+# da bowl thx", "hammer n pliers", "cn you put teh ..."): each has one reading.
+TEXT_SPEAK = {
+    "da": "the", "teh": "the", "hte": "the", "th": "the", "n": "and",
+    "in2": "into", "into2": "into", "on2": "onto", "cn": "can", "cud": "could",
+    "wud": "would", "thx": "thanks", "thnx": "thanks", "thanx": "thanks", "tnx": "thanks",
+    "ty": "thanks", "ur": "your", "nxt": "next", "bhind": "behind", "b4": "before",
+    "pl0x": "please", "plox": "please", "srry": "sorry", "sry": "sorry",
+}  # fmt: skip
+_TEXT_SPEAK = re.compile(r"(?<![\w'])(" + "|".join(map(re.escape, TEXT_SPEAK)) + r")(?![\w'])")
 
 
 def _edits(a: str, b: str) -> int:
@@ -139,6 +149,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\bthats\b", "that is", t)
     t = _HESITATION.sub(" ", t)
     t = _YOU.sub("you", t)
+    t = _TEXT_SPEAK.sub(lambda m: TEXT_SPEAK[m.group(1)], t)
     t = " ".join("please" if _politeness_typo(w) else w for w in t.split(" "))
     # "move the camera so its to the right of the vase": "it's" without its apostrophe.
     t = re.sub(r"\bso its\b", "so it is", t)

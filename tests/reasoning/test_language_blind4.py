@@ -1,0 +1,83 @@
+"""The round-4 blind set's readings (benchmarks/language4): text-speak and slips of the
+hand, categories never narrower than a person means, and what must still be refused. On
+the set's scenes, with phrasings beside the set's own."""
+
+from pathlib import Path
+
+import pytest
+
+from twin.reasoning.instruction import parse_instruction
+from twin.scene import load_scene
+
+SCENES = Path(__file__).resolve().parents[2] / "benchmarks" / "language4" / "scenes"
+
+
+@pytest.fixture(scope="module")
+def scenes():
+    return {p.stem: load_scene(p) for p in SCENES.glob("*.yaml")}
+
+
+def _one(text, scene):
+    (clause,) = parse_instruction(text, scene).clauses
+    assert clause.error is None, clause.error
+    return sorted(r.to_list() for r in clause.relations), clause
+
+
+def _refused(text, scene):
+    parsed = parse_instruction(text, scene)
+    return [c.error for c in parsed.clauses if c.error]
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "want"),
+    [
+        # "anything sharp": the seam ripper is sharp too (sewing-10 read the scissors only).
+        ("sewing_table", "put anything sharp in the sewing box",
+         [["on", "scissors", "sewing_box"], ["on", "seam_ripper", "sewing_box"]]),
+        ("sewing_table", "put all the sharp things in the sewing box",
+         [["on", "scissors", "sewing_box"], ["on", "seam_ripper", "sewing_box"]]),
+        # Text-speak, word for word.
+        ("baker_counter", "pls put da small cup in2 da big bowl",
+         [["on", "measuring_cup_2", "bowl_1"]]),
+        ("garage_workbench", "pls put hammer n pliers in da toolbox thx",
+         [["on", "hammer", "toolbox"], ["on", "pliers", "toolbox"]]),
+        ("craft_table", "cn u put teh blue crayon on the paper thx",
+         [["on", "crayon_2", "paper"]]),
+        # Slips of the hand in a scene noun or a position word.
+        ("craft_table", "pls put the glue stik beside the red cup", [["beside", "glue_stick", "cup_2"]]),
+        ("nursery_changing_table", "move the diaper on the rihgt next to the basket",
+         [["beside", "diaper_3", "basket"]]),
+    ],
+)  # fmt: skip
+def test_reads(scenes, scene, text, want):
+    got, _ = _one(text, scenes[scene])
+    assert got == sorted(want)
+
+
+def test_a_slip_is_said_back_as_read(scenes):
+    _, clause = _one("pls put the glue stik beside the red cup", scenes["craft_table"])
+    assert "stik (read as stick)" in clause.ignored
+
+
+@pytest.mark.parametrize(
+    ("scene", "text"),
+    [
+        # A real word is never read as a scene noun a letter away ("stock" is a word).
+        ("craft_table", "put the glue stock beside the red cup"),
+        ("craft_table", "put the stock beside the red cup"),
+    ],
+)
+def test_still_refused(scenes, scene, text):
+    assert _refused(text, scenes[scene])
+
+
+def test_stacking_several_on_one_builds_a_tower_on_it(scenes):
+    # nursery-12: "diaper_2 on diaper_1; diaper_3 on diaper_1" cannot hold (they overlap).
+    got, clause = _one(
+        "stack all the diapers on top of the left one", scenes["nursery_changing_table"]
+    )
+    assert got == [["on", "diaper_2", "diaper_1"], ["on", "diaper_3", "diaper_2"]]
+    assert set(clause.moved) == {"diaper_2", "diaper_3"}
+    # Put (not stacked) on a support, each still goes on it.
+    got, _ = _one("put the diapers on the changing pad", scenes["nursery_changing_table"])
+    assert all(r[0] == "on" and r[2] == "changing_pad" for r in got) and len(got) == 3
