@@ -23,8 +23,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from twin.footprints import finger_blockers
-from twin.reasoning import freespace
-from twin.relations import INVERSE, RELATIONS, Relation
+from twin.reasoning import freespace, stacking
+from twin.relations import INVERSE, RELATIONS, Relation, fits_inside
 from twin.scene import ObjectState, Pose2, Scene
 
 # Spots of the reference tried when both move (each a whole search of the object's goal),
@@ -60,10 +60,12 @@ def _support_region(sup: ObjectState):
 
 
 def on_reference_support(scene: Scene, relation: Relation, kw: dict) -> ObjectState | None:
-    """The object's goal on the plate or tray its reference stands on, wholly on it, or None.
+    """The object's goal on the plate or tray its reference stands on, wholly on it, or in the
+    container that holds its reference (its outline inside the inner outline, the fingers
+    free of the walls or let go just above the rim: what stacking's containers take), or None.
 
-    Only for the planar relations of one object to one reference, a reference resting on a
-    support that is not a container (a spot beside it in a bowl is no spot on the table).
+    Only for the planar relations of one object to one reference resting on a support ("put
+    the red die next to it", the white one in the box: the red one beside it in the box).
     """
     strategy = RELATIONS[relation.name].strategy
     if strategy not in ("side", "around", "far") or len(relation.args) != 2:
@@ -78,9 +80,8 @@ def on_reference_support(scene: Scene, relation: Relation, kw: dict) -> ObjectSt
     target = scene.get(target_id)
     if (
         not sup.support
-        or sup.container
         or sup.id == target_id
-        or not freespace.fits_on(target, sup)
+        or (not sup.container and not freespace.fits_on(target, sup))
     ):
         return None
     loose = kw["accept"]
@@ -88,7 +89,14 @@ def on_reference_support(scene: Scene, relation: Relation, kw: dict) -> ObjectSt
     inside = _support_region(sup)
 
     def accept(cand: ObjectState) -> bool:
-        return freespace.wholly_on(cand, sup) and loose(cand)
+        if sup.container:
+            within = fits_inside(cand, sup) and (
+                stacking.fingers_inside(cand, sup)
+                or freespace.release_drop(cand, sup) <= freespace.MAX_RELEASE_DROP_M
+            )
+        else:
+            within = freespace.wholly_on(cand, sup)
+        return within and loose(cand)
 
     def region(x: np.ndarray, y: np.ndarray) -> np.ndarray:
         keep = inside(x, y)

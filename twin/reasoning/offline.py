@@ -16,7 +16,7 @@ proposed again. When nothing fits, it refuses with the reason.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -52,6 +52,11 @@ MAX_DIRECTION_OFFSET = math.radians(25.0)
 RETRY_CLEARANCES = (0.025, 0.04)
 BETWEEN_FRACTION_BOUNDS = (0.3, 0.7)
 BETWEEN_OFFSET_BOUND = 0.05
+# A line's end moved to make room for the line: the free spots ranked, and how many tried
+# (each at least EXCLUDE_RADIUS from the others; each try is the whole clause's search).
+LINE_END_CANDIDATES = 400
+LINE_END_TRIES = 12
+
 # The axis angle of each directional relation (RELATIONS' directions).
 _AXIS_ANGLE = {
     k.name: math.atan2(k.direction[1], k.direction[0]) for k in RELATIONS.values() if k.direction
@@ -302,6 +307,65 @@ class OfflinePlanner:
                     f"{oid} carries {', '.join(carried)}: take {'it' if len(carried) == 1 else 'them'} "
                     f"off first"
                 )
+        end = _line_end(request)
+        if end is None:
+            return self._rounds(request)
+        # A line whose end may move: every direct way (the end where it stands, then the end
+        # moved) before any bystander moves aside (SPEC "Making room").
+        direct = replace(request, make_room=False)
+        result = self._rounds(direct)
+        if isinstance(result, StepProposal):
+            return result
+        moved_end = self._with_line_end_moved(direct, end)
+        if moved_end is not None:
+            return moved_end
+        return self._rounds(request) if request.make_room else result
+
+    def _with_line_end_moved(self, request: StepRequest, end: ObjectState) -> StepProposal | None:
+        """The line's end (``_line_end``) moved first, to the nearest free spot with room for
+        the line on its side, and the line built by it; None where no tried spot works."""
+        parsed = request.parsed
+        rels = parsed.relations
+        d = RELATIONS[rels[0].name].direction
+        targets = {r.args[0] for r in rels}
+        scene = request.scene
+        span = sum(
+            2 * freespace.half_extent(scene.get(t), d) + RELATIONS[rels[0].name].canonical_gap
+            for t in targets
+        )
+        # Room for the line on the side the others go: the end shifted away from it.
+        ideal = Pose2(end.pose.x - d[0] * span, end.pose.y - d[1] * span, end.pose.yaw)
+        # After a check failed on the end's own move, keep more room around its spot.
+        failed = sum(any(f.object_id == end.id for f in found) for found in request.findings)
+        found = freespace.rank(
+            scene,
+            end.id,
+            ideals=[ideal],
+            accept=lambda c: True,
+            limit=LINE_END_CANDIDATES,
+            min_clearance=(freespace.MIN_CLEARANCE, *RETRY_CLEARANCES)[
+                min(failed, len(RETRY_CLEARANCES))
+            ],
+        )
+        tried: list[Pose2] = []
+        for cand in found:
+            p = cand.obj.pose
+            if len(tried) >= LINE_END_TRIES:
+                break
+            if any(math.hypot(p.x - q.x, p.y - q.y) < freespace.EXCLUDE_RADIUS for q in tried):
+                continue
+            tried.append(p)
+            sub = replace(request, scene=scene.replaced(cand.obj))
+            got = self._rounds(sub)
+            if isinstance(got, StepProposal):
+                return replace(
+                    got,
+                    placements=(Move(end.id, p, None), *got.placements),
+                    notes=f"{end.id} moved first to make room for the line; {got.notes}",
+                )
+        return None
+
+    def _rounds(self, request: StepRequest) -> StepProposal | Refusal:
         # Re-derive the proposals earlier rounds made, so that none is proposed again.
         excluded: dict[str, list[Pose2]] = {}
         result: StepProposal | Refusal | None = None
@@ -344,7 +408,7 @@ class OfflinePlanner:
         room = RoomMaker(request) if allow_room else None
         placed: dict[str, ObjectState] = {}
         notes = []
-        for relation in parsed.relations:
+        for relation in placement_order(parsed.relations):
             template = _template(relation, reference)
             notes.append(f"{relation}: {template.source}")
             if RELATIONS[relation.name].strategy == "together":
@@ -359,6 +423,18 @@ class OfflinePlanner:
                 continue
             target_id = relation.args[0]
             others = [r for r in parsed.relations if r.args[0] == target_id]
+            if target_id in placed and all(holds(working, r) for r in others):
+                # An earlier relation of the clause placed it where this one holds too (its
+                # search accepted only poses where all of them hold): "put the banana on the
+                # plate next to the sandwich" is one placement, on the plate.
+                continue
+            if target_id not in placed and RELATIONS[relation.name].strategy != "on":
+                # Its support first: only the "on" search looks on the support, and its
+                # test is all of the object's relations ("next to the sandwich, on the plate").
+                on_support = [r for r in others if RELATIONS[r.name].strategy == "on"]
+                if on_support:
+                    relation = on_support[0]
+                    template = _template(relation, reference)
             if room is not None and target_id not in placed:
                 # The pick is where the object stands now: once an earlier relation of the
                 # clause has placed it, ``working`` holds its goal, not its pick (bar-08:
@@ -606,19 +682,35 @@ class OfflinePlanner:
                 preferred = math.atan2(dy, dx) if math.hypot(dx, dy) > 1e-6 else 0.0
             ideals = [pose_for_gap(m, last, angle=a, gap=g) for a in _candidate_angles(preferred)]
             group = list(cluster)
+            # Beside its neighbour on what that neighbour stands on (pawns on a board stay
+            # on the board), else on the table.
+            base = working.get(last.on) if last.on and working.has(last.on) else None
+            supports = [base.id] if base is not None and base.support and not base.container else []
+            obj = None
+            for on in [*supports, None]:
+                sup = working.get(on) if on is not None else None
 
-            def accept(cand: ObjectState, group: list[ObjectState] = group) -> bool:
-                return any(gap(cand, o) <= TOGETHER_MAX_GAP - 0.01 for o in group)
+                def accept(
+                    cand: ObjectState,
+                    group: list[ObjectState] = group,
+                    sup: ObjectState | None = sup,
+                ) -> bool:
+                    if sup is not None and not freespace.wholly_on(cand, sup):
+                        return False
+                    return any(gap(cand, o) <= TOGETHER_MAX_GAP - 0.01 for o in group)
 
-            obj = freespace.search(
-                working,
-                m.id,
-                ideals=ideals,
-                accept=accept,
-                excluded=excluded.get(m.id, []),
-                max_distance=0.35,
-                min_clearance=clearance,
-            )
+                obj = freespace.search(
+                    working,
+                    m.id,
+                    ideals=ideals,
+                    accept=accept,
+                    on=on,
+                    excluded=excluded.get(m.id, []),
+                    max_distance=0.35,
+                    min_clearance=clearance,
+                )
+                if obj is not None:
+                    break
             if obj is None:
                 return Refusal(f"no free place next to {last.id} for {m.id} to be together")
             working = working.replaced(obj)
@@ -627,6 +719,57 @@ class OfflinePlanner:
         if not out:
             return Refusal(f"{relation}: nothing to move")
         return out
+
+
+def _line_end(request: StepRequest) -> ObjectState | None:
+    """The end of a line the clause moves whole ("line up the lenses, shortest on the left":
+    every lens left of the next), where that end is only a reference (the tallest) but among
+    what the clause moves, stands on the table, carries nothing and can be picked: it may move
+    to make room for the line (SPEC "Making room": a reference the words name among what the
+    clause moves is no bystander). None for any other clause."""
+    parsed = request.parsed
+    rels = parsed.relations
+    if len(rels) < 2 or len({r.name for r in rels}) != 1:
+        return None
+    if RELATIONS[rels[0].name].direction is None or any(len(r.args) != 2 for r in rels):
+        return None
+    targets = {r.args[0] for r in rels}
+    ends = {r.args[1] for r in rels} - targets
+    if len(ends) != 1:
+        return None
+    (end_id,) = ends
+    scene = request.scene
+    if end_id not in parsed.moved or not scene.has(end_id) or scene.resting_on(end_id):
+        return None
+    end = scene.get(end_id)
+    if end.on is not None or not freespace.graspable(end):
+        return None
+    return end
+
+
+def placement_order(relations: Sequence[Relation]) -> list[Relation]:
+    """The clause's relations with each one's references placed before it: in a line ("the
+    beakers from biggest to smallest": beaker_3 left of beaker_2, beaker_2 left of beaker_1)
+    beaker_2 goes by beaker_1 first and beaker_3 then by beaker_2 where it now stands, so no
+    placement undoes an earlier one. Otherwise (and within a cycle) the words' order."""
+    left = list(relations)
+    out: list[Relation] = []
+    while left:
+
+        def waits(r: Relation) -> bool:
+            # A reference that another relation still to come moves is not yet in place.
+            return any(
+                q is not r and q.args[0] in r.args[1:] and q.args[0] != r.args[0]
+                for q in left
+                if RELATIONS[q.name].strategy != "together"
+            )
+
+        ready = [r for r in left if not waits(r)]
+        if not ready:
+            return [*out, *left]
+        out.append(ready[0])
+        left.remove(ready[0])
+    return out
 
 
 def pose_for_gap(target: ObjectState, reference: ObjectState, *, angle: float, gap: float) -> Pose2:

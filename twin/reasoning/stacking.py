@@ -552,6 +552,17 @@ class StackPlanner:
                     # The clause's other relations already took it off (office-08: "take
                     # the highlighter out of the tray and put it beside the notes").
                     continue
+                if any(
+                    q in stack
+                    and q.name == "on"
+                    and _rel_ids(working, q)[0] == t
+                    and _rel_ids(working, q)[1] != b
+                    for q in order
+                ):
+                    # The clause puts it on another support later ("take the sandwich off
+                    # the plate and put it in the basket"): that placement takes it off, and
+                    # an object is placed once per step. The end check below confirms it.
+                    continue
                 placed = _to_table(
                     working, target, accept=lambda c, r=r, w=working: holds(w.replaced(c), r)
                 )
