@@ -47,6 +47,10 @@ def _readings(step) -> list[str]:
         # The reading in words, always.
         past = tuple(getattr(step, "read_past", ()) or ())
         said = f" (read past: {', '.join(past)})" if past else ""
+        if getattr(step, "may_move_any", False):
+            said += " (you may move whatever is in the way aside)"
+        elif getattr(step, "may_move_aside", ()):
+            said += f" (you may move {' and '.join(step.may_move_aside)} aside)"
         return [f"    reading: {'; '.join(map(str, read))}{said}"] if read else []
     offline = "; ".join(map(str, read)) if read else f"not understood ({error})"
     return [

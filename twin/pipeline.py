@@ -119,6 +119,8 @@ def _plan_clause(
             claimed=clause.relations,
             parse_error=clause.error,
             read_past=clause.ignored,
+            may_move_aside=clause.may_move_aside,
+            may_move_any=clause.may_move_any,
         )
     # An object that no grasp can hold (too thin, too wide) is refused before any round
     # is spent on it: no goal a planner proposes changes that.
@@ -194,6 +196,8 @@ def _plan_clause(
                 claimed=proposal.relations,
                 parse_error=clause.error,
                 read_past=clause.ignored,
+                may_move_aside=clause.may_move_aside,
+                may_move_any=clause.may_move_any,
             )
         rejected.append(Rejection(round=round_no, moves=moves, failed=failures))
         feedback.append(feedback_text(failures))

@@ -99,6 +99,11 @@ class ParsedClause:
     # white one is left of the black one": the black mug): a planner may move them too where
     # the relation needs it (SPEC "Making room": they are no bystanders).
     movable_references: tuple[str, ...] = ()
+    # Bystanders the instruction's words allow to move aside ("you may move the knife"), and
+    # whether they allow any ("move whatever is in the way"): making room may move them
+    # even where only the RG2's margins are in the way, as a task's may_move (SPEC).
+    may_move_aside: tuple[str, ...] = ()
+    may_move_any: bool = False
 
 
 @dataclass(frozen=True)

@@ -76,6 +76,9 @@ class StepResult:
     parse_error: str | None = None
     # Words the offline reader read past or read as another ("bananna (read as banana)").
     read_past: tuple[str, ...] = ()
+    # What the words allowed to move aside (ParsedClause.may_move_aside / may_move_any).
+    may_move_aside: tuple[str, ...] = ()
+    may_move_any: bool = False
 
     @property
     def executed_moves(self) -> tuple[Move, ...]:

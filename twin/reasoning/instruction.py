@@ -17,6 +17,7 @@ from dataclasses import replace
 
 from twin.plan import ParsedClause, ParsedInstruction
 from twin.reasoning.language import lexicon, phrases, tokens
+from twin.reasoning.language.grants import grants_apart
 from twin.reasoning.language.mentions import ClauseError, Nouns, ground, singular_forms
 from twin.reasoning.language.reader import Context, Reading, read_clause
 from twin.reasoning.language.units import cut
@@ -385,6 +386,13 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
     nouns = Nouns(scene)
     ctx = Context()
     clauses = []
+    # "you may move the knife", "move whatever is in the way": no step, a grant to every step.
+    pieces, grant, grant_error = grants_apart(pieces, nouns)
+    if grant_error is not None:
+        return ParsedInstruction(text=text, clauses=(ParsedClause(text=text, error=grant_error),))
+    if not pieces:
+        why = f"I did not understand where to put things in '{text}'"
+        return ParsedInstruction(text=text, clauses=(ParsedClause(text=text, error=why),))
     pieces = _remarks_around(_remarks_apart(_asides_apart(pieces)), nouns)
     steps = [ws for ws in pieces if not _remark(ws) and not _filler(ws)]
     for ws in pieces:
@@ -426,4 +434,6 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
                 mentioned=tuple(dict.fromkeys((*ctx.mentioned, *clause.moved, *refs))),
                 groups=[*reading.groups, *ctx.groups],
             )
+    if grant is not None:
+        clauses = [replace(c, may_move_aside=grant.ids, may_move_any=grant.any) for c in clauses]
     return ParsedInstruction(text=text, clauses=tuple(clauses))

@@ -142,6 +142,8 @@ class LLMPlanner:
             done=earlier_steps(request.instruction, request.clause),
             moved=request.parsed.moved,
             blockers=in_the_way(request) if request.make_room else (),
+            granted=request.parsed.may_move_aside if request.make_room else (),
+            granted_any=request.parsed.may_move_any and request.make_room,
         )
         key = (scene, request.instruction, request.clause)
         history = self._history.setdefault(key, [])

@@ -53,9 +53,18 @@ class RoomMaker:
         margins = make_room.KEEP_OUT_MARGINS
         self.keep_out_margin = margins[min(len(request.feedback), len(margins) - 1)]
         self.moves: list[MovedAside] = []
+        # What the words allowed to move aside ("you may move the knife", "move whatever is
+        # in the way"): moved even where only the RG2's margins are in the way (SPEC).
+        self.granted = frozenset(parsed.may_move_aside) - self.fixed
+        self.grant_any = parsed.may_move_any
 
     def _moved(self) -> set[str]:
         return {m.id for m in self.moves}
+
+    def granted_all(self, ids: Iterable[str]) -> bool:
+        """Whether the words allowed every one of these bystanders to move aside."""
+        ids = set(ids)
+        return bool(ids) and (self.grant_any or ids <= self.granted)
 
     def clear_pick(self, scene: Scene, target_id: str) -> Scene | Refusal:
         """The scene with the fingers' way to ``target_id`` cleared (or a Refusal)."""
@@ -70,7 +79,12 @@ class RoomMaker:
         # padding. Where one clears them all, only the RG2's margins are in the way: refuse,
         # naming whom moving aside would free (the user may allow it).
         certain = set(finger_blockers(scene, target, exact=True, any_axis=True))
-        if not finger_blockers(scene, target, exact=True) or not certain & set(blockers):
+        uncertain = not finger_blockers(scene, target, exact=True) or not certain & set(blockers)
+        if uncertain and self.allowed and self.granted_all(blockers):
+            # The words allowed these to move: they move although a grasp inside the RG2's
+            # margins exists.
+            certain = set(blockers)
+        elif uncertain:
             return Refusal(
                 f"{target_id} can be picked only closer to {', '.join(blockers)} than the "
                 f"RG2's fingers keep; moving {', '.join(blockers)} aside would make room: "
@@ -127,7 +141,8 @@ class RoomMaker:
         if isinstance(room, make_room.NoRoom):
             return Refusal(room.reason)
         made, goal = room
-        if made.moves and holds_there is not None:
+        granted = self.allowed and self.granted_all(m.id for m in made.moves)
+        if made.moves and holds_there is not None and not granted:
             ids = [m.id for m in made.moves]
             if spec_free_goal(scene, target_id, search, holds_there) is not None:
                 return Refusal(

@@ -377,6 +377,8 @@ def placement_prompt(
     done: Sequence[str] = (),
     moved: Sequence[str] = (),
     blockers: Sequence[tuple[str, str]] = (),
+    granted: Sequence[str] = (),
+    granted_any: bool = False,
 ) -> Prompt:
     """Prompt 3: goal poses for the objects one step of the instruction moves.
 
@@ -390,6 +392,8 @@ def placement_prompt(
         moved: Ids the parser found the step moves (a hint; empty when unknown).
         blockers: Bystanders in the way of the step that may be moved aside first, as
             (id, what they block); the reply may then list "moved_aside" moves.
+        granted, granted_any: Bystanders the instruction's words allow to move aside ("you
+            may move the knife"), or whether they allow any ("move whatever is in the way").
     """
     parts = [
         f"Objects on the table now:\n{objects_block(scene.objects)}",
@@ -418,6 +422,12 @@ def placement_prompt(
             + '\nList such moves under "moved_aside": [{"id": ..., "x": ..., "y": ..., '
             '"yaw_deg": ..., "why": ...}] (they happen before the placements).'
         )
+    if granted or granted_any:
+        which = "whatever is in the way" if granted_any else ", ".join(granted)
+        parts.append(
+            f"The instruction allows moving aside, to make room for this step: {which}. "
+            'List such moves under "moved_aside" (they happen before the placements).'
+        )
     parts.append(
         "For each object this step moves, give its goal centre x, y (metres) and yaw_deg. "
         "Keep its current rotation unless turning it avoids an overlap. If it goes on or "
@@ -430,7 +440,7 @@ def placement_prompt(
         'Answer with JSON: {"placements": [{"id": ..., "x": ..., "y": ..., "yaw_deg": ..., '
         '"on": null}], "relations": [[...]], "reasoning": "one sentence"}.'
     )
-    schema = PLACEMENT_WITH_ASIDE_SCHEMA if blockers else PLACEMENT_SCHEMA
+    schema = PLACEMENT_WITH_ASIDE_SCHEMA if blockers or granted or granted_any else PLACEMENT_SCHEMA
     if stacking:
         schema = PLACEMENT_STACK_SCHEMA
     return Prompt(_PLACEMENT_SYSTEM, (Message("user", "\n\n".join(parts)),), schema)
