@@ -55,6 +55,10 @@ class RoomMaker:
         margins = make_room.KEEP_OUT_MARGINS
         self.keep_out_margin = margins[min(len(request.feedback), len(margins) - 1)]
         self.moves: list[MovedAside] = []
+        # What the words allowed to move aside ("you may move the knife", "move whatever is
+        # in the way"): moved even where only the RG2's margins are in the way (SPEC).
+        self.granted = frozenset(parsed.may_move_aside) - self.fixed
+        self.grant_any = parsed.may_move_any
 
     def _moved(self) -> set[str]:
         return {m.id for m in self.moves}
@@ -65,6 +69,11 @@ class RoomMaker:
         own = set(self.clause_ids) - {target_id}
         kept = tuple(o for o in scene.objects if o.id not in own or scene.resting_on(o.id))
         return replace(scene, objects=kept)
+
+    def granted_all(self, ids: Iterable[str]) -> bool:
+        """Whether the words allowed every one of these bystanders to move aside."""
+        ids = set(ids)
+        return bool(ids) and (self.grant_any or ids <= self.granted)
 
     def clear_pick(self, scene: Scene, target_id: str) -> Scene | Refusal:
         """The scene with the fingers' way to ``target_id`` cleared (or a Refusal)."""
@@ -79,7 +88,12 @@ class RoomMaker:
         # padding. Where one clears them all, only the RG2's margins are in the way: refuse,
         # naming whom moving aside would free (the user may allow it).
         certain = set(finger_blockers(scene, target, exact=True, any_axis=True))
-        if not finger_blockers(scene, target, exact=True) or not certain & set(blockers):
+        uncertain = not finger_blockers(scene, target, exact=True) or not certain & set(blockers)
+        if uncertain and self.allowed and self.granted_all(blockers):
+            # The words allowed these to move: they move although a grasp inside the RG2's
+            # margins exists.
+            certain = set(blockers)
+        elif uncertain:
             return Refusal(
                 f"{target_id} can be picked only closer to {', '.join(blockers)} than the "
                 f"RG2's fingers keep; moving {', '.join(blockers)} aside would make room: "
@@ -136,7 +150,8 @@ class RoomMaker:
         if isinstance(room, make_room.NoRoom):
             return Refusal(room.reason)
         made, goal = room
-        if made.moves and holds_there is not None:
+        granted = self.allowed and self.granted_all(m.id for m in made.moves)
+        if made.moves and holds_there is not None and not granted:
             ids = [m.id for m in made.moves]
             # Taken by the bystanders, not by where this clause has just put its other
             # objects: those are tested away (baking-10: the spatula laid across the board's
