@@ -48,8 +48,9 @@ class Finding:
 
     # The object picked or placed when the check failed (None: the step as a whole).
     object_id: str | None = None
-    # What went wrong: "fit" (no grasp holds it), "reach" (IK), "collision", "slides"
-    # (a stack does not stand), ...
+    # What went wrong: "fit" (no grasp holds it), "reach" (IK), "collision", "margin"
+    # (the robot would come nearer a neighbour than the cell's measured position error:
+    # read as a collision with it), "slides" (a stack does not stand), ...
     reason: str | None = None
     # "pick" or "place" (None where it does not apply).
     phase: str | None = None
@@ -71,10 +72,16 @@ class Finding:
         return (o,)
 
     @property
+    def hits(self) -> bool:
+        """Whether the robot hit something (a collision) or would come nearer it than the
+        cell's measured position error allows (a margin): both read the same by planners."""
+        return self.reason in ("collision", "margin")
+
+    @property
     def open_gripper_hit(self) -> bool:
         """Whether the open gripper hit a neighbour at a pick: closing along the other axis
         may clear it."""
-        if self.reason != "collision":
+        if not self.hits:
             return False
         return (self.robot_part or "").startswith("gripper:") or (
             self.phase == "pick" and bool(self.blocking)

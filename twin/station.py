@@ -88,7 +88,15 @@ OBJECT_DISSIPATION = 3.0
 # pressed on an object touches it over a patch, which resists twisting and spreads the
 # grip as a real pad does (point contact gives one point per pad, and a held object
 # swings about the line between them). Modulus (Pa) and dissipation (s/m) of that rubber.
-PAD_HYDROELASTIC_MODULUS = 2.0e6
+# Drake's compliant box has a pressure field that is zero on every face and grows by
+# modulus / (half the pad's 12 mm thickness) per metre inward, so near the fingertip's
+# own face it is soft: at 2 MPa a 5 mm object held by 2 mm of its side (fingertips 3 mm
+# over the table) could take at most ~13 N there, under the 20 N grip, and the pads
+# squeezed it down and closed over it (grasp benchmark seeds 1020, 1027). 10 MPa (the
+# stiffness per mm of a thin rubber skin on a metal finger) carries it by ~0.3 mm of
+# indentation; 30 and 100 MPa let the light stick creep out in the lift unless the
+# near-rigid regime is off too (SAP_NEAR_RIGID_THRESHOLD).
+PAD_HYDROELASTIC_MODULUS = 1.0e7
 PAD_DISSIPATION = 5.0
 # Tessellation of the objects' rigid hydroelastic shapes the pads press on, metres.
 RIGID_RESOLUTION_HINT = 0.01
@@ -101,6 +109,14 @@ RIGID_RESOLUTION_HINT = 0.01
 # benchmark seed 1006), though mu * force carries 200 times its weight; with "triangle"
 # it is placed within 1 mm. Costs ~30 % more CPU while something is held.
 CONTACT_SURFACE_REPRESENTATION = "triangle"
+# SAP's "near rigid" threshold (MultibodyPlantConfig.sap_near_rigid_threshold): at the
+# default 1.0 SAP caps a contact's stiffness by what the lighter body's mass allows per
+# time step, so a 20 g object gripped hard sits in softened, creeping contact: a 20 g
+# USB stick (51 x 17 x 5 mm) held by 2 mm of its sides crept down and turned in the
+# pads and fell out in the lift or the transfer (seed 1027), at pad moduli 10, 30 and
+# 100 MPa alike. 0 turns the cap off (the pads' and objects' own stiffness): held,
+# placed within 0.3 mm (at 2 MPa it is still squeezed out: both are needed).
+SAP_NEAR_RIGID_THRESHOLD = 0.0
 
 
 @contextmanager
@@ -614,6 +630,7 @@ def build_station(
     )
     if time_step > 0:
         plant_config.contact_surface_representation = CONTACT_SURFACE_REPRESENTATION
+        plant_config.sap_near_rigid_threshold = SAP_NEAR_RIGID_THRESHOLD
     sg_config = SceneGraphConfig()
     sg_config.default_proximity_properties.compliance_type = "rigid"
     sg_config.default_proximity_properties.static_friction = cell.friction

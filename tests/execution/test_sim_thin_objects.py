@@ -50,3 +50,50 @@ def test_a_thin_light_object_is_held_and_set_onto_a_support(obj, support, goal_y
     assert math.hypot(got.pose.x - goal.x, got.pose.y - goal.y) < 0.01
     dyaw = abs((got.pose.yaw - goal.yaw + math.pi / 2) % math.pi - math.pi / 2)
     assert math.degrees(dyaw) < 5.0
+
+
+# Grasp benchmark seeds 1020, 1027 and 1015: 5 mm objects the fingertips (3 mm over the
+# table) hold by 2 mm of their side, squeezed out of or slipping from pads whose contact
+# the discrete solver softened ("near rigid" regime, twin.station.SAP_NEAR_RIGID_THRESHOLD),
+# and an 8 mm eraser that turned 8 deg in the grip.
+COASTER = ObjectState(
+    "coaster", "coaster", "cylinder", (0.0928, 0.0928, 0.0052), Pose2(0.1076, -0.1589, -0.4139)
+)
+USB_STICK = ObjectState(
+    "usb_stick", "usb_stick", "box", (0.0512, 0.0165, 0.0050), Pose2(-0.1430, -0.0060, 1.8384)
+)
+TRAY_1027 = ObjectState(
+    "tray", "tray", "box", (0.2495, 0.1778, 0.0233), Pose2(-0.0210, 0.0275, 1.8384), True
+)
+ERASER_1015 = ObjectState(
+    "eraser", "eraser", "box", (0.0521, 0.0214, 0.0084), Pose2(0.2378, 0.0058, -1.1253)
+)
+PLATE_1015 = ObjectState(
+    "plate", "plate", "cylinder", (0.2540, 0.2540, 0.0163), Pose2(0.0866, -0.0663, -1.1253), True
+)
+
+
+@pytest.mark.parametrize(
+    "obj, others, goal",
+    [
+        (COASTER, (), Pose2(-0.0055, 0.0002, 1.2741)),
+        (USB_STICK, (TRAY_1027,), Pose2(0.1698, 0.0319, 0.1466)),
+        (ERASER_1015, (PLATE_1015,), Pose2(-0.2275, -0.0551, 0.6278)),
+    ],
+    ids=["coaster-5mm", "usb-stick-5mm", "eraser-8mm-beside-plate"],
+)
+def test_a_5_mm_object_held_by_2_mm_of_its_side_is_placed(obj, others, goal):
+    from twin.execution.sim import SimExecutor
+    from twin.motion.planner import plan_motion
+    from twin.station import build_station
+
+    scene = Scene("thin", Workspace(0.70, 0.50), (obj, *others))
+    motion = plan_motion(build_station(scene), moves_plan(scene, [(obj.id, goal, None)]))
+    result = SimExecutor().execute(motion, scene=scene)
+    assert result.completed and result.collision_free, result.contacts
+    assert result.slips == ()
+    got = result.final.get(obj.id)
+    assert math.hypot(got.pose.x - goal.x, got.pose.y - goal.y) < 0.01
+    if obj.shape == "box":
+        dyaw = abs((got.pose.yaw - goal.yaw + math.pi / 2) % math.pi - math.pi / 2)
+        assert math.degrees(dyaw) < 5.0

@@ -35,6 +35,7 @@ from twin.motion.ik import (
     solve_chain,
     tcp_pose,
 )
+from twin.motion.model import exempt_from_margin
 from twin.motion.paths import interpolate
 from twin.motion.types import Grasp, Keyframe
 from twin.objects import object_pose
@@ -71,7 +72,8 @@ class GraspFailure:
 
     object_id: str
     # "fit" (no candidate can hold it), "hold" (friction cannot carry it: see ``hold``),
-    # "reach" (IK) or "collision".
+    # "reach" (IK), "collision", or "margin" (collision-free, but the robot comes nearer
+    # a neighbour at the grasp, place or release than the cell's measured position error).
     reason: str
     # "pick" or "place" (None for "fit").
     phase: str | None
@@ -90,12 +92,17 @@ class GraspFailure:
     carried: bool = False
     # For "hold": the friction-against-weight figures (twin.motion.hold.HoldCheck).
     hold: object | None = None
+    # For "margin": the robot's least distance to the neighbour and the margin it needed.
+    clearance_m: float | None = None
+    margin_m: float | None = None
 
     @property
     def progress(self) -> int:
         # How far the candidate got: a failure at the place is nearer success.
         if self.keyframe is None:
             return -1
+        if self.reason == "margin":  # every keyframe and move was collision-free
+            return 2 * len(_ORDER) + _ORDER.index(self.keyframe)
         return 2 * _ORDER.index(self.keyframe) + (1 if self.reason == "collision" else 0)
 
 
@@ -270,6 +277,65 @@ def _first_collision(model, scene, obj, goal, chain, grasp, on) -> GraspFailure 
     return None
 
 
+def neighbour_margin_m(cell) -> float:
+    """How far the robot keeps from a neighbour at a grasp, place and release: the cell's
+    measured position error (models/cell.yaml ``verification.position_error_m``, the 95th
+    percentile of how far things ended from the twin's plan under the error budget): a
+    finger planned nearer than that touched the neighbour in the robustness runs."""
+    return float(cell.verification.position_error_m)
+
+
+def _margin_failure(model, scene, obj, goal, chain, grasp, on, margin_m) -> GraspFailure | None:
+    # The robot's least distance to a neighbour (not the object, what it rests on or what
+    # rests on it; not the table) at the grasp, the place and the release, each at the
+    # narrowest opening motion may use there (see planner._opening).
+    if margin_m <= 0.0:
+        return None
+    after = scene.replaced(obj.moved(goal, on=on))
+    k = {kf.name: kf.q for kf in chain}
+    narrow = min(grasp.closing_width_m + MIN_FINGER_GAP_M, grasp.open_width_m)
+    release = min(grasp.closing_width_m + MIN_RELEASE_GAP_M, grasp.open_width_m)
+    checks = (
+        ("grasp", scene, (narrow,)),
+        ("place", after, (grasp.closing_width_m,)),
+        ("release", after, (narrow, release)),
+    )
+    for name, sc, openings in checks:
+        exempt = exempt_from_margin(sc, obj.id)
+        gaps = []
+        for opening in openings:
+            model.configure(sc, opening=opening, ignore=obj.id)
+            gaps.append((model.neighbour_gap(k[name], exempt), opening))
+        gap, opening = max(gaps, key=lambda g: g[0].distance_m)
+        if gap.distance_m >= margin_m - 1e-9:
+            continue
+        phase = "pick" if name in _PICK else "place"
+        where = obj.pose if phase == "pick" else goal
+        doing = "picking" if phase == "pick" else "placing"
+        msg = (
+            f"cannot move '{obj.id}': {doing} it at ({where.x:.3f}, {where.y:.3f}), "
+            f"{_words(gap.robot_part, obj, on)} would come within {gap.distance_m * 1000:.1f} mm "
+            f"of {_words(gap.obstacle, obj, on)} at the {name} (grasp {describe(grasp)}, best of "
+            f"every grasp tried), under the {margin_m * 1000:.0f} mm the cell's measured "
+            f"position error needs; {_help(phase, gap.obstacle, obj, grasp, on)}"
+        )
+        return GraspFailure(
+            object_id=obj.id,
+            reason="margin",
+            phase=phase,
+            keyframe=name,
+            obstacle=gap.obstacle,
+            robot_part=gap.robot_part,
+            message=msg,
+            grasp=grasp,
+            q=np.asarray(k[name], float).copy(),
+            opening_m=opening,
+            clearance_m=gap.distance_m,
+            margin_m=margin_m,
+        )
+    return None
+
+
 def _release_failure(obj, grasp, goal, on, drop) -> GraspFailure:
     return GraspFailure(
         object_id=obj.id,
@@ -343,6 +409,7 @@ def grasp_options(
     context=None,
     grasps: list[Grasp] | None = None,
     enough: int = OPTIONS_COMPARED,
+    margin_m: float | None = None,
 ) -> list[GraspOption]:
     """Reachable, collision-free grasps of a pick-and-place, best first.
 
@@ -357,6 +424,9 @@ def grasp_options(
         context: A station context for IK (see ``solve_tcp_pose``).
         grasps: The candidates (default: every ``grasp_candidates``).
         enough: Stop after this many collision-free candidates.
+        margin_m: With ``collisions``, the least distance the robot keeps from a
+            neighbour at the grasp, place and release (None: ``neighbour_margin_m``, the
+            cell's measured position error; 0: none).
 
     Raises:
         GraspRefusal: none passes; its failure names the nearest miss.
@@ -366,6 +436,7 @@ def grasp_options(
         raise GraspRefusal(fit)
     candidates = grasp_candidates(obj) if grasps is None else list(grasps)
     candidates = _holding(obj, candidates, station.cell)
+    margin = neighbour_margin_m(station.cell) if margin_m is None else margin_m
     after = scene.replaced(obj.moved(goal, on=on))
     X_pick, X_place = object_pose(scene, obj), object_pose(after, after.get(obj.id))
 
@@ -388,6 +459,8 @@ def grasp_options(
             continue
         if collisions is not None:
             hit = _first_collision(collisions, scene, obj, goal, chain, g, on)
+            if hit is None:
+                hit = _margin_failure(collisions, scene, obj, goal, chain, g, on, margin)
             if hit is not None:
                 failures.append(hit)
                 continue

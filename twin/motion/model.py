@@ -222,6 +222,30 @@ class CollisionModel:
                 best = min(best, self.clearance(q))
         return best
 
+    def neighbour_gap(self, q_arm: np.ndarray, exempt) -> NeighbourGap:
+        """The least distance at q_arm (as configured) between the robot and an object not
+        in ``exempt`` (the one moved, what it rests on, what rests on it): how close the
+        fingers, housing, camera and arm come to a neighbour. The table and a straddled
+        (parked) object do not count; configure without ``carry`` (a carried shape rides on
+        the housing: its gaps to neighbours are the geometry check's)."""
+        from pydrake.planning import RobotCollisionType
+
+        c = self.checker.CalcRobotClearance(self.full_q(q_arm), INFLUENCE_DISTANCE_M)
+        best = NeighbourGap(INFLUENCE_DISTANCE_M, None, None)
+        for r, o, kind, d in zip(
+            c.robot_indices(), c.other_indices(), c.collision_types(), c.distances(), strict=True
+        ):
+            if kind == RobotCollisionType.kSelfCollision:
+                continue
+            robot, other = self.plant.get_body(r), self.plant.get_body(o)
+            name = self.part_name(other)
+            if name not in self.objects or name in exempt:
+                continue
+            gap = float(d) + self.padding_m
+            if gap < best.distance_m:
+                best = NeighbourGap(gap, self.part_name(robot), name)
+        return best
+
     # --- what collides --------------------------------------------------------------------
 
     def part_name(self, body) -> str:
@@ -298,3 +322,23 @@ class Contact:
     distance_m: float
     # Whether the robot hits itself (obstacle is then a robot part).
     self_collision: bool = False
+
+
+@dataclass(frozen=True)
+class NeighbourGap:
+    """How close the robot comes to a neighbour (``CollisionModel.neighbour_gap``)."""
+
+    # The least distance, metres (INFLUENCE_DISTANCE_M when nothing is nearer).
+    distance_m: float
+    # The robot part ("gripper:<link>", "arm:<link>", "camera") and the object, or None.
+    robot_part: str | None
+    obstacle: str | None
+
+
+def exempt_from_margin(scene: Scene, object_id: str) -> frozenset[str]:
+    """The objects a pick or place of object_id may come near: itself, what it rests on
+    (down to the table) and what rests on it."""
+    obj = scene.get(object_id)
+    below = {o.id for o in scene.chain_below(obj)}
+    above = {o.id for o in scene.resting_on(object_id)}
+    return frozenset({object_id, *below, *above})

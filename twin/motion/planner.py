@@ -24,10 +24,10 @@ import time
 import numpy as np
 
 from twin.errors import PlanningError
-from twin.motion.choice import MIN_FINGER_GAP_M, grasp_options
+from twin.motion.choice import MIN_FINGER_GAP_M, grasp_options, neighbour_margin_m
 from twin.motion.grasp import MIN_RELEASE_GAP_M
 from twin.motion.ik import tcp_pose
-from twin.motion.model import CollisionModel
+from twin.motion.model import CollisionModel, exempt_from_margin
 from twin.motion.paths import CHECK_STEP_RAD, interpolate, plan_path
 from twin.motion.smooth import (
     Leg,
@@ -247,18 +247,25 @@ def _opening(
     model: CollisionModel, scene: Scene, object_id: str, grasp, q_above, q_at, *, release=False
 ) -> float:
     # The widest opening (up to the grasp's approach opening) at which the open fingers
-    # pass between the neighbours on the vertical move between q_above and q_at; a close
-    # neighbour gets a narrower opening instead of a refused plan (at a release, down to
-    # MIN_RELEASE_GAP_M: between a container's walls, as choice checks it).
+    # pass between the neighbours on the vertical move between q_above and q_at and keep
+    # the cell's neighbour margin at q_at (choice.neighbour_margin_m, as verification
+    # checked the narrowest); a close neighbour gets a narrower opening instead of a
+    # refused plan (at a release, down to MIN_RELEASE_GAP_M: between a container's
+    # walls, as choice checks it).
     lo = min(grasp.closing_width_m + MIN_FINGER_GAP_M, grasp.open_width_m)
     widths = list(np.linspace(grasp.open_width_m, lo, 5))
     if release:
         widths.append(min(grasp.closing_width_m + MIN_RELEASE_GAP_M, grasp.open_width_m))
+    margin = neighbour_margin_m(model.cell)
+    exempt = exempt_from_margin(scene, object_id)
+    free = []
     for width in widths:
         model.configure(scene, opening=float(width), ignore=object_id)
         if all(model.is_free(q) for q in interpolate(q_above, q_at)):
-            return float(width)
-    return float(grasp.open_width_m)
+            if margin <= 0.0 or model.neighbour_gap(q_at, exempt).distance_m >= margin - 1e-9:
+                return float(width)
+            free.append(float(width))
+    return free[0] if free else float(grasp.open_width_m)
 
 
 def plan_pick_place(

@@ -29,7 +29,7 @@ def feedback_blockers(findings: Iterable[Iterable[Finding]]) -> dict[str, set[st
     out: dict[str, set[str]] = {}
     for found in findings:
         for f in found:
-            if f.reason == "collision" and f.phase == "pick" and f.object_id is not None:
+            if f.hits and f.phase == "pick" and f.object_id is not None:
                 out.setdefault(f.object_id, set()).update(f.blocking)
     return out
 

@@ -121,6 +121,12 @@ def finding_of(failure) -> Finding:
     """A motion GraspFailure (object, reason, phase, keyframe, obstacle, robot part) as the
     verifier's typed finding."""
     numbers = () if failure.opening_m is None else (("opening_m", float(failure.opening_m)),)
+    if getattr(failure, "clearance_m", None) is not None:
+        # A neighbour nearer the robot than the margin (twin.motion.choice._margin_failure).
+        numbers += (
+            ("clearance_m", float(failure.clearance_m)),
+            ("margin_m", float(failure.margin_m)),
+        )
     hold = getattr(failure, "hold", None)
     if hold is not None:
         # A grip friction cannot carry (twin.motion.hold): its figures.

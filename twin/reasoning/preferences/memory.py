@@ -394,7 +394,7 @@ def learn(
             ]
         steps = sum(1 for i, _ in repair.excluded if i == oid) + 1
         wide[oid] = ROUND_CLEARANCES[min(steps, len(ROUND_CLEARANCES) - 1)]
-        if f.open_gripper_hit or (f.reason == "collision" and f.keyframe == "release"):
+        if f.open_gripper_hit or (f.hits and f.keyframe == "release"):
             turned ^= {oid}
     return replace(
         repair,
