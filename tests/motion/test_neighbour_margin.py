@@ -14,12 +14,12 @@ CUBE = ObjectState("cube", "block", "box", (0.04, 0.04, 0.04), Pose2(0.15, -0.10
 
 
 def _walls(gap: float) -> tuple[ObjectState, ObjectState]:
-    # Tall boxes beside the goal on its +x and +y sides, ``gap`` from the cube's faces
+    # 5 cm boxes (under the housing, over the fingertips) beside the goal on its +x and +y sides, ``gap`` from the cube's faces
     # there: whichever axis the fingers close along, one finger stands between the cube
     # and a box.
     half = 0.02 + gap + 0.03
-    east = ObjectState("east", "box", "box", (0.06, 0.08, 0.10), Pose2(GOAL.x + half, GOAL.y, 0))
-    north = ObjectState("north", "box", "box", (0.08, 0.06, 0.10), Pose2(GOAL.x, GOAL.y + half, 0))
+    east = ObjectState("east", "box", "box", (0.06, 0.08, 0.05), Pose2(GOAL.x + half, GOAL.y, 0))
+    north = ObjectState("north", "box", "box", (0.08, 0.06, 0.05), Pose2(GOAL.x, GOAL.y + half, 0))
     return east, north
 
 
