@@ -47,6 +47,27 @@ def _refused(text, scene):
         ("craft_table", "pls put the glue stik beside the red cup", [["beside", "glue_stick", "cup_2"]]),
         ("nursery_changing_table", "move the diaper on the rihgt next to the basket",
          [["beside", "diaper_3", "basket"]]),
+        # "box cutter" for the utility knife; "keep X well away from Y".
+        ("garage_workbench", "keep the box cutter well away from the pliers",
+         [["far_from", "utility_knife", "pliers"]]),
+        # A correction of the modifier, the request going on after it.
+        ("bathroom_counter", "put the red nail polish, no wait, the pink one, in the basket",
+         [["on", "nail_polish_2", "basket"]]),
+        # A correction of the placement that says the verb and "it" again.
+        ("garage_workbench", "put the hammer in the toolbox, no actually, just put it behind "
+         "the tape measure", [["behind", "hammer", "tape_measure"]]),
+        # "clear the tray": what rests on it comes off.
+        ("garage_workbench", "clear the tray",
+         [["off", "screwdriver_2", "tray"], ["off", "wrench", "tray"]]),
+        # "nest X inside Y".
+        ("baker_counter", "can you nest the small measuring cup inside the big one",
+         [["on", "measuring_cup_2", "measuring_cup_1"]]),
+        # "the cup on the far right": the rightmost.
+        ("craft_table", "put the cup on the far right in front of the glue stick",
+         [["in_front_of", "cup_3", "glue_stick"]]),
+        # "the spool between the scissors and the pincushion": one pair of shears, not two.
+        ("sewing_table", "put the spool between the scissors and the pincushion into the sewing box",
+         [["on", "spool_1", "sewing_box"]]),
     ],
 )  # fmt: skip
 def test_reads(scenes, scene, text, want):
@@ -81,3 +102,14 @@ def test_stacking_several_on_one_builds_a_tower_on_it(scenes):
     # Put (not stacked) on a support, each still goes on it.
     got, _ = _one("put the diapers on the changing pad", scenes["nursery_changing_table"])
     assert all(r[0] == "on" and r[2] == "changing_pad" for r in got) and len(got) == 3
+
+
+def test_off_an_ambiguous_support_is_off_the_one_it_lies_on(scenes):
+    # sewing-04: two fabrics, the chalk lies on the blue one.
+    parsed = parse_instruction(
+        "take the chalk off the fabric, then put it next to the thimble", scenes["sewing_table"]
+    )
+    assert [c.error for c in parsed.clauses] == [None, None]
+    assert [r.to_list() for r in parsed.clauses[0].relations] == [["off", "chalk", "fabric_2"]]
+    # Put on "the fabric" (no lying on it yet): still asked which.
+    assert _refused("put the chalk on the fabric", scenes["sewing_table"])

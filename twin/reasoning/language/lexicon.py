@@ -57,6 +57,8 @@ PLACE_VERBS = _inflect(
     "deposit",
     "return",
     "tuck",
+    # "nest the small cup inside the big one": one inside the other.
+    "nest",
     "dump",
     "roll",
     "slot",
@@ -273,6 +275,13 @@ SYNONYMS = {
     "teaspoon": "spoon",
     "tablespoon": "spoon",
     "laptop computer": "laptop",
+    "box cutter": "utility_knife",
+    "stanley knife": "utility_knife",
+    "carpet knife": "utility_knife",
+    "nappy": "diaper",
+    "nappies": "diaper",
+    "dummy": "pacifier",
+    "soother": "pacifier",
 }
 
 # A small tabletop taxonomy: category noun -> the label nouns it covers.

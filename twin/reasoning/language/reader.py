@@ -208,7 +208,12 @@ class _Reader:
             while r < len(units) and len(ref_units) < want:
                 if units[r].kind == "np":
                     ref_units.append(units[r])
-                    if want == 2 and ("two" in units[r].words or units[r].words[-1].endswith("s")):
+                    # (Not "between the scissors and ...": one object whose label is plural.)
+                    if want == 2 and (
+                        "two" in units[r].words
+                        or units[r].words[-1].endswith("s")
+                        and len(self._any_of(units[r])) != 1
+                    ):
                         r += 1
                         break  # "between the two mugs", "between the other two"
                 elif units[r].kind != "conj":
@@ -588,7 +593,17 @@ class _Reader:
             if len(refs) >= want:
                 break
             u = after[k]
-            m = u.mention or self._ground(u)
+            try:
+                m = u.mention or self._ground(u)
+            except ClauseError:
+                # "take the chalk off the fabric" of two fabrics: the one it lies on.
+                under = {self._rests_on(t) for t in targets}
+                if phrase.kind not in ("off", "from") or not targets or len(under) != 1:
+                    raise
+                (below,) = under
+                if below is None or below not in self._any_of(u):
+                    raise
+                m = Mention(" ".join(u.words), (self.scene.get(below),))
             u.mention = m
             if m.pronoun:
                 found = self._bind_reference(m, targets, earlier, phrase)

@@ -208,6 +208,16 @@ def normalise(text: str) -> str:
         r"take everything off \1 and put them",
         t,
     )
+    # "clear the tray" (and nothing said of where things go): what rests on it comes off
+    # (SPEC: each is then no longer on it).
+    t = re.sub(
+        r"\bclear (?:off |up )?((?:the|my) (?:[a-z]+ ){0,2}?[a-z]+)\s*(?=$|[.;]|, then\b|then\b)",
+        r"take everything off \1 ",
+        t,
+    )
+    # "the cup on the far right", "the far left one": the rightmost, the leftmost.
+    t = re.sub(r"\b(on|at|to) the (?:very |far |extreme )(left|right)\b", r"\1 the \2", t)
+    t = re.sub(r"\bthe (?:very |far )(left|right)(?=\s)", r"the \1", t)
     # "can you put ...": a modal before "you" is a request, never the noun "can".
     t = re.sub(r"(?<!the )(?<!a )(?<!that )\b(?:can|could|would|will) (?=you\b|u\b)", " ", t)
     # "but leave the play-doh and the crayons out": an exception.
@@ -338,6 +348,16 @@ def _placement_corrected(ws: list[str]) -> list[str] | None:
                 return None
         elif taken & {"i"}:
             return None
+        # "..., no actually, just put it behind the tape measure": the same object again.
+        again = k
+        while again < len(ws) and ws[again] in ("just", "simply", "instead"):
+            again += 1
+        if (
+            again + 1 < len(ws)
+            and ws[again] in lexicon.PLACE_VERBS
+            and ws[again + 1] in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL
+        ):
+            k = again + 2
         m = phrases.match(ws, k) if k < len(ws) else None
         if m is None or m[0].kind in ("position", "from", "unsupported"):
             return None
@@ -381,16 +401,29 @@ def _modifier_corrected(ws: list[str]) -> list[str]:
         before = ws[:at]
         while before and before[-1] in (",", "."):
             before = before[:-1]
-        fix = [w for w in ws[at + n :] if w not in (",", ".")]
-        if fix[:1] == ["the"]:
-            fix = fix[1:]
+        after = ws[at + n :]
+        while after[:1] == [","]:
+            after = after[1:]
+        if after[:1] == ["the"]:
+            after = after[1:]
+        # "the pink one" and, after a comma, the rest of the request ("put the red nail
+        # polish, no wait, the pink one, in the basket": the pink one goes in the basket).
+        rest = after[2:]
+        if rest[:1] == [","]:
+            rest = rest[1:]
+        elif rest and rest != ["."]:
+            return ws
+        fix = after[:2]
         if len(fix) != 2 or fix[1] != "one" or _modifier_kind(fix[0]) is None:
+            return ws
+        if any(w in (",", "no", "wait", "sorry", "mean", "meant") for w in rest):
             return ws
         kind = _modifier_kind(fix[0])
         said = [i for i, w in enumerate(before) if _modifier_kind(w) == kind]
         if len(said) != 1:
             return ws
-        return [*before[: said[0]], fix[0], *before[said[0] + 1 :]]
+        rest = [w for w in rest if w != "."]
+        return [*before[: said[0]], fix[0], *before[said[0] + 1 :], *rest]
     return ws
 
 
