@@ -12,6 +12,7 @@ import pytest
 from tests.support import obj, offline_plan
 from twin.bench.scoring import score_plan
 from twin.bench.tasks import load_task
+from twin.plan import Refusal
 from twin.relations import Relation, holds
 from twin.scene import Scene, Workspace
 
@@ -191,4 +192,74 @@ def test_a_line_end_moves_rather_than_a_bystander():
 def test_blind3_tasks_are_satisfied(task_file):
     task = load_task(BENCH / task_file)
     result = offline_plan(task.scene, task.instruction)
+    assert score_plan(task, result).outcome == "satisfied", result.reason
+
+
+# --- several objects into one deep container ---------------------------------------------------
+
+
+def _deep_basket_with_fruit():
+    return _scene(
+        obj(
+            "basket",
+            "box",
+            (0.34, 0.24, 0.18),
+            -0.21,
+            0.135,
+            support=True,
+            container=True,
+            wall=0.01,
+        ),
+        *[
+            obj(f"apple_{k}", "ellipsoid", (0.08, 0.08, 0.075), x, -0.19, label="apple")
+            for k, x in ((1, 0.04), (2, 0.14), (3, 0.24))
+        ],
+        obj("banana", "ellipsoid", (0.19, 0.04, 0.04), 0.35, -0.12, 90),
+    )
+
+
+def test_four_into_a_container_have_a_layout_off_its_walls():
+    from twin.reasoning.stacking import _inner_half, _pack_offsets
+
+    scene = _deep_basket_with_fruit()
+    basket = scene.get("basket")
+    objs = [scene.get(i) for i in ("apple_1", "apple_2", "apple_3", "banana")]
+    a, b = _inner_half(basket)
+    off_walls = [
+        layout
+        for layout in _pack_offsets(basket, objs)
+        if all(abs(dx) <= a / 2 + 1e-9 and abs(dy) <= b / 2 + 1e-9 for dx, dy in layout)
+    ]
+    assert off_walls
+
+
+def test_a_rejected_rounds_layout_is_not_proposed_first_again():
+    from twin.reasoning.stacking import _pack
+
+    scene = _deep_basket_with_fruit()
+    basket = scene.get("basket")
+    objs = [scene.get(i) for i in ("apple_1", "apple_2", "apple_3", "banana")]
+    first, second = _pack(scene, objs, basket, 0), _pack(scene, objs, basket, 1)
+    assert not isinstance(first, Refusal) and not isinstance(second, Refusal)
+    # Not only turned: the spots themselves differ.
+    spots = [[(round(o.pose.x, 3), round(o.pose.y, 3)) for o in got] for got in (first, second)]
+    assert spots[0] != spots[1]
+
+
+def test_fruit_into_the_deep_basket_with_the_twin_verifier():
+    # language3 picnic-12: the row layout put the banana by the basket's back wall, where the
+    # wrist camera hits the wall; the next round's layout is another one.
+    from twin.pipeline import plan_instruction
+    from twin.reasoning.instruction import parse_instruction
+    from twin.reasoning.offline import OfflinePlanner
+    from twin.verification import make_verifier
+
+    task = load_task(BENCH / "language3/lang3-picnic-12.yaml")
+    result = plan_instruction(
+        task.scene,
+        task.instruction,
+        planner=OfflinePlanner(),
+        parse=parse_instruction,
+        verifier=make_verifier("twin"),
+    )
     assert score_plan(task, result).outcome == "satisfied", result.reason

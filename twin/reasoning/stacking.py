@@ -207,6 +207,18 @@ def _pack_offsets(box: ObjectState, objs: Sequence[ObjectState]) -> list[list[tu
             lx, ly = (d, 0.0) if along_x else (0.0, d)
             layout.append((c * lx - s * ly, s * lx + c * ly))
         out.append(layout)
+    if n >= 3:
+        # A grid over the floor, its spots at the cells' centres: none against a wall, where
+        # the RG2's housing and the wrist camera above it have the least room.
+        cols = math.ceil(math.sqrt(n)) if a >= b else math.ceil(n / math.ceil(math.sqrt(n)))
+        rows = math.ceil(n / cols)
+        layout = []
+        for k in range(n):
+            i, j = k % cols, k // cols
+            lx = -a + (2 * i + 1) * a / cols
+            ly = b - (2 * j + 1) * b / rows
+            layout.append((c * lx - s * ly, s * lx + c * ly))
+        out.append(layout)
     for phase in (math.pi / 2, 0.0):
         layout = []
         for k, o in enumerate(objs):
@@ -230,7 +242,11 @@ def _pack(
     ``_pack_offsets`` in which every one of them finds its place (one by one, as
     ``_into_container`` places it), else the refusal of the best try."""
     best: Refusal | None = None
-    for layout in _pack_offsets(box, objs):
+    layouts = _pack_offsets(box, objs)
+    # After a rejected round the next layout comes first (the rejected one last): a layout
+    # whose placement the robot could not make is not proposed again first.
+    k = turn % len(layouts) if layouts else 0
+    for layout in layouts[k:] + layouts[:k]:
         working, placed = scene, []
         for obj, offset in zip(objs, layout, strict=True):
             got = _into_container(
