@@ -156,6 +156,11 @@ def main(argv: list[str] | None = None) -> int:
         f"\nsatisfied with the oracle model: {sat}/{n}, wrong executions: {wrong} "
         f"(verifier: {args.verifier})"
     )
+    feasible = [t for t in tasks if not t.expect_refusal]
+    refusals = [t for t in tasks if t.expect_refusal]
+    done = sum(bool(rows[t.id]["satisfied"]) for t in feasible)
+    refused = sum(bool(rows[t.id]["satisfied"]) for t in refusals)
+    print(f"feasible done: {done}/{len(feasible)}; must-refuse refused: {refused}/{len(refusals)}")
     for task in tasks:
         if not rows[task.id]["satisfied"]:
             print(f"  miss {task.id} ({rows[task.id]['outcome']}): {rows[task.id]['why']}")
