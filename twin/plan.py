@@ -48,8 +48,9 @@ class Finding:
 
     # The object picked or placed when the check failed (None: the step as a whole).
     object_id: str | None = None
-    # What went wrong: "fit" (no grasp holds it), "reach" (IK), "collision", "slides"
-    # (a stack does not stand), ...
+    # What went wrong: "fit" (no grasp holds it), "reach" (IK), "collision", "margin"
+    # (the robot would come nearer a neighbour than the cell's measured position error:
+    # read as a collision with it), "slides" (a stack does not stand), ...
     reason: str | None = None
     # "pick" or "place" (None where it does not apply).
     phase: str | None = None
@@ -71,10 +72,16 @@ class Finding:
         return (o,)
 
     @property
+    def hits(self) -> bool:
+        """Whether the robot hit something (a collision) or would come nearer it than the
+        cell's measured position error allows (a margin): both read the same by planners."""
+        return self.reason in ("collision", "margin")
+
+    @property
     def open_gripper_hit(self) -> bool:
         """Whether the open gripper hit a neighbour at a pick: closing along the other axis
         may clear it."""
-        if self.reason != "collision":
+        if not self.hits:
             return False
         return (self.robot_part or "").startswith("gripper:") or (
             self.phase == "pick" and bool(self.blocking)
@@ -99,6 +106,11 @@ class ParsedClause:
     # white one is left of the black one": the black mug): a planner may move them too where
     # the relation needs it (SPEC "Making room": they are no bystanders).
     movable_references: tuple[str, ...] = ()
+    # Bystanders the instruction's words allow to move aside ("you may move the knife"), and
+    # whether they allow any ("move whatever is in the way"): making room may move them
+    # even where only the RG2's margins are in the way, as a task's may_move (SPEC).
+    may_move_aside: tuple[str, ...] = ()
+    may_move_any: bool = False
 
 
 @dataclass(frozen=True)

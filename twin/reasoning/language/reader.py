@@ -208,7 +208,12 @@ class _Reader:
             while r < len(units) and len(ref_units) < want:
                 if units[r].kind == "np":
                     ref_units.append(units[r])
-                    if want == 2 and ("two" in units[r].words or units[r].words[-1].endswith("s")):
+                    # (Not "between the scissors and ...": one object whose label is plural.)
+                    if want == 2 and (
+                        "two" in units[r].words
+                        or units[r].words[-1].endswith("s")
+                        and len(self._any_of(units[r])) != 1
+                    ):
                         r += 1
                         break  # "between the two mugs", "between the other two"
                 elif units[r].kind != "conj":
@@ -588,7 +593,17 @@ class _Reader:
             if len(refs) >= want:
                 break
             u = after[k]
-            m = u.mention or self._ground(u)
+            try:
+                m = u.mention or self._ground(u)
+            except ClauseError:
+                # "take the chalk off the fabric" of two fabrics: the one it lies on.
+                under = {self._rests_on(t) for t in targets}
+                if phrase.kind not in ("off", "from") or not targets or len(under) != 1:
+                    raise
+                (below,) = under
+                if below is None or below not in self._any_of(u):
+                    raise
+                m = Mention(" ".join(u.words), (self.scene.get(below),))
             u.mention = m
             if m.pronoun:
                 found = self._bind_reference(m, targets, earlier, phrase)
@@ -703,6 +718,19 @@ class _Reader:
                 f"the {label_text(ref)} is not a support: nothing can be put on or in it "
                 f"(supports here: {supports})"
             )
+        stacked = [t for t in targets if t.id != ref.id]
+        if (
+            kind == "on"
+            and len(stacked) >= 2
+            and set(self.verbs) & {"stack", "stacks", "stacking", "pile", "piles"}
+            and not ref.container
+        ):
+            # "stack all the diapers on top of the left one": a tower on it, each on the
+            # one before (two cannot both lie on one without overlapping; no order said:
+            # the scene's order).
+            rels = self._group("stack", [ref, *stacked], [], ws, ordered=True)
+            self._last_refs = refs
+            return rels, refs, stacked
         for t in targets:
             if t.id == ref.id:
                 raise ClauseError(f"the {label_text(t)} cannot be placed relative to itself")
