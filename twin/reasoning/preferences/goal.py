@@ -361,6 +361,14 @@ def build_goal(
         turn = min(turn, 180.0 - turn)
         same_support = cur.on == on
         support_kept = on is None or on not in final
+        if oid in carried_blocked and scope is not None and not (same_support and near):
+            # Named, out of its place, and carrying what stays: it cannot be put back, and a
+            # plan that leaves it would not be what was asked.
+            riders = ", ".join(r.id for r in scene.objects if r.on == oid)
+            return Refusal(
+                f"{oid} is not where it belongs and cannot be put back while {riders} "
+                "rests on it (nothing is carried along)"
+            )
         if oid in carried_blocked or (
             same_support and support_kept and on is not None and all(holds(scene, r) for r in rels)
         ):
@@ -388,13 +396,21 @@ def build_goal(
                 continue
             final[oid] = cur.moved(Pose2(sup.pose.x, sup.pose.y, sup.pose.yaw), on=sup.id)
         else:
+            # "together" is learned from its kind standing together on the table: it joins
+            # them there (a pot standing on a seed packet beside them is not with them).
             peer = final_pose(rule.target[0])
             relations.append(Relation("together", (oid, *rule.target)))
+            if cur.on is not None:
+                relations.append(Relation("off", (oid, cur.on)))
             trial_scene = scene.replaced(*(final.values()))
-            if holds(trial_scene, Relation("together", (oid, *rule.target))):
+            if cur.on is None and holds(trial_scene, Relation("together", (oid, *rule.target))):
                 kept.append(oid)
                 continue
-            final[oid] = cur.moved(peer.pose)
+            ideal, end = _row_end(cur, [final_pose(t) for t in rule.target], scene, final)
+            if end is not None:
+                # Its kind stood in a row: it continues the row at a free end.
+                relations.append(Relation("near", (oid, end)))
+            final[oid] = cur.moved(ideal or peer.pose, on=None)
         moving.append(oid)
         ghosts.append(final[oid])
 
@@ -555,6 +571,22 @@ def build_goal(
     for r in goal_relations:
         if r in broken:
             continue
+    # Every object the reading says a rule places ends where the rule says, or the goal is
+    # refused naming it: a plan is never reported done leaving one out.
+    for oid, rule in rules.items():
+        if oid not in concerned:
+            continue
+        now = final_scene.get(oid)
+        ok = (
+            now.on == rule.target[0]
+            if rule.relation == "on"
+            else now.on is None and holds(final_scene, Relation("together", (oid, *rule.target)))
+        )
+        if not ok:
+            return Refusal(
+                f"{oid} goes with its kind ({rule.because}), but no place for it was found "
+                "there on the table as it is now"
+            )
     stuck = _stuck(scene, final_scene, source, present, anchor, placed)
     if stuck is not None:
         return Refusal(stuck)
@@ -571,6 +603,52 @@ def build_goal(
         shift=shift,
         kept=tuple(kept),
     )
+
+
+# Peers stand in a row when their centres lie within this of one line, metres.
+ROW_TOLERANCE = 0.02
+
+
+def _row_end(
+    obj: ObjectState, peers: list[ObjectState], scene: Scene, final: dict[str, ObjectState]
+) -> tuple[Pose2 | None, str | None]:
+    """The next place of a row that ``peers`` stand in (at least two, evenly on one line),
+    at the end whose next place is free and nearest ``obj``, and the peer at that end; or
+    (None, None) where they stand in no row or neither end is free."""
+    if len(peers) < 2 or any(p.on is not None for p in peers):
+        return None, None
+    pts = np.array([(p.pose.x, p.pose.y) for p in peers])
+    centre = pts.mean(axis=0)
+    _, _, vt = np.linalg.svd(pts - centre)
+    axis = vt[0]
+    along = (pts - centre) @ axis
+    across = (pts - centre) @ vt[1]
+    if np.max(np.abs(across)) > ROW_TOLERANCE:
+        return None, None
+    order = np.argsort(along)
+    steps = np.diff(along[order])
+    if np.min(steps) <= 0:
+        return None, None
+    step = float(np.mean(steps))
+    others = [o for o in scene.replaced(*final.values()).objects if o.id != obj.id]
+    ends = []
+    for idx, sign in ((order[0], -1.0), (order[-1], 1.0)):
+        x, y = pts[idx] + sign * step * axis
+        cand = obj.moved(Pose2(float(x), float(y), obj.pose.yaw), on=None)
+        if not scene.workspace.contains(cand):
+            continue
+        if any(
+            overlaps(cand, o)
+            or polygon_gap(cand.footprint(), o.footprint()) < freespace.MIN_CLEARANCE
+            for o in others
+            if o.on is None
+        ):
+            continue
+        ends.append((math.hypot(x - obj.pose.x, y - obj.pose.y), cand.pose, peers[idx].id))
+    if not ends:
+        return None, None
+    _, pose, end = min(ends, key=lambda e: e[0])
+    return pose, end
 
 
 def _execution_order(

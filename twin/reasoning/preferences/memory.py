@@ -122,6 +122,16 @@ def out_of_place(scene: Scene, table: Sequence[Arrangement]) -> list[str]:
     return out
 
 
+def absent_objects(scene: Scene, table: Sequence[Arrangement]) -> list:
+    """Remembered objects of this table that are not on it now (newest record of each)."""
+    out: dict[str, object] = {}
+    for a in reversed(table):
+        for o in a.objects:
+            if not scene.has(o.id) and o.id not in out:
+                out[o.id] = o
+    return list(out.values())
+
+
 def reading_words(goal: RestoreGoal, scene: Scene, ask: RestoreAsk) -> str:
     """The reading in words: "restoring 'work mode' of 2026-12-14: mug right of laptop, ..."."""
     verb = "restoring" if ask.kind == "restore" else "putting back as in"
@@ -189,7 +199,12 @@ def restore_clause(
     table = memory.of_table(scene)
     names = [a.name for a in table if a.name]
     ask = read_restore(
-        text, scene, names=names, today=memory.day(), out_of_place=out_of_place(scene, table)
+        text,
+        scene,
+        names=names,
+        today=memory.day(),
+        out_of_place=out_of_place(scene, table),
+        absent=absent_objects(scene, table),
     )
     if ask is None:
         return None

@@ -168,17 +168,60 @@ _COLOURS = frozenset(
 _SURFACES = frozenset("table desk counter bench workbench cart vanity shelf".split())
 
 
-def _mentions(words: list[str], scene: Scene) -> tuple[list[list[ObjectState]], list[str]]:
+@dataclass(frozen=True)
+class _Said:
+    """What the words name: groups of objects (one per noun phrase, or per colour of a
+    distributive "the red and the blue paint"), singular or plural, and what they name
+    that is not on the table (a remembered label gone from it, a colour no such object has)."""
+
+    groups: tuple[tuple[ObjectState, ...], ...]
+    numbers: tuple[str, ...]
+    missing: tuple[str, ...] = ()
+
+
+def _colours_before(words: list[str], i: int) -> list[str]:
+    """The colours said before the noun at ``i``: "red" of "the red paint", "red" and
+    "blue" of "the red and the blue paint" / "red, blue and yellow paints" (distributive)."""
+    out: list[str] = []
+    j = i - 1
+    while j >= 0 and words[j] in _COLOURS:
+        out.insert(0, COLOR_ALIASES.get(words[j], words[j]))
+        j -= 1
+        while j >= 0 and words[j] == "the":
+            j -= 1
+        if j >= 0 and words[j] in ("and", "or"):
+            j -= 1
+            while j >= 0 and words[j] == "the":
+                j -= 1
+        elif out and j >= 0 and words[j] not in _COLOURS:
+            break
+    return out
+
+
+def _mentions(
+    words: list[str], scene: Scene, absent: Sequence[ObjectState] = ()
+) -> tuple[list[list[ObjectState]], list[str]]:
+    said = _said(words, scene, absent)
+    return [list(g) for g in said.groups], list(said.numbers)
+
+
+def _said(words: list[str], scene: Scene, absent: Sequence[ObjectState] = ()) -> _Said:
     """Groups of objects the words name (one group per noun phrase), and singular nouns.
 
-    A label is matched longest first ("pen tray" before "pen"); a colour word before it
-    keeps the objects of that colour; a plural keeps them all. Returns the groups and, per
-    group, whether the noun was singular ("s" / "p").
+    A label is matched longest first ("pen tray" before "pen"); colour words before it keep
+    the objects of each colour (one group per colour); a plural keeps them all. ``absent``
+    are remembered objects not on the table now: a noun that names one of them (and nothing
+    on the table) is said back as missing, never widened to the whole table.
     """
     labels: dict[tuple[str, ...], list[ObjectState]] = {}
     for o in scene.objects:
         for key in dict.fromkeys((_label_words(o), (o.id,))):
             labels.setdefault(key, []).append(o)
+    gone: dict[tuple[str, ...], list[ObjectState]] = {}
+    for o in absent:
+        for key in dict.fromkeys((_label_words(o), (o.id,))):
+            if key not in labels:
+                gone.setdefault(key, []).append(o)
     # A label's head noun names it too ("the spoon" for the bar spoon): people drop the
     # modifier. Only where no object's whole label is that word (then that one is meant).
     heads: dict[tuple[str, ...], list[ObjectState]] = {}
@@ -187,9 +230,17 @@ def _mentions(words: list[str], scene: Scene) -> tuple[list[list[ObjectState]], 
         if len(words_) > 1 and (words_[-1],) not in labels and words_[-1] not in _SURFACES:
             heads.setdefault((words_[-1],), []).append(o)
     labels.update(heads)
+    for o in absent:
+        words_ = _label_words(o)
+        head = (words_[-1],)
+        if len(words_) > 1 and head not in labels and words_[-1] not in _SURFACES:
+            gone.setdefault(head, []).append(o)
+    labels.update({k: v for k, v in gone.items() if k not in labels})
+    absent_ids = {o.id for o in absent}
     # Category words ("the toys", "the fruit") name the objects of that category.
     groups: list[list[ObjectState]] = []
     numbers: list[str] = []
+    missing: list[str] = []
     i = 0
     used = [False] * len(words)
     keys = sorted(labels, key=len, reverse=True)
@@ -212,16 +263,28 @@ def _mentions(words: list[str], scene: Scene) -> tuple[list[list[ObjectState]], 
         key, n = hit
         objs = list(labels[key])
         plural = words[i + n - 1] != key[-1]
-        colour = words[i - 1] if i > 0 and words[i - 1] in _COLOURS else None
-        if colour is not None:
-            colour = COLOR_ALIASES.get(colour, colour)
-            objs = [o for o in objs if _colour_of(o) == colour] or objs
         for k in range(i, i + n):
             used[k] = True
-        groups.append(objs)
-        numbers.append("p" if plural or words[i - 1 : i] in (["all"], ["both"]) else "s")
+        number = "p" if plural or words[i - 1 : i] in (["all"], ["both"]) else "s"
+        if all(o.id in absent_ids for o in objs):
+            missing.append(f"the {' '.join(key)}")
+            i += n
+            continue
+        colours = _colours_before(words, i) if n == 1 or key != (objs[0].id,) else []
+        if not colours:
+            groups.append(objs)
+            numbers.append(number)
+        for colour in colours:
+            # One group per colour said ("the red and the blue paint": a red one and a blue
+            # one); a colour that none of them has names nothing here.
+            mine = [o for o in objs if _colour_of(o) == colour]
+            if not mine:
+                missing.append(f"the {colour} {' '.join(key)}")
+                continue
+            groups.append(mine)
+            numbers.append(number)
         i += n
-    return groups, numbers
+    return _Said(tuple(tuple(g) for g in groups), tuple(numbers), tuple(missing))
 
 
 def _category_objects(words: list[str], scene: Scene) -> list[ObjectState] | None:
@@ -245,6 +308,7 @@ def read_restore(
     names: Sequence[str] = (),
     today: _dt.date | None = None,
     out_of_place: Sequence[str] | None = None,
+    absent: Sequence[ObjectState] = (),
 ) -> RestoreAsk | None:
     """The restore / put-away request of an instruction with no relation, or None.
 
@@ -255,6 +319,8 @@ def read_restore(
         today: The day "yesterday" and "on friday" count from (None: no relative days).
         out_of_place: Ids not where the memory has them (a singular "the apple" that fits
             two objects is still clear when only one of them is out of place).
+        absent: Remembered objects of this table that are not on it now ("put the trowel
+            away" with no trowel here is refused naming it, never read as the whole table).
     """
     low = text.lower()
     words = _words(text)
@@ -278,7 +344,14 @@ def read_restore(
             f"({', '.join(repr(n) for n in names)} or a day)" if names else "(a day)"
         )
     # The objects: the nouns said, else the whole table.
-    groups, numbers = _mentions(words, scene)
+    said_now = _said(words, scene, absent)
+    groups, numbers = [list(g) for g in said_now.groups], list(said_now.numbers)
+    if said_now.missing and error is None:
+        error = (
+            f"{' and '.join(dict.fromkeys(said_now.missing))} "
+            f"{'is' if len(said_now.missing) == 1 else 'are'} not on the table now: "
+            "there is nothing to put back"
+        )
     objects: tuple[str, ...] | None = None
     kind = "restore"
     if groups:
