@@ -57,6 +57,8 @@ PLACE_VERBS = _inflect(
     "deposit",
     "return",
     "tuck",
+    # "nest the small cup inside the big one": one inside the other.
+    "nest",
     "dump",
     "roll",
     "slot",
@@ -273,6 +275,13 @@ SYNONYMS = {
     "teaspoon": "spoon",
     "tablespoon": "spoon",
     "laptop computer": "laptop",
+    "box cutter": "utility_knife",
+    "stanley knife": "utility_knife",
+    "carpet knife": "utility_knife",
+    "nappy": "diaper",
+    "nappies": "diaper",
+    "dummy": "pacifier",
+    "soother": "pacifier",
 }
 
 # A small tabletop taxonomy: category noun -> the label nouns it covers.
@@ -325,7 +334,11 @@ TAXONOMY: dict[str, frozenset[str]] = {
         """.split()
     ),
     "sharp": frozenset(
-        "knife scissors craft_knife bread_knife razor blade cutter scalpel needle pin".split()
+        """
+        knife scissors craft_knife bread_knife utility_knife box_cutter cutter razor
+        razor_blade blade scalpel needle pin seam_ripper ripper awl shears secateurs
+        pruning_shears chisel saw skewer thumbtack tack
+        """.split()
     ),
     "painting": frozenset(
         "paint paint_pot paintbrush brush palette easel canvas paint_tube watercolour".split()
@@ -389,5 +402,6 @@ KNOWN_NOUNS = frozenset(
     lid cap coaster basket crate bin bag pot pan kettle teapot bucket board tablet charger
     cable headphones camera clock calculator scissors ruler pencil crayon paintbrush brush
     comb toothbrush soap shampoo bottle flask thermos cone can tin spray container
+    thimble spool pincushion fabric wool yarn thread button
     """.split()
 ) | frozenset(n for names in TAXONOMY.values() for n in names)
