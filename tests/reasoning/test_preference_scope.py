@@ -9,12 +9,10 @@ import pytest
 
 from twin.reasoning.preferences.memory import (
     RestoreClause,
-    absent_objects,
     memory_from_scene_files,
-    out_of_place,
+    read_request,
     restore_clause,
 )
-from twin.reasoning.preferences.reading import read_restore
 from twin.scene import load_scene
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -26,16 +24,7 @@ def _memory(*names: str, today: str):
 
 
 def _ask(text: str, scene_name: str, memory):
-    scene = load_scene(SCENES / f"{scene_name}.yaml")
-    table = memory.of_table(scene)
-    return read_restore(
-        text,
-        scene,
-        names=[a.name for a in table if a.name],
-        today=memory.day(),
-        out_of_place=out_of_place(scene, table),
-        absent=absent_objects(scene, table),
-    )
+    return read_request(text, load_scene(SCENES / f"{scene_name}.yaml"), memory)
 
 
 @pytest.fixture(scope="module")
@@ -83,3 +72,87 @@ def test_a_rule_that_says_an_object_joins_its_row_moves_it_or_refuses(potting):
     names = {(r.name, r.args) for r in goal.relations}
     assert ("off", ("pot_4", "seed_packet_2")) in names
     assert ("near", ("pot_4", "pot_3")) in names
+
+
+@pytest.fixture(scope="module")
+def art():
+    return _memory("art_paintday", "art_tidy", today="2025-05-21")
+
+
+def test_slips_and_a_compound_head_noun_are_read(art):
+    # pref4-art-09: "teh" and "bak" left the reader saying it did not understand 'teh'; the
+    # brushes are the paintbrushes, and the tray is where they go, not one to put back.
+    ask = _ask("put teh brushes bak on the tray", "art_c2", art)
+    assert ask.error is None and set(ask.objects) == {"paintbrush_1", "paintbrush_2"}
+    assert ask.onto == ((("paintbrush_1", "paintbrush_2"), "art_tray"),)
+    # A support said with nothing understood to go on it is never read as one to move.
+    ask = _ask("put the widgets back on the tray", "art_c2", art)
+    assert ask.objects is None and ask.error and "what goes back" in ask.error
+
+
+def test_their_box_is_the_one_the_memory_has_them_in(art):
+    # pref4-art-06: "their box" was refused as any of three boxes.
+    ask = _ask("just the markers back in their box", "art_c1", art)
+    assert ask.error is None and ask.kind == "put-away"
+    assert all(i.startswith("marker_") and i != "marker_box" for i in ask.objects)
+    assert ask.onto == ((ask.objects, "marker_box"),)
+
+
+@pytest.mark.parametrize(
+    ("text", "scene", "ids"),
+    [
+        ("just the razors, leave everything else", "bath_messy1", {"razor_1", "razor_2"}),
+        ("only the glasses case and the earplugs, please", "bedside_c1", None),
+        ("just the pruners and the gloves", "potting_c1", {"pruners", "gloves"}),
+    ],
+)
+def test_just_or_only_with_no_verb_is_a_partial_restore(text, scene, ids, request):
+    table = {"bath": ("bath_guests", "bath_daily", "2025-03-11"),
+             "bedside": ("bedside_reading", "bedside_bedtime", "2025-06-06"),
+             "potting": ("potting_sowing", "potting_base", "2025-04-14")}  # fmt: skip
+    *files, today = table[scene.split("_")[0]]
+    ask = _ask(text, scene, _memory(*files, today=today))
+    assert ask is not None and ask.error is None and ask.kind == "put-away"
+    assert set(ask.objects) == (ids or {"glasses_case", "earplugs"})
+
+
+def test_it_the_way_it_was_is_the_whole_table():
+    bedside = _memory("bedside_reading", "bedside_bedtime", today="2025-06-06")
+    ask = _ask("put it back the way it was last night", "bedside_c2", bedside)
+    assert ask.error is None and ask.objects is None and ask.value == "2025-06-05"
+    # "put it back where it was" still names no object.
+    assert "names no object" in _ask("put it back where it was", "bedside_c2", bedside).error
+
+
+def test_what_may_stay_is_left_out_of_the_goal(minis, potting):
+    # pref4-potting-10: "my phone can stay where it is" was read as "put the phone back".
+    ask = _ask(
+        "Hi! Could you put the bench back like it was on Saturday? My phone can stay where "
+        "it is, thanks",
+        "potting_c2",
+        potting,
+    )
+    assert ask.error is None and ask.objects is None and ask.leave == ("phone",)
+    assert ask.value == "2025-04-12"
+    # pref4-minis-10: the paint pots back in the rack, the mug left alone.
+    ask = _ask(
+        "ok so I knocked over half the paint pots reaching for my coffee, can you stand them "
+        "back in the rack where they were and leave the mug alone",
+        "minis_c1",
+        minis,
+    )
+    assert ask.error is None and ask.leave == ("mug",)
+    assert set(ask.objects) == {f"paint_{i}" for i in range(1, 7)}
+    assert ask.onto == ((ask.objects, "paint_rack"),)
+
+
+def test_every_day_names_the_everyday_arrangement():
+    vanity = _memory("vanity_everyday", "vanity_nightout", "vanity_0409", today="2025-04-10")
+    ask = _ask(
+        "ugh I was in such a rush this morning, sorry - can you put my things back the way I "
+        "have them every day? the phone can stay wherever it is",
+        "vanity_c1",
+        vanity,
+    )
+    assert ask.error is None and (ask.select, ask.value) == ("name", "everyday")
+    assert ask.leave == ("phone",) and ask.objects is None

@@ -194,6 +194,7 @@ def build_goal(
     clearance: float = freespace.MIN_CLEARANCE,
     extra_rules: dict[str, Rule] | None = None,
     repair: Repair | None = None,
+    leave: tuple[str, ...] = (),
 ) -> RestoreGoal | Refusal:
     """The goal that restores ``memory`` on ``scene`` for the objects in ``scope``.
 
@@ -208,6 +209,7 @@ def build_goal(
             used where the memory's own placements teach none.
         repair: What rejected proposals taught (exclusions, turns, order, wider gaps);
             its clearance replaces ``clearance`` when given.
+        leave: Ids the words said to leave where they are (never moved, never named).
     """
     repair = repair if repair is not None else Repair(clearance=clearance)
     error_m = repair.position_error_m
@@ -216,7 +218,7 @@ def build_goal(
         from twin.cell import load_cell_config
 
         error_m = load_cell_config().verification.position_error_m
-    ids = list(scene.ids) if scope is None else list(scope)
+    ids = [i for i in (scene.ids if scope is None else scope) if i not in leave]
     present = set(scene.ids)
     source: dict[str, Arrangement] = {}
     rules: dict[str, Rule] = {}

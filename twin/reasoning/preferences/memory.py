@@ -122,6 +122,15 @@ def out_of_place(scene: Scene, table: Sequence[Arrangement]) -> list[str]:
     return out
 
 
+def homes_of(table: Sequence[Arrangement]) -> dict[str, str | None]:
+    """What each remembered object of this table stood on (None: the table), newest record."""
+    out: dict[str, str | None] = {}
+    for a in reversed(table):
+        for o in a.objects:
+            out.setdefault(o.id, o.on)
+    return out
+
+
 def absent_objects(scene: Scene, table: Sequence[Arrangement]) -> list:
     """Remembered objects of this table that are not on it now (newest record of each)."""
     out: dict[str, object] = {}
@@ -186,6 +195,20 @@ def memory_json(goal: RestoreGoal, ask: RestoreAsk, reading: str) -> dict:
     }
 
 
+def read_request(text: str, scene: Scene, memory: PreferenceMemory) -> RestoreAsk | None:
+    """The restore / put-away reading of an instruction against this table's memory."""
+    table = memory.of_table(scene)
+    return read_restore(
+        text,
+        scene,
+        names=[a.name for a in table if a.name],
+        today=memory.day(),
+        out_of_place=out_of_place(scene, table),
+        absent=absent_objects(scene, table),
+        homes=homes_of(table),
+    )
+
+
 def restore_clause(
     text: str,
     scene: Scene,
@@ -197,15 +220,7 @@ def restore_clause(
     """The restore clause of an instruction (a refusal's clause carries ``error``), or None
     when the instruction is no restore request."""
     table = memory.of_table(scene)
-    names = [a.name for a in table if a.name]
-    ask = read_restore(
-        text,
-        scene,
-        names=names,
-        today=memory.day(),
-        out_of_place=out_of_place(scene, table),
-        absent=absent_objects(scene, table),
-    )
+    ask = read_request(text, scene, memory)
     if ask is None:
         return None
     if ask.error:
@@ -236,9 +251,13 @@ def restore_clause(
         clearance=clearance if clearance is not None else ROUND_CLEARANCES[0],
         extra_rules=extra,
         repair=repair,
+        leave=ask.leave,
     )
     if isinstance(goal, Refusal):
         return RestoreClause(text=text, error=goal.reason, ask=ask)
+    wrong_place = _not_onto(goal, scene, ask)
+    if wrong_place:
+        return RestoreClause(text=text, error=wrong_place, ask=ask, goal=goal)
     if ask.kind == "put-away":
         unknown = [u for u in goal.unknown if u.object_id in (ask.objects or ())]
         if unknown:
@@ -253,6 +272,24 @@ def restore_clause(
             goal=goal,
         )
     return RestoreClause(text=text, relations=goal.relations, moved=goal.moved, ask=ask, goal=goal)
+
+
+def _not_onto(goal: RestoreGoal, scene: Scene, ask: RestoreAsk) -> str | None:
+    """Why the goal does not put the objects where the words said they go back ("the
+    markers back in their box"), or None."""
+    ends = {m.id: m.on for m in goal.placements}
+    for riders, support in ask.onto:
+        for oid in riders:
+            if oid in (u.object_id for u in goal.unknown):
+                continue  # named apart: "I don't know where ... belongs"
+            on = ends.get(oid, scene.get(oid).on if scene.has(oid) else None)
+            if on != support:
+                where = f"on {on}" if on else "on the table"
+                return (
+                    f"you said {oid} goes back on {support}, but the memory puts it {where}: "
+                    f"say 'put {oid} on {support}' to put it there"
+                )
+    return None
 
 
 def with_memory(

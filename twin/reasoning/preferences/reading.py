@@ -16,11 +16,13 @@ from __future__ import annotations
 
 import datetime as _dt
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from twin.reasoning.language.lexicon import CATEGORY_WORDS, COLOR_ALIASES, TAXONOMY, color_name
 from twin.reasoning.language.mentions import singular_forms
+from twin.reasoning.language.spelling import is_english
+from twin.reasoning.language.tokens import TEXT_SPEAK
 from twin.scene import ObjectState, Scene
 
 # Which arrangement: the most recent, the last of a day, the one of a name.
@@ -74,10 +76,26 @@ class RestoreAsk:
     said: str = ""
     # Why it must be refused (None: it can be planned).
     error: str | None = None
+    # Ids the words say to leave where they are ("the phone can stay where it is", "leave
+    # the mug alone"): out of the goal, whatever the memory says of them.
+    leave: tuple[str, ...] = ()
+    # (objects, support) the words say they go back on or in ("the markers back in their
+    # box"): the goal must put them there (the support itself is not moved for it).
+    onto: tuple[tuple[tuple[str, ...], str], ...] = ()
+
+
+# Slips of the hand in restore words, word for word (the reader's text-speak besides):
+# "put teh brushes bak".
+_SLIPS = {
+    **TEXT_SPEAK,
+    "bak": "back", "bck": "back", "bakc": "back", "awy": "away", "aways": "away",
+    "wer": "where", "belogns": "belongs", "belnogs": "belongs",
+}  # fmt: skip
 
 
 def _words(text: str) -> list[str]:
-    return re.findall(r"[a-z0-9]+(?:-[0-9]+)*", text.lower().replace("'s", ""))
+    raw = re.findall(r"[a-z0-9]+(?:-[0-9]+)*", text.lower().replace("'s", ""))
+    return [_SLIPS.get(w, w) for w in raw]
 
 
 def _label_words(o: ObjectState) -> tuple[str, ...]:
@@ -105,7 +123,7 @@ def _day_said(text: str, words: list[str], today: _dt.date | None) -> tuple[str,
     low = " ".join(words)
     if "day before yesterday" in low:
         return (today - _dt.timedelta(days=2)).isoformat(), "the day before yesterday"
-    if "yesterday" in words:
+    if "yesterday" in words or "last night" in low:
         return (today - _dt.timedelta(days=1)).isoformat(), "yesterday"
     for w in ("today", "morning", "afternoon", "tonight", "evening"):
         if w in words and (w == "today" or "this" in words):
@@ -146,6 +164,8 @@ def _content(word: str) -> bool:
 def _name_matches(words: list[str], names: Sequence[str]) -> list[str]:
     """The remembered names the words say (a content word of the name said)."""
     said = {f for w in words for f in _forms(w)}
+    # "every day" for the arrangement called "everyday".
+    said |= {f for a, b in zip(words, words[1:], strict=False) for f in _forms(a + b)}
     out = []
     for name in names:
         parts = [p for p in _words(name) if _content(p) and p not in _WEEKDAYS]
@@ -164,6 +184,10 @@ _COLOURS = frozenset(
 )
 
 
+# A label word that is also a modal verb, and what follows the verb ("can you", "can stay").
+_MODALS = frozenset({"can", "may"})
+_MODAL_NEXT = frozenset("you i we u it they he she stay stays remain be".split())
+
 # Words for the surface itself ("tidy up the desk"), never an object's head noun.
 _SURFACES = frozenset("table desk counter bench workbench cart vanity shelf".split())
 
@@ -177,6 +201,8 @@ class _Said:
     groups: tuple[tuple[ObjectState, ...], ...]
     numbers: tuple[str, ...]
     missing: tuple[str, ...] = ()
+    # The index of each group's first word.
+    starts: tuple[int, ...] = ()
 
 
 def _colours_before(words: list[str], i: int) -> list[str]:
@@ -229,7 +255,19 @@ def _said(words: list[str], scene: Scene, absent: Sequence[ObjectState] = ()) ->
         words_ = _label_words(o)
         if len(words_) > 1 and (words_[-1],) not in labels and words_[-1] not in _SURFACES:
             heads.setdefault((words_[-1],), []).append(o)
+    # The last word of a one-word compound label names it too ("the brushes" for the
+    # paintbrushes), where both halves are words and no other label is that word.
+    for o in scene.objects:
+        (*rest, last) = _label_words(o)
+        if rest or len(last) < 8:
+            continue
+        for cut in range(3, len(last) - 3):
+            first, tail = last[:cut], last[cut:]
+            if (tail,) not in labels and is_english(first) and is_english(tail):
+                heads.setdefault((tail,), []).append(o)
+                break
     labels.update(heads)
+    head_only = set(heads)
     for o in absent:
         words_ = _label_words(o)
         head = (words_[-1],)
@@ -241,6 +279,7 @@ def _said(words: list[str], scene: Scene, absent: Sequence[ObjectState] = ()) ->
     groups: list[list[ObjectState]] = []
     numbers: list[str] = []
     missing: list[str] = []
+    starts: list[int] = []
     i = 0
     used = [False] * len(words)
     keys = sorted(labels, key=len, reverse=True)
@@ -261,8 +300,17 @@ def _said(words: list[str], scene: Scene, absent: Sequence[ObjectState] = ()) ->
             i += 1
             continue
         key, n = hit
+        after = words[i + n] if i + n < len(words) else ""
+        if key[-1] in _MODALS and after in _MODAL_NEXT:
+            i += 1  # "can you ...": the verb, not the primer can
+            continue
         objs = list(labels[key])
-        plural = words[i + n - 1] != key[-1]
+        if key not in head_only and after and any((f,) in head_only for f in _forms(after)):
+            # "the paint pots": the second noun says what the paints are, no other object.
+            n += 1
+            plural = (after,) not in head_only
+        else:
+            plural = words[i + n - 1] != key[-1]
         for k in range(i, i + n):
             used[k] = True
         number = "p" if plural or words[i - 1 : i] in (["all"], ["both"]) else "s"
@@ -274,6 +322,7 @@ def _said(words: list[str], scene: Scene, absent: Sequence[ObjectState] = ()) ->
         if not colours:
             groups.append(objs)
             numbers.append(number)
+            starts.append(i)
         for colour in colours:
             # One group per colour said ("the red and the blue paint": a red one and a blue
             # one); a colour that none of them has names nothing here.
@@ -283,8 +332,9 @@ def _said(words: list[str], scene: Scene, absent: Sequence[ObjectState] = ()) ->
                 continue
             groups.append(mine)
             numbers.append(number)
+            starts.append(i)
         i += n
-    return _Said(tuple(tuple(g) for g in groups), tuple(numbers), tuple(missing))
+    return _Said(tuple(tuple(g) for g in groups), tuple(numbers), tuple(missing), tuple(starts))
 
 
 def _category_objects(words: list[str], scene: Scene) -> list[ObjectState] | None:
@@ -301,6 +351,52 @@ def _category_objects(words: list[str], scene: Scene) -> list[ObjectState] | Non
     return None
 
 
+# Words that say what to leave where it is, and where the phrase after "leave" ends.
+_STAY = frozenset("stay stays remain remains".split())
+_STAY_AUX = frozenset("can may could should will is are fine".split())
+_LEAVE = (("leave",), ("leaving",), ("don", "t", "touch"), ("do", "not", "touch"),
+          ("don", "t", "move"), ("do", "not", "move"), ("except",), ("apart", "from"),
+          ("other", "than"), ("but", "not"))  # fmt: skip
+_LEAVE_END = frozenset(
+    "alone be where wherever as and but please thanks then it is are cheers thank".split()
+)
+# Words before a support the objects go back on or in.
+_INTO = frozenset("in on into onto inside".split())
+_POSSESSIVE = frozenset("its their his her my the your our".split())
+# A partial restore with no verb: "just the razors", "only the glasses case, please".
+_ONLY = re.compile(r"^\W*(?:(?:ok|okay|so|and|oh)\W+)?(?:just|only)\b")
+
+
+def _left_alone(text: str) -> tuple[list[str], list[str]]:
+    """(the words of the request, the words of what it says to leave where it is)."""
+    keep: list[str] = []
+    leave: list[str] = []
+    for seg in re.split(r"[,.;!?]+|\s-+\s", text.lower()):
+        ws = _words(seg)
+        stay = [k for k, w in enumerate(ws) if w in _STAY]
+        if stay and not any(w in ("back", "away") for w in ws):
+            # "the phone can stay where it is": what comes before the verb stays.
+            k = stay[0]
+            leave += [w for w in ws[:k] if w not in _STAY_AUX]
+            continue
+        out: list[str] = []
+        k = 0
+        while k < len(ws):
+            trig = next((t for t in _LEAVE if tuple(ws[k : k + len(t)]) == t), None)
+            if trig is None:
+                out.append(ws[k])
+                k += 1
+                continue
+            k += len(trig)
+            while k < len(ws) and ws[k] not in _LEAVE_END:
+                leave.append(ws[k])
+                k += 1
+            if k < len(ws) and ws[k] == "alone":
+                k += 1
+        keep += out
+    return keep, leave
+
+
 def read_restore(
     text: str,
     scene: Scene,
@@ -309,6 +405,7 @@ def read_restore(
     today: _dt.date | None = None,
     out_of_place: Sequence[str] | None = None,
     absent: Sequence[ObjectState] = (),
+    homes: Mapping[str, str | None] | None = None,
 ) -> RestoreAsk | None:
     """The restore / put-away request of an instruction with no relation, or None.
 
@@ -321,12 +418,16 @@ def read_restore(
             two objects is still clear when only one of them is out of place).
         absent: Remembered objects of this table that are not on it now ("put the trowel
             away" with no trowel here is refused naming it, never read as the whole table).
+        homes: What each remembered object stood on (None: the table), newest record:
+            "their box" is the one the markers went in.
     """
     low = text.lower()
     words = _words(text)
     named = _name_matches(words, names)
-    if not named and not _RESTORE.search(low):
+    only = bool(_ONLY.search(low))
+    if not named and not only and not _RESTORE.search(low) and not _RESTORE.search(" ".join(words)):
         return None
+    request, leave_words = _left_alone(text)
     day = _day_said(text, words, today)
     select, value, said = LATEST, "", "the most recent"
     error = None
@@ -344,8 +445,54 @@ def read_restore(
             f"({', '.join(repr(n) for n in names)} or a day)" if names else "(a day)"
         )
     # The objects: the nouns said, else the whole table.
-    said_now = _said(words, scene, absent)
+    said_now = _said(request, scene, absent)
     groups, numbers = [list(g) for g in said_now.groups], list(said_now.numbers)
+    if only and not groups and not named and not _RESTORE.search(" ".join(words)):
+        return None
+    leave: list[str] = []
+    for objs in _said(leave_words, scene).groups:
+        leave += [o.id for o in objs if o.id not in leave]
+    # A support said after "back in / on": where the objects before it go, not one to move.
+    onto: list[tuple[tuple[str, ...], str]] = []
+    riders: list[str] = []
+    kept_groups: list[tuple[list[ObjectState], str]] = []
+    for objs, number, start in zip(groups, numbers, said_now.starts, strict=True):
+        prev = request[start - 1] if start >= 1 else ""
+        prev2 = request[start - 2] if start >= 2 else ""
+        into = prev in _INTO or (prev in _POSSESSIVE and prev2 in _INTO)
+        supports = [o for o in objs if o.support or o.container]
+        if not (into and supports):
+            kept_groups.append((objs, number))
+            riders += [o.id for o in objs]
+            continue
+        if not riders:
+            # "put teh brushes bak on the tray" with no brush understood: what goes there is
+            # not known, and the tray is no object to put back.
+            if error is None:
+                error = (
+                    f"I did not understand what goes back {prev2 + ' ' if prev2 in _INTO else ''}"
+                    f"{prev} the {objs[0].label} in '{text}': say which objects"
+                )
+            continue
+        known = [r for r in riders if homes is not None and r in homes]
+        fits = [o for o in supports if all(homes[r] == o.id for r in known)] if known else supports
+        if len(fits) == 1:
+            onto.append((tuple(riders), fits[0].id))
+        elif error is None:
+            said_noun = f"'{' '.join(request[start - 1 : start + 2])}'"
+            if not fits:
+                where = ", ".join(f"{r} in {homes[r] or 'no support'}" for r in known)
+                error = (
+                    f"{said_noun}: {', '.join(o.id for o in supports)} is not where the memory "
+                    f"has them ({where}): say where they go"
+                )
+            else:
+                error = (
+                    f"{said_noun} could be any of {', '.join(o.id for o in fits)}: say which one"
+                )
+        riders = []
+    groups = [g for g, _ in kept_groups]
+    numbers = [n for _, n in kept_groups]
     if said_now.missing and error is None:
         error = (
             f"{' and '.join(dict.fromkeys(said_now.missing))} "
@@ -376,7 +523,9 @@ def read_restore(
             # "clean up the toys": the whole table's toys are what is tidied.
             objects, kind = None, "restore"
         elif re.search(
-            r"\b(put|place|move|bring) (it|them|this|that|these|those) (back|away)", low
+            r"\b(put|place|move|bring) (it|them|this|that|these|those) (back|away)"
+            r"(?! (?:like|the way|how|as (?:it|they) (?:was|were)))",
+            low,
         ):
             if error is None:
                 error = (
@@ -397,6 +546,16 @@ def read_restore(
             error = f"no remembered arrangement is called '{said_name}'" + (
                 f" (the named ones: {', '.join(repr(n) for n in names)})" if names else ""
             )
+    if objects is not None:
+        objects = tuple(i for i in objects if i not in leave)
     return RestoreAsk(
-        text=text, kind=kind, objects=objects, select=select, value=value, said=said, error=error
+        text=text,
+        kind=kind,
+        objects=objects,
+        select=select,
+        value=value,
+        said=said,
+        error=error,
+        leave=tuple(leave),
+        onto=tuple(onto),
     )
