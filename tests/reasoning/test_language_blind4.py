@@ -113,3 +113,29 @@ def test_off_an_ambiguous_support_is_off_the_one_it_lies_on(scenes):
     assert [r.to_list() for r in parsed.clauses[0].relations] == [["off", "chalk", "fabric_2"]]
     # Put on "the fabric" (no lying on it yet): still asked which.
     assert _refused("put the chalk on the fabric", scenes["sewing_table"])
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "want", "may"),
+    [
+        ("baker_counter", "put the white egg in the small bowl, take the brown one out if it's in the way",
+         [["on", "egg_3", "bowl_2"]], {"egg_1", "egg_2"}),
+        ("craft_table", "Put the small pom pom in the bowl. If the big one's in the way just take it out.",
+         [["on", "pompom_1", "bowl"]], {"pompom_2"}),
+        ("sewing_table", "Could you put the thimble in the tin? There's a ball of wool in it, just "
+         "take that out if you need to.", [["on", "thimble", "button_tin"]], {"wool"}),
+    ],
+)  # fmt: skip
+def test_take_it_out_if_in_the_way_is_a_grant_not_a_step(scenes, scene, text, want, may):
+    # Only where it is in the way does it come out: each object the words may mean is
+    # granted (making room moves none that is not in the way).
+    got, clause = _one(text, scenes[scene])
+    assert got == want
+    assert set(clause.may_move_aside) == may
+
+
+def test_take_it_out_without_a_condition_is_no_grant(scenes):
+    parsed = parse_instruction(
+        "put the thimble in the tin, take the wool out", scenes["sewing_table"]
+    )
+    assert all(not c.may_move_aside for c in parsed.clauses)

@@ -157,6 +157,115 @@ def read_grant(ws: list[str], nouns: Nouns) -> Grant | None:
     return Grant(ids=_grounded(nps, nouns, text), text=text)
 
 
+# Verbs of taking something out of the way ("take the brown one out if it is in the way").
+_TAKE_OUT = frozenset("take takes lift lifts pull pulls get move shift".split())
+# The conditions that make "take X out" a grant, not a step: it comes out only if needed.
+_CONDITIONS = (
+    ("if", "it", "is", "in", "the", "way"), ("if", "they", "are", "in", "the", "way"),
+    ("if", "you", "need", "to"), ("if", "you", "have", "to"), ("if", "need", "be"),
+    ("if", "necessary"), ("if", "needed"), ("if", "it", "is", "needed"),
+)  # fmt: skip
+_PRONOUNS = frozenset({"it", "that", "them", "this", "those"})
+
+
+def _antecedent(before: list[str], np: list[str], nouns: Nouns) -> str | None:
+    """For "the brown one" of a grant, the label said before it: the last one said with a
+    word of the same kind (a colour, a size), else the last label."""
+    kinds = {lexicon.is_colour(w) and "colour" or w in lexicon.SIZES and "size" for w in np}
+    kinds.discard(False)
+    last, same = None, None
+    for i in range(1, len(before) + 1):
+        found = nouns.lookup(before[:i])
+        if found is None or found[1] != "label":
+            continue
+        start, _, value, _ = found
+        if start == i - 1 or " " in value:
+            last = value
+            mods = before[max(0, start - 2) : start]
+            if any(
+                (lexicon.is_colour(w) and "colour" or w in lexicon.SIZES and "size") in kinds
+                for w in mods
+            ):
+                same = value
+    return same or last
+
+
+def _named_ids(np: list[str], before: list[str], nouns: Nouns) -> tuple[str, ...] | None:
+    """Every object a conditional grant's noun phrase may mean (None: no object named)."""
+    if not np or np[0] in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL | _PRONOUNS:
+        return None
+    try:
+        m = ground(np, nouns, antecedent=_antecedent(before, np, nouns), candidates=True)
+    except ClauseError:
+        return None
+    return tuple(o.id for o in m.objects) or None
+
+
+def _condition_at(ws: list[str], k: int) -> int | None:
+    for c in _CONDITIONS:
+        if tuple(ws[k : k + len(c)]) == c:
+            return k + len(c)
+    return None
+
+
+def conditional_grant(ws: list[str], before: list[str], nouns: Nouns) -> Grant | None:
+    """ "take the brown one out if it is in the way", "if the big one is in the way just
+    take it out", "there is a ball of wool in it, just take that out if you need to": what
+    may come out of the way, only where it is in the way (each object the words may mean:
+    only those in the way are ever moved aside). None where the words are no such grant."""
+    text = " ".join(ws)
+    w = [x for x in ws if x not in (",", "just", "simply", "please")]
+    while w[:1] and w[0] in ("you", "can", "could", "so", "and", "but", "ok", "okay"):
+        w = w[1:]
+    # "if NP (is) in the way, take it out".
+    if w[:1] == ["if"]:
+        try:
+            way = next(i for i in range(1, len(w)) if w[i : i + 3] == ["in", "the", "way"])
+        except StopIteration:
+            return None
+        np = w[1:way]
+        if np[-1:] in (["is"], ["are"]):
+            np = np[:-1]
+        tail = w[way + 3 :]
+        if not (
+            len(tail) >= 2
+            and tail[0] in _TAKE_OUT
+            and tail[1] in _PRONOUNS
+            and all(x in ("out", "aside", "away", "of", "the", "way") for x in tail[2:])
+        ):
+            return None
+        ids = _named_ids(np, before, nouns)
+        return Grant(ids=ids, text=text) if ids else None
+    # "(there is NP in it,) take NP|that out if ...".
+    named: list[str] | None = None
+    if w[:2] == ["there", "is"] or w[:2] == ["there", "are"]:
+        k = 2
+        while k < len(w) and w[k] not in _TAKE_OUT:
+            k += 1
+        said = w[2:k]
+        for tail in (["in", "it"], ["in", "there"], ["on", "it"], ["inside"], ["in", "them"]):
+            if said[-len(tail) :] == tail:
+                said = said[: -len(tail)]
+                break
+        named, w = said, w[k:]
+    if len(w) < 3 or w[0] not in _TAKE_OUT:
+        return None
+    try:
+        out = w.index("out")
+    except ValueError:
+        return None
+    end = _condition_at(w, out + 1)
+    if end is None or end != len(w):
+        return None
+    np = w[1:out]
+    if np[:1] and np[0] in _PRONOUNS and len(np) == 1:
+        if not named:
+            return None
+        np = named
+    ids = _named_ids(np, before, nouns)
+    return Grant(ids=ids, text=text) if ids else None
+
+
 def grants_apart(
     pieces: list[list[str]], nouns: Nouns
 ) -> tuple[list[list[str]], Grant | None, str | None]:
@@ -167,9 +276,24 @@ def grants_apart(
     texts: list[str] = []
     error: str | None = None
     out: list[list[str]] = []
-    for ws in pieces:
+    for n, ws in enumerate(pieces):
         spans = [ws]
+        said_before = [w for p in pieces[:n] for w in p]
         cuts = [i for i, w in enumerate(ws) if w in (",", "and")]
+        # A conditional grant: the whole piece, or after a comma.
+        cond = None
+        for lo in (0, *(c + 1 for c in cuts)):
+            cond = conditional_grant(ws[lo:], [*said_before, *ws[:lo]], nouns)
+            if cond is not None:
+                rest = ws[:lo]
+                while rest and rest[-1] in (",", "and"):
+                    rest = rest[:-1]
+                break
+        if cond is not None:
+            ids += [i for i in cond.ids if i not in ids]
+            texts.append(cond.text)
+            out += [rest] if rest else []
+            continue
         # The whole piece, after its last comma or "and", before its first comma.
         tries = [(0, len(ws))]
         if cuts:

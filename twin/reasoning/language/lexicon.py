@@ -112,7 +112,9 @@ GENERIC = frozenset("one ones thing things object objects item items stuff piece
 PRONOUNS_SINGULAR = frozenset({"it", "him"})
 PRONOUNS_PLURAL = frozenset({"them", "they"})
 # "a pair of pliers", "the slice of toast": the noun after "of" is the object.
-MEASURES = frozenset("pair slice piece roll bit bunch box packet bag stick sheet bar".split())
+MEASURES = frozenset(
+    "pair slice piece roll bit bunch box packet bag stick sheet bar ball tube".split()
+)
 # Words before a noun that never pick one object out ("the coffee mug", "the fruit bowl").
 COMPOUND = frozenset(
     """
