@@ -139,3 +139,19 @@ def test_take_it_out_without_a_condition_is_no_grant(scenes):
         "put the thimble in the tin, take the wool out", scenes["sewing_table"]
     )
     assert all(not c.may_move_aside for c in parsed.clauses)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "want"),
+    [
+        # A line of two labels by height.
+        ("bathroom_counter", "line up the bottles and the toothpaste by height, tallest on the left",
+         [["left_of", "bottle_1", "toothpaste"], ["left_of", "bottle_2", "bottle_1"]]),
+        # "in this order" after the sides.
+        ("sewing_table", "line the spools up from left to right in this order: white, blue, yellow",
+         [["left_of", "spool_2", "spool_1"], ["left_of", "spool_3", "spool_2"]]),
+    ],
+)  # fmt: skip
+def test_lines(scenes, scene, text, want):
+    got, _ = _one(text, scenes[scene])
+    assert got == sorted(want)

@@ -336,9 +336,21 @@ class _Reader:
         at the side said, each left of the next; neighbours must differ clearly (SIZE_RATIO),
         else a refusal naming the two."""
         word, side, attr, np = ws[1], ws[2], ws[3], ws[4:]
-        m = self._ground(Unit("np", np))
-        objs = list(m.objects)
-        if not m.plural or len(objs) < 2:
+        # "the bottles and the toothpaste": each noun phrase grounded, all in one line.
+        groups, part = [], []
+        for w in [*np, "and"]:
+            if w in ("and", ","):
+                if part:
+                    groups.append(part)
+                part = []
+            else:
+                part.append(w)
+        objs, plural = [], len(groups) > 1
+        for g in groups:
+            m = self._ground(Unit("np", g))
+            plural |= m.plural
+            objs += [o for o in m.objects if o not in objs]
+        if not plural or len(objs) < 2:
             raise ClauseError(f"'{' '.join(np)}': a line needs at least two objects")
         sign = lexicon.SIZES[word][1]
         if attr == "length" and all(o.height > o.length for o in objs):

@@ -442,7 +442,8 @@ def _in_order(ws: list[str]) -> list[str]:
     for verb in _ORDER_VERBS:
         for order, side in _ORDERS.items():
             m = re.fullmatch(
-                rf"{verb} (?:the |all the )?(?P<noun>[a-z ]+?s) {' '.join(order)} ?:? "
+                rf"{verb} (?:the |all the )?(?P<noun>[a-z ]+?s)(?: up)? {' '.join(order)}"
+                rf"(?: in (?:this|that|the following) order)? ?:? "
                 rf"(?P<list>(?:[a-z]+ ?(?:,|and|, and) ?)+[a-z]+)",
                 text,
             )
@@ -468,7 +469,11 @@ _SUPERLATIVES = "|".join(
     w for w in lexicon.SIZES if w.endswith("est") or w in ("high", "low", "big", "small")
 )
 _LINE_VERB = r"(?:line up|line|arrange|order|sort|lay out|set out|put)"
-_LINE_NP = r"(?P<np>(?:the |all the |these |those |my )?(?:[a-z]+ ){0,3}?[a-z]+s)(?: up)?"
+_LINE_NP = (
+    r"(?P<np>(?:the |all the |these |those |my )?(?:[a-z]+ ){0,3}?[a-z]+s"
+    # "the bottles and the toothpaste": more objects in the same line.
+    r"(?: (?:,|and|, and) (?:the |all the |my )?(?:[a-z]+ ){0,2}?[a-z]+)*)(?: up)?"
+)
 _SIDE_OF = r"(?:one )?(?:on|at|to) the (?P<{}>left|right)"
 _LINES = (
     # "line up the bottles by height , tallest on the left"
