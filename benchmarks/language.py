@@ -4,7 +4,9 @@ For every task of benchmarks/language/{dev,test,fresh,blind,blind2} the instruct
 ``twin.reasoning.instruction.parse_instruction`` and compared with the task's ``expect``:
 *correct* when it has one clause per expected step and each clause's relations are exactly
 one alternative of that step (objects and relations alike; labels in ``expect`` stand for
-every object of the label; beside/near/far_from/together ignore argument order), *refused*
+every object of the label; beside/near/far_from/together ignore argument order; an "off"
+the words say of an object the step places elsewhere is implied, not extra; a relation an
+earlier step read, named again in a later step's ``expect``, need not be read again), *refused*
 when a clause was not understood (its error is the reason), *wrong* otherwise. A task that
 must be refused (``expect_refusal: true``) is correct when refused and wrong when read,
 except one tagged ``impossible`` (a basket into a smaller tin): reading it is the reader's
@@ -65,6 +67,20 @@ def _canonical(relations, scene) -> frozenset:
     return frozenset(out)
 
 
+def _same(want: frozenset, got: frozenset, carried: frozenset = frozenset()) -> bool:
+    """The reading is the expected one; an ``off(a, b)`` the reading adds where the
+    expected relations say nothing of a leaving b but place a by another relation ("take
+    the compass off the map and put it in the mug", "grab the egg that's in the bowl and put
+    it next to ...") is the words' own, implied by that placement, and is not counted."""
+    want = want - (carried - got)  # an earlier step's relation named again
+    if want == got:
+        return True
+    placed = {r[1][0] for r in want if r[0] != "off"}
+    said_off = {r[1][0] for r in want if r[0] == "off"}
+    implied = {r for r in got if r[0] == "off" and r[1][0] in placed - said_off}
+    return want == got - implied
+
+
 def judge(task) -> tuple[str, str, float]:
     """(correct | refused | wrong, detail, parse seconds) of one task."""
     t0, c0 = time.perf_counter(), time.process_time()
@@ -83,9 +99,12 @@ def judge(task) -> tuple[str, str, float]:
     if errors:
         return "refused", errors[0], dt
     got = [_canonical(c.relations, task.scene) for c in parsed.clauses]
+    # What earlier steps read: a later step's ``expect`` may name it again (it must still
+    # hold there; the scorer checks it on that step's state), the reading says it once.
+    carried = [frozenset().union(*got[:k]) for k in range(len(got))]
     if len(got) == len(task.expect) and all(
-        any(_canonical(alt, task.scene) == g for alt in e.alternatives)
-        for g, e in zip(got, task.expect, strict=True)
+        any(_same(_canonical(alt, task.scene), g, c) for alt in e.alternatives)
+        for g, e, c in zip(got, task.expect, carried, strict=True)
     ):
         return "correct", "", dt
     said = " | ".join("; ".join(str(r) for r in c.relations) for c in parsed.clauses)

@@ -155,3 +155,43 @@ def test_take_it_out_without_a_condition_is_no_grant(scenes):
 def test_lines(scenes, scene, text, want):
     got, _ = _one(text, scenes[scene])
     assert got == sorted(want)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "want"),
+    [
+        # A noun taken back and said again; the generic "the yellow thing" beside it.
+        ("nursery_changing_table", "erm, so the yellow thing, the onesie, no wait I mean the "
+         "rattle, yeah, can you pop that in the basket", [["on", "rattle", "basket"]]),
+        ("nursery_changing_table", "put the onesie, no wait I mean the rattle, in the basket",
+         [["on", "rattle", "basket"]]),
+        # "the one lying by itself over there": apart from everything; the correction after
+        # a question mark; "the, uh, the glue stick".
+        ("craft_table", "ok um so the green crayon, the one lying by itself over there, can you "
+         "like put it in front of the, uh, the glue stick? no sorry, behind it",
+         [["behind", "crayon_3", "glue_stick"]]),
+        ("craft_table", "put the crayon lying by itself behind the glue stick",
+         [["behind", "crayon_3", "glue_stick"]]),
+        # "the other brown one": of the others, the brown one.
+        ("baker_counter", "grab the brown egg that's in the small bowl and put it next to the "
+         "other brown one", [["beside", "egg_1", "egg_2"], ["off", "egg_1", "bowl_2"]]),
+    ],
+)  # fmt: skip
+def test_corrections_and_references(scenes, scene, text, want):
+    got, _ = _one(text, scenes[scene])
+    assert got == sorted(want)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text"),
+    [
+        # Which noun "the rattle" takes back is open (the onesie or the basket): asked.
+        ("nursery_changing_table", "put the onesie next to the basket, no wait I mean the rattle"),
+        # A yellow thing that is no rattle.
+        ("nursery_changing_table", "the blue thing, the rattle, pop that in the basket"),
+        # The red crayon lies on the paper: not by itself.
+        ("craft_table", "put the red crayon lying by itself behind the glue stick"),
+    ],
+)
+def test_corrections_still_refused(scenes, scene, text):
+    assert _refused(text, scenes[scene])

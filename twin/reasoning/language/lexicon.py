@@ -100,7 +100,7 @@ FILLER = frozenset(
     ok okay hey thanks thank love so that which who such sure try let us lets me for also
     well go ahead really maybe perhaps somewhere exactly precisely directly immediately
     if possible right away here again instead rather actually there's whilst while
-    pls plz please ta cheers fine anyway anyhow alright much
+    pls plz please ta cheers fine anyway anyhow alright much yeah yep yup
     """.replace("?", "").split()
 ) - {"across"}
 # Determiners and quantifiers of a noun phrase.
@@ -148,6 +148,9 @@ SIZES = {
     # The middle one by size, of three or more.
     "medium": ("area", 0),
 }
+# "the crayon lying by itself over there": the one apart from everything (a word of the
+# reader's own, written in by the normaliser before the noun).
+ALONE = "\u2042alone"
 # Position words among same-kind objects: (axis 0 = x / 1 = y, +1 for the extreme at +).
 POSITIONS = {
     "left": (0, -1),

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 from twin.reasoning.language import fallback, lexicon, spelling
 from twin.reasoning.language.tokens import edits
+from twin.relations import gap
 from twin.scene import ObjectState, Scene
 
 # Two objects' sizes must differ by this ratio for "big"/"small" to choose between them.
@@ -59,6 +60,8 @@ class _Words:
     other: bool = False
     # "the empty saucer": one nothing rests on.
     empty: bool = False
+    # "the crayon lying by itself": the one apart from every other object.
+    alone: bool = False
     colors: list[str] = field(default_factory=list)
     sizes: list[str] = field(default_factory=list)
     positions: list[str] = field(default_factory=list)
@@ -303,6 +306,28 @@ class Nouns:
         return out
 
 
+# "By itself": at least this gap to every other object, and this much more than the next
+# candidate's (else the reading asks).
+ALONE_MIN_GAP = 0.05
+ALONE_MARGIN = 0.03
+
+
+def _alone(scene: Scene, objs: list[ObjectState], text: str) -> ObjectState:
+    """The one of ``objs`` that lies by itself: the largest least gap to every other object
+    of the scene (what it rests on and what rests on it included), clear of the next."""
+
+    def apart(o: ObjectState) -> float:
+        return min((gap(o, b) for b in scene.objects if b.id != o.id), default=1.0)
+
+    said = f"'{text.replace(lexicon.ALONE + ' ', '')}' lying by itself"
+    ranked = sorted(objs, key=apart, reverse=True)
+    if not ranked or apart(ranked[0]) < ALONE_MIN_GAP:
+        raise ClauseError(f"{said}: none of them lies apart from the rest; say which")
+    if len(ranked) > 1 and apart(ranked[0]) - apart(ranked[1]) < ALONE_MARGIN:
+        raise ClauseError(f"{said} could mean {_names(ranked[:2])}: both lie apart; say which")
+    return ranked[0]
+
+
 def _split_words(words: list[str]) -> _Words:
     w = _Words()
     i = 0
@@ -331,6 +356,8 @@ def _split_words(words: list[str]) -> _Words:
             w.other = True
         elif x == "empty" and nxt is not None:
             w.empty = True
+        elif x == lexicon.ALONE and nxt is not None:
+            w.alone = True
         elif lexicon.is_colour(x) and nxt is not None:
             w.colors.append(lexicon.colour_word(x))
         elif x in lexicon.SIZES and nxt is not None:
@@ -543,6 +570,9 @@ def ground(
             group = [o for o in group if o.id in groups[0]]
         elif kind == "generic" and antecedent is not None:
             group = [o for o in group if label_text(o) == antecedent]
+        for c in w.colors:
+            # "the other brown one": of the others, the brown ones.
+            group = [o for o in group if o.color is not None and lexicon.colour_fits(o.color, c)]
         if len(group) != 1:
             if not group:
                 raise ClauseError(f"'{text}': there is no other {noun} on the table")
@@ -562,6 +592,8 @@ def ground(
         objs = [o for o in objs if o.id not in set(on.values())]
         if not objs:
             raise ClauseError(f"there is no empty {noun} on the table")
+    if w.alone:
+        objs = [_alone(scene, objs, text)]
     for word in [*w.sizes, *w.positions]:
         objs = _pick(objs, word, noun, w.quantity or 1)
     if not objs:

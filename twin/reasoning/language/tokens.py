@@ -218,6 +218,20 @@ def normalise(text: str) -> str:
     # "the cup on the far right", "the far left one": the rightmost, the leftmost.
     t = re.sub(r"\b(on|at|to) the (?:very |far |extreme )(left|right)\b", r"\1 the \2", t)
     t = re.sub(r"\bthe (?:very |far )(left|right)(?=\s)", r"the \1", t)
+    # "the green crayon, the one lying by itself over there", "the crayon on its own": the
+    # one apart from everything (lexicon.ALONE, checked against the scene).
+    alone = (
+        r"(?:that is |which is )?(?:lying |sitting |standing |that is lying )?(?:all )?"
+        r"(?:by itself|on its own)(?: over there| there)?"
+    )
+    t = re.sub(
+        rf"\bthe ((?:[a-z]+ ){{0,3}}?[a-z]+) ?,? the one {alone}\b",
+        rf"the {lexicon.ALONE} \1",
+        t,
+    )
+    t = re.sub(rf"\bthe ((?:[a-z]+ ){{0,3}}?[a-z]+) {alone}\b", rf"the {lexicon.ALONE} \1", t)
+    # "in front of the, uh, the glue stick": the determiner said twice.
+    t = re.sub(r"\b(?:the|a|an)(?:\s*,)+\s*(?=(?:the|a|an) )", "", t)
     # "can you put ...": a modal before "you" is a request, never the noun "can".
     t = re.sub(r"(?<!the )(?<!a )(?<!that )\b(?:can|could|would|will) (?=you\b|u\b)", " ", t)
     # "but leave the play-doh and the crayons out": an exception.
@@ -337,7 +351,8 @@ def _placement_corrected(ws: list[str]) -> list[str] | None:
     front of it"). None when this is not such a correction; left as it is (and so refused)
     when the words before say more than one placement."""
     for at in range(1, len(ws)):
-        if ws[at - 1] != "," or ws[at] not in ("no", "sorry"):
+        # (After a comma, or a new sentence: "... the glue stick? no sorry, behind it".)
+        if ws[at - 1] not in (",", ".") or ws[at] not in ("no", "sorry"):
             continue
         k = at
         while k < len(ws) and ws[k] in _TAKE_BACK:
@@ -381,7 +396,105 @@ def _placement_corrected(ws: list[str]) -> list[str] | None:
     return None
 
 
+def _bare_np(ws: list[str]) -> bool:
+    """Words that can only be a noun phrase: a determiner first, then no verb, placement
+    phrase, negation, pronoun or joiner."""
+    if len(ws) < 2 or ws[0] not in ("the", "a", "an", "that", "this"):
+        return False
+    bad = lexicon.PLACE_VERBS | lexicon.TAKE_VERBS | lexicon.NEGATIONS | lexicon.PRONOUNS_SINGULAR
+    if any(w in bad or w in (",", ".", "and", "then", "you", "i") for w in ws):
+        return False
+    return not any(phrases.match(ws, i) is not None for i in range(len(ws)))
+
+
+# Take-back words before a noun said again: "the onesie, no wait, I mean the rattle".
+_NOUN_TAKE_BACK = (
+    ("no", "wait", "i", "mean"), ("no", "wait", ",", "i", "mean"), ("no", "sorry", "i", "mean"),
+    ("no", "i", "mean"), ("sorry", "i", "mean"), ("no", "wait", "i", "meant"),
+    ("sorry", "i", "meant"), ("i", "mean"), ("i", "meant"),
+)  # fmt: skip
+
+
+def _noun_corrected(ws: list[str]) -> list[str]:
+    """ "the yellow thing, the onesie, no wait I mean the rattle, ...": the noun phrase said
+    after the take-back words replaces the one just before them (both between commas or
+    the sentence's edges); left as it is where either is more than a noun phrase."""
+    for marker in _NOUN_TAKE_BACK:
+        n = len(marker)
+        at = next((i for i in range(1, len(ws) - n + 1) if tuple(ws[i : i + n]) == marker), None)
+        if at is None or ws[at - 1] != ",":
+            continue
+        start = at - 1
+        while start > 0 and ws[start - 1] not in (",", "."):
+            start -= 1
+        end = at + n
+        while end < len(ws) and ws[end] == ",":
+            end += 1
+        stop = end
+        while stop < len(ws) and ws[stop] not in (",", "."):
+            stop += 1
+        # The noun phrase just before ("put the onesie, no wait ...": "the onesie").
+        dets = [k for k in range(start, at - 1) if ws[k] in ("the", "a", "an", "that", "this")]
+        if dets:
+            start = dets[-1]
+        old, new = ws[start : at - 1], ws[end:stop]
+        if not (_bare_np(old) and _bare_np(new)):
+            return ws
+        # Which noun is taken back must be plain: no other noun phrase said before it in
+        # the sentence but a generic one it stands beside ("the yellow thing, the onesie");
+        # "put the onesie in the basket, no wait, the rattle" could take back either.
+        begin = start
+        while begin > 0 and ws[begin - 1] != ".":
+            begin -= 1
+        said = [w for w in ws[begin:start] if w not in lexicon.FILLER]
+        nps = [k for k, w in enumerate(said) if w in ("the", "a", "an", "that", "this")]
+        if nps and not (
+            len(nps) == 1
+            and said[-1:] == [","]
+            and said[-2:-1] in (["thing"], ["one"])
+            and all(_modifier_kind(w) for w in said[nps[0] + 1 : -2])
+        ):
+            return ws
+        return [*ws[:start], *new, *ws[stop:]]
+    return ws
+
+
+def _apposed(ws: list[str]) -> list[str]:
+    """ "the yellow thing, the rattle": the generic noun's modifiers given to the noun said
+    beside it ("the yellow rattle"; refused later where it is not yellow)."""
+    for i in range(len(ws) - 3):
+        if ws[i] != "the":
+            continue
+        j = i + 1
+        while j < len(ws) and _modifier_kind(ws[j]) is not None:
+            j += 1
+        if j == i + 1 or j + 2 >= len(ws) or ws[j] not in ("thing", "one") or ws[j + 1] != ",":
+            continue
+        stop = j + 2
+        while stop < len(ws) and ws[stop] not in (",", "."):
+            stop += 1
+        other = ws[j + 2 : stop]
+        if other[:1] != ["the"] or not _bare_np(other) or other[-1] in ("thing", "one"):
+            continue
+        return [*ws[:i], "the", *ws[i + 1 : j], *other[1:], *ws[stop:]]
+    return ws
+
+
+def _that_as_it(ws: list[str]) -> list[str]:
+    """ "pop that in the basket": "that" after a verb and before a placement is "it"."""
+    out = list(ws)
+    for i in range(1, len(ws) - 1):
+        if (
+            ws[i] == "that"
+            and ws[i - 1] in lexicon.PLACE_VERBS | lexicon.TAKE_VERBS
+            and phrases.match(ws, i + 1) is not None
+        ):
+            out[i] = "it"
+    return out
+
+
 def _corrected(ws: list[str]) -> list[str]:
+    ws = _that_as_it(_apposed(_noun_corrected(ws)))
     fixed = _placement_corrected(ws)
     if fixed is not None:
         return fixed

@@ -45,7 +45,7 @@ def _np_word(w: str, nouns: Nouns) -> bool:
         or w in lexicon.UNIVERSAL
         or w in lexicon.NUMBERS
         or w.isdigit()
-        or w in ("other", "of", "empty")
+        or w in ("other", "of", "empty", lexicon.ALONE)
         or lexicon.is_colour(w)
         or w in lexicon.SIZES
         or w in lexicon.POSITIONS
