@@ -113,3 +113,85 @@ def test_off_an_ambiguous_support_is_off_the_one_it_lies_on(scenes):
     assert [r.to_list() for r in parsed.clauses[0].relations] == [["off", "chalk", "fabric_2"]]
     # Put on "the fabric" (no lying on it yet): still asked which.
     assert _refused("put the chalk on the fabric", scenes["sewing_table"])
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "want", "may"),
+    [
+        ("baker_counter", "put the white egg in the small bowl, take the brown one out if it's in the way",
+         [["on", "egg_3", "bowl_2"]], {"egg_1", "egg_2"}),
+        ("craft_table", "Put the small pom pom in the bowl. If the big one's in the way just take it out.",
+         [["on", "pompom_1", "bowl"]], {"pompom_2"}),
+        ("sewing_table", "Could you put the thimble in the tin? There's a ball of wool in it, just "
+         "take that out if you need to.", [["on", "thimble", "button_tin"]], {"wool"}),
+    ],
+)  # fmt: skip
+def test_take_it_out_if_in_the_way_is_a_grant_not_a_step(scenes, scene, text, want, may):
+    # Only where it is in the way does it come out: each object the words may mean is
+    # granted (making room moves none that is not in the way).
+    got, clause = _one(text, scenes[scene])
+    assert got == want
+    assert set(clause.may_move_aside) == may
+
+
+def test_take_it_out_without_a_condition_is_no_grant(scenes):
+    parsed = parse_instruction(
+        "put the thimble in the tin, take the wool out", scenes["sewing_table"]
+    )
+    assert all(not c.may_move_aside for c in parsed.clauses)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "want"),
+    [
+        # A line of two labels by height.
+        ("bathroom_counter", "line up the bottles and the toothpaste by height, tallest on the left",
+         [["left_of", "bottle_1", "toothpaste"], ["left_of", "bottle_2", "bottle_1"]]),
+        # "in this order" after the sides.
+        ("sewing_table", "line the spools up from left to right in this order: white, blue, yellow",
+         [["left_of", "spool_2", "spool_1"], ["left_of", "spool_3", "spool_2"]]),
+    ],
+)  # fmt: skip
+def test_lines(scenes, scene, text, want):
+    got, _ = _one(text, scenes[scene])
+    assert got == sorted(want)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text", "want"),
+    [
+        # A noun taken back and said again; the generic "the yellow thing" beside it.
+        ("nursery_changing_table", "erm, so the yellow thing, the onesie, no wait I mean the "
+         "rattle, yeah, can you pop that in the basket", [["on", "rattle", "basket"]]),
+        ("nursery_changing_table", "put the onesie, no wait I mean the rattle, in the basket",
+         [["on", "rattle", "basket"]]),
+        # "the one lying by itself over there": apart from everything; the correction after
+        # a question mark; "the, uh, the glue stick".
+        ("craft_table", "ok um so the green crayon, the one lying by itself over there, can you "
+         "like put it in front of the, uh, the glue stick? no sorry, behind it",
+         [["behind", "crayon_3", "glue_stick"]]),
+        ("craft_table", "put the crayon lying by itself behind the glue stick",
+         [["behind", "crayon_3", "glue_stick"]]),
+        # "the other brown one": of the others, the brown one.
+        ("baker_counter", "grab the brown egg that's in the small bowl and put it next to the "
+         "other brown one", [["beside", "egg_1", "egg_2"], ["off", "egg_1", "bowl_2"]]),
+    ],
+)  # fmt: skip
+def test_corrections_and_references(scenes, scene, text, want):
+    got, _ = _one(text, scenes[scene])
+    assert got == sorted(want)
+
+
+@pytest.mark.parametrize(
+    ("scene", "text"),
+    [
+        # Which noun "the rattle" takes back is open (the onesie or the basket): asked.
+        ("nursery_changing_table", "put the onesie next to the basket, no wait I mean the rattle"),
+        # A yellow thing that is no rattle.
+        ("nursery_changing_table", "the blue thing, the rattle, pop that in the basket"),
+        # The red crayon lies on the paper: not by itself.
+        ("craft_table", "put the red crayon lying by itself behind the glue stick"),
+    ],
+)
+def test_corrections_still_refused(scenes, scene, text):
+    assert _refused(text, scenes[scene])
