@@ -156,3 +156,34 @@ def test_every_day_names_the_everyday_arrangement():
     )
     assert ask.error is None and (ask.select, ask.value) == ("name", "everyday")
     assert ask.leave == ("phone",) and ask.objects is None
+
+
+def test_a_restore_with_a_placement_besides_is_one_goal_or_two_steps(potting):
+    from twin.reasoning.instruction import parse_instruction
+    from twin.reasoning.preferences.memory import with_memory
+    from twin.relations import Relation, holds
+
+    parse = with_memory(parse_instruction, potting)
+    # pref4-potting-08: refused as "I don't know where the marker pen belongs".
+    scene = load_scene(SCENES / "potting_c1.yaml")
+    text = "put everything back, and put the marker pen behind the pruners"
+    (clause,) = parse(text, scene).clauses
+    assert isinstance(clause, RestoreClause) and clause.error is None, clause.error
+    behind = Relation("behind", ("marker_pen", "pruners"))
+    assert behind in clause.relations and "marker_pen" in clause.goal.moved
+    assert not clause.goal.unknown
+    end = scene.replaced(*(scene.get(m.id).moved(m.pose, on=m.on) for m in clause.goal.placements))
+    assert holds(end, behind)
+    # "X goes in the Y" is the same placement said as where it goes.
+    bath = _memory("bath_guests", "bath_daily", today="2025-03-11")
+    scene = load_scene(SCENES / "bath_messy1.yaml")
+    text = "put it all back like last time, but the nail clippers go in the tray"
+    (clause,) = with_memory(parse_instruction, bath)(text, scene).clauses
+    assert clause.error is None and Relation("on", ("nail_clippers", "tray")) in clause.relations
+    # "..., then ...": the restore, then the placement, as two steps.
+    bedside = _memory("bedside_reading", "bedside_bedtime", today="2025-06-06")
+    scene = load_scene(SCENES / "bedside_c1.yaml")
+    text = "put everything back like yesterday, then put the remote in front of the lamp"
+    first, second = with_memory(parse_instruction, bedside)(text, scene).clauses
+    assert isinstance(first, RestoreClause) and "remote" in first.ask.leave
+    assert second.relations == (Relation("in_front_of", ("remote", "lamp")),)

@@ -195,6 +195,7 @@ def build_goal(
     extra_rules: dict[str, Rule] | None = None,
     repair: Repair | None = None,
     leave: tuple[str, ...] = (),
+    asked: tuple[Relation, ...] = (),
 ) -> RestoreGoal | Refusal:
     """The goal that restores ``memory`` on ``scene`` for the objects in ``scope``.
 
@@ -210,6 +211,8 @@ def build_goal(
         repair: What rejected proposals taught (exclusions, turns, order, wider gaps);
             its clearance replaces ``clearance`` when given.
         leave: Ids the words said to leave where they are (never moved, never named).
+        asked: Relations the instruction asks besides the restore: each one's first object
+            is placed so that it holds (in ``leave`` for the restore itself).
     """
     repair = repair if repair is not None else Repair(clearance=clearance)
     error_m = repair.position_error_m
@@ -416,6 +419,21 @@ def build_goal(
         moving.append(oid)
         ghosts.append(final[oid])
 
+    # Placements the words asked besides: the first object of each relation, near (on) its
+    # reference, searched like the others with that relation to hold.
+    for rel in asked:
+        oid, ref = rel.args[0], rel.args[-1]
+        if not (scene.has(oid) and scene.has(ref)) or oid in final:
+            return Refusal(f"'{rel}' names an object that is not on the table or moves twice")
+        relations.append(rel)
+        target = final_pose(ref)
+        on = ref if rel.name == "on" else None
+        final[oid] = scene.get(oid).moved(
+            Pose2(target.pose.x, target.pose.y, scene.get(oid).pose.yaw), on=on
+        )
+        moving.append(oid)
+        ghosts.append(final[oid])
+
     # Place each moving object: its goal pose, else the nearest free one where its relations
     # hold (by the cell's position error, as the verifier's margin check asks), clear of the
     # objects that stay and those placed before it by the verifier's clearance, with room for
@@ -589,6 +607,9 @@ def build_goal(
                 f"{oid} goes with its kind ({rule.because}), but no place for it was found "
                 "there on the table as it is now"
             )
+    for rel in asked:
+        if not holds(final_scene, rel):
+            return Refusal(f"no place was found where {rel} holds with the rest restored")
     stuck = _stuck(scene, final_scene, source, present, anchor, placed)
     if stuck is not None:
         return Refusal(stuck)

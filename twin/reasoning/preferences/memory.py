@@ -162,6 +162,8 @@ def reading_words(goal: RestoreGoal, scene: Scene, ask: RestoreAsk) -> str:
     text = f"{verb} {goal.arrangement.title()}"
     if parts:
         text += ": " + ", ".join(parts)
+    for r in ask.asked:
+        text += f"; and, as asked, {r}"
     for rule in goal.rules:
         text += f"; {rule.object_id} goes with its kind ({rule.because})"
     for u in goal.unknown:
@@ -216,11 +218,13 @@ def restore_clause(
     *,
     clearance: float | None = None,
     repair: Repair | None = None,
+    ask: RestoreAsk | None = None,
 ) -> RestoreClause | ParsedClause | None:
     """The restore clause of an instruction (a refusal's clause carries ``error``), or None
-    when the instruction is no restore request."""
+    when the instruction is no restore request (``ask``: its reading, when already read)."""
     table = memory.of_table(scene)
-    ask = read_request(text, scene, memory)
+    if ask is None:
+        ask = read_request(text, scene, memory)
     if ask is None:
         return None
     if ask.error:
@@ -252,6 +256,7 @@ def restore_clause(
         extra_rules=extra,
         repair=repair,
         leave=ask.leave,
+        asked=ask.asked,
     )
     if isinstance(goal, Refusal):
         return RestoreClause(text=text, error=goal.reason, ask=ask)
@@ -292,6 +297,61 @@ def _not_onto(goal: RestoreGoal, scene: Scene, ask: RestoreAsk) -> str | None:
     return None
 
 
+# "put everything back, and put my mug in front of the water pot", "put it all back like
+# last time, but the nail clippers go in the tray", "..., then put the remote ...".
+_AND_MORE = re.compile(
+    r"^(?P<head>.*?\b(?:everything|it all|all|things|stuff)\b.*?)(?:\s*,\s*|\s+)"
+    r"(?P<join>and then|then|and|but)\s+(?P<tail>.+)$",
+    re.IGNORECASE,
+)
+# "the toy car goes with the playdough": a placement said as where it goes.
+_GOES = re.compile(
+    r"^(?:(?:the|my|your|our)\s+)?(?P<what>.+?)\s+(?:goes|go|belongs?|should go)\s+"
+    r"(?P<where>.+)$",
+    re.IGNORECASE,
+)
+
+
+def _restore_and_more(
+    text: str, scene: Scene, memory: PreferenceMemory, parse
+) -> ParsedInstruction | None:
+    """A restore of the table with a placement of its own besides ("put everything back,
+    and put the marker pen behind the pruners"), or None where the text is not one.
+
+    The placement is read by the ordinary reader; what it moves is out of the restore.
+    "and" / "but": one step whose goal holds both; "then": the restore, then the placement.
+    """
+    m = _AND_MORE.match(text.strip())
+    if m is None:
+        return None
+    head, join, tail = m.group("head"), m.group("join").lower(), m.group("tail")
+    ask = read_request(head, scene, memory)
+    if ask is None or ask.error or ask.objects is not None:
+        return None
+    goes = _GOES.match(tail)
+    if goes is not None and not re.match(r"^(put|place|move|set|stand|lay)\b", tail, re.I):
+        where = re.sub(r"^with\b", "next to", goes.group("where").strip(), flags=re.I)
+        tail = f"put the {goes.group('what')} {where}"
+    more = parse(tail, scene)
+    if not more.clauses or not all(c.relations and not c.error for c in more.clauses):
+        return None
+    moved = tuple(dict.fromkeys(i for c in more.clauses for i in c.moved))
+    if not moved:
+        return None
+    ask = replace(ask, leave=tuple(dict.fromkeys((*ask.leave, *moved))))
+    if join.endswith("then"):
+        first = restore_clause(head, scene, memory, ask=ask)
+        if first is None:
+            return None
+        return ParsedInstruction(text=text, clauses=(first, *more.clauses))
+    relations = tuple(r for c in more.clauses for r in c.relations)
+    ask = replace(ask, text=text, asked=relations)
+    clause = restore_clause(text, scene, memory, ask=ask)
+    if clause is None:
+        return None
+    return ParsedInstruction(text=text, clauses=(clause,))
+
+
 def with_memory(
     parse: Callable[[str, Scene], ParsedInstruction], memory: PreferenceMemory
 ) -> Callable[[str, Scene], ParsedInstruction]:
@@ -301,6 +361,10 @@ def with_memory(
         parsed = parse(text, scene)
         if parsed.clauses and all(c.relations and not c.error for c in parsed.clauses):
             return parsed
+        mixed = _restore_and_more(text, scene, memory, parse)
+        if mixed is not None:
+            memory.last_clause = mixed.clauses[0]
+            return mixed
         clause = restore_clause(text, scene, memory)
         memory.last_clause = clause
         if clause is None:
@@ -327,7 +391,8 @@ class MemoryPlanner:
         hit = self._rebuilt.get(key)
         if hit is not None and hit[0] is request.scene:
             return hit[1]
-        again = restore_clause(request.clause, request.scene, self.memory, repair=repair)
+        ask = getattr(request.parsed, "ask", None)
+        again = restore_clause(request.clause, request.scene, self.memory, repair=repair, ask=ask)
         if len(self._rebuilt) > 64:
             self._rebuilt.clear()
         self._rebuilt[key] = (request.scene, again)

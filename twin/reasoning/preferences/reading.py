@@ -23,6 +23,7 @@ from twin.reasoning.language.lexicon import CATEGORY_WORDS, COLOR_ALIASES, TAXON
 from twin.reasoning.language.mentions import singular_forms
 from twin.reasoning.language.spelling import is_english
 from twin.reasoning.language.tokens import TEXT_SPEAK
+from twin.relations import Relation
 from twin.scene import ObjectState, Scene
 
 # Which arrangement: the most recent, the last of a day, the one of a name.
@@ -82,6 +83,10 @@ class RestoreAsk:
     # (objects, support) the words say they go back on or in ("the markers back in their
     # box"): the goal must put them there (the support itself is not moved for it).
     onto: tuple[tuple[tuple[str, ...], str], ...] = ()
+    # Relations the same instruction asks besides the restore, in the same step ("put
+    # everything back, and put my mug in front of the water pot"): the goal places their
+    # first object so that they hold (it is out of the restore itself).
+    asked: tuple[Relation, ...] = ()
 
 
 # Slips of the hand in restore words, word for word (the reader's text-speak besides):
