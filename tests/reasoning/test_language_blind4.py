@@ -195,3 +195,26 @@ def test_corrections_and_references(scenes, scene, text, want):
 )
 def test_corrections_still_refused(scenes, scene, text):
     assert _refused(text, scenes[scene])
+
+
+def test_where_it_was_is_the_support_the_last_step_took_it_from(scenes):
+    sewing = scenes["sewing_table"]
+    parsed = parse_instruction(
+        "put the wool from the tin onto the blue fabric, then put the thimble where it was", sewing
+    )
+    assert [c.error for c in parsed.clauses] == [None, None]
+    assert [r.to_list() for r in parsed.clauses[1].relations] == [["on", "thimble", "button_tin"]]
+    # Where it stood on the table has no SPEC relation: refused.
+    assert _refused("put the thimble next to the tin, then put the spool where it was", sewing)
+
+
+def test_a_false_start_and_two_names_of_one_object(scenes):
+    bench = scenes["garage_workbench"]
+    text = (
+        "ok so um, the knife thing, the box cutter? yeah put that... put it in the toolbox, "
+        "no actually, just put it behind the tape measure"
+    )
+    got, _ = _one(text, bench)
+    assert got == [["behind", "utility_knife", "tape_measure"]]
+    # Two names of two objects: "it" is not read as either.
+    assert _refused("the hammer, the box cutter? put it behind the tape measure", bench)

@@ -199,16 +199,66 @@ def _pointed(ws: list[str]) -> list[str] | None:
     return ws[k:]
 
 
-def _asides_apart(pieces: list[list[str]]) -> list[list[str]]:
+def _one_object(np: list[str], nouns: Nouns) -> str | None:
+    """The id of the one object a noun phrase names here ("the knife thing": the knife),
+    else None."""
+    if np[-1:] == ["thing"] and len(np) > 2:
+        np = np[:-1]
+    if not tokens.bare_np(np):
+        return None
+    try:
+        m = ground(np, nouns)
+    except ClauseError:
+        return None
+    return m.objects[0].id if len(m.objects) == 1 and not m.plural else None
+
+
+def _same_object(np: list[str], nouns: Nouns) -> list[str] | None:
+    """ "the knife thing, the box cutter": noun phrases side by side that name one object
+    (each grounded alone): the last of them; None where they name several or none."""
+    if "," not in np:
+        return np
+    parts, part = [], []
+    for w in [*np, ","]:
+        if w == ",":
+            if part:
+                parts.append(part)
+            part = []
+        else:
+            part.append(w)
+    ids = {_one_object(p, nouns) for p in parts}
+    return parts[-1] if len(ids) == 1 and None not in ids else None
+
+
+def _false_start(ws: list[str], nxt: list[str] | None) -> bool:
+    """ "yeah put that... put it in the toolbox": a verb and its object, then the same
+    said again in full (the next piece places "it")."""
+    said = [w for w in ws if (w not in lexicon.FILLER or w == "that") and w != ","]
+    if nxt is None or len(said) != 2 or said[0] not in lexicon.PLACE_VERBS:
+        return False
+    if said[1] not in ("that", "it", "this"):
+        return False
+    k = _first_word(nxt)
+    return nxt[k : k + 1] == [said[0]] and nxt[k + 1 : k + 2] == ["it"] and tokens.places(nxt)
+
+
+def _asides_apart(pieces: list[list[str]], nouns: Nouns | None = None) -> list[list[str]]:
     """A sentence that points at an object stands for the next one's first "it" ("See the
     blue pot? Move it behind ..." reads "move the blue pot behind ..."); a story before
     ", so" or "anyway" or a colon, when what follows places, is a remark."""
     out: list[list[str]] = []
+    pieces = [
+        ws
+        for k, ws in enumerate(pieces)
+        if not _false_start(ws, pieces[k + 1] if k + 1 < len(pieces) else None)
+    ]
     i = 0
     while i < len(pieces):
         ws = pieces[i]
         nxt = pieces[i + 1] if i + 1 < len(pieces) else None
         np = _pointed(ws)
+        if np is not None and nouns is not None:
+            np = _same_object(np, nouns)
         if np is not None and nxt is not None and tokens.places(nxt):
             pro = [k for k, w in enumerate(nxt) if w in ("it", "them")]
             if pro:
@@ -390,6 +440,34 @@ def _spelt(
     return out, said
 
 
+_WHERE_IT_WAS = (
+    ("back", "where", "it", "was"), ("where", "it", "was"), ("where", "it", "used", "to", "be"),
+    ("back", "where", "it", "came", "from"), ("where", "it", "came", "from"),
+)  # fmt: skip
+
+
+def _where_it_was(
+    ws: list[str], scene: Scene, ctx: Context, was: dict[str, str | None]
+) -> list[str]:
+    """ "..., then put the thimble where it was": "it" is what the last step moved, and
+    where it was is the support it rested on before that step ("in the tin"). Left as it
+    is (and refused: no relation for "where") where it stood on the table, or "it" is not
+    one object the last step moved."""
+    for phrase in _WHERE_IT_WAS:
+        n = len(phrase)
+        at = next((i for i in range(len(ws) - n + 1) if tuple(ws[i : i + n]) == phrase), None)
+        if at is None:
+            continue
+        if len(ctx.targets) != 1 or ctx.targets[0] not in was:
+            return ws
+        under = was[ctx.targets[0]]
+        if under is None or not scene.has(under):
+            return ws
+        prep = "in" if scene.get(under).container else "on"
+        return [*ws[:at], prep, "the", *under.split("_"), *ws[at + n :]]
+    return ws
+
+
 def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
     """Split an instruction into clauses and read each one's SPEC relations.
 
@@ -415,9 +493,10 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
     if not pieces:
         why = f"I did not understand where to put things in '{text}'"
         return ParsedInstruction(text=text, clauses=(ParsedClause(text=text, error=why),))
-    pieces = _remarks_around(_remarks_apart(_asides_apart(pieces)), nouns)
+    pieces = _remarks_around(_remarks_apart(_asides_apart(pieces, nouns)), nouns)
     pieces, slips = _spelt(pieces, nouns)
     steps = [ws for ws in pieces if not _remark(ws) and not _filler(ws)]
+    was: dict[str, str | None] = {}
     for ws in pieces:
         if steps and (_remark(ws) or _filler(ws)):
             # "careful with the eggs!": no step; what it names first is what a later
@@ -434,8 +513,9 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
                     remarked=said,
                 )
             continue
-        clause, reading = _clause(tokens.join(ws), ws, scene, ctx, nouns)
         said = slips.get(id(ws), ())
+        ws = _where_it_was(ws, scene, ctx, was)
+        clause, reading = _clause(tokens.join(ws), ws, scene, ctx, nouns)
         if said and clause.error is None:
             clause = replace(clause, ignored=(*clause.ignored, *said))
         if clauses and _keeps(ws, clause, clauses[-1]):
@@ -445,6 +525,11 @@ def parse_instruction(text: str, scene: Scene) -> ParsedInstruction:
             continue
         clauses.append(clause)
         if reading is not None:
+            # Where each object this clause moves rested before it (for "where it was").
+            now = dict(ctx.resting)
+            for m in clause.moved:
+                if scene.has(m):
+                    was[m] = now[m] if m in now else scene.get(m).on
             refs = tuple(
                 dict.fromkeys(a for r in clause.relations for a in r.args[1:] if scene.has(a))
             )

@@ -396,7 +396,7 @@ def _placement_corrected(ws: list[str]) -> list[str] | None:
     return None
 
 
-def _bare_np(ws: list[str]) -> bool:
+def bare_np(ws: list[str]) -> bool:
     """Words that can only be a noun phrase: a determiner first, then no verb, placement
     phrase, negation, pronoun or joiner."""
     if len(ws) < 2 or ws[0] not in ("the", "a", "an", "that", "this"):
@@ -438,7 +438,7 @@ def _noun_corrected(ws: list[str]) -> list[str]:
         if dets:
             start = dets[-1]
         old, new = ws[start : at - 1], ws[end:stop]
-        if not (_bare_np(old) and _bare_np(new)):
+        if not (bare_np(old) and bare_np(new)):
             return ws
         # Which noun is taken back must be plain: no other noun phrase said before it in
         # the sentence but a generic one it stands beside ("the yellow thing, the onesie");
@@ -474,7 +474,7 @@ def _apposed(ws: list[str]) -> list[str]:
         while stop < len(ws) and ws[stop] not in (",", "."):
             stop += 1
         other = ws[j + 2 : stop]
-        if other[:1] != ["the"] or not _bare_np(other) or other[-1] in ("thing", "one"):
+        if other[:1] != ["the"] or not bare_np(other) or other[-1] in ("thing", "one"):
             continue
         return [*ws[:i], "the", *ws[i + 1 : j], *other[1:], *ws[stop:]]
     return ws
