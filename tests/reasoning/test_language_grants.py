@@ -119,3 +119,21 @@ def test_the_llm_prompt_says_the_grant(picnic):
     assert prompt.schema == PLACEMENT_WITH_ASIDE_SCHEMA
     plain = placement_prompt(scene=picnic, instruction=ASK, clause=ASK, reference=None)
     assert "allows moving aside" not in plain.messages[-1].content
+
+
+def test_the_prompt_gives_a_containers_wall_and_the_oracle_reads_it_back(picnic):
+    # language3 picnic-12 through the LLM path: the basket's 10 mm wall was not in the
+    # prompt, so a model (and the prompt oracle) took the SPEC's default 5 mm and put an
+    # apple over the wall.
+    import json
+
+    from twin.reasoning.prompts import objects_block
+    from twin.testing.prompt_oracle import _objects
+
+    lines = objects_block(picnic.objects).splitlines()
+    basket = next(json.loads(x) for x in lines if json.loads(x)["id"] == "basket")
+    assert basket["wall"] == pytest.approx(0.01)
+    plate = next(json.loads(x) for x in lines if json.loads(x)["id"] == "plate")
+    assert "wall" not in plate
+    back = {o.id: o for o in _objects(lines)}
+    assert back["basket"].wall == pytest.approx(0.01)

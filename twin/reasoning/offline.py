@@ -335,8 +335,9 @@ class OfflinePlanner:
         )
         # Room for the line on the side the others go: the end shifted away from it.
         ideal = Pose2(end.pose.x - d[0] * span, end.pose.y - d[1] * span, end.pose.yaw)
-        # After a check failed on the end's own move, keep more room around its spot.
-        failed = sum(any(f.object_id == end.id for f in found) for found in request.findings)
+        # After a rejected round, keep more room around the end's spot (the rounds' count,
+        # not their findings: a model's path hands back the words of a failure only).
+        failed = len(request.feedback)
         found = freespace.rank(
             scene,
             end.id,

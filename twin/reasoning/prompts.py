@@ -82,6 +82,9 @@ def object_representation(obj: ObjectState) -> dict[str, Any]:
         d["support"] = True
     if obj.container:
         d["container"] = True
+        # Its wall and floor thickness (SPEC): what goes in must lie inside the footprint
+        # shrunk by it, and rests on the floor this high.
+        d["wall"] = _r(obj.wall)
     if obj.stackable is False:
         # Marked in the scene: nothing may rest on it, although its top is flat.
         d["stackable"] = False
@@ -314,7 +317,8 @@ _STACKING = (
     "it, never a wider object on a narrower one; build a tower from the bottom up, and take "
     "off what rests on an object before moving that object (list such moves under "
     '"moved_aside", with why). An object put in a container (container: true) must fit '
-    "inside its rim, with room for the gripper's open fingers."
+    "inside its rim (its box shrunk by its wall, metres), with room for the gripper's open "
+    "fingers."
 )
 
 

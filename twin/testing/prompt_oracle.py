@@ -28,7 +28,7 @@ from twin.reasoning.memory import Experience
 from twin.reasoning.offline import OfflinePlanner
 from twin.reasoning.preferences.rules import rules_from_listing
 from twin.relations import Relation
-from twin.scene import ObjectState, Pose2, Scene, Workspace
+from twin.scene import DEFAULT_WALL, ObjectState, Pose2, Scene, Workspace
 
 _FEEDBACK = re.compile(r"^Your previous answer failed: (.*)\. Answer again", re.S)
 
@@ -66,6 +66,7 @@ def _objects(lines: list[str]) -> tuple[ObjectState, ...]:
                 on=d.get("on"),
                 z=float(d.get("z", 0.0)),
                 container=bool(d.get("container", False)),
+                wall=float(d.get("wall", DEFAULT_WALL)),
                 color=color,
                 stackable=d.get("stackable"),
             )
