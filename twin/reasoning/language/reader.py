@@ -208,7 +208,12 @@ class _Reader:
             while r < len(units) and len(ref_units) < want:
                 if units[r].kind == "np":
                     ref_units.append(units[r])
-                    if want == 2 and ("two" in units[r].words or units[r].words[-1].endswith("s")):
+                    # (Not "between the scissors and ...": one object whose label is plural.)
+                    if want == 2 and (
+                        "two" in units[r].words
+                        or units[r].words[-1].endswith("s")
+                        and len(self._any_of(units[r])) != 1
+                    ):
                         r += 1
                         break  # "between the two mugs", "between the other two"
                 elif units[r].kind != "conj":
@@ -331,9 +336,21 @@ class _Reader:
         at the side said, each left of the next; neighbours must differ clearly (SIZE_RATIO),
         else a refusal naming the two."""
         word, side, attr, np = ws[1], ws[2], ws[3], ws[4:]
-        m = self._ground(Unit("np", np))
-        objs = list(m.objects)
-        if not m.plural or len(objs) < 2:
+        # "the bottles and the toothpaste": each noun phrase grounded, all in one line.
+        groups, part = [], []
+        for w in [*np, "and"]:
+            if w in ("and", ","):
+                if part:
+                    groups.append(part)
+                part = []
+            else:
+                part.append(w)
+        objs, plural = [], len(groups) > 1
+        for g in groups:
+            m = self._ground(Unit("np", g))
+            plural |= m.plural
+            objs += [o for o in m.objects if o not in objs]
+        if not plural or len(objs) < 2:
             raise ClauseError(f"'{' '.join(np)}': a line needs at least two objects")
         sign = lexicon.SIZES[word][1]
         if attr == "length" and all(o.height > o.length for o in objs):
@@ -588,7 +605,17 @@ class _Reader:
             if len(refs) >= want:
                 break
             u = after[k]
-            m = u.mention or self._ground(u)
+            try:
+                m = u.mention or self._ground(u)
+            except ClauseError:
+                # "take the chalk off the fabric" of two fabrics: the one it lies on.
+                under = {self._rests_on(t) for t in targets}
+                if phrase.kind not in ("off", "from") or not targets or len(under) != 1:
+                    raise
+                (below,) = under
+                if below is None or below not in self._any_of(u):
+                    raise
+                m = Mention(" ".join(u.words), (self.scene.get(below),))
             u.mention = m
             if m.pronoun:
                 found = self._bind_reference(m, targets, earlier, phrase)
