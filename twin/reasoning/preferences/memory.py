@@ -122,6 +122,25 @@ def out_of_place(scene: Scene, table: Sequence[Arrangement]) -> list[str]:
     return out
 
 
+def homes_of(table: Sequence[Arrangement]) -> dict[str, str | None]:
+    """What each remembered object of this table stood on (None: the table), newest record."""
+    out: dict[str, str | None] = {}
+    for a in reversed(table):
+        for o in a.objects:
+            out.setdefault(o.id, o.on)
+    return out
+
+
+def absent_objects(scene: Scene, table: Sequence[Arrangement]) -> list:
+    """Remembered objects of this table that are not on it now (newest record of each)."""
+    out: dict[str, object] = {}
+    for a in reversed(table):
+        for o in a.objects:
+            if not scene.has(o.id) and o.id not in out:
+                out[o.id] = o
+    return list(out.values())
+
+
 def reading_words(goal: RestoreGoal, scene: Scene, ask: RestoreAsk) -> str:
     """The reading in words: "restoring 'work mode' of 2026-12-14: mug right of laptop, ..."."""
     verb = "restoring" if ask.kind == "restore" else "putting back as in"
@@ -143,6 +162,8 @@ def reading_words(goal: RestoreGoal, scene: Scene, ask: RestoreAsk) -> str:
     text = f"{verb} {goal.arrangement.title()}"
     if parts:
         text += ": " + ", ".join(parts)
+    for r in ask.asked:
+        text += f"; and, as asked, {r}"
     for rule in goal.rules:
         text += f"; {rule.object_id} goes with its kind ({rule.because})"
     for u in goal.unknown:
@@ -176,6 +197,20 @@ def memory_json(goal: RestoreGoal, ask: RestoreAsk, reading: str) -> dict:
     }
 
 
+def read_request(text: str, scene: Scene, memory: PreferenceMemory) -> RestoreAsk | None:
+    """The restore / put-away reading of an instruction against this table's memory."""
+    table = memory.of_table(scene)
+    return read_restore(
+        text,
+        scene,
+        names=[a.name for a in table if a.name],
+        today=memory.day(),
+        out_of_place=out_of_place(scene, table),
+        absent=absent_objects(scene, table),
+        homes=homes_of(table),
+    )
+
+
 def restore_clause(
     text: str,
     scene: Scene,
@@ -183,14 +218,13 @@ def restore_clause(
     *,
     clearance: float | None = None,
     repair: Repair | None = None,
+    ask: RestoreAsk | None = None,
 ) -> RestoreClause | ParsedClause | None:
     """The restore clause of an instruction (a refusal's clause carries ``error``), or None
-    when the instruction is no restore request."""
+    when the instruction is no restore request (``ask``: its reading, when already read)."""
     table = memory.of_table(scene)
-    names = [a.name for a in table if a.name]
-    ask = read_restore(
-        text, scene, names=names, today=memory.day(), out_of_place=out_of_place(scene, table)
-    )
+    if ask is None:
+        ask = read_request(text, scene, memory)
     if ask is None:
         return None
     if ask.error:
@@ -221,9 +255,14 @@ def restore_clause(
         clearance=clearance if clearance is not None else ROUND_CLEARANCES[0],
         extra_rules=extra,
         repair=repair,
+        leave=ask.leave,
+        asked=ask.asked,
     )
     if isinstance(goal, Refusal):
         return RestoreClause(text=text, error=goal.reason, ask=ask)
+    wrong_place = _not_onto(goal, scene, ask)
+    if wrong_place:
+        return RestoreClause(text=text, error=wrong_place, ask=ask, goal=goal)
     if ask.kind == "put-away":
         unknown = [u for u in goal.unknown if u.object_id in (ask.objects or ())]
         if unknown:
@@ -240,6 +279,79 @@ def restore_clause(
     return RestoreClause(text=text, relations=goal.relations, moved=goal.moved, ask=ask, goal=goal)
 
 
+def _not_onto(goal: RestoreGoal, scene: Scene, ask: RestoreAsk) -> str | None:
+    """Why the goal does not put the objects where the words said they go back ("the
+    markers back in their box"), or None."""
+    ends = {m.id: m.on for m in goal.placements}
+    for riders, support in ask.onto:
+        for oid in riders:
+            if oid in (u.object_id for u in goal.unknown):
+                continue  # named apart: "I don't know where ... belongs"
+            on = ends.get(oid, scene.get(oid).on if scene.has(oid) else None)
+            if on != support:
+                where = f"on {on}" if on else "on the table"
+                return (
+                    f"you said {oid} goes back on {support}, but the memory puts it {where}: "
+                    f"say 'put {oid} on {support}' to put it there"
+                )
+    return None
+
+
+# "put everything back, and put my mug in front of the water pot", "put it all back like
+# last time, but the nail clippers go in the tray", "..., then put the remote ...".
+_AND_MORE = re.compile(
+    r"^(?P<head>.*?\b(?:everything|it all|all|things|stuff)\b.*?)(?:\s*,\s*|\s+)"
+    r"(?P<join>and then|then|and|but)\s+(?P<tail>.+)$",
+    re.IGNORECASE,
+)
+# "the toy car goes with the playdough": a placement said as where it goes.
+_GOES = re.compile(
+    r"^(?:(?:the|my|your|our)\s+)?(?P<what>.+?)\s+(?:goes|go|belongs?|should go)\s+"
+    r"(?P<where>.+)$",
+    re.IGNORECASE,
+)
+
+
+def _restore_and_more(
+    text: str, scene: Scene, memory: PreferenceMemory, parse
+) -> ParsedInstruction | None:
+    """A restore of the table with a placement of its own besides ("put everything back,
+    and put the marker pen behind the pruners"), or None where the text is not one.
+
+    The placement is read by the ordinary reader; what it moves is out of the restore.
+    "and" / "but": one step whose goal holds both; "then": the restore, then the placement.
+    """
+    m = _AND_MORE.match(text.strip())
+    if m is None:
+        return None
+    head, join, tail = m.group("head"), m.group("join").lower(), m.group("tail")
+    ask = read_request(head, scene, memory)
+    if ask is None or ask.error or ask.objects is not None:
+        return None
+    goes = _GOES.match(tail)
+    if goes is not None and not re.match(r"^(put|place|move|set|stand|lay)\b", tail, re.I):
+        where = re.sub(r"^with\b", "next to", goes.group("where").strip(), flags=re.I)
+        tail = f"put the {goes.group('what')} {where}"
+    more = parse(tail, scene)
+    if not more.clauses or not all(c.relations and not c.error for c in more.clauses):
+        return None
+    moved = tuple(dict.fromkeys(i for c in more.clauses for i in c.moved))
+    if not moved:
+        return None
+    ask = replace(ask, leave=tuple(dict.fromkeys((*ask.leave, *moved))))
+    if join.endswith("then"):
+        first = restore_clause(head, scene, memory, ask=ask)
+        if first is None:
+            return None
+        return ParsedInstruction(text=text, clauses=(first, *more.clauses))
+    relations = tuple(r for c in more.clauses for r in c.relations)
+    ask = replace(ask, text=text, asked=relations)
+    clause = restore_clause(text, scene, memory, ask=ask)
+    if clause is None:
+        return None
+    return ParsedInstruction(text=text, clauses=(clause,))
+
+
 def with_memory(
     parse: Callable[[str, Scene], ParsedInstruction], memory: PreferenceMemory
 ) -> Callable[[str, Scene], ParsedInstruction]:
@@ -249,6 +361,10 @@ def with_memory(
         parsed = parse(text, scene)
         if parsed.clauses and all(c.relations and not c.error for c in parsed.clauses):
             return parsed
+        mixed = _restore_and_more(text, scene, memory, parse)
+        if mixed is not None:
+            memory.last_clause = mixed.clauses[0]
+            return mixed
         clause = restore_clause(text, scene, memory)
         memory.last_clause = clause
         if clause is None:
@@ -275,7 +391,8 @@ class MemoryPlanner:
         hit = self._rebuilt.get(key)
         if hit is not None and hit[0] is request.scene:
             return hit[1]
-        again = restore_clause(request.clause, request.scene, self.memory, repair=repair)
+        ask = getattr(request.parsed, "ask", None)
+        again = restore_clause(request.clause, request.scene, self.memory, repair=repair, ask=ask)
         if len(self._rebuilt) > 64:
             self._rebuilt.clear()
         self._rebuilt[key] = (request.scene, again)

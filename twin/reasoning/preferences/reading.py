@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import datetime as _dt
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from twin.reasoning.language.lexicon import (
@@ -27,6 +27,9 @@ from twin.reasoning.language.lexicon import (
     is_colour,
 )
 from twin.reasoning.language.mentions import singular_forms
+from twin.reasoning.language.spelling import is_english
+from twin.reasoning.language.tokens import TEXT_SPEAK
+from twin.relations import Relation
 from twin.scene import ObjectState, Scene
 
 # Which arrangement: the most recent, the last of a day, the one of a name.
@@ -83,10 +86,30 @@ class RestoreAsk:
     said: str = ""
     # Why it must be refused (None: it can be planned).
     error: str | None = None
+    # Ids the words say to leave where they are ("the phone can stay where it is", "leave
+    # the mug alone"): out of the goal, whatever the memory says of them.
+    leave: tuple[str, ...] = ()
+    # (objects, support) the words say they go back on or in ("the markers back in their
+    # box"): the goal must put them there (the support itself is not moved for it).
+    onto: tuple[tuple[tuple[str, ...], str], ...] = ()
+    # Relations the same instruction asks besides the restore, in the same step ("put
+    # everything back, and put my mug in front of the water pot"): the goal places their
+    # first object so that they hold (it is out of the restore itself).
+    asked: tuple[Relation, ...] = ()
+
+
+# Slips of the hand in restore words, word for word (the reader's text-speak besides):
+# "put teh brushes bak".
+_SLIPS = {
+    **TEXT_SPEAK,
+    "bak": "back", "bck": "back", "bakc": "back", "awy": "away", "aways": "away",
+    "wer": "where", "belogns": "belongs", "belnogs": "belongs",
+}  # fmt: skip
 
 
 def _words(text: str) -> list[str]:
-    return re.findall(r"[a-z0-9]+(?:-[0-9]+)*", text.lower().replace("'s", ""))
+    raw = re.findall(r"[a-z0-9]+(?:-[0-9]+)*", text.lower().replace("'s", ""))
+    return [_SLIPS.get(w, w) for w in raw]
 
 
 def _label_words(o: ObjectState) -> tuple[str, ...]:
@@ -114,7 +137,7 @@ def _day_said(text: str, words: list[str], today: _dt.date | None) -> tuple[str,
     low = " ".join(words)
     if "day before yesterday" in low:
         return (today - _dt.timedelta(days=2)).isoformat(), "the day before yesterday"
-    if "yesterday" in words:
+    if "yesterday" in words or "last night" in low:
         return (today - _dt.timedelta(days=1)).isoformat(), "yesterday"
     for w in ("today", "morning", "afternoon", "tonight", "evening"):
         if w in words and (w == "today" or "this" in words):
@@ -170,6 +193,8 @@ def _name_matches(words: list[str], names: Sequence[str]) -> list[str]:
         # words ("drawing mode": 'drawing', not 'homework mode').
         return whole
     said = {f for w in words for f in _forms(w)}
+    # "every day" for the arrangement called "everyday".
+    said |= {f for a, b in zip(words, words[1:], strict=False) for f in _forms(a + b)}
     out = []
     for name in names:
         parts = [p for p in _words(name) if _content(p) and p not in _WEEKDAYS]
@@ -178,29 +203,83 @@ def _name_matches(words: list[str], names: Sequence[str]) -> list[str]:
     return out
 
 
+def _colour_is(o: ObjectState, colour: str) -> bool:
+    """Whether the object has the colour a word says (``colour_word``'s: "gold" spans bins)."""
+    return getattr(o, "color", None) is not None and colour_fits(o.color, colour)
 
-# "where the tapes go": a relative clause naming a kind's place.
+
+# "where the tapes go": a relative clause naming a kind's place, not what to put back.
 _RELATIVE = re.compile(
     r"\bwhere (the|my|your|our|his|her|their) [\w ]+? (go|goes|belongs?|lives?)\b"
 )
-# Words that start a request as its verb ("stick the lip balms back"), never its noun.
+# Words after a request's verb ("stick the lip balms back": 'stick' is no usb stick).
 _DETERMINERS = frozenset("the my your our his her their these those this that it them".split())
+
+
+# A label word that is also a modal verb, and what follows the verb ("can you", "can stay").
+_MODALS = frozenset({"can", "may"})
+_MODAL_NEXT = frozenset("you i we u it they he she stay stays remain be".split())
 
 # Words for the surface itself ("tidy up the desk"), never an object's head noun.
 _SURFACES = frozenset("table desk counter bench workbench cart vanity shelf".split())
 
 
-def _mentions(words: list[str], scene: Scene) -> tuple[list[list[ObjectState]], list[str]]:
+@dataclass(frozen=True)
+class _Said:
+    """What the words name: groups of objects (one per noun phrase, or per colour of a
+    distributive "the red and the blue paint"), singular or plural, and what they name
+    that is not on the table (a remembered label gone from it, a colour no such object has)."""
+
+    groups: tuple[tuple[ObjectState, ...], ...]
+    numbers: tuple[str, ...]
+    missing: tuple[str, ...] = ()
+    # The index of each group's first word.
+    starts: tuple[int, ...] = ()
+
+
+def _colours_before(words: list[str], i: int) -> list[str]:
+    """The colours said before the noun at ``i``: "red" of "the red paint", "red" and
+    "blue" of "the red and the blue paint" / "red, blue and yellow paints" (distributive)."""
+    out: list[str] = []
+    j = i - 1
+    while j >= 0 and is_colour(words[j]):
+        out.insert(0, colour_word(words[j]))
+        j -= 1
+        while j >= 0 and words[j] == "the":
+            j -= 1
+        if j >= 0 and words[j] in ("and", "or"):
+            j -= 1
+            while j >= 0 and words[j] == "the":
+                j -= 1
+        elif out and j >= 0 and not is_colour(words[j]):
+            break
+    return out
+
+
+def _mentions(
+    words: list[str], scene: Scene, absent: Sequence[ObjectState] = ()
+) -> tuple[list[list[ObjectState]], list[str]]:
+    said = _said(words, scene, absent)
+    return [list(g) for g in said.groups], list(said.numbers)
+
+
+def _said(words: list[str], scene: Scene, absent: Sequence[ObjectState] = ()) -> _Said:
     """Groups of objects the words name (one group per noun phrase), and singular nouns.
 
-    A label is matched longest first ("pen tray" before "pen"); a colour word before it
-    keeps the objects of that colour; a plural keeps them all. Returns the groups and, per
-    group, whether the noun was singular ("s" / "p").
+    A label is matched longest first ("pen tray" before "pen"); colour words before it keep
+    the objects of each colour (one group per colour); a plural keeps them all. ``absent``
+    are remembered objects not on the table now: a noun that names one of them (and nothing
+    on the table) is said back as missing, never widened to the whole table.
     """
     labels: dict[tuple[str, ...], list[ObjectState]] = {}
     for o in scene.objects:
         for key in dict.fromkeys((_label_words(o), (o.id,))):
             labels.setdefault(key, []).append(o)
+    gone: dict[tuple[str, ...], list[ObjectState]] = {}
+    for o in absent:
+        for key in dict.fromkeys((_label_words(o), (o.id,))):
+            if key not in labels:
+                gone.setdefault(key, []).append(o)
     # A label's head noun names it too ("the spoon" for the bar spoon): people drop the
     # modifier. Only where no object's whole label is that word (then that one is meant).
     heads: dict[tuple[str, ...], list[ObjectState]] = {}
@@ -208,10 +287,31 @@ def _mentions(words: list[str], scene: Scene) -> tuple[list[list[ObjectState]], 
         words_ = _label_words(o)
         if len(words_) > 1 and (words_[-1],) not in labels and words_[-1] not in _SURFACES:
             heads.setdefault((words_[-1],), []).append(o)
+    # The last word of a one-word compound label names it too ("the brushes" for the
+    # paintbrushes), where both halves are words and no other label is that word.
+    for o in scene.objects:
+        (*rest, last) = _label_words(o)
+        if rest or len(last) < 8:
+            continue
+        for cut in range(3, len(last) - 3):
+            first, tail = last[:cut], last[cut:]
+            if (tail,) not in labels and is_english(first) and is_english(tail):
+                heads.setdefault((tail,), []).append(o)
+                break
     labels.update(heads)
+    head_only = set(heads)
+    for o in absent:
+        words_ = _label_words(o)
+        head = (words_[-1],)
+        if len(words_) > 1 and head not in labels and words_[-1] not in _SURFACES:
+            gone.setdefault(head, []).append(o)
+    labels.update({k: v for k, v in gone.items() if k not in labels})
+    absent_ids = {o.id for o in absent}
     # Category words ("the toys", "the fruit") name the objects of that category.
     groups: list[list[ObjectState]] = []
     numbers: list[str] = []
+    missing: list[str] = []
+    starts: list[int] = []
     i = 0
     used = [False] * len(words)
     keys = sorted(labels, key=len, reverse=True)
@@ -232,26 +332,44 @@ def _mentions(words: list[str], scene: Scene) -> tuple[list[list[ObjectState]], 
             i += 1
             continue
         key, n = hit
-        if i == 0 and key in heads and words[n : n + 1] and words[n] in _DETERMINERS:
-            # A head noun first and a determiner after it: the request's verb.
-            i += 1
+        after = words[i + n] if i + n < len(words) else ""
+        if key[-1] in _MODALS and after in _MODAL_NEXT:
+            i += 1  # "can you ...": the verb, not the primer can
+            continue
+        if i == 0 and key in head_only and after in _DETERMINERS:
+            i += 1  # a head noun first and a determiner after it: the request's verb
             continue
         objs = list(labels[key])
-        plural = words[i + n - 1] != key[-1]
-        colour = words[i - 1] if i > 0 and is_colour(words[i - 1]) else None
-        if colour is not None:
-            said_colour = colour_word(colour)
-            objs = [
-                o
-                for o in objs
-                if getattr(o, "color", None) is not None and colour_fits(o.color, said_colour)
-            ] or objs
+        if key not in head_only and after and any((f,) in head_only for f in _forms(after)):
+            # "the paint pots": the second noun says what the paints are, no other object.
+            n += 1
+            plural = (after,) not in head_only
+        else:
+            plural = words[i + n - 1] != key[-1]
         for k in range(i, i + n):
             used[k] = True
-        groups.append(objs)
-        numbers.append("p" if plural or words[i - 1 : i] in (["all"], ["both"]) else "s")
+        number = "p" if plural or words[i - 1 : i] in (["all"], ["both"]) else "s"
+        if all(o.id in absent_ids for o in objs):
+            missing.append(f"the {' '.join(key)}")
+            i += n
+            continue
+        colours = _colours_before(words, i) if n == 1 or key != (objs[0].id,) else []
+        if not colours:
+            groups.append(objs)
+            numbers.append(number)
+            starts.append(i)
+        for colour in colours:
+            # One group per colour said ("the red and the blue paint": a red one and a blue
+            # one); a colour that none of them has names nothing here.
+            mine = [o for o in objs if _colour_is(o, colour)]
+            if not mine:
+                missing.append(f"the {colour} {' '.join(key)}")
+                continue
+            groups.append(mine)
+            numbers.append(number)
+            starts.append(i)
         i += n
-    return groups, numbers
+    return _Said(tuple(tuple(g) for g in groups), tuple(numbers), tuple(missing), tuple(starts))
 
 
 def _category_objects(words: list[str], scene: Scene) -> list[ObjectState] | None:
@@ -268,6 +386,52 @@ def _category_objects(words: list[str], scene: Scene) -> list[ObjectState] | Non
     return None
 
 
+# Words that say what to leave where it is, and where the phrase after "leave" ends.
+_STAY = frozenset("stay stays remain remains".split())
+_STAY_AUX = frozenset("can may could should will is are fine".split())
+_LEAVE = (("leave",), ("leaving",), ("don", "t", "touch"), ("do", "not", "touch"),
+          ("don", "t", "move"), ("do", "not", "move"), ("except",), ("apart", "from"),
+          ("other", "than"), ("but", "not"))  # fmt: skip
+_LEAVE_END = frozenset(
+    "alone be where wherever as and but please thanks then it is are cheers thank".split()
+)
+# Words before a support the objects go back on or in.
+_INTO = frozenset("in on into onto inside".split())
+_POSSESSIVE = frozenset("its their his her my the your our".split())
+# A partial restore with no verb: "just the razors", "only the glasses case, please".
+_ONLY = re.compile(r"^\W*(?:(?:ok|okay|so|and|oh)\W+)?(?:just|only)\b")
+
+
+def _left_alone(text: str) -> tuple[list[str], list[str]]:
+    """(the words of the request, the words of what it says to leave where it is)."""
+    keep: list[str] = []
+    leave: list[str] = []
+    for seg in re.split(r"[,.;!?]+|\s-+\s", text.lower()):
+        ws = _words(seg)
+        stay = [k for k, w in enumerate(ws) if w in _STAY]
+        if stay and not any(w in ("back", "away") for w in ws):
+            # "the phone can stay where it is": what comes before the verb stays.
+            k = stay[0]
+            leave += [w for w in ws[:k] if w not in _STAY_AUX]
+            continue
+        out: list[str] = []
+        k = 0
+        while k < len(ws):
+            trig = next((t for t in _LEAVE if tuple(ws[k : k + len(t)]) == t), None)
+            if trig is None:
+                out.append(ws[k])
+                k += 1
+                continue
+            k += len(trig)
+            while k < len(ws) and ws[k] not in _LEAVE_END:
+                leave.append(ws[k])
+                k += 1
+            if k < len(ws) and ws[k] == "alone":
+                k += 1
+        keep += out
+    return keep, leave
+
+
 def read_restore(
     text: str,
     scene: Scene,
@@ -275,6 +439,8 @@ def read_restore(
     names: Sequence[str] = (),
     today: _dt.date | None = None,
     out_of_place: Sequence[str] | None = None,
+    absent: Sequence[ObjectState] = (),
+    homes: Mapping[str, str | None] | None = None,
 ) -> RestoreAsk | None:
     """The restore / put-away request of an instruction with no relation, or None.
 
@@ -285,12 +451,18 @@ def read_restore(
         today: The day "yesterday" and "on friday" count from (None: no relative days).
         out_of_place: Ids not where the memory has them (a singular "the apple" that fits
             two objects is still clear when only one of them is out of place).
+        absent: Remembered objects of this table that are not on it now ("put the trowel
+            away" with no trowel here is refused naming it, never read as the whole table).
+        homes: What each remembered object stood on (None: the table), newest record:
+            "their box" is the one the markers went in.
     """
     low = text.lower()
     words = _words(text)
     named = _name_matches(words, names)
-    if not named and not _RESTORE.search(low):
+    only = bool(_ONLY.search(low))
+    if not named and not only and not _RESTORE.search(low) and not _RESTORE.search(" ".join(words)):
         return None
+    request, leave_words = _left_alone(text)
     day = _day_said(text, words, today)
     select, value, said = LATEST, "", "the most recent"
     error = None
@@ -309,12 +481,66 @@ def read_restore(
         )
     # The objects: the nouns said, else the whole table. The nouns of a relative clause
     # ("put it where the tapes go") say where, not what, when others are said too.
-    groups, numbers = _mentions(words, scene)
-    if (rel := _RELATIVE.search(low)) is not None:
-        rest = _words(low[: rel.start()] + " " + low[rel.end() :])
-        outside = _mentions(rest, scene)
-        if outside[0]:
-            groups, numbers = outside
+    said_now = _said(request, scene, absent)
+    if (rel := _RELATIVE.search(" ".join(request))) is not None:
+        joined = " ".join(request)
+        rest = _words(joined[: rel.start()] + " " + joined[rel.end() :])
+        outside = _said(rest, scene, absent)
+        if outside.groups:
+            request, said_now = rest, outside
+    groups, numbers = [list(g) for g in said_now.groups], list(said_now.numbers)
+    if only and not groups and not named and not _RESTORE.search(" ".join(words)):
+        return None
+    leave: list[str] = []
+    for objs in _said(leave_words, scene).groups:
+        leave += [o.id for o in objs if o.id not in leave]
+    # A support said after "back in / on": where the objects before it go, not one to move.
+    onto: list[tuple[tuple[str, ...], str]] = []
+    riders: list[str] = []
+    kept_groups: list[tuple[list[ObjectState], str]] = []
+    for objs, number, start in zip(groups, numbers, said_now.starts, strict=True):
+        prev = request[start - 1] if start >= 1 else ""
+        prev2 = request[start - 2] if start >= 2 else ""
+        into = prev in _INTO or (prev in _POSSESSIVE and prev2 in _INTO)
+        supports = [o for o in objs if o.support or o.container]
+        if not (into and supports):
+            kept_groups.append((objs, number))
+            riders += [o.id for o in objs]
+            continue
+        if not riders:
+            # "put teh brushes bak on the tray" with no brush understood: what goes there is
+            # not known, and the tray is no object to put back.
+            if error is None:
+                error = (
+                    f"I did not understand what goes back {prev2 + ' ' if prev2 in _INTO else ''}"
+                    f"{prev} the {objs[0].label} in '{text}': say which objects"
+                )
+            continue
+        known = [r for r in riders if homes is not None and r in homes]
+        fits = [o for o in supports if all(homes[r] == o.id for r in known)] if known else supports
+        if len(fits) == 1:
+            onto.append((tuple(riders), fits[0].id))
+        elif error is None:
+            said_noun = f"'{' '.join(request[start - 1 : start + 2])}'"
+            if not fits:
+                where = ", ".join(f"{r} in {homes[r] or 'no support'}" for r in known)
+                error = (
+                    f"{said_noun}: {', '.join(o.id for o in supports)} is not where the memory "
+                    f"has them ({where}): say where they go"
+                )
+            else:
+                error = (
+                    f"{said_noun} could be any of {', '.join(o.id for o in fits)}: say which one"
+                )
+        riders = []
+    groups = [g for g, _ in kept_groups]
+    numbers = [n for _, n in kept_groups]
+    if said_now.missing and error is None:
+        error = (
+            f"{' and '.join(dict.fromkeys(said_now.missing))} "
+            f"{'is' if len(said_now.missing) == 1 else 'are'} not on the table now: "
+            "there is nothing to put back"
+        )
     objects: tuple[str, ...] | None = None
     kind = "restore"
     if groups:
@@ -339,7 +565,9 @@ def read_restore(
             # "clean up the toys": the whole table's toys are what is tidied.
             objects, kind = None, "restore"
         elif re.search(
-            r"\b(put|place|move|bring) (it|them|this|that|these|those) (back|away)", low
+            r"\b(put|place|move|bring) (it|them|this|that|these|those) (back|away)"
+            r"(?! (?:like|the way|how|as (?:it|they) (?:was|were)))",
+            low,
         ):
             if error is None:
                 error = (
@@ -360,6 +588,16 @@ def read_restore(
             error = f"no remembered arrangement is called '{said_name}'" + (
                 f" (the named ones: {', '.join(repr(n) for n in names)})" if names else ""
             )
+    if objects is not None:
+        objects = tuple(i for i in objects if i not in leave)
     return RestoreAsk(
-        text=text, kind=kind, objects=objects, select=select, value=value, said=said, error=error
+        text=text,
+        kind=kind,
+        objects=objects,
+        select=select,
+        value=value,
+        said=said,
+        error=error,
+        leave=tuple(leave),
+        onto=tuple(onto),
     )
