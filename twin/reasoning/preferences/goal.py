@@ -41,6 +41,9 @@ from twin.verification.margin import margin_check
 # An object within these of its remembered place (shifted) is left where it is.
 KEEP_DISTANCE = 0.015
 KEEP_TURN_DEG = 20.0
+# An object the words name ("just the razors") that stands farther than this from its
+# remembered place is put back there, even where its few remembered relations hold.
+NAMED_KEEP_DISTANCE = 0.05
 # A remembered neighbour relation is part of the goal only with this margin to the SPEC's
 # thresholds (45 deg, 0.15 m), so that the relation the memory shows is the one meant.
 NEIGHBOUR_MAX_GAP = 0.11
@@ -382,10 +385,15 @@ def build_goal(
         if same_support and near and turn <= KEEP_TURN_DEG:
             kept.append(oid)
             continue
-        if same_support and on is None and rels and all(holds(scene, r) for r in rels):
-            # Already standing in every remembered relation: no need to move it.
-            kept.append(oid)
-            continue
+        named_far = (
+            scope is not None
+            and math.hypot(cur.pose.x - pose.x, cur.pose.y - pose.y) > NAMED_KEEP_DISTANCE
+        )
+        if same_support and on is None and rels and not named_far:
+            if all(holds(scene, r) for r in rels):
+                # Already standing in every remembered relation: no need to move it.
+                kept.append(oid)
+                continue
         moving.append(oid)
         final[oid] = ghost
     # Rules: unseen objects on their kind's support or with their kind.

@@ -17,7 +17,7 @@ from __future__ import annotations
 import datetime as _dt
 import re
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from twin.reasoning.language.lexicon import CATEGORY_WORDS, COLOR_ALIASES, TAXONOMY, color_name
 from twin.reasoning.language.mentions import singular_forms
@@ -309,6 +309,13 @@ def _said(words: list[str], scene: Scene, absent: Sequence[ObjectState] = ()) ->
         if key[-1] in _MODALS and after in _MODAL_NEXT:
             i += 1  # "can you ...": the verb, not the primer can
             continue
+        if (
+            key in head_only
+            and (i == 0 or words[i - 1] in ("and", "then"))
+            and (after in _POSSESSIVE or after in ("a", "an", "these", "those", "them", "it"))
+        ):
+            i += 1  # "stick the lip balms back": the verb, not the USB stick
+            continue
         objs = list(labels[key])
         if key not in head_only and after and any((f,) in head_only for f in _forms(after)):
             # "the paint pots": the second noun says what the paints are, no other object.
@@ -370,6 +377,43 @@ _INTO = frozenset("in on into onto inside".split())
 _POSSESSIVE = frozenset("its their his her my the your our".split())
 # A partial restore with no verb: "just the razors", "only the glasses case, please".
 _ONLY = re.compile(r"^\W*(?:(?:ok|okay|so|and|oh)\W+)?(?:just|only)\b")
+
+
+_THINGS = re.compile(r"\b(?:the|my|your|our|his|her)\s+([a-z]+)\s+(?:things|stuff|bits|kit|gear)\b")
+
+
+def _things_of(
+    words: list[str], scene: Scene, homes: Mapping[str, str | None] | None
+) -> list[ObjectState]:
+    """ "the paint things": the objects whose label says paint (the paint box, the
+    paintbrushes) and those that stood on the same support with them (the water cup on the
+    art tray); none where the word names fewer than two labels ("my craft things")."""
+    m = _THINGS.search(" ".join(words))
+    if m is None:
+        return []
+    word = m.group(1)
+    forms = _forms(word)
+
+    def says(o: ObjectState) -> bool:
+        ws = _label_words(o)
+        if forms & set(ws):
+            return True
+        return len(ws) == 1 and ws[0].startswith(word) and is_english(ws[0][len(word) :])
+
+    members = [o for o in scene.objects if says(o)]
+    if len(members) < 2:
+        # "my craft things" with one craft knife: the things of the whole table.
+        return []
+    homes = homes or {}
+    places = {homes.get(o.id) for o in members if o.id in homes}
+    if len(places) == 1 and None not in places:
+        (place,) = places
+        members += [
+            o
+            for o in scene.objects
+            if homes.get(o.id) == place and o not in members and scene.has(place)
+        ]
+    return members
 
 
 def _left_alone(text: str) -> tuple[list[str], list[str]]:
@@ -452,6 +496,10 @@ def read_restore(
     # The objects: the nouns said, else the whole table.
     said_now = _said(request, scene, absent)
     groups, numbers = [list(g) for g in said_now.groups], list(said_now.numbers)
+    kit = _things_of(request, scene, homes)
+    if kit:
+        groups, numbers = [*groups, kit], [*numbers, "p"]
+        said_now = replace(said_now, starts=(*said_now.starts, 0))
     if only and not groups and not named and not _RESTORE.search(" ".join(words)):
         return None
     leave: list[str] = []
