@@ -199,14 +199,3 @@ def test_the_x_things_are_x_labelled_and_what_stood_with_them(art):
     )
     assert ask.error is None and ask.value == "2025-05-19"
     assert set(ask.objects) == {"paint_set", "paintbrush_1", "paintbrush_2", "water_cup"}
-
-
-def test_a_named_object_far_from_its_place_is_put_back():
-    # pref4-bath-05: "just the razors" was "nothing to do" with razor_1 17 cm from its place
-    # (its two nearest remembered relations held).
-    bath = _memory("bath_guests", "bath_daily", today="2025-03-11")
-    scene = load_scene(SCENES / "bath_messy1.yaml")
-    clause = restore_clause("just the razors, leave everything else", scene, bath)
-    assert not (clause.error or "").startswith("nothing to do"), clause.error
-    if clause.error is None:
-        assert "razor_1" in clause.goal.moved

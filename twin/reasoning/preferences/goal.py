@@ -41,9 +41,6 @@ from twin.verification.margin import margin_check
 # An object within these of its remembered place (shifted) is left where it is.
 KEEP_DISTANCE = 0.015
 KEEP_TURN_DEG = 20.0
-# An object the words name ("just the razors") that stands farther than this from its
-# remembered place is put back there, even where its few remembered relations hold.
-NAMED_KEEP_DISTANCE = 0.05
 # A remembered neighbour relation is part of the goal only with this margin to the SPEC's
 # thresholds (45 deg, 0.15 m), so that the relation the memory shows is the one meant.
 NEIGHBOUR_MAX_GAP = 0.11
@@ -385,15 +382,10 @@ def build_goal(
         if same_support and near and turn <= KEEP_TURN_DEG:
             kept.append(oid)
             continue
-        named_far = (
-            scope is not None
-            and math.hypot(cur.pose.x - pose.x, cur.pose.y - pose.y) > NAMED_KEEP_DISTANCE
-        )
-        if same_support and on is None and rels and not named_far:
-            if all(holds(scene, r) for r in rels):
-                # Already standing in every remembered relation: no need to move it.
-                kept.append(oid)
-                continue
+        if same_support and on is None and rels and all(holds(scene, r) for r in rels):
+            # Already standing in every remembered relation: no need to move it.
+            kept.append(oid)
+            continue
         moving.append(oid)
         final[oid] = ghost
     # Rules: unseen objects on their kind's support or with their kind.
@@ -428,17 +420,20 @@ def build_goal(
         ghosts.append(final[oid])
 
     # Placements the words asked besides: the first object of each relation, near (on) its
-    # reference, searched like the others with that relation to hold.
+    # reference, searched like the others with its relations to hold.
+    asked_ids: set[str] = set()
     for rel in asked:
         oid, ref = rel.args[0], rel.args[-1]
-        if not (scene.has(oid) and scene.has(ref)) or oid in final:
+        if not (scene.has(oid) and scene.has(ref)) or (oid in final and oid not in asked_ids):
             return Refusal(f"'{rel}' names an object that is not on the table or moves twice")
         relations.append(rel)
+        if oid in final:
+            continue  # placed for an earlier relation of it: this one holds too
+        asked_ids.add(oid)
         target = final_pose(ref)
         on = ref if rel.name == "on" else None
-        final[oid] = scene.get(oid).moved(
-            Pose2(target.pose.x, target.pose.y, scene.get(oid).pose.yaw), on=on
-        )
+        cur = scene.get(oid)
+        final[oid] = cur.moved(Pose2(target.pose.x, target.pose.y, cur.pose.yaw), on=on)
         moving.append(oid)
         ghosts.append(final[oid])
 

@@ -26,8 +26,15 @@ from twin.plan import (
 from twin.reasoning import freespace
 from twin.reasoning.preferences.arrangement import Arrangement, scene_file_arrangement
 from twin.reasoning.preferences.goal import Repair, RestoreGoal, build_goal
-from twin.reasoning.preferences.reading import LATEST, NAME, RestoreAsk, read_restore
+from twin.reasoning.preferences.reading import (
+    LATEST,
+    NAME,
+    RestoreAsk,
+    named_groups,
+    read_restore,
+)
 from twin.reasoning.preferences.rules import Rule
+from twin.relations import Relation
 from twin.scene import Pose2, Scene
 
 # An arrangement is of this table when it holds at least this share of today's objects.
@@ -329,10 +336,24 @@ def _restore_and_more(
     if ask is None or ask.error or ask.objects is not None:
         return None
     goes = _GOES.match(tail)
+    more = None
     if goes is not None and not re.match(r"^(put|place|move|set|stand|lay)\b", tail, re.I):
-        where = re.sub(r"^with\b", "next to", goes.group("where").strip(), flags=re.I)
-        tail = f"put the {goes.group('what')} {where}"
-    more = parse(tail, scene)
+        where = goes.group("where").strip()
+        what = named_groups(goes.group("what"), scene)
+        with_ = named_groups(where[5:], scene) if where.lower().startswith("with ") else []
+        if len(what) == 1 and len(what[0][0]) == 1 and len(with_) == 1:
+            # "the toy car goes with the playdough": near them (each of them where the
+            # playdough is several).
+            oid = what[0][0][0].id
+            rels = tuple(Relation("near", (oid, o.id)) for o in with_[0][0] if o.id != oid)
+            more = ParsedInstruction(
+                text=tail, clauses=(ParsedClause(text=tail, relations=rels, moved=(oid,)),)
+            )
+        else:
+            where = re.sub(r"^with\b", "next to", where, flags=re.I)
+            tail = f"put the {goes.group('what')} {where}"
+    if more is None:
+        more = parse(tail, scene)
     if not more.clauses or not all(c.relations and not c.error for c in more.clauses):
         return None
     moved = tuple(dict.fromkeys(i for c in more.clauses for i in c.moved))

@@ -349,6 +349,12 @@ def _said(words: list[str], scene: Scene, absent: Sequence[ObjectState] = ()) ->
     return _Said(tuple(tuple(g) for g in groups), tuple(numbers), tuple(missing), tuple(starts))
 
 
+def named_groups(text: str, scene: Scene) -> list[tuple[list[ObjectState], str]]:
+    """The groups of objects a phrase names, each with "s" (singular noun) or "p"."""
+    said = _said(_words(text), scene)
+    return [(list(g), n) for g, n in zip(said.groups, said.numbers, strict=True)]
+
+
 def _category_objects(words: list[str], scene: Scene) -> list[ObjectState] | None:
     for w in words:
         key = CATEGORY_WORDS.get(w)
