@@ -613,6 +613,36 @@ def build_goal(
     for rel in asked:
         if not holds(final_scene, rel):
             return Refusal(f"no place was found where {rel} holds with the rest restored")
+    # No placed object may contradict a remembered relation (with margin) to a neighbour
+    # that ends where the memory had it: a place searched away from a taken spot that
+    # lands beside another remembered neighbour is no restore.
+    for oid, obj in placed.items():
+        mem = source.get(oid)
+        if mem is None or obj.on is not None:
+            continue
+        rec = mem.get(oid)
+        for other in mem.objects:
+            if other.id == oid or other.on is not None or not final_scene.has(other.id):
+                continue
+            name = _directional(rec, other)
+            if name is None:
+                continue
+            now = final_scene.get(other.id)
+            if now.on is not None or (
+                other.id not in placed
+                and math.hypot(
+                    now.pose.x - other.pose.x - shift[0], now.pose.y - other.pose.y - shift[1]
+                )
+                > KEEP_DISTANCE
+            ):
+                continue  # that neighbour is not where the memory had it
+            if other.id in placed and source.get(other.id) is not mem:
+                continue
+            if not holds(final_scene, Relation(name, (oid, other.id))):
+                return Refusal(
+                    f"the only free place for {oid} is not {name.replace('_', ' ')} "
+                    f"{other.id}, as remembered: it would contradict the arrangement"
+                )
     stuck = _stuck(scene, final_scene, source, present, anchor, placed)
     if stuck is not None:
         return Refusal(stuck)
