@@ -3,6 +3,7 @@ round 4's blind set: each test failed on the code before its fix)."""
 
 from __future__ import annotations
 
+import datetime as dt
 from pathlib import Path
 
 import pytest
@@ -199,3 +200,35 @@ def test_the_x_things_are_x_labelled_and_what_stood_with_them(art):
     )
     assert ask.error is None and ask.value == "2025-05-19"
     assert set(ask.objects) == {"paint_set", "paintbrush_1", "paintbrush_2", "water_cup"}
+
+
+def test_a_place_that_contradicts_a_remembered_neighbour_is_refused():
+    from tests.support import box
+    from twin.reasoning.preferences.arrangement import arrangement_from_scene
+    from twin.reasoning.preferences.memory import PreferenceMemory
+    from twin.relations import Relation, holds
+    from twin.scene import Scene, Workspace
+
+    # The mug stood right of the book, left of the cup and in front of the jar; a stapler
+    # now stands on its spot. The goal keeps its two nearest relations (book, cup): a
+    # place in front of the stapler keeps them but is no longer in front of the jar.
+    ws = Workspace(0.8, 0.6)
+    book, cup = box("book", 0.0, 0.0, (0.1, 0.1, 0.03)), box("cup", 0.24, 0.0, (0.05, 0.05, 0.08))
+    jar = box("jar", 0.12, 0.14, (0.06, 0.06, 0.1))
+    then = Scene("desk", ws, (book, box("mug", 0.12, 0.0, (0.05, 0.05, 0.08)), cup, jar))
+    now = Scene(
+        "desk",
+        ws,
+        (book, box("mug", -0.25, -0.2, (0.05, 0.05, 0.08)), cup, jar,
+         box("stapler", 0.12, 0.0, (0.06, 0.04, 0.04))),
+    )  # fmt: skip
+    memory = PreferenceMemory(
+        [arrangement_from_scene(then, arrangement_id="a", recorded="2026-12-20")],
+        today=dt.date(2026, 12, 21),
+    )
+    clause = restore_clause("put the mug back", now, memory)
+    if clause.error is None:
+        end = now.replaced(*(now.get(m.id).moved(m.pose, on=m.on) for m in clause.goal.placements))
+        assert holds(end, Relation("in_front_of", ("mug", "jar")))
+    else:
+        assert "mug" in clause.error and "jar" in clause.error
