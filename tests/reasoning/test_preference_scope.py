@@ -232,3 +232,17 @@ def test_a_place_that_contradicts_a_remembered_neighbour_is_refused():
         assert holds(end, Relation("in_front_of", ("mug", "jar")))
     else:
         assert "mug" in clause.error and "jar" in clause.error
+
+
+def test_just_with_a_verb_is_no_restore_and_except_leaves_out(potting):
+    scene = load_scene(SCENES / "potting_c1.yaml")
+    assert read_request("just put the pruners somewhere nice", scene, potting) is None
+    ask = read_request("put everything back except the twine", scene, potting)
+    assert ask.objects is None and ask.leave == ("twine",)
+    # "everything back in its rack, rest or tin": where everything goes, nothing to move.
+    minis = _memory("minis_batch", "minis_base", today="2025-07-14")
+    scene = load_scene(SCENES / "minis_c1.yaml")
+    ask = read_request(
+        "Clear the desk please, everything back in its rack, rest or tin.", scene, minis
+    )
+    assert ask.error is None and ask.objects is None

@@ -382,7 +382,9 @@ _LEAVE_END = frozenset(
 _INTO = frozenset("in on into onto inside".split())
 _POSSESSIVE = frozenset("its their his her my the your our".split())
 # A partial restore with no verb: "just the razors", "only the glasses case, please".
-_ONLY = re.compile(r"^\W*(?:(?:ok|okay|so|and|oh)\W+)?(?:just|only)\b")
+_ONLY = re.compile(
+    r"^\W*(?:(?:ok|okay|so|and|oh)\W+)?(?:just|only)\s+(?:the|my|your|our|his|her|these|those)\b"
+)
 
 
 _THINGS = re.compile(r"\b(?:the|my|your|our|his|her)\s+([a-z]+)\s+(?:things|stuff|bits|kit|gear)\b")
@@ -515,22 +517,35 @@ def read_restore(
     onto: list[tuple[tuple[str, ...], str]] = []
     riders: list[str] = []
     kept_groups: list[tuple[list[ObjectState], str]] = []
+    last_dest: tuple[int, list[ObjectState]] | None = None
     for objs, number, start in zip(groups, numbers, said_now.starts, strict=True):
         prev = request[start - 1] if start >= 1 else ""
         prev2 = request[start - 2] if start >= 2 else ""
         into = prev in _INTO or (prev in _POSSESSIVE and prev2 in _INTO)
+        if last_dest is not None and not into:
+            # "back in its rack, rest or tin": the next supports of the list too.
+            said_before = {w for o in last_dest[1] for w in _label_words(o)}
+            between = request[last_dest[0] + 1 : start]
+            into = start > last_dest[0] and all(
+                w in ("or", "and", *_POSSESSIVE) or w in said_before for w in between
+            )
         supports = [o for o in objs if o.support or o.container]
+        if into and supports:
+            last_dest = (start, objs)
         if not (into and supports):
             kept_groups.append((objs, number))
             riders += [o.id for o in objs]
             continue
         if not riders:
+            if any(w in ("everything", "all", "things", "stuff") for w in request[:start]):
+                # "everything back in its rack, rest or tin": where everything goes.
+                continue
             # "put teh brushes bak on the tray" with no brush understood: what goes there is
             # not known, and the tray is no object to put back.
             if error is None:
                 error = (
-                    f"I did not understand what goes back {prev2 + ' ' if prev2 in _INTO else ''}"
-                    f"{prev} the {objs[0].label} in '{text}': say which objects"
+                    f"I did not understand what goes back on or in the {objs[0].label} in "
+                    f"'{text}': say which objects"
                 )
             continue
         known = [r for r in riders if homes is not None and r in homes]
