@@ -53,3 +53,22 @@ def test_a_goal_the_bystanders_take_still_moves_them_in_a_clause_of_two():
     got = _propose(scene, "put the plum beside the bowl and the pear on the saucer")
     assert isinstance(got, StepProposal), getattr(got, "reason", "")
     assert [a.id for a in got.moved_aside] == ["cup"]
+
+
+def test_the_support_an_object_rests_in_is_never_named_a_bystander_to_move():
+    # lang4-sewing-11: the wool lies in the tin, the fingers hit the tin's wall; moving the
+    # tin aside (which carries the wool) was offered as the way to make room.
+    from twin.pipeline import plan_instruction
+    from twin.verification import make_verifier
+
+    scene = load_scene(ROOT / "benchmarks/language4/scenes/sewing_table.yaml")
+    result = plan_instruction(
+        scene,
+        "put the wool from the tin onto the blue fabric",
+        planner=OfflinePlanner(),
+        parse=parse_instruction,
+        verifier=make_verifier("twin"),
+    )
+    assert result.status == "refused"
+    assert "moving button_tin aside" not in result.reason
+    assert "button_tin" in result.reason

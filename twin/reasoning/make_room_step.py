@@ -80,7 +80,12 @@ class RoomMaker:
         target = scene.get(target_id)
         blockers = list(finger_blockers(scene, target))
         blockers += sorted(self.forced.get(target_id, set()) - set(blockers))
-        blockers = [b for b in blockers if scene.has(b) and b not in self._moved()]
+        # What it rests on (the tin the wool lies in) is no bystander: moving it moves the
+        # object too; a finger on it is the pick's own trouble, said by the check.
+        below = {o.id for o in scene.chain_below(target)}
+        blockers = [
+            b for b in blockers if scene.has(b) and b not in self._moved() and b not in below
+        ]
         if not blockers:
             return scene
         # A bystander moves only where the need is certain by the SPEC's geometry: every
