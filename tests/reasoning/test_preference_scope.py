@@ -3,6 +3,7 @@ round 4's blind set: each test failed on the code before its fix)."""
 
 from __future__ import annotations
 
+import datetime as dt
 from pathlib import Path
 
 import pytest
@@ -156,3 +157,92 @@ def test_every_day_names_the_everyday_arrangement():
     )
     assert ask.error is None and (ask.select, ask.value) == ("name", "everyday")
     assert ask.leave == ("phone",) and ask.objects is None
+
+
+def test_a_restore_with_a_placement_besides_is_one_goal_or_two_steps(potting):
+    from twin.reasoning.instruction import parse_instruction
+    from twin.reasoning.preferences.memory import with_memory
+    from twin.relations import Relation, holds
+
+    parse = with_memory(parse_instruction, potting)
+    # pref4-potting-08: refused as "I don't know where the marker pen belongs".
+    scene = load_scene(SCENES / "potting_c1.yaml")
+    text = "put everything back, and put the marker pen behind the pruners"
+    (clause,) = parse(text, scene).clauses
+    assert isinstance(clause, RestoreClause) and clause.error is None, clause.error
+    behind = Relation("behind", ("marker_pen", "pruners"))
+    assert behind in clause.relations and "marker_pen" in clause.goal.moved
+    assert not clause.goal.unknown
+    end = scene.replaced(*(scene.get(m.id).moved(m.pose, on=m.on) for m in clause.goal.placements))
+    assert holds(end, behind)
+    # "X goes in the Y" is the same placement said as where it goes.
+    bath = _memory("bath_guests", "bath_daily", today="2025-03-11")
+    scene = load_scene(SCENES / "bath_messy1.yaml")
+    text = "put it all back like last time, but the nail clippers go in the tray"
+    (clause,) = with_memory(parse_instruction, bath)(text, scene).clauses
+    assert clause.error is None and Relation("on", ("nail_clippers", "tray")) in clause.relations
+    # "..., then ...": the restore, then the placement, as two steps.
+    bedside = _memory("bedside_reading", "bedside_bedtime", today="2025-06-06")
+    scene = load_scene(SCENES / "bedside_c1.yaml")
+    text = "put everything back like yesterday, then put the remote in front of the lamp"
+    first, second = with_memory(parse_instruction, bedside)(text, scene).clauses
+    assert isinstance(first, RestoreClause) and "remote" in first.ask.leave
+    assert second.relations == (Relation("in_front_of", ("remote", "lamp")),)
+
+
+def test_the_x_things_are_x_labelled_and_what_stood_with_them(art):
+    # pref4-art-11: "the paint things" read as the whole table.
+    ask = _ask(
+        "my kid made a mess with the paints again... could you put the paint things back "
+        "how they were on monday?",
+        "art_c2",
+        art,
+    )
+    assert ask.error is None and ask.value == "2025-05-19"
+    assert set(ask.objects) == {"paint_set", "paintbrush_1", "paintbrush_2", "water_cup"}
+
+
+def test_a_place_that_contradicts_a_remembered_neighbour_is_refused():
+    from tests.support import box
+    from twin.reasoning.preferences.arrangement import arrangement_from_scene
+    from twin.reasoning.preferences.memory import PreferenceMemory
+    from twin.relations import Relation, holds
+    from twin.scene import Scene, Workspace
+
+    # The mug stood right of the book, left of the cup and in front of the jar; a stapler
+    # now stands on its spot. The goal keeps its two nearest relations (book, cup): a
+    # place in front of the stapler keeps them but is no longer in front of the jar.
+    ws = Workspace(0.8, 0.6)
+    book, cup = box("book", 0.0, 0.0, (0.1, 0.1, 0.03)), box("cup", 0.24, 0.0, (0.05, 0.05, 0.08))
+    jar = box("jar", 0.12, 0.14, (0.06, 0.06, 0.1))
+    then = Scene("desk", ws, (book, box("mug", 0.12, 0.0, (0.05, 0.05, 0.08)), cup, jar))
+    now = Scene(
+        "desk",
+        ws,
+        (book, box("mug", -0.25, -0.2, (0.05, 0.05, 0.08)), cup, jar,
+         box("stapler", 0.12, 0.0, (0.06, 0.04, 0.04))),
+    )  # fmt: skip
+    memory = PreferenceMemory(
+        [arrangement_from_scene(then, arrangement_id="a", recorded="2026-12-20")],
+        today=dt.date(2026, 12, 21),
+    )
+    clause = restore_clause("put the mug back", now, memory)
+    if clause.error is None:
+        end = now.replaced(*(now.get(m.id).moved(m.pose, on=m.on) for m in clause.goal.placements))
+        assert holds(end, Relation("in_front_of", ("mug", "jar")))
+    else:
+        assert "mug" in clause.error and "jar" in clause.error
+
+
+def test_just_with_a_verb_is_no_restore_and_except_leaves_out(potting):
+    scene = load_scene(SCENES / "potting_c1.yaml")
+    assert read_request("just put the pruners somewhere nice", scene, potting) is None
+    ask = read_request("put everything back except the twine", scene, potting)
+    assert ask.objects is None and ask.leave == ("twine",)
+    # "everything back in its rack, rest or tin": where everything goes, nothing to move.
+    minis = _memory("minis_batch", "minis_base", today="2025-07-14")
+    scene = load_scene(SCENES / "minis_c1.yaml")
+    ask = read_request(
+        "Clear the desk please, everything back in its rack, rest or tin.", scene, minis
+    )
+    assert ask.error is None and ask.objects is None
