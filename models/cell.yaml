@@ -28,7 +28,11 @@ gripper:
   housing_above_tcp_m: 0.055
   min_approach_clearance_m: 0.006
   pad_friction: 1.0
-  hold_margin: 1.5
+  # Covers the friction/mass budget (friction 0.3-0.8, mass +-30 %): the 5th percentile
+  # of the true hold ratio over the twin's was 0.57 in benchmarks/robustness.py --kinds
+  # target, so 1/0.565. At 1.77 no task of paper, extra, physical4 or of the 48 whose
+  # tables hold an object between 1.5 and 1.77 changed outcome (docs/results.md).
+  hold_margin: 1.77
 camera:
   width: 640
   height: 480

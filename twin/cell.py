@@ -81,7 +81,7 @@ class GripperConfig:
     pad_friction: float = 1.0
     # A grasp is verified only when friction can carry this many times the object's
     # weight (lift accelerations, an off-centre hold): mu * 2 F >= m g hold_margin.
-    hold_margin: float = 1.5
+    hold_margin: float = 1.77
 
     @property
     def tips_below_tcp_m(self) -> float:
