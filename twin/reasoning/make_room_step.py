@@ -48,6 +48,8 @@ class RoomMaker:
         # Where the clause's objects stand now: a moved-aside object keeps clear of them
         # (the aside moves happen before any of the clause's own moves).
         self.protect: list[ObjectState] = [scene.get(m) for m in parsed.moved if scene.has(m)]
+        # The clause's own objects (a bystander is none of these).
+        self.clause_ids: tuple[str, ...] = tuple(m for m in parsed.moved if scene.has(m))
         self.forced = feedback_blockers(request.findings)
         # Each rejected round keeps the moved-aside objects farther from the fingers.
         margins = make_room.KEEP_OUT_MARGINS
@@ -61,6 +63,13 @@ class RoomMaker:
     def _moved(self) -> set[str]:
         return {m.id for m in self.moves}
 
+    def bystanders_only(self, scene: Scene, target_id: str) -> Scene:
+        """``scene`` without the clause's other objects (wherever this proposal has put
+        them so far): what is left in the way of ``target_id`` is the bystanders."""
+        own = set(self.clause_ids) - {target_id}
+        kept = tuple(o for o in scene.objects if o.id not in own or scene.resting_on(o.id))
+        return replace(scene, objects=kept)
+
     def granted_all(self, ids: Iterable[str]) -> bool:
         """Whether the words allowed every one of these bystanders to move aside."""
         ids = set(ids)
@@ -71,7 +80,12 @@ class RoomMaker:
         target = scene.get(target_id)
         blockers = list(finger_blockers(scene, target))
         blockers += sorted(self.forced.get(target_id, set()) - set(blockers))
-        blockers = [b for b in blockers if scene.has(b) and b not in self._moved()]
+        # What it rests on (the tin the wool lies in) is no bystander: moving it moves the
+        # object too; a finger on it is the pick's own trouble, said by the check.
+        below = {o.id for o in scene.chain_below(target)}
+        blockers = [
+            b for b in blockers if scene.has(b) and b not in self._moved() and b not in below
+        ]
         if not blockers:
             return scene
         # A bystander moves only where the need is certain by the SPEC's geometry: every
@@ -144,7 +158,15 @@ class RoomMaker:
         granted = self.allowed and self.granted_all(m.id for m in made.moves)
         if made.moves and holds_there is not None and not granted:
             ids = [m.id for m in made.moves]
-            if spec_free_goal(scene, target_id, search, holds_there) is not None:
+            # Taken by the bystanders, not by where this clause has just put its other
+            # objects: those are tested away (baking-10: the spatula laid across the board's
+            # one free band left the whisk no place, yet the whisk had one and egg_3 moved).
+            if (
+                spec_free_goal(
+                    self.bystanders_only(scene, target_id), target_id, search, holds_there
+                )
+                is not None
+            ):
                 return Refusal(
                     f"{target_id} has a place where {what} holds only inside the RG2's "
                     f"margins (its clearance to {', '.join(ids)}, its fingers' room, its "

@@ -57,6 +57,8 @@ PLACE_VERBS = _inflect(
     "deposit",
     "return",
     "tuck",
+    # "nest the small cup inside the big one": one inside the other.
+    "nest",
     "dump",
     "roll",
     "slot",
@@ -98,7 +100,7 @@ FILLER = frozenset(
     ok okay hey thanks thank love so that which who such sure try let us lets me for also
     well go ahead really maybe perhaps somewhere exactly precisely directly immediately
     if possible right away here again instead rather actually there's whilst while
-    pls plz please ta cheers fine anyway anyhow alright much
+    pls plz please ta cheers fine anyway anyhow alright much yeah yep yup
     """.replace("?", "").split()
 ) - {"across"}
 # Determiners and quantifiers of a noun phrase.
@@ -110,7 +112,9 @@ GENERIC = frozenset("one ones thing things object objects item items stuff piece
 PRONOUNS_SINGULAR = frozenset({"it", "him"})
 PRONOUNS_PLURAL = frozenset({"them", "they"})
 # "a pair of pliers", "the slice of toast": the noun after "of" is the object.
-MEASURES = frozenset("pair slice piece roll bit bunch box packet bag stick sheet bar".split())
+MEASURES = frozenset(
+    "pair slice piece roll bit bunch box packet bag stick sheet bar ball tube".split()
+)
 # Words before a noun that never pick one object out ("the coffee mug", "the fruit bowl").
 COMPOUND = frozenset(
     """
@@ -144,6 +148,9 @@ SIZES = {
     # The middle one by size, of three or more.
     "medium": ("area", 0),
 }
+# "the crayon lying by itself over there": the one apart from everything (a word of the
+# reader's own, written in by the normaliser before the noun).
+ALONE = "\u2042alone"
 # Position words among same-kind objects: (axis 0 = x / 1 = y, +1 for the extreme at +).
 POSITIONS = {
     "left": (0, -1),
@@ -273,6 +280,13 @@ SYNONYMS = {
     "teaspoon": "spoon",
     "tablespoon": "spoon",
     "laptop computer": "laptop",
+    "box cutter": "utility_knife",
+    "stanley knife": "utility_knife",
+    "carpet knife": "utility_knife",
+    "nappy": "diaper",
+    "nappies": "diaper",
+    "dummy": "pacifier",
+    "soother": "pacifier",
 }
 
 # A small tabletop taxonomy: category noun -> the label nouns it covers.
@@ -325,7 +339,11 @@ TAXONOMY: dict[str, frozenset[str]] = {
         """.split()
     ),
     "sharp": frozenset(
-        "knife scissors craft_knife bread_knife razor blade cutter scalpel needle pin".split()
+        """
+        knife scissors craft_knife bread_knife utility_knife box_cutter cutter razor
+        razor_blade blade scalpel needle pin seam_ripper ripper awl shears secateurs
+        pruning_shears chisel saw skewer thumbtack tack
+        """.split()
     ),
     "painting": frozenset(
         "paint paint_pot paintbrush brush palette easel canvas paint_tube watercolour".split()
@@ -389,5 +407,6 @@ KNOWN_NOUNS = frozenset(
     lid cap coaster basket crate bin bag pot pan kettle teapot bucket board tablet charger
     cable headphones camera clock calculator scissors ruler pencil crayon paintbrush brush
     comb toothbrush soap shampoo bottle flask thermos cone can tin spray container
+    thimble spool pincushion fabric wool yarn thread button
     """.split()
 ) | frozenset(n for names in TAXONOMY.values() for n in names)

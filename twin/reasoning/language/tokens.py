@@ -94,6 +94,16 @@ def _distribute(t: str) -> str:
 _HESITATION = re.compile(r"\b(?:u+h+|u+m+|e+r+m*|u+h+m+|h+m+)\b")
 # Text-speak for "you" ("could u put ...").
 _YOU = re.compile(r"\bu\b")
+# Other text-speak and the commonest slips of the hand, word for word ("pls put da cup in2
+# da bowl thx", "hammer n pliers", "cn you put teh ..."): each has one reading.
+TEXT_SPEAK = {
+    "da": "the", "teh": "the", "hte": "the", "th": "the", "n": "and",
+    "in2": "into", "into2": "into", "on2": "onto", "cn": "can", "cud": "could",
+    "wud": "would", "thx": "thanks", "thnx": "thanks", "thanx": "thanks", "tnx": "thanks",
+    "ty": "thanks", "ur": "your", "nxt": "next", "bhind": "behind", "b4": "before",
+    "pl0x": "please", "plox": "please", "srry": "sorry", "sry": "sorry",
+}  # fmt: skip
+_TEXT_SPEAK = re.compile(r"(?<![\w'])(" + "|".join(map(re.escape, TEXT_SPEAK)) + r")(?![\w'])")
 
 
 def _edits(a: str, b: str) -> int:
@@ -139,6 +149,7 @@ def normalise(text: str) -> str:
     t = re.sub(r"\bthats\b", "that is", t)
     t = _HESITATION.sub(" ", t)
     t = _YOU.sub("you", t)
+    t = _TEXT_SPEAK.sub(lambda m: TEXT_SPEAK[m.group(1)], t)
     t = " ".join("please" if _politeness_typo(w) else w for w in t.split(" "))
     # "move the camera so its to the right of the vase": "it's" without its apostrophe.
     t = re.sub(r"\bso its\b", "so it is", t)
@@ -197,6 +208,30 @@ def normalise(text: str) -> str:
         r"take everything off \1 and put them",
         t,
     )
+    # "clear the tray" (and nothing said of where things go): what rests on it comes off
+    # (SPEC: each is then no longer on it).
+    t = re.sub(
+        r"\bclear (?:off |up )?((?:the|my) (?:[a-z]+ ){0,2}?[a-z]+)\s*(?=$|[.;]|, then\b|then\b)",
+        r"take everything off \1 ",
+        t,
+    )
+    # "the cup on the far right", "the far left one": the rightmost, the leftmost.
+    t = re.sub(r"\b(on|at|to) the (?:very |far |extreme )(left|right)\b", r"\1 the \2", t)
+    t = re.sub(r"\bthe (?:very |far )(left|right)(?=\s)", r"the \1", t)
+    # "the green crayon, the one lying by itself over there", "the crayon on its own": the
+    # one apart from everything (lexicon.ALONE, checked against the scene).
+    alone = (
+        r"(?:that is |which is )?(?:lying |sitting |standing |that is lying )?(?:all )?"
+        r"(?:by itself|on its own)(?: over there| there)?"
+    )
+    t = re.sub(
+        rf"\bthe ((?:[a-z]+ ){{0,3}}?[a-z]+) ?,? the one {alone}\b",
+        rf"the {lexicon.ALONE} \1",
+        t,
+    )
+    t = re.sub(rf"\bthe ((?:[a-z]+ ){{0,3}}?[a-z]+) {alone}\b", rf"the {lexicon.ALONE} \1", t)
+    # "in front of the, uh, the glue stick": the determiner said twice.
+    t = re.sub(r"\b(?:the|a|an)(?:\s*,)+\s*(?=(?:the|a|an) )", "", t)
     # "can you put ...": a modal before "you" is a request, never the noun "can".
     t = re.sub(r"(?<!the )(?<!a )(?<!that )\b(?:can|could|would|will) (?=you\b|u\b)", " ", t)
     # "but leave the play-doh and the crayons out": an exception.
@@ -316,7 +351,8 @@ def _placement_corrected(ws: list[str]) -> list[str] | None:
     front of it"). None when this is not such a correction; left as it is (and so refused)
     when the words before say more than one placement."""
     for at in range(1, len(ws)):
-        if ws[at - 1] != "," or ws[at] not in ("no", "sorry"):
+        # (After a comma, or a new sentence: "... the glue stick? no sorry, behind it".)
+        if ws[at - 1] not in (",", ".") or ws[at] not in ("no", "sorry"):
             continue
         k = at
         while k < len(ws) and ws[k] in _TAKE_BACK:
@@ -327,6 +363,16 @@ def _placement_corrected(ws: list[str]) -> list[str] | None:
                 return None
         elif taken & {"i"}:
             return None
+        # "..., no actually, just put it behind the tape measure": the same object again.
+        again = k
+        while again < len(ws) and ws[again] in ("just", "simply", "instead"):
+            again += 1
+        if (
+            again + 1 < len(ws)
+            and ws[again] in lexicon.PLACE_VERBS
+            and ws[again + 1] in lexicon.PRONOUNS_SINGULAR | lexicon.PRONOUNS_PLURAL
+        ):
+            k = again + 2
         m = phrases.match(ws, k) if k < len(ws) else None
         if m is None or m[0].kind in ("position", "from", "unsupported"):
             return None
@@ -350,7 +396,105 @@ def _placement_corrected(ws: list[str]) -> list[str] | None:
     return None
 
 
+def bare_np(ws: list[str]) -> bool:
+    """Words that can only be a noun phrase: a determiner first, then no verb, placement
+    phrase, negation, pronoun or joiner."""
+    if len(ws) < 2 or ws[0] not in ("the", "a", "an", "that", "this"):
+        return False
+    bad = lexicon.PLACE_VERBS | lexicon.TAKE_VERBS | lexicon.NEGATIONS | lexicon.PRONOUNS_SINGULAR
+    if any(w in bad or w in (",", ".", "and", "then", "you", "i") for w in ws):
+        return False
+    return not any(phrases.match(ws, i) is not None for i in range(len(ws)))
+
+
+# Take-back words before a noun said again: "the onesie, no wait, I mean the rattle".
+_NOUN_TAKE_BACK = (
+    ("no", "wait", "i", "mean"), ("no", "wait", ",", "i", "mean"), ("no", "sorry", "i", "mean"),
+    ("no", "i", "mean"), ("sorry", "i", "mean"), ("no", "wait", "i", "meant"),
+    ("sorry", "i", "meant"), ("i", "mean"), ("i", "meant"),
+)  # fmt: skip
+
+
+def _noun_corrected(ws: list[str]) -> list[str]:
+    """ "the yellow thing, the onesie, no wait I mean the rattle, ...": the noun phrase said
+    after the take-back words replaces the one just before them (both between commas or
+    the sentence's edges); left as it is where either is more than a noun phrase."""
+    for marker in _NOUN_TAKE_BACK:
+        n = len(marker)
+        at = next((i for i in range(1, len(ws) - n + 1) if tuple(ws[i : i + n]) == marker), None)
+        if at is None or ws[at - 1] != ",":
+            continue
+        start = at - 1
+        while start > 0 and ws[start - 1] not in (",", "."):
+            start -= 1
+        end = at + n
+        while end < len(ws) and ws[end] == ",":
+            end += 1
+        stop = end
+        while stop < len(ws) and ws[stop] not in (",", "."):
+            stop += 1
+        # The noun phrase just before ("put the onesie, no wait ...": "the onesie").
+        dets = [k for k in range(start, at - 1) if ws[k] in ("the", "a", "an", "that", "this")]
+        if dets:
+            start = dets[-1]
+        old, new = ws[start : at - 1], ws[end:stop]
+        if not (bare_np(old) and bare_np(new)):
+            return ws
+        # Which noun is taken back must be plain: no other noun phrase said before it in
+        # the sentence but a generic one it stands beside ("the yellow thing, the onesie");
+        # "put the onesie in the basket, no wait, the rattle" could take back either.
+        begin = start
+        while begin > 0 and ws[begin - 1] != ".":
+            begin -= 1
+        said = [w for w in ws[begin:start] if w not in lexicon.FILLER]
+        nps = [k for k, w in enumerate(said) if w in ("the", "a", "an", "that", "this")]
+        if nps and not (
+            len(nps) == 1
+            and said[-1:] == [","]
+            and said[-2:-1] in (["thing"], ["one"])
+            and all(_modifier_kind(w) for w in said[nps[0] + 1 : -2])
+        ):
+            return ws
+        return [*ws[:start], *new, *ws[stop:]]
+    return ws
+
+
+def _apposed(ws: list[str]) -> list[str]:
+    """ "the yellow thing, the rattle": the generic noun's modifiers given to the noun said
+    beside it ("the yellow rattle"; refused later where it is not yellow)."""
+    for i in range(len(ws) - 3):
+        if ws[i] != "the":
+            continue
+        j = i + 1
+        while j < len(ws) and _modifier_kind(ws[j]) is not None:
+            j += 1
+        if j == i + 1 or j + 2 >= len(ws) or ws[j] not in ("thing", "one") or ws[j + 1] != ",":
+            continue
+        stop = j + 2
+        while stop < len(ws) and ws[stop] not in (",", "."):
+            stop += 1
+        other = ws[j + 2 : stop]
+        if other[:1] != ["the"] or not bare_np(other) or other[-1] in ("thing", "one"):
+            continue
+        return [*ws[:i], "the", *ws[i + 1 : j], *other[1:], *ws[stop:]]
+    return ws
+
+
+def _that_as_it(ws: list[str]) -> list[str]:
+    """ "pop that in the basket": "that" after a verb and before a placement is "it"."""
+    out = list(ws)
+    for i in range(1, len(ws) - 1):
+        if (
+            ws[i] == "that"
+            and ws[i - 1] in lexicon.PLACE_VERBS | lexicon.TAKE_VERBS
+            and phrases.match(ws, i + 1) is not None
+        ):
+            out[i] = "it"
+    return out
+
+
 def _corrected(ws: list[str]) -> list[str]:
+    ws = _that_as_it(_apposed(_noun_corrected(ws)))
     fixed = _placement_corrected(ws)
     if fixed is not None:
         return fixed
@@ -370,16 +514,29 @@ def _modifier_corrected(ws: list[str]) -> list[str]:
         before = ws[:at]
         while before and before[-1] in (",", "."):
             before = before[:-1]
-        fix = [w for w in ws[at + n :] if w not in (",", ".")]
-        if fix[:1] == ["the"]:
-            fix = fix[1:]
+        after = ws[at + n :]
+        while after[:1] == [","]:
+            after = after[1:]
+        if after[:1] == ["the"]:
+            after = after[1:]
+        # "the pink one" and, after a comma, the rest of the request ("put the red nail
+        # polish, no wait, the pink one, in the basket": the pink one goes in the basket).
+        rest = after[2:]
+        if rest[:1] == [","]:
+            rest = rest[1:]
+        elif rest and rest != ["."]:
+            return ws
+        fix = after[:2]
         if len(fix) != 2 or fix[1] != "one" or _modifier_kind(fix[0]) is None:
+            return ws
+        if any(w in (",", "no", "wait", "sorry", "mean", "meant") for w in rest):
             return ws
         kind = _modifier_kind(fix[0])
         said = [i for i, w in enumerate(before) if _modifier_kind(w) == kind]
         if len(said) != 1:
             return ws
-        return [*before[: said[0]], fix[0], *before[said[0] + 1 :]]
+        rest = [w for w in rest if w != "."]
+        return [*before[: said[0]], fix[0], *before[said[0] + 1 :], *rest]
     return ws
 
 
@@ -398,7 +555,8 @@ def _in_order(ws: list[str]) -> list[str]:
     for verb in _ORDER_VERBS:
         for order, side in _ORDERS.items():
             m = re.fullmatch(
-                rf"{verb} (?:the |all the )?(?P<noun>[a-z ]+?s) {' '.join(order)} ?:? "
+                rf"{verb} (?:the |all the )?(?P<noun>[a-z ]+?s)(?: up)? {' '.join(order)}"
+                rf"(?: in (?:this|that|the following) order)? ?:? "
                 rf"(?P<list>(?:[a-z]+ ?(?:,|and|, and) ?)+[a-z]+)",
                 text,
             )
@@ -424,7 +582,11 @@ _SUPERLATIVES = "|".join(
     w for w in lexicon.SIZES if w.endswith("est") or w in ("high", "low", "big", "small")
 )
 _LINE_VERB = r"(?:line up|line|arrange|order|sort|lay out|set out|put)"
-_LINE_NP = r"(?P<np>(?:the |all the |these |those |my )?(?:[a-z]+ ){0,3}?[a-z]+s)(?: up)?"
+_LINE_NP = (
+    r"(?P<np>(?:the |all the |these |those |my )?(?:[a-z]+ ){0,3}?[a-z]+s"
+    # "the bottles and the toothpaste": more objects in the same line.
+    r"(?: (?:,|and|, and) (?:the |all the |my )?(?:[a-z]+ ){0,2}?[a-z]+)*)(?: up)?"
+)
 _SIDE_OF = r"(?:one )?(?:on|at|to) the (?P<{}>left|right)"
 _LINES = (
     # "line up the bottles by height , tallest on the left"
