@@ -113,18 +113,35 @@ def _beside_ideals(obj: ObjectState, base: ObjectState) -> list[Pose2]:
     ]
 
 
-def _to_table(scene: Scene, obj: ObjectState, accept=lambda c: True) -> ObjectState | None:
-    """obj moved to the nearest free table spot beside the stack it stands in."""
+# Least clearance of a spot on the table after one, two rejected rounds (the RG2's open
+# fingers and the carried object need about 2 cm beside a neighbour; offline.py's retries).
+TABLE_RETRY_CLEARANCES = (0.025, 0.04)
+
+
+def _to_table(
+    scene: Scene, obj: ObjectState, accept=lambda c: True, rejected: int = 0
+) -> ObjectState | None:
+    """obj moved to the nearest free table spot beside the stack it stands in; after
+    ``rejected`` rounds the verifier turned down, farther from its neighbours (at the
+    least clearance where no spot keeps the wider one)."""
     base = stack_bottom(scene, obj)
-    return freespace.search(
-        scene,
-        obj.id,
-        ideals=_beside_ideals(obj, base),
-        accept=accept,
-        on=None,
-        excluded=[obj.pose],
-        max_distance=0.35,
-    )
+    clearances = (freespace.MIN_CLEARANCE, *TABLE_RETRY_CLEARANCES)
+    for clearance in dict.fromkeys(
+        (clearances[min(rejected, len(clearances) - 1)], freespace.MIN_CLEARANCE)
+    ):
+        spot = freespace.search(
+            scene,
+            obj.id,
+            ideals=_beside_ideals(obj, base),
+            accept=accept,
+            on=None,
+            excluded=[obj.pose],
+            max_distance=0.35,
+            min_clearance=clearance,
+        )
+        if spot is not None:
+            return spot
+    return None
 
 
 def _square_yaws(target: ObjectState, base: ObjectState, turn: int = 0) -> list[float]:
@@ -515,7 +532,7 @@ class StackPlanner:
                     f"with it; take {held} out first, then move {oid}"
                 )
             for o in riders:
-                spot = _to_table(working, working.get(o.id))
+                spot = _to_table(working, working.get(o.id), rejected=len(request.feedback))
                 if spot is None:
                     return Refusal(f"no free spot on the table to put {o.id} while {why_word}")
                 under = working.get(o.id).on
@@ -580,7 +597,10 @@ class StackPlanner:
                     # an object is placed once per step. The end check below confirms it.
                     continue
                 placed = _to_table(
-                    working, target, accept=lambda c, r=r, w=working: holds(w.replaced(c), r)
+                    working,
+                    target,
+                    accept=lambda c, r=r, w=working: holds(w.replaced(c), r),
+                    rejected=len(request.feedback),
                 )
                 if placed is None:
                     return Refusal(f"no free spot on the table to take {t} off {b}")
