@@ -34,6 +34,9 @@ def _plan(task):
         "lang4-bathroom-10",
         # The whisk and the spatula both on the board, egg_3 left where it is.
         "lang4-baking-10",
+        # "together beside the basket": the first polish was held to be together with the
+        # second where it stood, far from the basket; now the second joins the first.
+        "lang4-bathroom-13",
     ],
 )
 def test_satisfied(name):

@@ -413,6 +413,11 @@ class OfflinePlanner:
             template = _template(relation, reference)
             notes.append(f"{relation}: {template.source}")
             if RELATIONS[relation.name].strategy == "together":
+                if len(parsed.relations) > 1 and holds(working, relation):
+                    # Its members' other placements already gathered them ("put both nail
+                    # polishes together beside the basket": each beside it, the second by
+                    # the first).
+                    continue
                 outcome = self._together(
                     working, relation, template, parsed.moved, excluded, clearance
                 )
@@ -423,7 +428,9 @@ class OfflinePlanner:
                     working = working.replaced(o)
                 continue
             target_id = relation.args[0]
-            others = [r for r in parsed.relations if r.args[0] == target_id]
+            others = [
+                r for r in parsed.relations if _constrains(r, target_id, placed, parsed.moved)
+            ]
             if target_id in placed and all(holds(working, r) for r in others):
                 # An earlier relation of the clause placed it where this one holds too (its
                 # search accepted only poses where all of them hold): "put the banana on the
@@ -746,6 +753,20 @@ def _line_end(request: StepRequest) -> ObjectState | None:
     if end.on is not None or not freespace.graspable(end):
         return None
     return end
+
+
+def _constrains(
+    relation: Relation, target_id: str, placed: dict[str, ObjectState], moved: Sequence[str]
+) -> bool:
+    """Whether ``relation`` must hold where ``target_id`` is placed now: its own relations,
+    and a "together" it is a member of once every other member stands where it will stay
+    (placed already, or not moved by the clause). A "together" whose other members are still
+    to move does not pin the first one to where they stand now."""
+    if RELATIONS[relation.name].strategy != "together":
+        return relation.args[0] == target_id
+    return target_id in relation.args and all(
+        a == target_id or a in placed or a not in moved for a in relation.args
+    )
 
 
 def placement_order(relations: Sequence[Relation]) -> list[Relation]:
