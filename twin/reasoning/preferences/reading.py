@@ -19,7 +19,13 @@ import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 
-from twin.reasoning.language.lexicon import CATEGORY_WORDS, COLOR_ALIASES, TAXONOMY, color_name
+from twin.reasoning.language.lexicon import (
+    CATEGORY_WORDS,
+    TAXONOMY,
+    colour_fits,
+    colour_word,
+    is_colour,
+)
 from twin.reasoning.language.mentions import singular_forms
 from twin.reasoning.language.spelling import is_english
 from twin.reasoning.language.tokens import TEXT_SPEAK
@@ -34,7 +40,10 @@ _RESTORE = re.compile(
     r"\b(tidy|tidied|tidying|clean(ed|ing)? up|clear(ed|ing)? (up|away|off)|clear the"
     r"|declutter|straighten(ed|ing)? up|put (things|everything|stuff|it all)"
     r"|back|away|belongs?|where (it|they|this|these|that|those) (go|goes|lives?|live|was|were)"
-    r"|like (last time|yesterday|before|it was|they were|on|the|for|that|this|we)"
+    r"|like (last time|yesterday|before|it was|they were|on|the|for|that|this|we|always|usual)"
+    r"|as (always|usual|before)|same as|reset"
+    r"|where (does|do|the|my|your|our|his|her|their) \b[\w\s]*\b(go|goes|belongs?|lives?)"
+    r"|(the way|how) (it|they|things|everything) (was|were|is|are)"
     r"|(set|make|arrange|lay|get)\b[\w\s]*\b(like|as it was|as before|up for|for the))\b"
 )
 _WEEKDAYS = ("monday", "tuesday", "wednesday", "thursday", "friday", "saturday", "sunday")
@@ -166,8 +175,23 @@ def _content(word: str) -> bool:
     return len(word) >= 4 and word not in _FILLER and word not in _TABLE_WORDS
 
 
+def _says_phrase(words: list[str], phrase: list[str]) -> bool:
+    """Whether the words hold the phrase, word for word (each in any of its forms)."""
+    n = len(phrase)
+    return n > 0 and any(
+        all(_forms(w) & _forms(p) for w, p in zip(words[i : i + n], phrase, strict=True))
+        for i in range(len(words) - n + 1)
+    )
+
+
 def _name_matches(words: list[str], names: Sequence[str]) -> list[str]:
-    """The remembered names the words say (a content word of the name said)."""
+    """The remembered names the words say: those said whole ("clean bench", "drawing"),
+    else those of which a content word is said ("work" for "work mode")."""
+    whole = [n for n in names if _says_phrase(words, _words(n))]
+    if whole:
+        # A name said word for word is meant over one that only shares a word with the
+        # words ("drawing mode": 'drawing', not 'homework mode').
+        return whole
     said = {f for w in words for f in _forms(w)}
     # "every day" for the arrangement called "everyday".
     said |= {f for a, b in zip(words, words[1:], strict=False) for f in _forms(a + b)}
@@ -179,13 +203,14 @@ def _name_matches(words: list[str], names: Sequence[str]) -> list[str]:
     return out
 
 
-def _colour_of(o: ObjectState) -> str | None:
-    return color_name(o.color) if getattr(o, "color", None) is not None else None
+def _colour_is(o: ObjectState, colour: str) -> bool:
+    """Whether the object has the colour a word says (``colour_word``'s: "gold" spans bins)."""
+    return getattr(o, "color", None) is not None and colour_fits(o.color, colour)
 
 
-_COLOURS = frozenset(
-    "red green blue yellow orange purple pink brown white black grey gray violet silver "
-    "golden".split()
+# "where the tapes go": a relative clause naming a kind's place, not what to put back.
+_RELATIVE = re.compile(
+    r"\bwhere (the|my|your|our|his|her|their) [\w ]+? (go|goes|belongs?|lives?)\b"
 )
 
 
@@ -215,8 +240,8 @@ def _colours_before(words: list[str], i: int) -> list[str]:
     "blue" of "the red and the blue paint" / "red, blue and yellow paints" (distributive)."""
     out: list[str] = []
     j = i - 1
-    while j >= 0 and words[j] in _COLOURS:
-        out.insert(0, COLOR_ALIASES.get(words[j], words[j]))
+    while j >= 0 and is_colour(words[j]):
+        out.insert(0, colour_word(words[j]))
         j -= 1
         while j >= 0 and words[j] == "the":
             j -= 1
@@ -224,7 +249,7 @@ def _colours_before(words: list[str], i: int) -> list[str]:
             j -= 1
             while j >= 0 and words[j] == "the":
                 j -= 1
-        elif out and j >= 0 and words[j] not in _COLOURS:
+        elif out and j >= 0 and not is_colour(words[j]):
             break
     return out
 
@@ -338,7 +363,7 @@ def _said(words: list[str], scene: Scene, absent: Sequence[ObjectState] = ()) ->
         for colour in colours:
             # One group per colour said ("the red and the blue paint": a red one and a blue
             # one); a colour that none of them has names nothing here.
-            mine = [o for o in objs if _colour_of(o) == colour]
+            mine = [o for o in objs if _colour_is(o, colour)]
             if not mine:
                 missing.append(f"the {colour} {' '.join(key)}")
                 continue
@@ -501,8 +526,15 @@ def read_restore(
         error = f"'{text}': which time? name the day or the arrangement " + (
             f"({', '.join(repr(n) for n in names)} or a day)" if names else "(a day)"
         )
-    # The objects: the nouns said, else the whole table.
+    # The objects: the nouns said, else the whole table. The nouns of a relative clause
+    # ("put it where the tapes go") say where, not what, when others are said too.
     said_now = _said(request, scene, absent)
+    if (rel := _RELATIVE.search(" ".join(request))) is not None:
+        joined = " ".join(request)
+        rest = _words(joined[: rel.start()] + " " + joined[rel.end() :])
+        outside = _said(rest, scene, absent)
+        if outside.groups:
+            request, said_now = rest, outside
     groups, numbers = [list(g) for g in said_now.groups], list(said_now.numbers)
     kit = _things_of(request, scene, homes)
     if kit:
