@@ -21,7 +21,6 @@ FAST = {
     "phys-container-01": None,
     "phys-container-08": None,
     "phys-container-05": None,
-    "phys-tight-06": None,
     "phys-container-13": "does not fit inside",
     "phys-stack-07": "ball",
 }
@@ -50,3 +49,13 @@ def test_a_fast_subset_is_planned_or_refused_for_the_real_reason(method, tasks, 
     words = FAST[task_id]
     if words is not None:
         assert words in run.result.reason
+
+
+def test_cutlery_2_cm_apart_is_refused_naming_the_neighbour_the_fingers_need_moved(method, tasks):
+    # The fork lies 2.0 cm from the knife: with the cell's 6 mm position error kept from
+    # every neighbour at the grasp the fingers do not fit there, and the words do not say the
+    # knife may move (the task's may_move is the scorer's, not the user's): refused naming it.
+    task = tasks["phys-tight-06"]
+    run = run_task(task, method)
+    assert run.score.outcome == "refused"
+    assert "moving knife aside would make room" in run.result.reason
