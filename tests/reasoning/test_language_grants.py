@@ -46,6 +46,8 @@ def _clauses(text, scene):
         (f"move whatever is in the way and {ASK}", (), True),
         (f"{ASK}; whatever's in the way can be moved", (), True),
         (f"you can move anything that is in the way, {ASK}", (), True),
+        # physical4 hardware-09: the grant said as a participle after the request.
+        (f"{ASK}, moving whatever is in the way", (), True),
     ],
 )
 def test_grant_words_are_no_step_and_name_what_may_move(picnic, text, ids, any_):

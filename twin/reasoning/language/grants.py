@@ -20,6 +20,7 @@ from twin.reasoning.language.units import cut
 MOVE_VERBS = frozenset(
     "move shift push slide nudge budge reposition".split()
     + "moved shifted pushed slid nudged budged repositioned".split()
+    + "moving shifting pushing sliding nudging".split()
 )
 # Words of a general grant ("whatever is in the way", "anything else", "other things").
 _GENERAL = frozenset({"whatever", "anything", "things", "stuff", "everything", "something"})
