@@ -31,18 +31,23 @@ def _moves(result):
     return [m.id for s in result.steps for m in s.moves]
 
 
+def _picnic_basket():
+    # language3's picnic basket: 34 x 24 cm, 18 cm deep, 1 cm walls.
+    return obj(
+        "basket",
+        "box",
+        (0.34, 0.24, 0.18),
+        -0.21,
+        0.135,
+        support=True,
+        container=True,
+        wall=0.01,
+    )
+
+
 def picnic():
     return _scene(
-        obj(
-            "basket",
-            "box",
-            (0.34, 0.24, 0.18),
-            -0.21,
-            0.135,
-            support=True,
-            container=True,
-            wall=0.01,
-        ),
+        _picnic_basket(),
         obj("plate", "cylinder", (0.24, 0.24, 0.02), 0.12, 0.13, support=True),
         obj("sandwich", "box", (0.12, 0.10, 0.04), 0.12, 0.13, z=0.02, on="plate"),
         obj("banana", "ellipsoid", (0.19, 0.04, 0.04), 0.35, -0.12, 90),
@@ -200,16 +205,7 @@ def test_blind3_tasks_are_satisfied(task_file):
 
 def _deep_basket_with_fruit():
     return _scene(
-        obj(
-            "basket",
-            "box",
-            (0.34, 0.24, 0.18),
-            -0.21,
-            0.135,
-            support=True,
-            container=True,
-            wall=0.01,
-        ),
+        _picnic_basket(),
         *[
             obj(f"apple_{k}", "ellipsoid", (0.08, 0.08, 0.075), x, -0.19, label="apple")
             for k, x in ((1, 0.04), (2, 0.14), (3, 0.24))

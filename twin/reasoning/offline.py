@@ -43,7 +43,7 @@ from twin.relations import (
     validity_violations,
 )
 from twin.scene import ObjectState, Pose2, Scene
-from twin.verification.margin import margin_check
+from twin.verification.margin import holds_with_margin
 
 # A copied direction stays within this of the relation's axis (SPEC allows 45 deg).
 MAX_DIRECTION_OFFSET = math.radians(25.0)
@@ -563,11 +563,7 @@ class OfflinePlanner:
         error_m = self.position_error_m
 
         def accept(cand: ObjectState) -> bool:
-            trial = scene.replaced(cand)
-            if not all(holds(trial, r) for r in all_relations):
-                return False
-            margin = margin_check(scene, trial, all_relations, error_m=error_m)
-            return margin is None or margin.ok
+            return holds_with_margin(scene, scene.replaced(cand), all_relations, error_m=error_m)
 
         def prefer(cand: ObjectState) -> bool:
             trial = scene.replaced(cand)

@@ -88,6 +88,17 @@ def margin_check(
     )
 
 
+def holds_with_margin(
+    before: Scene, after: Scene, relations: Sequence[Relation], *, error_m: float
+) -> bool:
+    """Whether every relation holds in ``after`` and still does with each moved object
+    ``error_m`` off (what a planner's candidate must meet to pass the margin check)."""
+    if not all(holds(after, r) for r in relations):
+        return False
+    margin = margin_check(before, after, relations, error_m=error_m)
+    return margin is None or margin.ok
+
+
 def _direction(a: float) -> str:
     names = (
         "right",

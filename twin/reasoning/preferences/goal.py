@@ -38,7 +38,7 @@ from twin.reasoning.preferences.rules import Rule, rule_for
 from twin.reasoning.stacking import fingers_inside
 from twin.relations import RELATIONS, Relation, direction_deg, gap, holds
 from twin.scene import ObjectState, Pose2, Scene, overlaps, rests_on
-from twin.verification.margin import margin_check
+from twin.verification.margin import holds_with_margin
 
 # An object within these of its remembered place (shifted) is left where it is.
 KEEP_DISTANCE = 0.015
@@ -515,10 +515,7 @@ def build_goal(
                     # overhang a remembered spot at its edge may have had).
                     if not freespace.wholly_on(cand, box):
                         return False
-                if not all(holds(trial, r) for r in mine):
-                    return False
-                margin = margin_check(work, trial, mine, error_m=error_m)
-                if margin is not None and not margin.ok:
+                if not holds_with_margin(work, trial, mine, error_m=error_m):
                     return False
                 if not fingers:
                     return True
@@ -890,11 +887,7 @@ def _room_for(
         return all(holds(trial, r) for r in mine)
 
     def relations_hold(cand: ObjectState) -> bool:
-        trial = work.replaced(cand)
-        if not all(holds(trial, r) for r in mine):
-            return False
-        margin = margin_check(work, trial, mine, error_m=error_m)
-        return margin is None or margin.ok
+        return holds_with_margin(work, work.replaced(cand), mine, error_m=error_m)
 
     fixed = set(fixed) | {oid}
     room = room_making.room_for_goal(
